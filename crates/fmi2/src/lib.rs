@@ -1,0 +1,27 @@
+//! FMI 2.0 co-simulation runtime.
+//!
+//! - [`meta`]: the interface of a model (variables, units, capabilities) and its GUID;
+//! - [`xml`]: `modelDescription.xml` written from a [`meta::ModelInfo`];
+//! - [`model`]: the trait a model implements and the registry the runtime serves;
+//! - [`runtime`]: every `fmi2*` entry point as a safe Rust function, with call-state checks,
+//!   logging and value-reference dispatch; [`export_fmi2!`] binds them to C symbols in a cdylib.
+//!
+//! This crate knows nothing of vehicles.
+
+pub mod meta;
+pub mod model;
+pub mod units;
+
+pub use meta::{ModelBuilder, ModelInfo};
+pub use model::{Log, Model, ModelType, Registry, StaticModel, Value, Values};
+
+/// Log categories every model declares. The runtime logs errors under `logStatusError`,
+/// warnings under `logStatusWarning`, call traces under `logAll`.
+pub const STANDARD_LOG_CATEGORIES: &[(&str, &str)] = &[
+    ("logEvents", "Mode changes of the model (clutch lock/unlock, gear changes)"),
+    ("logStatusWarning", "Calls that return fmi2Warning"),
+    ("logStatusDiscard", "Calls that return fmi2Discard"),
+    ("logStatusError", "Calls that return fmi2Error"),
+    ("logStatusFatal", "Calls that return fmi2Fatal"),
+    ("logAll", "Every call with its arguments"),
+];

@@ -1,0 +1,175 @@
+//! What a model implements to be served by the runtime, and how the runtime finds it.
+//!
+//! The runtime owns the variable values (`Values`, indexed by value reference), checks every
+//! `fmi2Set*` against the interface (type, causality, variability, call state, finiteness,
+//! min/max) and calls the model only at initialization, at each `fmi2DoStep` and when an
+//! output with direct feedthrough is read after an input changed.
+
+use crate::meta::ModelInfo;
+use std::path::Path;
+use std::sync::Arc;
+
+/// One variable's current value.
+#[derive(Clone, Debug, PartialEq)]
+pub enum Value {
+    Real(f64),
+    Integer(i32),
+    Boolean(bool),
+    String(String),
+}
+
+/// All variable values of an instance, indexed by value reference.
+#[derive(Clone, Debug, PartialEq)]
+pub struct Values {
+    slots: Vec<Value>,
+}
+
+impl Values {
+    /// Values initialised to the start values of `info` (zero / false / "" where none is given).
+    pub fn from_info(info: &ModelInfo) -> Values {
+        use crate::meta::VarKind;
+        let slots = info
+            .variables
+            .iter()
+            .map(|v| match &v.kind {
+                VarKind::Real { start, .. } => Value::Real(start.unwrap_or(0.0)),
+                VarKind::Integer { start, .. } => Value::Integer(start.unwrap_or(0)),
+                VarKind::Boolean { start } => Value::Boolean(start.unwrap_or(false)),
+                VarKind::String { start } => Value::String(start.clone().unwrap_or_default()),
+            })
+            .collect();
+        Values { slots }
+    }
+
+    pub fn len(&self) -> usize {
+        self.slots.len()
+    }
+    pub fn is_empty(&self) -> bool {
+        self.slots.is_empty()
+    }
+    pub fn slot(&self, vr: u32) -> Option<&Value> {
+        self.slots.get(vr as usize)
+    }
+    pub fn slot_mut(&mut self, vr: u32) -> Option<&mut Value> {
+        self.slots.get_mut(vr as usize)
+    }
+
+    /// The Real at `vr`; 0.0 if `vr` is not a Real (the interface tests rule that out).
+    #[inline]
+    pub fn real(&self, vr: u32) -> f64 {
+        match self.slots.get(vr as usize) {
+            Some(Value::Real(x)) => *x,
+            _ => 0.0,
+        }
+    }
+    #[inline]
+    pub fn set_real(&mut self, vr: u32, x: f64) {
+        if let Some(Value::Real(slot)) = self.slots.get_mut(vr as usize) {
+            *slot = x;
+        }
+    }
+    #[inline]
+    pub fn integer(&self, vr: u32) -> i32 {
+        match self.slots.get(vr as usize) {
+            Some(Value::Integer(x)) => *x,
+            _ => 0,
+        }
+    }
+    #[inline]
+    pub fn set_integer(&mut self, vr: u32, x: i32) {
+        if let Some(Value::Integer(slot)) = self.slots.get_mut(vr as usize) {
+            *slot = x;
+        }
+    }
+    #[inline]
+    pub fn boolean(&self, vr: u32) -> bool {
+        matches!(self.slots.get(vr as usize), Some(Value::Boolean(true)))
+    }
+    #[inline]
+    pub fn set_boolean(&mut self, vr: u32, x: bool) {
+        if let Some(Value::Boolean(slot)) = self.slots.get_mut(vr as usize) {
+            *slot = x;
+        }
+    }
+    pub fn string(&self, vr: u32) -> &str {
+        match self.slots.get(vr as usize) {
+            Some(Value::String(s)) => s,
+            _ => "",
+        }
+    }
+    pub fn set_string(&mut self, vr: u32, s: &str) {
+        if let Some(Value::String(slot)) = self.slots.get_mut(vr as usize) {
+            slot.clear();
+            slot.push_str(s);
+        }
+    }
+}
+
+/// Where a model may report a non-fatal message (a warning) during a call.
+pub trait Log {
+    fn warning(&mut self, message: &str);
+    fn info(&mut self, message: &str);
+}
+
+/// A running model. Errors are messages for the importer's logger; the runtime turns them into
+/// `fmi2Error` and keeps the instance at its last good state (values and model are restored).
+pub trait Model: Send {
+    /// `fmi2EnterInitializationMode`: parameters (and inputs) are set; outputs may be read.
+    fn enter_initialization(&mut self, _values: &mut Values, _log: &mut dyn Log) -> Result<(), String> {
+        Ok(())
+    }
+    /// `fmi2ExitInitializationMode`: check parameters that depend on each other, build the
+    /// internal state and compute every output.
+    fn exit_initialization(&mut self, values: &mut Values, log: &mut dyn Log) -> Result<(), String>;
+    /// Advance from `time` by `step` (> 0). Must not allocate.
+    fn do_step(&mut self, values: &mut Values, time: f64, step: f64, log: &mut dyn Log) -> Result<(), String>;
+    /// Recompute outputs with direct feedthrough after inputs changed (called before a get).
+    fn update_outputs(&mut self, _values: &mut Values) {}
+    /// A copy of the whole model state (FMU state and rollback).
+    fn box_clone(&self) -> Box<dyn Model>;
+    /// The model state as bytes (FMU state serialization), without the runtime's header.
+    fn serialize(&self, _out: &mut Vec<u8>) -> Result<(), String> {
+        Err("this model cannot serialize its state".to_string())
+    }
+    /// Restore the model state from bytes written by `serialize`.
+    fn deserialize(&mut self, _bytes: &[u8]) -> Result<(), String> {
+        Err("this model cannot deserialize a state".to_string())
+    }
+}
+
+/// A kind of model that an instance can be created from. A static model has one fixed
+/// interface; a described model (an assembly) reads its interface from the FMU's resources.
+pub trait ModelType: Sync {
+    /// The interface for an FMU whose resources are in `resources` (static models ignore it).
+    fn info(&self, resources: Option<&Path>) -> Result<Arc<ModelInfo>, String>;
+    /// A new model instance for `info` (as returned by `info`).
+    fn instantiate(&self, info: &Arc<ModelInfo>, resources: Option<&Path>) -> Result<Box<dyn Model>, String>;
+}
+
+/// The models a shared library serves.
+pub type Registry = &'static [&'static dyn ModelType];
+
+/// A model type with a fixed interface built once on first use.
+pub struct StaticModel {
+    build: fn() -> Result<ModelInfo, String>,
+    make: fn(&Arc<ModelInfo>) -> Result<Box<dyn Model>, String>,
+    info: std::sync::OnceLock<Result<Arc<ModelInfo>, String>>,
+}
+
+impl StaticModel {
+    pub const fn new(
+        build: fn() -> Result<ModelInfo, String>,
+        make: fn(&Arc<ModelInfo>) -> Result<Box<dyn Model>, String>,
+    ) -> Self {
+        StaticModel { build, make, info: std::sync::OnceLock::new() }
+    }
+}
+
+impl ModelType for StaticModel {
+    fn info(&self, _resources: Option<&Path>) -> Result<Arc<ModelInfo>, String> {
+        self.info.get_or_init(|| (self.build)().map(Arc::new)).clone()
+    }
+    fn instantiate(&self, info: &Arc<ModelInfo>, _resources: Option<&Path>) -> Result<Box<dyn Model>, String> {
+        (self.make)(info)
+    }
+}

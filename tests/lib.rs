@@ -1,0 +1,1 @@
+//! Helpers for loading libfmus.so through its C ABI.
