@@ -1,1 +1,19 @@
-//! Powertrain physics.
+//! Vehicle powertrain blocks after Kučera & Píštěk, "Simulink block library for assembling a
+//! vehicle", and the solver that assembles them into one system.
+//!
+//! Units are SI throughout: N·m, rad, rad/s, kg·m², N, m, m/s, s.
+//!
+//! - [`network`]: bodies (mass blocks) and elements (compliances, couplings, sources) and the
+//!   fixed-step solver (extrapolated linearly implicit Euler, or RK4);
+//! - [`sparse`]: the sparse LU the implicit step uses;
+//! - blocks: [`shaft`] (eq. 1), [`inertia`] (eq. 2), [`coupling`] (Karnopp friction and gear
+//!   meshes).
+
+pub mod coupling;
+pub mod inertia;
+pub mod network;
+pub mod params;
+pub mod shaft;
+pub mod sparse;
+
+pub use network::{Method, Network, NetworkBuilder, Ports};

@@ -1,0 +1,130 @@
+//! Inertia block (paper §2.2, eq. 2): a rigid rotating mass.
+//!
+//! ```text
+//!   J·dω/dt = T_1 − T_2,      dφ/dt = ω                                              (2)
+//! ```
+//!
+//! J moment of inertia (kg·m²); T_1 the torque driving it at its input flange, T_2 the load
+//! torque at its output flange (N·m). A mass block: it takes torques and gives ω and φ.
+
+use crate::network::{BodyId, ElementId, Method, Network, NetworkBuilder, Ports};
+use crate::params::{ParamSpec, SignalSpec};
+
+pub const PARAMS: &[ParamSpec] = &[
+    ParamSpec {
+        name: "J",
+        unit: "kg.m2",
+        display_unit: None,
+        default: 1.0,
+        min: 1e-9,
+        max: 1e6,
+        description: "Moment of inertia",
+    },
+    ParamSpec {
+        name: "w_start",
+        unit: "rad/s",
+        display_unit: Some("rpm"),
+        default: 0.0,
+        min: -1e5,
+        max: 1e5,
+        description: "Initial angular speed",
+    },
+    ParamSpec {
+        name: "phi_start",
+        unit: "rad",
+        display_unit: Some("deg"),
+        default: 0.0,
+        min: -1e9,
+        max: 1e9,
+        description: "Initial angle",
+    },
+];
+
+pub const INPUTS: &[SignalSpec] = &[
+    SignalSpec { name: "T_1", unit: "N.m", display_unit: None, description: "Driving torque at the input flange" },
+    SignalSpec { name: "T_2", unit: "N.m", display_unit: None, description: "Load torque at the output flange" },
+];
+
+pub const OUTPUTS: &[SignalSpec] = &[
+    SignalSpec { name: "w", unit: "rad/s", display_unit: Some("rpm"), description: "Angular speed" },
+    SignalSpec { name: "phi", unit: "rad", display_unit: Some("deg"), description: "Angle" },
+    SignalSpec { name: "dw", unit: "rad/s2", display_unit: None, description: "Angular acceleration (T_1 - T_2)/J" },
+];
+
+/// A standalone inertia driven by two external torques.
+#[derive(Clone, Debug)]
+pub struct Inertia {
+    net: Network,
+    body: BodyId,
+    drive: ElementId,
+    load: ElementId,
+    j: f64,
+}
+
+impl Inertia {
+    pub fn new(j: f64, w_start: f64, phi_start: f64, internal_step: f64, method: Method) -> Result<Inertia, String> {
+        let j = PARAMS[0].check(j)?;
+        let mut b = NetworkBuilder::new();
+        let body = b.body("inertia", j, PARAMS[1].check(w_start)?, PARAMS[2].check(phi_start)?);
+        let drive = b.torque("T_1", Ports::one(body, 1.0));
+        let load = b.torque("T_2", Ports::one(body, -1.0));
+        let net = b.build(internal_step, method)?;
+        Ok(Inertia { net, body, drive, load, j })
+    }
+
+    pub fn speed(&self) -> f64 {
+        self.net.speed(self.body)
+    }
+    pub fn angle(&self) -> f64 {
+        self.net.angle(self.body)
+    }
+    pub fn inertia(&self) -> f64 {
+        self.j
+    }
+    pub fn network(&self) -> &Network {
+        &self.net
+    }
+
+    /// Advances by `substeps` internal steps with the torques held.
+    pub fn advance(&mut self, t_1: f64, t_2: f64, substeps: usize) -> Result<(), String> {
+        self.net.set_torque(self.drive, t_1);
+        self.net.set_torque(self.load, t_2);
+        for _ in 0..substeps {
+            self.net.step()?;
+        }
+        Ok(())
+    }
+
+    /// Sets the internal step (a communication step is cut into equal substeps of this size).
+    pub fn set_step_size(&mut self, h: f64) {
+        self.net.set_step_size(h);
+    }
+}
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+
+    fn rel(a: f64, b: f64) -> f64 {
+        (a - b).abs() / b.abs().max(1e-300)
+    }
+
+    #[test]
+    fn constant_torque_gives_linear_speed_and_quadratic_angle() {
+        for method in [Method::Implicit { order: 2 }, Method::Implicit { order: 4 }, Method::Rk4] {
+            let (j, w0, phi0, t1, t2) = (2.5, 3.0, 0.4, 7.0, 2.0);
+            let mut m = Inertia::new(j, w0, phi0, 1e-3, method).unwrap();
+            m.advance(t1, t2, 1500).unwrap();
+            let t = 1.5;
+            let a = (t1 - t2) / j;
+            assert!(rel(m.speed(), w0 + a * t) < 1e-9, "{method:?}: w {}", m.speed());
+            assert!(rel(m.angle(), phi0 + w0 * t + 0.5 * a * t * t) < 1e-9, "{method:?}: phi {}", m.angle());
+        }
+    }
+
+    #[test]
+    fn invalid_inertia_is_refused_by_name() {
+        let e = Inertia::new(0.0, 0.0, 0.0, 1e-3, Method::Rk4).unwrap_err();
+        assert!(e.contains("'J'") && e.contains("= 0"), "{e}");
+    }
+}

@@ -1,0 +1,736 @@
+//! A drivetrain as a network of bodies and elements, solved as one system.
+//!
+//! *Bodies* are the mass blocks of the paper (inertia, engine crank, clutch halves, gear shafts,
+//! differential sides, wheels, the vehicle body): each has one degree of freedom with speed ω
+//! (rad/s, or m/s for the vehicle body) and position φ, and a constant inertia J (kg·m², or kg).
+//! *Elements* act on one to three bodies through a port: the port rate is `v = Σ g_k·ω_k` with
+//! constant gains g (a gear ratio, a differential's ½, −1 for the far side). An element applies
+//! the torque `τ_k` to body k; a shaft with torque T applies `τ_k = −g_k·T`.
+//!
+//! Equations of motion (eq. 2 for every body, the element laws of eq. 1 and the other blocks):
+//!
+//! ```text
+//!   J_b·dω_b/dt = Σ_e τ_{e,b}(ω, φ, x_e)        dφ_b/dt = ω_b        dx_e/dt = ẋ_e(ω, φ, x_e)
+//! ```
+//!
+//! where x_e is an element's own state (a shaft's twist, a tire's transient slip deflection, the
+//! twist of a stuck clutch since it locked).
+//!
+//! ## Solver
+//! A linearly implicit Euler step with the Jacobian frozen at the start of the internal step,
+//! `(I − h·J)·Δy = h·f(y)`, is reduced exactly to the bodies: each element's own state is
+//! eliminated locally (it couples only its own bodies), leaving
+//!
+//! ```text
+//!   [M − h·Σ_e (J_ww + h·J_wx·W·J_xw)]·Δω = h·Σ_e (τ + h·J_wx·W·ẋ),    W = 1/(1 − h·J_xx)
+//!   Δx_e = h·W·(ẋ_e + J_xw·Δω)                                       Δφ = h·(ω + Δω)
+//! ```
+//!
+//! a sparse matrix with the pattern of the drivetrain graph (factorised without fill for a tree).
+//! Steps with 1, 2, …, K substeps are combined by Aitken–Neville extrapolation in h, as
+//! Simulink's ode14x does (order K = `Method::Implicit { order }`). `Method::Rk4` is the classic
+//! explicit Runge–Kutta method for non-stiff assemblies.
+//!
+//! Friction couplings (clutch, brake, differential lock, gear mesh) switch between slip and stick
+//! at internal-step boundaries (see `coupling.rs`); their mode is frozen within a step.
+
+use crate::coupling::{Coupling, Mode};
+use crate::sparse::SparseLu;
+use serde::{Deserialize, Serialize};
+
+pub type BodyId = usize;
+pub type ElementId = usize;
+
+/// The bodies an element acts on and the gain of each in its port rate `v = Σ g_k·ω_k`.
+#[derive(Clone, Copy, Debug, Serialize, Deserialize, PartialEq)]
+pub struct Ports {
+    pub n: usize,
+    pub body: [BodyId; 3],
+    pub gain: [f64; 3],
+}
+
+impl Ports {
+    pub fn one(b: BodyId, g: f64) -> Ports {
+        Ports { n: 1, body: [b, 0, 0], gain: [g, 0.0, 0.0] }
+    }
+    pub fn two(a: BodyId, ga: f64, b: BodyId, gb: f64) -> Ports {
+        Ports { n: 2, body: [a, b, 0], gain: [ga, gb, 0.0] }
+    }
+    pub fn three(a: BodyId, ga: f64, b: BodyId, gb: f64, c: BodyId, gc: f64) -> Ports {
+        Ports { n: 3, body: [a, b, c], gain: [ga, gb, gc] }
+    }
+    #[inline]
+    pub fn rate(&self, w: &[f64]) -> f64 {
+        (0..self.n).map(|k| self.gain[k] * w[self.body[k]]).sum()
+    }
+    /// `Σ g_k²/J_k`: the inverse of the inertia the port sees when its bodies are free.
+    pub fn inverse_inertia(&self, inertia: &[f64]) -> f64 {
+        (0..self.n).map(|k| self.gain[k] * self.gain[k] / inertia[self.body[k]]).sum()
+    }
+}
+
+/// What an element contributes at one state.
+#[derive(Clone, Copy, Debug, Default)]
+pub struct ElemEval {
+    /// Torque (force) applied to each port body.
+    pub torque: [f64; 3],
+    /// Derivative of the element's own state.
+    pub dx: f64,
+}
+
+/// Partial derivatives of an element at one state: τ over port speeds (ww) and own state (wx),
+/// ẋ over port speeds (xw) and own state (xx).
+#[derive(Clone, Copy, Debug, Default)]
+pub struct ElemJac {
+    pub ww: [[f64; 3]; 3],
+    pub wx: [f64; 3],
+    pub xw: [f64; 3],
+    pub xx: f64,
+}
+
+/// The state an element sees.
+pub struct ElemState<'a> {
+    pub w: &'a [f64],
+    pub phi: &'a [f64],
+    pub x: f64,
+    pub time: f64,
+}
+
+/// The physics of an element kind.
+pub trait ElementPhysics {
+    fn ports(&self) -> &Ports;
+    /// Whether the element has its own state x.
+    fn has_state(&self) -> bool {
+        false
+    }
+    fn eval(&self, s: &ElemState, out: &mut ElemEval);
+    /// Partial derivatives; the default is none (an explicit source).
+    fn jacobian(&self, _s: &ElemState, _jac: &mut ElemJac) {}
+    /// Energy stored in the element at state x (J).
+    fn stored_energy(&self, _x: f64) -> f64 {
+        0.0
+    }
+}
+
+/// A shaft: the compliance block of eq. 1 between two port rates.
+#[derive(Clone, Debug, Serialize, Deserialize, PartialEq)]
+pub struct Spring {
+    pub ports: Ports,
+    /// Torsional stiffness c (N·m/rad).
+    pub stiffness: f64,
+    /// Internal damping k (N·m·s/rad).
+    pub damping: f64,
+}
+
+impl Spring {
+    /// Shaft torque, eq. 1, with x = φ_i + φ_1 − φ_2 the twist and v = ω_1 − ω_2.
+    #[inline]
+    pub fn torque(&self, twist: f64, rate: f64) -> f64 {
+        self.stiffness * twist + self.damping * rate
+    }
+}
+
+impl ElementPhysics for Spring {
+    fn ports(&self) -> &Ports {
+        &self.ports
+    }
+    fn has_state(&self) -> bool {
+        true
+    }
+    fn eval(&self, s: &ElemState, out: &mut ElemEval) {
+        let v = self.ports.rate(s.w);
+        let t = self.torque(s.x, v);
+        for k in 0..self.ports.n {
+            out.torque[k] = -self.ports.gain[k] * t;
+        }
+        out.dx = v;
+    }
+    fn jacobian(&self, _s: &ElemState, jac: &mut ElemJac) {
+        let p = &self.ports;
+        for k in 0..p.n {
+            for l in 0..p.n {
+                jac.ww[k][l] = -p.gain[k] * self.damping * p.gain[l];
+            }
+            jac.wx[k] = -p.gain[k] * self.stiffness;
+            jac.xw[k] = p.gain[k];
+        }
+        jac.xx = 0.0;
+    }
+    fn stored_energy(&self, x: f64) -> f64 {
+        0.5 * self.stiffness * x * x
+    }
+}
+
+/// A torque (force) set from outside the network: an FMU input, a control signal.
+#[derive(Clone, Debug, Serialize, Deserialize, PartialEq)]
+pub struct Torque {
+    pub ports: Ports,
+    /// The torque applied at the port; body k receives `g_k·value`.
+    pub value: f64,
+}
+
+impl ElementPhysics for Torque {
+    fn ports(&self) -> &Ports {
+        &self.ports
+    }
+    fn eval(&self, _s: &ElemState, out: &mut ElemEval) {
+        for k in 0..self.ports.n {
+            out.torque[k] = self.ports.gain[k] * self.value;
+        }
+    }
+}
+
+/// Every element kind a network can hold.
+#[derive(Clone, Debug, Serialize, Deserialize)]
+pub enum Element {
+    Spring(Spring),
+    Torque(Torque),
+    Coupling(Coupling),
+}
+
+macro_rules! dispatch {
+    ($self:expr, $e:ident => $body:expr) => {
+        match $self {
+            Element::Spring($e) => $body,
+            Element::Torque($e) => $body,
+            Element::Coupling($e) => $body,
+        }
+    };
+}
+
+impl Element {
+    pub fn physics(&self) -> &dyn ElementPhysics {
+        dispatch!(self, e => e as &dyn ElementPhysics)
+    }
+}
+
+#[derive(Clone, Debug, Serialize, Deserialize)]
+pub struct Body {
+    pub name: String,
+    /// Inertia (kg·m²) or mass (kg) of a translational body.
+    pub inertia: f64,
+}
+
+#[derive(Clone, Copy, Debug, PartialEq, Serialize, Deserialize)]
+pub enum Method {
+    /// Linearly implicit Euler steps with 1..=order substeps combined by extrapolation.
+    Implicit { order: usize },
+    /// Classic explicit fourth-order Runge–Kutta.
+    Rk4,
+}
+
+/// Builds a network; `build` checks it and allocates every buffer the solver uses.
+#[derive(Default)]
+pub struct NetworkBuilder {
+    bodies: Vec<Body>,
+    w0: Vec<f64>,
+    phi0: Vec<f64>,
+    elements: Vec<(String, Element, f64)>,
+}
+
+impl NetworkBuilder {
+    pub fn new() -> Self {
+        Self::default()
+    }
+    pub fn body(&mut self, name: &str, inertia: f64, w0: f64, phi0: f64) -> BodyId {
+        self.bodies.push(Body { name: name.to_string(), inertia });
+        self.w0.push(w0);
+        self.phi0.push(phi0);
+        self.bodies.len() - 1
+    }
+    /// Adds an element with its initial own state `x0`.
+    pub fn element(&mut self, name: &str, e: Element, x0: f64) -> ElementId {
+        self.elements.push((name.to_string(), e, x0));
+        self.elements.len() - 1
+    }
+    pub fn spring(&mut self, name: &str, ports: Ports, stiffness: f64, damping: f64, twist0: f64) -> ElementId {
+        self.element(name, Element::Spring(Spring { ports, stiffness, damping }), twist0)
+    }
+    pub fn torque(&mut self, name: &str, ports: Ports) -> ElementId {
+        self.element(name, Element::Torque(Torque { ports, value: 0.0 }), 0.0)
+    }
+    pub fn coupling(&mut self, name: &str, c: Coupling) -> ElementId {
+        self.element(name, Element::Coupling(c), 0.0)
+    }
+
+    pub fn build(self, step: f64, method: Method) -> Result<Network, String> {
+        if !(step > 0.0 && step.is_finite()) {
+            return Err(format!("internal step {step} s must be positive and finite"));
+        }
+        if let Method::Implicit { order } = method {
+            if !(1..=MAX_ORDER).contains(&order) {
+                return Err(format!("extrapolation order {order} outside the allowed range [1, {MAX_ORDER}]"));
+            }
+        }
+        let nb = self.bodies.len();
+        if nb == 0 {
+            return Err("the network has no body (no mass to integrate)".into());
+        }
+        for b in &self.bodies {
+            if !(b.inertia > 0.0 && b.inertia.is_finite()) {
+                return Err(format!("body '{}': inertia {} must be positive and finite", b.name, b.inertia));
+            }
+        }
+        let mut edges = Vec::new();
+        for (name, e, _) in &self.elements {
+            let p = e.physics().ports();
+            for k in 0..p.n {
+                if p.body[k] >= nb {
+                    return Err(format!("element '{name}': port body {} does not exist", p.body[k]));
+                }
+                for l in 0..p.n {
+                    edges.push((p.body[k], p.body[l]));
+                }
+            }
+        }
+        let lu = SparseLu::new(nb, &edges);
+        let mut stamp = Vec::with_capacity(self.elements.len());
+        for (_, e, _) in &self.elements {
+            let p = e.physics().ports();
+            let mut s = [[0usize; 3]; 3];
+            for k in 0..p.n {
+                for l in 0..p.n {
+                    s[k][l] = lu.slot(p.body[k], p.body[l]).expect("pattern holds every element's bodies");
+                }
+            }
+            stamp.push(s);
+        }
+        let diag: Vec<usize> = (0..nb).map(|b| lu.slot(b, b).unwrap()).collect();
+        let ne = self.elements.len();
+        let ns = 2 * nb + ne;
+        let k = match method {
+            Method::Implicit { order } => order,
+            Method::Rk4 => 1,
+        };
+        let inertia: Vec<f64> = self.bodies.iter().map(|b| b.inertia).collect();
+        let mut y = vec![0.0; ns];
+        y[..nb].copy_from_slice(&self.w0);
+        y[nb..2 * nb].copy_from_slice(&self.phi0);
+        let mut names = Vec::with_capacity(ne);
+        let mut elements = Vec::with_capacity(ne);
+        for (i, (name, e, x0)) in self.elements.into_iter().enumerate() {
+            y[2 * nb + i] = x0;
+            names.push(name);
+            elements.push(e);
+        }
+        let mut net = Network {
+            bodies: self.bodies,
+            inertia,
+            element_names: names,
+            elements,
+            step,
+            method,
+            time: 0.0,
+            y,
+            work: vec![0.0; ne],
+            impulse_loss: vec![0.0; ne],
+            power: vec![0.0; ne],
+            ws: Workspace {
+                lus: vec![lu; k],
+                stamp,
+                diag,
+                jac: vec![ElemJac::default(); ne],
+                table: vec![vec![0.0; ns]; k],
+                y0: vec![0.0; ns],
+                yk: vec![0.0; ns],
+                f: vec![0.0; ns],
+                rhs: vec![0.0; nb],
+                k1: vec![0.0; ns],
+                k2: vec![0.0; ns],
+                k3: vec![0.0; ns],
+                k4: vec![0.0; ns],
+                power_start: vec![0.0; ne],
+            },
+        };
+        net.settle_modes();
+        Ok(net)
+    }
+}
+
+/// The largest extrapolation order offered.
+pub const MAX_ORDER: usize = 6;
+
+#[derive(Clone, Debug, Serialize, Deserialize)]
+struct Workspace {
+    lus: Vec<SparseLu>,
+    stamp: Vec<[[usize; 3]; 3]>,
+    diag: Vec<usize>,
+    #[serde(skip)]
+    jac: Vec<ElemJac>,
+    table: Vec<Vec<f64>>,
+    y0: Vec<f64>,
+    yk: Vec<f64>,
+    f: Vec<f64>,
+    rhs: Vec<f64>,
+    k1: Vec<f64>,
+    k2: Vec<f64>,
+    k3: Vec<f64>,
+    k4: Vec<f64>,
+    power_start: Vec<f64>,
+}
+
+/// An assembled network with its state and preallocated solver buffers.
+#[derive(Clone, Debug, Serialize, Deserialize)]
+pub struct Network {
+    bodies: Vec<Body>,
+    inertia: Vec<f64>,
+    element_names: Vec<String>,
+    elements: Vec<Element>,
+    step: f64,
+    method: Method,
+    time: f64,
+    /// State: [ω of every body, φ of every body, x of every element].
+    y: Vec<f64>,
+    /// Work each element has done on the bodies since the start (J).
+    work: Vec<f64>,
+    /// Energy each coupling dissipated in lock-up impacts (J, ≥ 0).
+    impulse_loss: Vec<f64>,
+    /// Power each element delivers to the bodies at the current state (W).
+    power: Vec<f64>,
+    ws: Workspace,
+}
+
+impl Network {
+    pub fn n_bodies(&self) -> usize {
+        self.bodies.len()
+    }
+    pub fn body(&self, b: BodyId) -> &Body {
+        &self.bodies[b]
+    }
+    pub fn step_size(&self) -> f64 {
+        self.step
+    }
+    /// Changes the internal step (used when a communication step is cut into equal substeps).
+    pub fn set_step_size(&mut self, h: f64) {
+        if h > 0.0 && h.is_finite() {
+            self.step = h;
+        }
+    }
+    pub fn method(&self) -> Method {
+        self.method
+    }
+    pub fn time(&self) -> f64 {
+        self.time
+    }
+    pub fn set_time(&mut self, t: f64) {
+        self.time = t;
+    }
+    #[inline]
+    pub fn speed(&self, b: BodyId) -> f64 {
+        self.y[b]
+    }
+    #[inline]
+    pub fn angle(&self, b: BodyId) -> f64 {
+        self.y[self.bodies.len() + b]
+    }
+    /// An element's own state (a shaft's twist, a tire's deflection).
+    #[inline]
+    pub fn element_state(&self, e: ElementId) -> f64 {
+        self.y[2 * self.bodies.len() + e]
+    }
+    pub fn set_speed(&mut self, b: BodyId, w: f64) {
+        self.y[b] = w;
+    }
+    pub fn element(&self, e: ElementId) -> &Element {
+        &self.elements[e]
+    }
+    pub fn element_name(&self, e: ElementId) -> &str {
+        &self.element_names[e]
+    }
+    pub fn element_mut(&mut self, e: ElementId) -> &mut Element {
+        &mut self.elements[e]
+    }
+    pub fn set_torque(&mut self, e: ElementId, value: f64) {
+        if let Element::Torque(t) = &mut self.elements[e] {
+            t.value = value;
+        }
+    }
+    pub fn coupling(&self, e: ElementId) -> Option<&Coupling> {
+        match &self.elements[e] {
+            Element::Coupling(c) => Some(c),
+            _ => None,
+        }
+    }
+    pub fn coupling_mut(&mut self, e: ElementId) -> Option<&mut Coupling> {
+        match &mut self.elements[e] {
+            Element::Coupling(c) => Some(c),
+            _ => None,
+        }
+    }
+
+    /// Torques every element applies to its port bodies at the current state.
+    pub fn element_eval(&self, e: ElementId) -> ElemEval {
+        let nb = self.bodies.len();
+        let s = ElemState { w: &self.y[..nb], phi: &self.y[nb..2 * nb], x: self.y[2 * nb + e], time: self.time };
+        let mut out = ElemEval::default();
+        self.elements[e].physics().eval(&s, &mut out);
+        out
+    }
+
+    /// Work element `e` has delivered to the bodies since the start (J); negative for losses.
+    pub fn work(&self, e: ElementId) -> f64 {
+        self.work[e] - self.impulse_loss[e]
+    }
+    /// Energy stored in element `e` now (J).
+    pub fn stored_energy(&self, e: ElementId) -> f64 {
+        self.elements[e].physics().stored_energy(self.element_state(e))
+    }
+    /// Σ ½·J·ω² over all bodies (J).
+    pub fn kinetic_energy(&self) -> f64 {
+        (0..self.bodies.len()).map(|b| 0.5 * self.inertia[b] * self.y[b] * self.y[b]).sum()
+    }
+    /// Energy that element `e` has dissipated since the start: work taken from the bodies that
+    /// is not stored in it (J, ≥ 0 for a passive element).
+    pub fn dissipated(&self, e: ElementId, stored_at_start: f64) -> f64 {
+        -self.work(e) - (self.stored_energy(e) - stored_at_start)
+    }
+
+    /// Re-evaluates coupling modes and lock-up impacts after inputs changed (engagement, gear).
+    /// Called automatically at every step; call it after setting couplings between steps when
+    /// the new state should be visible before the next step.
+    pub fn settle_modes(&mut self) {
+        let nb = self.bodies.len();
+        for e in 0..self.elements.len() {
+            let Element::Coupling(c) = &mut self.elements[e] else { continue };
+            let rate = c.ports.rate(&self.y[..nb]);
+            let x = self.y[2 * nb + e];
+            let lock = c.update_mode_at_step_start(&self.y[..nb], rate, x, &self.inertia, self.step, self.method);
+            if lock {
+                self.y[2 * nb + e] = 0.0;
+                self.lock_impact(e);
+            }
+        }
+        for _ in 0..8 {
+            // Several couplings locking at once (coupled clutches) disturb each other's rates.
+            let mut worst: f64 = 0.0;
+            for e in 0..self.elements.len() {
+                if let Element::Coupling(c) = &self.elements[e] {
+                    if c.mode == Mode::Stuck && c.rigid_at_lock {
+                        worst = worst.max(c.ports.rate(&self.y[..nb]).abs());
+                        self.lock_impact(e);
+                    }
+                }
+            }
+            if worst < 1e-12 {
+                break;
+            }
+        }
+        for e in 0..self.elements.len() {
+            if let Element::Coupling(c) = &mut self.elements[e] {
+                c.rigid_at_lock = false;
+            }
+        }
+    }
+
+    /// Equalises the port rate of coupling `e` to zero by an impulse on its bodies that conserves
+    /// their momentum (a perfectly inelastic impact), and books the energy it dissipates.
+    fn lock_impact(&mut self, e: ElementId) {
+        let Element::Coupling(c) = &self.elements[e] else { return };
+        let p = c.ports;
+        let rate = p.rate(&self.y);
+        let inv = p.inverse_inertia(&self.inertia);
+        if inv <= 0.0 || rate == 0.0 {
+            return;
+        }
+        let impulse = rate / inv;
+        let before = self.kinetic_energy_of(&p);
+        for k in 0..p.n {
+            let b = p.body[k];
+            self.y[b] -= p.gain[k] * impulse / self.inertia[b];
+        }
+        let after = self.kinetic_energy_of(&p);
+        self.impulse_loss[e] += before - after;
+    }
+
+    fn kinetic_energy_of(&self, p: &Ports) -> f64 {
+        (0..p.n).map(|k| 0.5 * self.inertia[p.body[k]] * self.y[p.body[k]].powi(2)).sum()
+    }
+
+    /// Evaluates f(y) into `f` and each element's power into `power` (no allocation).
+    fn derivatives(
+        elements: &[Element],
+        inertia: &[f64],
+        time: f64,
+        y: &[f64],
+        f: &mut [f64],
+        power: &mut [f64],
+    ) {
+        let nb = inertia.len();
+        let (w, rest) = y.split_at(nb);
+        let (phi, x) = rest.split_at(nb);
+        f[..nb].iter_mut().for_each(|v| *v = 0.0);
+        for (e, el) in elements.iter().enumerate() {
+            let s = ElemState { w, phi, x: x[e], time };
+            let mut out = ElemEval::default();
+            let ph = el.physics();
+            ph.eval(&s, &mut out);
+            let p = ph.ports();
+            let mut pw = 0.0;
+            for k in 0..p.n {
+                f[p.body[k]] += out.torque[k];
+                pw += out.torque[k] * w[p.body[k]];
+            }
+            power[e] = pw;
+            f[2 * nb + e] = if ph.has_state() { out.dx } else { 0.0 };
+        }
+        for b in 0..nb {
+            f[b] /= inertia[b];
+            f[nb + b] = w[b];
+        }
+    }
+
+    /// Advances the network by one internal step.
+    pub fn step(&mut self) -> Result<(), String> {
+        self.settle_modes();
+        let h = self.step;
+        let ns = self.y.len();
+        let nb = self.bodies.len();
+        {
+            let ws = &mut self.ws;
+            Self::derivatives(&self.elements, &self.inertia, self.time, &self.y, &mut ws.f, &mut ws.power_start);
+        }
+        match self.method {
+            Method::Implicit { order } => self.implicit_step(h, order)?,
+            Method::Rk4 => self.rk4_step(h),
+        }
+        // Work over the step (trapezoid) with the modes the step used.
+        {
+            let ws = &mut self.ws;
+            Self::derivatives(&self.elements, &self.inertia, self.time + h, &self.y, &mut ws.k1, &mut self.power);
+            for e in 0..self.elements.len() {
+                self.work[e] += 0.5 * h * (ws.power_start[e] + self.power[e]);
+            }
+        }
+        if self.y[..ns].iter().any(|v| !v.is_finite()) {
+            return Err(format!("the state became non-finite at t = {:.6} s", self.time + h));
+        }
+        self.time += h;
+        // Slip that reversed within the step locks the coupling (Karnopp).
+        for e in 0..self.elements.len() {
+            let Element::Coupling(c) = &mut self.elements[e] else { continue };
+            let rate = c.ports.rate(&self.y[..nb]);
+            if c.check_lock_at_step_end(rate) {
+                self.y[2 * nb + e] = 0.0;
+                self.lock_impact(e);
+            }
+        }
+        Ok(())
+    }
+
+    fn implicit_step(&mut self, h: f64, order: usize) -> Result<(), String> {
+        let nb = self.bodies.len();
+        let ws = &mut self.ws;
+        ws.y0.copy_from_slice(&self.y);
+        // Element Jacobians at the start of the step.
+        {
+            let (w, rest) = ws.y0.split_at(nb);
+            let (phi, x) = rest.split_at(nb);
+            for (e, el) in self.elements.iter().enumerate() {
+                let mut j = ElemJac::default();
+                el.physics().jacobian(&ElemState { w, phi, x: x[e], time: self.time }, &mut j);
+                ws.jac[e] = j;
+            }
+        }
+        for j in 0..order {
+            let n_sub = (j + 1) as f64;
+            let hs = h / n_sub;
+            let lu = &mut ws.lus[j];
+            lu.clear();
+            for b in 0..nb {
+                lu.add_at(ws.diag[b], self.inertia[b]);
+            }
+            for (e, el) in self.elements.iter().enumerate() {
+                let ph = el.physics();
+                let p = ph.ports();
+                let jac = &ws.jac[e];
+                let wgt = if ph.has_state() { 1.0 / (1.0 - hs * jac.xx) } else { 0.0 };
+                for k in 0..p.n {
+                    for l in 0..p.n {
+                        let a = jac.ww[k][l] + hs * jac.wx[k] * wgt * jac.xw[l];
+                        if a != 0.0 {
+                            lu.add_at(ws.stamp[e][k][l], -hs * a);
+                        }
+                    }
+                }
+            }
+            lu.factor()?;
+            // n_sub linearly implicit Euler substeps from y0.
+            ws.yk.copy_from_slice(&ws.y0);
+            for _ in 0..(j + 1) {
+                Self::derivatives(&self.elements, &self.inertia, self.time, &ws.yk, &mut ws.f, &mut ws.k2);
+                for b in 0..nb {
+                    ws.rhs[b] = hs * ws.f[b] * self.inertia[b];
+                }
+                for (e, el) in self.elements.iter().enumerate() {
+                    let ph = el.physics();
+                    if !ph.has_state() {
+                        continue;
+                    }
+                    let jac = &ws.jac[e];
+                    let wgt = 1.0 / (1.0 - hs * jac.xx);
+                    let dx = ws.f[2 * nb + e];
+                    let p = ph.ports();
+                    for k in 0..p.n {
+                        ws.rhs[p.body[k]] += hs * hs * jac.wx[k] * wgt * dx;
+                    }
+                }
+                ws.lus[j].solve(&mut ws.rhs);
+                for (e, el) in self.elements.iter().enumerate() {
+                    let ph = el.physics();
+                    if !ph.has_state() {
+                        continue;
+                    }
+                    let jac = &ws.jac[e];
+                    let wgt = 1.0 / (1.0 - hs * jac.xx);
+                    let p = ph.ports();
+                    let mut coupled = ws.f[2 * nb + e];
+                    for k in 0..p.n {
+                        coupled += jac.xw[k] * ws.rhs[p.body[k]];
+                    }
+                    ws.yk[2 * nb + e] += hs * wgt * coupled;
+                }
+                for b in 0..nb {
+                    let dw = ws.rhs[b];
+                    ws.yk[nb + b] += hs * (ws.yk[b] + dw);
+                    ws.yk[b] += dw;
+                }
+            }
+            ws.table[j].copy_from_slice(&ws.yk);
+            // Aitken–Neville: the error of implicit Euler is a series in h, n_j = j + 1.
+            for k in (0..j).rev() {
+                let ratio = (j + 1) as f64 / (k + 1) as f64;
+                let (lo, hi) = ws.table.split_at_mut(k + 1);
+                let (tk, tk1) = (&mut lo[k], &hi[0]);
+                for i in 0..tk.len() {
+                    tk[i] = tk1[i] + (tk1[i] - tk[i]) / (ratio - 1.0);
+                }
+            }
+            // table[0] now holds the value extrapolated from all j + 1 substep counts.
+        }
+        self.y.copy_from_slice(&ws.table[0]);
+        Ok(())
+    }
+
+    fn rk4_step(&mut self, h: f64) {
+        let ns = self.y.len();
+        let t = self.time;
+        let ws = &mut self.ws;
+        ws.y0.copy_from_slice(&self.y);
+        Self::derivatives(&self.elements, &self.inertia, t, &ws.y0, &mut ws.k1, &mut ws.f);
+        for i in 0..ns {
+            ws.yk[i] = ws.y0[i] + 0.5 * h * ws.k1[i];
+        }
+        Self::derivatives(&self.elements, &self.inertia, t + 0.5 * h, &ws.yk, &mut ws.k2, &mut ws.f);
+        for i in 0..ns {
+            ws.yk[i] = ws.y0[i] + 0.5 * h * ws.k2[i];
+        }
+        Self::derivatives(&self.elements, &self.inertia, t + 0.5 * h, &ws.yk, &mut ws.k3, &mut ws.f);
+        for i in 0..ns {
+            ws.yk[i] = ws.y0[i] + h * ws.k3[i];
+        }
+        Self::derivatives(&self.elements, &self.inertia, t + h, &ws.yk, &mut ws.k4, &mut ws.f);
+        for i in 0..ns {
+            self.y[i] = ws.y0[i] + h / 6.0 * (ws.k1[i] + 2.0 * ws.k2[i] + 2.0 * ws.k3[i] + ws.k4[i]);
+        }
+    }
+}

@@ -1,0 +1,99 @@
+//! Shaft block (paper §2.1, eq. 1): torsional stiffness and internal damping between two ends.
+//!
+//! ```text
+//!   T = c·(φ_i + φ_1 − φ_2) + k·(ω_1 − ω_2)                                          (1)
+//! ```
+//!
+//! c torsional stiffness (N·m/rad), k internal damping (N·m·s/rad), φ_i initial twist (rad).
+//! Sign convention: T is the torque the shaft transmits from end 1 to end 2: it loads end 1
+//! (acts as −T on it) and drives end 2 (+T). A compliance block: it takes the angles and speeds
+//! of both ends and gives the torque, so Inertia–Shaft–Inertia chains have no algebraic loop.
+//! In an assembly the shaft is a [`crate::network::Spring`] whose own state is the twist
+//! `φ_i + φ_1 − φ_2`.
+
+use crate::params::{ParamSpec, SignalSpec};
+
+pub const PARAMS: &[ParamSpec] = &[
+    ParamSpec {
+        name: "c",
+        unit: "N.m/rad",
+        display_unit: None,
+        default: 1.0e4,
+        min: 0.0,
+        max: 1.0e10,
+        description: "Torsional stiffness",
+    },
+    ParamSpec {
+        name: "k",
+        unit: "N.m.s/rad",
+        display_unit: None,
+        default: 10.0,
+        min: 0.0,
+        max: 1.0e8,
+        description: "Internal (viscous) damping",
+    },
+    ParamSpec {
+        name: "phi_i",
+        unit: "rad",
+        display_unit: Some("deg"),
+        default: 0.0,
+        min: -1.0e3,
+        max: 1.0e3,
+        description: "Initial twist: the twist at which the shaft carries no torque is -phi_i",
+    },
+];
+
+pub const INPUTS: &[SignalSpec] = &[
+    SignalSpec { name: "phi_1", unit: "rad", display_unit: Some("deg"), description: "Angle of end 1" },
+    SignalSpec { name: "w_1", unit: "rad/s", display_unit: Some("rpm"), description: "Speed of end 1" },
+    SignalSpec { name: "phi_2", unit: "rad", display_unit: Some("deg"), description: "Angle of end 2" },
+    SignalSpec { name: "w_2", unit: "rad/s", display_unit: Some("rpm"), description: "Speed of end 2" },
+];
+
+pub const OUTPUTS: &[SignalSpec] = &[SignalSpec {
+    name: "T",
+    unit: "N.m",
+    display_unit: None,
+    description: "Shaft torque, eq. 1: loads end 1, drives end 2",
+}];
+
+/// A shaft with checked parameters.
+#[derive(Clone, Copy, Debug, PartialEq)]
+pub struct Shaft {
+    pub c: f64,
+    pub k: f64,
+    pub phi_i: f64,
+}
+
+impl Shaft {
+    pub fn new(c: f64, k: f64, phi_i: f64) -> Result<Shaft, String> {
+        Ok(Shaft { c: PARAMS[0].check(c)?, k: PARAMS[1].check(k)?, phi_i: PARAMS[2].check(phi_i)? })
+    }
+
+    /// Eq. 1.
+    #[inline]
+    pub fn torque(&self, phi_1: f64, w_1: f64, phi_2: f64, w_2: f64) -> f64 {
+        self.c * (self.phi_i + phi_1 - phi_2) + self.k * (w_1 - w_2)
+    }
+}
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+
+    #[test]
+    fn torque_is_equation_1_exactly() {
+        let s = Shaft::new(2500.0, 12.5, 0.01).unwrap();
+        for &(p1, w1, p2, w2) in &[(0.0, 0.0, 0.0, 0.0), (0.3, 10.0, 0.1, 9.0), (-2.0, -5.0, 1.0, 3.0)] {
+            let expected = 2500.0 * (0.01 + p1 - p2) + 12.5 * (w1 - w2);
+            assert_eq!(s.torque(p1, w1, p2, w2), expected);
+        }
+    }
+
+    #[test]
+    fn rejects_out_of_range_parameters_by_name() {
+        let e = Shaft::new(-1.0, 1.0, 0.0).unwrap_err();
+        assert!(e.contains("'c'") && e.contains("-1") && e.contains("[0, 10000000000]"), "{e}");
+        assert!(Shaft::new(1.0, f64::NAN, 0.0).unwrap_err().contains("'k'"));
+    }
+}
