@@ -1,0 +1,63 @@
+//! Turns the powertrain crate's parameter and signal declarations into FMU variables, so each
+//! block's interface has one source.
+
+use fmi2::meta::ModelBuilder;
+use fmi2::ModelInfo;
+use powertrain::params::{ParamSpec, SignalSpec};
+
+pub const AUTHOR: &str = "powertrain-fmu contributors";
+pub const TOOL: &str = concat!("powertrain-fmu ", env!("CARGO_PKG_VERSION"));
+
+/// A builder with the project's common header.
+pub fn builder(name: &str, description: &str, documentation: &str) -> ModelBuilder {
+    let mut b = ModelBuilder::new(name, description);
+    b.author(AUTHOR).generation_tool(TOOL).license("MIT").documentation(documentation);
+    b
+}
+
+pub fn param(b: &mut ModelBuilder, p: &ParamSpec) {
+    let mut v = b.real(p.name, p.description).parameter().unit(p.unit).start(p.default).range(p.min, p.max);
+    if let Some(d) = p.display_unit {
+        v = v.display_unit(d);
+    }
+    let _ = v;
+}
+
+pub fn params(b: &mut ModelBuilder, ps: &[ParamSpec]) {
+    for p in ps {
+        param(b, p);
+    }
+}
+
+pub fn input(b: &mut ModelBuilder, s: &SignalSpec, start: f64) {
+    let mut v = b.real(s.name, s.description).input().unit(s.unit).start(start);
+    if let Some(d) = s.display_unit {
+        v = v.display_unit(d);
+    }
+    let _ = v;
+}
+
+pub fn output(b: &mut ModelBuilder, s: &SignalSpec, depends_on: &[&str]) {
+    let mut v = b.real(s.name, s.description).output().unit(s.unit).depends_on(depends_on);
+    if let Some(d) = s.display_unit {
+        v = v.display_unit(d);
+    }
+    let _ = v;
+}
+
+/// Value references looked up by name once at instantiation.
+pub fn vrs<const N: usize>(info: &ModelInfo, names: [&str; N]) -> Result<[u32; N], String> {
+    let mut out = [0u32; N];
+    for (i, n) in names.iter().enumerate() {
+        out[i] = info.vr(n)?;
+    }
+    Ok(out)
+}
+
+/// An HTML page fragment: the block's equations as preformatted text plus notes.
+pub fn doc(title: &str, equations: &str, notes: &str) -> String {
+    format!(
+        "<h2>{title}</h2>\n<pre class=\"equations\">\n{}\n</pre>\n<p>{notes}</p>\n",
+        equations.replace('&', "&amp;").replace('<', "&lt;").replace('>', "&gt;")
+    )
+}
