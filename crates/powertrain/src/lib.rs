@@ -10,10 +10,13 @@
 //!   meshes).
 
 pub mod coupling;
+pub mod engine;
 pub mod inertia;
+pub mod longitudinal;
 pub mod network;
 pub mod params;
 pub mod shaft;
 pub mod sparse;
+pub mod tire;
 
 pub use network::{Method, Network, NetworkBuilder, Ports};

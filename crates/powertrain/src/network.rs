@@ -35,6 +35,9 @@
 //! at internal-step boundaries (see `coupling.rs`); their mode is frozen within a step.
 
 use crate::coupling::{Coupling, Mode};
+use crate::engine::EngineElement;
+use crate::longitudinal::RoadLoad;
+use crate::tire::TireElement;
 use crate::sparse::SparseLu;
 use serde::{Deserialize, Serialize};
 
@@ -186,6 +189,9 @@ pub enum Element {
     Spring(Spring),
     Torque(Torque),
     Coupling(Coupling),
+    Engine(EngineElement),
+    Tire(TireElement),
+    Road(RoadLoad),
 }
 
 macro_rules! dispatch {
@@ -194,6 +200,9 @@ macro_rules! dispatch {
             Element::Spring($e) => $body,
             Element::Torque($e) => $body,
             Element::Coupling($e) => $body,
+            Element::Engine($e) => $body,
+            Element::Tire($e) => $body,
+            Element::Road($e) => $body,
         }
     };
 }
