@@ -1,1 +1,173 @@
-fn main() {}
+//! `fmu-build`: builds `libfmus.so` and packages every shipped model as an FMI 2.0
+//! co-simulation FMU; keeps the committed `modelDescription/*.xml` files in step with the code.
+//!
+//! Arguments are parsed by hand: the command line is small and this keeps the tool free of
+//! dependencies beyond the workspace's own.
+
+use fmu_build::{golden, package, workspace};
+use std::path::PathBuf;
+use std::process::ExitCode;
+use std::sync::Arc;
+
+const USAGE: &str = "\
+usage:
+  fmu-build [all] [--out DIR] [--no-build]
+      build libfmus.so (cargo build --release -p fmus) and write DIR/<model>.fmu for every
+      shipped model (default DIR: target/fmu); --no-build packages the library already built
+  fmu-build golden --write [--dir DIR]
+      write DIR/<model>.xml for every shipped model (default DIR: modelDescription/)
+  fmu-build golden --check [--dir DIR]
+      exit non-zero if DIR differs from what the code produces
+  fmu-build help";
+
+enum Cmd {
+    All { out: Option<PathBuf>, build: bool },
+    Golden { write: bool, dir: Option<PathBuf> },
+    Help,
+}
+
+fn parse(args: &[String]) -> Result<Cmd, String> {
+    let (command, rest) = match args.first().map(String::as_str) {
+        None => ("all", &args[..0]),
+        Some(flag) if flag.starts_with("--") => ("all", args),
+        Some(command) => (command, &args[1..]),
+    };
+    let mut rest = rest.iter();
+    match command {
+        "all" => {
+            let (mut out, mut build) = (None, true);
+            while let Some(arg) = rest.next() {
+                match arg.as_str() {
+                    "--out" => out = Some(value("--out", &mut rest)?),
+                    "--no-build" => build = false,
+                    other => return Err(format!("`all`: unknown argument '{other}'")),
+                }
+            }
+            Ok(Cmd::All { out, build })
+        }
+        "golden" => {
+            let (mut mode, mut dir) = (None, None);
+            while let Some(arg) = rest.next() {
+                match arg.as_str() {
+                    "--write" | "--check" if mode.is_some() => {
+                        return Err("`golden`: give one of --write and --check".to_string())
+                    }
+                    "--write" => mode = Some(true),
+                    "--check" => mode = Some(false),
+                    "--dir" => dir = Some(value("--dir", &mut rest)?),
+                    other => return Err(format!("`golden`: unknown argument '{other}'")),
+                }
+            }
+            let write = mode.ok_or("`golden` needs --write or --check")?;
+            Ok(Cmd::Golden { write, dir })
+        }
+        "help" | "-h" | "--help" => Ok(Cmd::Help),
+        other => Err(format!("unknown command '{other}'")),
+    }
+}
+
+/// The folder following option `opt`, or an error naming the option.
+fn value(opt: &str, args: &mut std::slice::Iter<'_, String>) -> Result<PathBuf, String> {
+    args.next().map(PathBuf::from).ok_or_else(|| format!("{opt} needs a folder argument"))
+}
+
+fn models() -> Result<Vec<Arc<fmi2::ModelInfo>>, String> {
+    let models = fmus::shipped_models().map_err(|e| format!("the shipped models are invalid: {e}"))?;
+    if models.is_empty() {
+        return Err("fmus::shipped_models() returned no models".to_string());
+    }
+    Ok(models)
+}
+
+/// Builds the library (unless told not to) and packages every model, one line per FMU.
+fn all(out: Option<PathBuf>, build: bool) -> Result<(), String> {
+    let root = workspace::root()?;
+    let library = if build { workspace::build_library(&root)? } else { workspace::existing_library(&root)? };
+    let out = out.unwrap_or_else(|| workspace::target_dir(&root).join("fmu"));
+    for info in models()? {
+        let w = package::write_fmu(&info, &library, &out).map_err(|e| format!("{}: {e}", info.model_name))?;
+        println!("wrote {} ({} entries, {} bytes, guid {})", w.path.display(), w.entries, w.bytes, info.guid);
+    }
+    Ok(())
+}
+
+fn golden(write: bool, dir: Option<PathBuf>) -> Result<bool, String> {
+    let dir = match dir {
+        Some(dir) => dir,
+        None => workspace::root()?.join("modelDescription"),
+    };
+    let models = models()?;
+    if write {
+        let report = golden::write(&dir, &models)?;
+        for p in &report.written {
+            println!("wrote     {}", p.display());
+        }
+        for p in &report.removed {
+            println!("removed   {}", p.display());
+        }
+        for p in &report.foreign {
+            println!("left alone (not a model description): {}", p.display());
+        }
+        println!("{}: {} written, {} unchanged", dir.display(), report.written.len(), report.unchanged.len());
+        return Ok(report.foreign.is_empty());
+    }
+    let differences = golden::check(&dir, &models)?;
+    if differences.is_empty() {
+        println!("{}: all {} model descriptions match the code", dir.display(), models.len());
+        return Ok(true);
+    }
+    eprintln!("{} does not match the code:", dir.display());
+    for d in &differences {
+        eprintln!("  {d}");
+    }
+    eprintln!("if the interface change is intended: cargo run -p fmu-build -- golden --write");
+    Ok(false)
+}
+
+fn main() -> ExitCode {
+    let args: Vec<String> = std::env::args().skip(1).collect();
+    let cmd = match parse(&args) {
+        Ok(cmd) => cmd,
+        Err(e) => {
+            eprintln!("fmu-build: {e}\n{USAGE}");
+            return ExitCode::FAILURE;
+        }
+    };
+    let result = match cmd {
+        Cmd::All { out, build } => all(out, build).map(|()| true),
+        Cmd::Golden { write, dir } => golden(write, dir),
+        Cmd::Help => {
+            println!("{USAGE}");
+            Ok(true)
+        }
+    };
+    match result {
+        Ok(true) => ExitCode::SUCCESS,
+        Ok(false) => ExitCode::FAILURE,
+        Err(e) => {
+            eprintln!("fmu-build: {e}");
+            ExitCode::FAILURE
+        }
+    }
+}
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+
+    fn args(s: &str) -> Vec<String> {
+        s.split_whitespace().map(String::from).collect()
+    }
+
+    #[test]
+    fn command_lines() {
+        assert!(matches!(parse(&args("")), Ok(Cmd::All { out: None, build: true })));
+        assert!(matches!(parse(&args("--out x")), Ok(Cmd::All { out: Some(_), build: true })));
+        assert!(matches!(parse(&args("all --no-build --out x")), Ok(Cmd::All { out: Some(_), build: false })));
+        assert!(matches!(parse(&args("golden --write")), Ok(Cmd::Golden { write: true, dir: None })));
+        assert!(matches!(parse(&args("golden --check --dir d")), Ok(Cmd::Golden { write: false, dir: Some(_) })));
+        for bad in ["golden", "golden --write --check", "all --out", "all --bogus", "frobnicate"] {
+            assert!(parse(&args(bad)).is_err(), "{bad}");
+        }
+    }
+}
