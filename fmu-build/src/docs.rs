@@ -2,7 +2,7 @@
 //! the block's equations (the model's own HTML fragment), every variable and the default
 //! experiment.
 
-use fmi2::meta::{Causality, Initial, Variability, VarKind};
+use fmi2::meta::{Causality, Initial, VarKind, Variability};
 use fmi2::ModelInfo;
 use std::fmt::Write;
 
@@ -82,7 +82,9 @@ pub fn index_html(info: &ModelInfo) -> String {
             VarKind::Integer { start, min, max } => {
                 ("Integer", String::new(), String::new(), num(start), num(min), num(max))
             }
-            VarKind::Boolean { start } => ("Boolean", String::new(), String::new(), num(start), String::new(), String::new()),
+            VarKind::Boolean { start } => {
+                ("Boolean", String::new(), String::new(), num(start), String::new(), String::new())
+            }
             VarKind::String { start } => (
                 "String",
                 String::new(),
@@ -183,7 +185,9 @@ mod tests {
         assert!(html.contains("<title>Doc&lt;Test&gt; — FMI 2.0 co-simulation FMU</title>"));
         assert!(html.contains("Tests &amp; checks"));
         assert!(html.contains("<p>J·dω/dt = T</p>"));
-        for needle in ["<code>omega</code>", "rpm", "<code>J</code>", "kg.m2", ">2.5<", ">0<", "<code>n</code>", "Integer"] {
+        for needle in
+            ["<code>omega</code>", "rpm", "<code>J</code>", "kg.m2", ">2.5<", ">0<", "<code>n</code>", "Integer"]
+        {
             assert!(html.contains(needle), "missing {needle}");
         }
         assert!(html.contains("<td class=\"num\">5 s</td>") && html.contains("0.001 s"));

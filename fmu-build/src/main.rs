@@ -13,7 +13,8 @@ const USAGE: &str = "\
 usage:
   fmu-build [all] [--out DIR] [--no-build]
       build libfmus.so (cargo build --release -p fmus) and write DIR/<model>.fmu for every
-      shipped model (default DIR: target/fmu); --no-build packages the library already built
+      shipped model (default DIR: target/fmu, where FMUs of models no longer shipped are
+      removed); --no-build packages the library already built
   fmu-build golden --write [--dir DIR]
       write DIR/<model>.xml for every shipped model (default DIR: modelDescription/)
   fmu-build golden --check [--dir DIR]
@@ -83,10 +84,23 @@ fn models() -> Result<Vec<Arc<fmi2::ModelInfo>>, String> {
 fn all(out: Option<PathBuf>, build: bool) -> Result<(), String> {
     let root = workspace::root()?;
     let library = if build { workspace::build_library(&root)? } else { workspace::existing_library(&root)? };
-    let out = out.unwrap_or_else(|| workspace::target_dir(&root).join("fmu"));
-    for info in models()? {
-        let w = package::write_fmu(&info, &library, &out).map_err(|e| format!("{}: {e}", info.model_name))?;
+    // The default folder belongs to this tool: FMUs of models no longer shipped are removed
+    // from it, so that tests globbing target/fmu/*.fmu see only current ones.
+    let (out, owned) = match out {
+        Some(dir) => (dir, false),
+        None => (workspace::target_dir(&root).join("fmu"), true),
+    };
+    let models = models()?;
+    for info in &models {
+        let w = package::write_fmu(info, &library, &out).map_err(|e| format!("{}: {e}", info.model_name))?;
         println!("wrote {} ({} entries, {} bytes, guid {})", w.path.display(), w.entries, w.bytes, info.guid);
+    }
+    if owned {
+        let current: Vec<String> = models.iter().map(|m| format!("{}.fmu", m.model_name)).collect();
+        for path in package::stale_fmus(&out, &current)? {
+            std::fs::remove_file(&path).map_err(|e| format!("cannot remove {}: {e}", path.display()))?;
+            println!("removed {} (no shipped model of that name)", path.display());
+        }
     }
     Ok(())
 }

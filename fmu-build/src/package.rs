@@ -71,8 +71,7 @@ pub fn zip_entries(entries: &[Entry]) -> Result<Vec<u8>, String> {
             .compression_method(CompressionMethod::Deflated)
             .last_modified_time(DateTime::default())
             .unix_permissions(e.mode);
-        zip.start_file(e.path.as_str(), options)
-            .map_err(|err| format!("zip entry {}: {err}", e.path))?;
+        zip.start_file(e.path.as_str(), options).map_err(|err| format!("zip entry {}: {err}", e.path))?;
         zip.write_all(&e.contents).map_err(|err| format!("zip entry {}: {err}", e.path))?;
     }
     let cursor = zip.finish().map_err(|e| format!("cannot finish the zip archive: {e}"))?;
@@ -90,8 +89,8 @@ pub struct Written {
 /// Packages `info` with the shared library at `library` into `out_dir/<model_name>.fmu`.
 /// The file is replaced atomically: on any error the previous file (or none) stays.
 pub fn write_fmu(info: &ModelInfo, library: &Path, out_dir: &Path) -> Result<Written, String> {
-    let so = std::fs::read(library)
-        .map_err(|e| format!("cannot read the shared library {}: {e}", library.display()))?;
+    let so =
+        std::fs::read(library).map_err(|e| format!("cannot read the shared library {}: {e}", library.display()))?;
     let entries = entries(info, so)?;
     let archive = zip_entries(&entries)?;
     std::fs::create_dir_all(out_dir).map_err(|e| format!("cannot create {}: {e}", out_dir.display()))?;
@@ -100,13 +99,24 @@ pub fn write_fmu(info: &ModelInfo, library: &Path, out_dir: &Path) -> Result<Wri
     Ok(Written { path, entries: entries.len(), bytes: archive.len() })
 }
 
+/// The `*.fmu` files in `dir` whose names are not in `current`.
+pub fn stale_fmus(dir: &Path, current: &[String]) -> Result<Vec<PathBuf>, String> {
+    let mut stale = Vec::new();
+    let read = std::fs::read_dir(dir).map_err(|e| format!("cannot list {}: {e}", dir.display()))?;
+    for entry in read {
+        let entry = entry.map_err(|e| format!("cannot list {}: {e}", dir.display()))?;
+        let name = entry.file_name().to_string_lossy().into_owned();
+        if name.ends_with(".fmu") && !current.contains(&name) {
+            stale.push(entry.path());
+        }
+    }
+    stale.sort();
+    Ok(stale)
+}
+
 /// A name used as a single file name: non-empty, no separators, no leading dot.
 fn check_file_name(what: &str, name: &str) -> Result<(), String> {
-    if name.is_empty()
-        || name.starts_with('.')
-        || name.contains(['/', '\\'])
-        || name.chars().any(|c| c.is_control())
-    {
+    if name.is_empty() || name.starts_with('.') || name.contains(['/', '\\']) || name.chars().any(|c| c.is_control()) {
         return Err(format!("{what} '{name}' cannot be used as a file name"));
     }
     Ok(())
@@ -218,6 +228,10 @@ mod tests {
         // Only the FMU is left in the output folder (no temporary files).
         let left: Vec<_> = std::fs::read_dir(&out).unwrap().map(|e| e.unwrap().file_name()).collect();
         assert_eq!(left, [std::ffi::OsString::from("Dummy.fmu")]);
+
+        std::fs::write(out.join("Old.fmu"), b"stale").unwrap();
+        assert_eq!(stale_fmus(&out, &["Dummy.fmu".to_string()]).unwrap(), [out.join("Old.fmu")]);
+        std::fs::remove_file(out.join("Old.fmu")).unwrap();
 
         // Packaging is reproducible.
         let first = std::fs::read(&written.path).unwrap();

@@ -21,9 +21,10 @@ pub fn root() -> Result<PathBuf, String> {
         return Ok(dir);
     }
     let cwd = std::env::current_dir().map_err(|e| format!("cannot read the current folder: {e}"))?;
-    cwd.ancestors().find(|d| is_workspace_root(d)).map(Path::to_path_buf).ok_or_else(|| {
-        format!("no cargo workspace (a Cargo.toml with [workspace]) at or above {}", cwd.display())
-    })
+    cwd.ancestors()
+        .find(|d| is_workspace_root(d))
+        .map(Path::to_path_buf)
+        .ok_or_else(|| format!("no cargo workspace (a Cargo.toml with [workspace]) at or above {}", cwd.display()))
 }
 
 /// cargo's target folder: `$CARGO_TARGET_DIR` (relative to the root) or `<root>/target`.
@@ -60,9 +61,6 @@ pub fn existing_library(root: &Path) -> Result<PathBuf, String> {
     if path.is_file() {
         Ok(path)
     } else {
-        Err(format!(
-            "{} not found: build it with `cargo build --release -p {LIBRARY_PACKAGE}`",
-            path.display()
-        ))
+        Err(format!("{} not found: build it with `cargo build --release -p {LIBRARY_PACKAGE}`", path.display()))
     }
 }
