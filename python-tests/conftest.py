@@ -1,5 +1,6 @@
-"""Fixtures locating the FMUs under test: $FMU_DIR, else <repo>/target/fmu (written by
-`cargo run --release -p fmu-build -- all`)."""
+"""Fixtures locating the FMUs under test: $FMU_DIR, else <target>/fmu where fmu-build writes
+them (`cargo run --release -p fmu-build -- all`), <target> being $CARGO_TARGET_DIR or
+<repo>/target."""
 
 import os
 import pathlib
@@ -11,7 +12,9 @@ BUILD_HINT = "build them with: cargo run --release -p fmu-build -- all"
 
 
 def fmu_dir() -> pathlib.Path:
-    return pathlib.Path(os.environ.get("FMU_DIR") or REPO / "target" / "fmu")
+    if os.environ.get("FMU_DIR"):
+        return pathlib.Path(os.environ["FMU_DIR"])
+    return REPO / os.environ.get("CARGO_TARGET_DIR", "target") / "fmu"
 
 
 def fmu_paths() -> list[pathlib.Path]:
