@@ -34,6 +34,11 @@ pub enum Mode {
     Stuck,
 }
 
+/// ω_n·h of the anchor spring–damper of a stuck coupling in the implicit method. Large, so the
+/// coupling is rigid to about 1/κ² of a load change per step (the implicit step is unconditionally
+/// stable and damps the anchor mode within the step); the body matrix stays well conditioned.
+pub const STUCK_STIFFNESS_IMPLICIT: f64 = 1000.0;
+
 /// Rates below this (rad/s) count as zero for a lock-up decision.
 pub const LOCK_RATE: f64 = 1e-9;
 
@@ -147,7 +152,7 @@ impl Coupling {
         let inv = self.ports.inverse_inertia(inertia);
         let j_eff = if inv > 0.0 { 1.0 / inv } else { 0.0 };
         let kappa = match method {
-            Method::Implicit { .. } => 10.0,
+            Method::Implicit { .. } => STUCK_STIFFNESS_IMPLICIT,
             Method::Rk4 => 1.0,
         };
         let wn = kappa / h;

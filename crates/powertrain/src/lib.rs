@@ -9,8 +9,12 @@
 //! - blocks: [`shaft`] (eq. 1), [`inertia`] (eq. 2), [`coupling`] (Karnopp friction and gear
 //!   meshes).
 
+pub mod brake;
+pub mod clutch;
 pub mod coupling;
+pub mod differential;
 pub mod engine;
+pub mod gearbox;
 pub mod inertia;
 pub mod longitudinal;
 pub mod network;

@@ -1,17 +1,148 @@
-//! Longitudinal dynamics block (placeholder, being written).
+//! Longitudinal dynamics block (paper §2.9, eq. 5) for vehicles with 1–3 axles.
+//!
+//! ```text
+//!   m·a_x = Σ F_x − F_roll − F_air − m·g·sin α                                        (5)
+//!   F_air  = ½·ρ·C_d·A·v·|v|
+//!   F_roll = f_r·m·g·cos α·sign(v)     (holds the vehicle at standstill up to that force)
+//! ```
+//!
+//! The vehicle body is a translational body (speed v in m/s, position = distance travelled);
+//! the tires act on it. Air drag and grade are a [`RoadLoad`] element, rolling resistance a
+//! friction coupling to the ground (so it never pushes a standing vehicle backwards).
+//!
+//! Axle loads from the moment balance about the front axle contact, with x measured rearwards
+//! from the front axle, h the centre-of-gravity height:
+//!
+//! ```text
+//!   F_z,rear·L = m·g·cos α·x_cg + m·(a_x + g·sin α)·h,    F_z,front = m·g·cos α − F_z,rear
+//! ```
+//!
+//! For three axles the rear two form a balanced bogie (walking beam) at their midpoint that
+//! shares its load equally; L is the distance from the front axle to the bogie centre. A
+//! one-axle body carries all of m·g·cos α on that axle. Each axle's load is shared equally by
+//! its wheels. The load transfer uses the acceleration of the previous internal step.
 
-use crate::network::{ElemEval, ElemState, ElementPhysics, Ports};
+use crate::network::{ElemEval, ElemJac, ElemState, ElementPhysics, Ports};
+use crate::params::ParamSpec;
 use serde::{Deserialize, Serialize};
+
+pub const PARAMS: &[ParamSpec] = &[
+    ParamSpec { name: "mass", unit: "kg", display_unit: Some("t"), default: 41000.0, min: 1.0, max: 1e6, description: "Vehicle mass (including wheels)" },
+    ParamSpec { name: "axles", unit: "1", display_unit: None, default: 3.0, min: 1.0, max: 3.0, description: "Number of axles (1-3)" },
+    ParamSpec { name: "x_axle_2", unit: "m", display_unit: None, default: 3.70, min: 0.0, max: 50.0, description: "Axle 2 position behind the front axle" },
+    ParamSpec { name: "x_axle_3", unit: "m", display_unit: None, default: 5.15, min: 0.0, max: 50.0, description: "Axle 3 position behind the front axle" },
+    ParamSpec { name: "x_cg", unit: "m", display_unit: None, default: 2.9, min: 0.0, max: 50.0, description: "Centre of gravity behind the front axle" },
+    ParamSpec { name: "h_cg", unit: "m", display_unit: None, default: 1.4, min: 0.0, max: 10.0, description: "Centre of gravity height" },
+    ParamSpec { name: "f_roll", unit: "1", display_unit: None, default: 0.008, min: 0.0, max: 0.5, description: "Rolling resistance coefficient" },
+    ParamSpec { name: "cd_a", unit: "m2", display_unit: None, default: 5.25, min: 0.0, max: 100.0, description: "Drag coefficient times frontal area" },
+    ParamSpec { name: "rho_air", unit: "kg/m3", display_unit: None, default: 1.2, min: 0.0, max: 10.0, description: "Air density" },
+    ParamSpec { name: "g", unit: "m/s2", display_unit: None, default: 9.81, min: 0.0, max: 100.0, description: "Gravitational acceleration" },
+    ParamSpec { name: "v_start", unit: "m/s", display_unit: Some("km/h"), default: 0.0, min: -100.0, max: 100.0, description: "Initial vehicle speed" },
+];
+
+#[derive(Clone, Copy, Debug, PartialEq, Serialize, Deserialize)]
+pub struct VehicleParams {
+    pub mass: f64,
+    pub axles: usize,
+    /// Axle positions behind the front axle (axle 1 at 0).
+    pub x_axle: [f64; 3],
+    pub x_cg: f64,
+    pub h_cg: f64,
+    pub f_roll: f64,
+    pub cd_a: f64,
+    pub rho_air: f64,
+    pub g: f64,
+    pub v_start: f64,
+}
+
+impl VehicleParams {
+    pub fn from_values(v: &[f64]) -> Result<VehicleParams, String> {
+        let c = |i: usize| PARAMS[i].check(v[i]);
+        let axles = c(1)?;
+        if axles.fract() != 0.0 {
+            return Err(format!("parameter 'axles' = {axles} must be a whole number in [1, 3]"));
+        }
+        let p = VehicleParams {
+            mass: c(0)?,
+            axles: axles as usize,
+            x_axle: [0.0, c(2)?, c(3)?],
+            x_cg: c(4)?,
+            h_cg: c(5)?,
+            f_roll: c(6)?,
+            cd_a: c(7)?,
+            rho_air: c(8)?,
+            g: c(9)?,
+            v_start: c(10)?,
+        };
+        if p.axles >= 2 && p.x_axle[1] <= 0.0 {
+            return Err(format!("parameter 'x_axle_2' = {} m must be behind the front axle (> 0)", p.x_axle[1]));
+        }
+        if p.axles == 3 && p.x_axle[2] <= p.x_axle[1] {
+            return Err(format!(
+                "parameter 'x_axle_3' = {} m must be behind axle 2 ('x_axle_2' = {} m)",
+                p.x_axle[2], p.x_axle[1]
+            ));
+        }
+        let last = p.x_axle[p.axles - 1];
+        if p.axles >= 2 && p.x_cg > last {
+            return Err(format!("parameter 'x_cg' = {} m must lie within the wheelbase [0, {}] m", p.x_cg, last));
+        }
+        Ok(p)
+    }
+
+    pub fn defaults() -> VehicleParams {
+        let v: Vec<f64> = PARAMS.iter().map(|p| p.default).collect();
+        Self::from_values(&v).expect("defaults are valid")
+    }
+
+    /// Vertical load of each axle (N) at acceleration `a` (m/s²) on a slope `alpha` (rad).
+    pub fn axle_loads(&self, a: f64, alpha: f64) -> [f64; 3] {
+        let m = self.mass;
+        let normal = m * self.g * alpha.cos();
+        let mut loads = [0.0; 3];
+        match self.axles {
+            1 => loads[0] = normal,
+            _ => {
+                let l = if self.axles == 3 { 0.5 * (self.x_axle[1] + self.x_axle[2]) } else { self.x_axle[1] };
+                let rear = (normal * self.x_cg + m * (a + self.g * alpha.sin()) * self.h_cg) / l;
+                loads[0] = normal - rear;
+                if self.axles == 3 {
+                    loads[1] = 0.5 * rear;
+                    loads[2] = 0.5 * rear;
+                } else {
+                    loads[1] = rear;
+                }
+            }
+        }
+        loads
+    }
+
+    /// Rolling resistance force magnitude (N) on a slope.
+    pub fn rolling_force(&self, alpha: f64) -> f64 {
+        self.f_roll * self.mass * self.g * alpha.cos()
+    }
+}
 
 /// Air drag and grade force on the vehicle body.
 #[derive(Clone, Debug, Serialize, Deserialize, PartialEq)]
 pub struct RoadLoad {
     pub ports: Ports,
+    /// ½·ρ·C_d·A (kg/m).
+    pub drag: f64,
+    /// Constant force opposing forward motion (N): m·g·sin α for the grade.
+    pub force: f64,
 }
 
 impl ElementPhysics for RoadLoad {
     fn ports(&self) -> &Ports {
         &self.ports
     }
-    fn eval(&self, _s: &ElemState, _out: &mut ElemEval) {}
+    fn eval(&self, s: &ElemState, out: &mut ElemEval) {
+        let v = s.w[self.ports.body[0]];
+        out.torque[0] = -self.drag * v * v.abs() - self.force;
+    }
+    fn jacobian(&self, s: &ElemState, jac: &mut ElemJac) {
+        let v = s.w[self.ports.body[0]];
+        jac.ww[0][0] = -2.0 * self.drag * v.abs();
+    }
 }

@@ -1,0 +1,69 @@
+//! Brake block (paper §2.7): a disc brake on a wheel.
+//!
+//! ```text
+//!   T_b = μ·F·R_m·N          F = demand·F_max,  demand ∈ [0, 1]
+//! ```
+//!
+//! μ pad friction coefficient, R_m mean friction radius, N friction surfaces (2 for a disc with
+//! two pads). The torque acts against the rotation; at standstill the brake holds the wheel up
+//! to the same limit and never drives it backwards: it is a friction coupling of the wheel to
+//! the ground (see coupling.rs), stuck when the wheel stops and the holding torque suffices.
+
+use crate::coupling::Coupling;
+use crate::network::{BodyId, ElementId, Network, NetworkBuilder, Ports};
+use crate::params::ParamSpec;
+
+pub const PARAMS: &[ParamSpec] = &[
+    ParamSpec { name: "mu", unit: "1", display_unit: None, default: 0.4, min: 0.0, max: 2.0, description: "Pad friction coefficient" },
+    ParamSpec { name: "R_m", unit: "m", display_unit: Some("mm"), default: 0.18, min: 1e-3, max: 2.0, description: "Mean friction radius" },
+    ParamSpec { name: "surfaces", unit: "1", display_unit: None, default: 2.0, min: 1.0, max: 20.0, description: "Number of friction surfaces N" },
+    ParamSpec { name: "F_max", unit: "N", display_unit: Some("kN"), default: 70000.0, min: 0.0, max: 1e7, description: "Clamp force at full demand" },
+];
+
+#[derive(Clone, Copy, Debug, PartialEq)]
+pub struct BrakeParams {
+    pub mu: f64,
+    pub r_m: f64,
+    pub surfaces: f64,
+    pub f_max: f64,
+}
+
+impl BrakeParams {
+    pub fn from_values(v: &[f64]) -> Result<BrakeParams, String> {
+        let c = |i: usize| PARAMS[i].check(v[i]);
+        Ok(BrakeParams { mu: c(0)?, r_m: c(1)?, surfaces: c(2)?, f_max: c(3)? })
+    }
+    pub fn defaults() -> BrakeParams {
+        let v: Vec<f64> = PARAMS.iter().map(|p| p.default).collect();
+        Self::from_values(&v).expect("defaults are valid")
+    }
+    /// Brake torque capacity at a demand in [0, 1].
+    pub fn torque(&self, demand: f64) -> f64 {
+        self.mu * demand.clamp(0.0, 1.0) * self.f_max * self.r_m * self.surfaces
+    }
+}
+
+#[derive(Clone, Copy, Debug)]
+pub struct BrakeHandle {
+    pub params: BrakeParams,
+    pub wheel: BodyId,
+    pub coupling: ElementId,
+}
+
+impl BrakeHandle {
+    /// Adds the brake acting between `wheel` and the ground.
+    pub fn add(b: &mut NetworkBuilder, name: &str, p: BrakeParams, wheel: BodyId) -> BrakeHandle {
+        let coupling = b.coupling(name, Coupling::friction(Ports::one(wheel, 1.0)));
+        BrakeHandle { params: p, wheel, coupling }
+    }
+    pub fn set_demand(&self, net: &mut Network, demand: f64) {
+        let t = self.params.torque(demand);
+        if let Some(c) = net.coupling_mut(self.coupling) {
+            c.set_capacity(t, t);
+        }
+    }
+    /// The braking torque acting on the wheel now (N·m, opposing its rotation).
+    pub fn torque(&self, net: &Network) -> f64 {
+        -net.element_eval(self.coupling).torque[0]
+    }
+}

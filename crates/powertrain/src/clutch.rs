@@ -1,0 +1,148 @@
+//! Clutch block (paper §2.4): a dry friction clutch with Karnopp stick–slip (article (5)).
+//!
+//! ```text
+//!   F_n = engagement·F_max                         engagement ∈ [0, 1]
+//!   r   = (r_o + r_i)/2                            uniform wear      (Shigley, article (4))
+//!   r   = (2/3)·(r_o³ − r_i³)/(r_o² − r_i²)        uniform pressure
+//!   slipping:  T_c = μ_k·F_n·r·N·sign(Δω)          Δω = ω_1 − ω_2
+//!   stuck:     |T_c| ≤ μ_s·F_n·r·N, T_c from the torque balance (see coupling.rs)
+//! ```
+//!
+//! N is the number of friction surfaces (2 for a single-plate clutch). Side 1 is the driving
+//! (flywheel) side, side 2 the driven (disc) side; T_c loads side 1 and drives side 2.
+
+use crate::coupling::Coupling;
+use crate::network::{BodyId, ElementId, Network, NetworkBuilder, Ports};
+use crate::params::ParamSpec;
+
+#[derive(Clone, Copy, Debug, PartialEq, Eq)]
+pub enum RadiusModel {
+    UniformWear,
+    UniformPressure,
+}
+
+pub const PARAMS: &[ParamSpec] = &[
+    ParamSpec { name: "r_o", unit: "m", display_unit: Some("mm"), default: 0.215, min: 1e-3, max: 2.0, description: "Outer radius of the friction lining" },
+    ParamSpec { name: "r_i", unit: "m", display_unit: Some("mm"), default: 0.125, min: 0.0, max: 2.0, description: "Inner radius of the friction lining (< r_o)" },
+    ParamSpec { name: "surfaces", unit: "1", display_unit: None, default: 2.0, min: 1.0, max: 40.0, description: "Number of friction surfaces N" },
+    ParamSpec { name: "mu_k", unit: "1", display_unit: None, default: 0.27, min: 0.0, max: 2.0, description: "Kinetic friction coefficient" },
+    ParamSpec { name: "mu_s", unit: "1", display_unit: None, default: 0.30, min: 0.0, max: 2.0, description: "Static friction coefficient (>= mu_k)" },
+    ParamSpec { name: "F_max", unit: "N", display_unit: Some("kN"), default: 22000.0, min: 0.0, max: 1e7, description: "Clamp force at full engagement" },
+    ParamSpec { name: "uniform_pressure", unit: "1", display_unit: None, default: 0.0, min: 0.0, max: 1.0, description: "Effective radius: 0 = uniform wear (r_o+r_i)/2, 1 = uniform pressure" },
+    ParamSpec { name: "J_1", unit: "kg.m2", display_unit: None, default: 0.05, min: 1e-9, max: 1e6, description: "Inertia of the driving side (pressure plate)" },
+    ParamSpec { name: "J_2", unit: "kg.m2", display_unit: None, default: 0.2, min: 1e-9, max: 1e6, description: "Inertia of the driven side (disc and input shaft)" },
+];
+
+/// Checked clutch parameters.
+#[derive(Clone, Copy, Debug, PartialEq)]
+pub struct ClutchParams {
+    pub r_o: f64,
+    pub r_i: f64,
+    pub surfaces: f64,
+    pub mu_k: f64,
+    pub mu_s: f64,
+    pub f_max: f64,
+    pub radius: RadiusModel,
+    pub j_1: f64,
+    pub j_2: f64,
+}
+
+impl ClutchParams {
+    /// From values in `PARAMS` order; checks ranges and the relations between them.
+    pub fn from_values(v: &[f64]) -> Result<ClutchParams, String> {
+        let c = |i: usize| PARAMS[i].check(v[i]);
+        let p = ClutchParams {
+            r_o: c(0)?,
+            r_i: c(1)?,
+            surfaces: c(2)?,
+            mu_k: c(3)?,
+            mu_s: c(4)?,
+            f_max: c(5)?,
+            radius: if c(6)? >= 0.5 { RadiusModel::UniformPressure } else { RadiusModel::UniformWear },
+            j_1: c(7)?,
+            j_2: c(8)?,
+        };
+        if p.r_i >= p.r_o {
+            return Err(format!("parameter 'r_i' = {} m must be below 'r_o' = {} m", p.r_i, p.r_o));
+        }
+        if p.mu_s < p.mu_k {
+            return Err(format!("parameter 'mu_s' = {} must not be below 'mu_k' = {}", p.mu_s, p.mu_k));
+        }
+        Ok(p)
+    }
+
+    pub fn defaults() -> ClutchParams {
+        let v: Vec<f64> = PARAMS.iter().map(|p| p.default).collect();
+        Self::from_values(&v).expect("defaults are valid")
+    }
+
+    /// Effective friction radius (Shigley).
+    pub fn effective_radius(&self) -> f64 {
+        effective_radius(self.r_o, self.r_i, self.radius)
+    }
+
+    /// (static, kinetic) torque capacity at an engagement in [0, 1].
+    pub fn capacity(&self, engagement: f64) -> (f64, f64) {
+        let f_n = engagement.clamp(0.0, 1.0) * self.f_max;
+        let base = f_n * self.effective_radius() * self.surfaces;
+        (self.mu_s * base, self.mu_k * base)
+    }
+}
+
+pub fn effective_radius(r_o: f64, r_i: f64, model: RadiusModel) -> f64 {
+    match model {
+        RadiusModel::UniformWear => 0.5 * (r_o + r_i),
+        RadiusModel::UniformPressure => 2.0 / 3.0 * (r_o.powi(3) - r_i.powi(3)) / (r_o * r_o - r_i * r_i),
+    }
+}
+
+/// A clutch placed in a network: its two side bodies and the friction coupling.
+#[derive(Clone, Copy, Debug)]
+pub struct ClutchHandle {
+    pub params: ClutchParams,
+    pub side_1: BodyId,
+    pub side_2: BodyId,
+    pub coupling: ElementId,
+}
+
+impl ClutchHandle {
+    /// Inertias of the bodies the clutch needs: [side 1, side 2].
+    pub fn body_inertias(p: &ClutchParams) -> Vec<f64> {
+        vec![p.j_1, p.j_2]
+    }
+
+    /// Adds the two side bodies and the coupling.
+    pub fn add(b: &mut NetworkBuilder, name: &str, p: ClutchParams, w_1: f64, w_2: f64) -> ClutchHandle {
+        let side_1 = b.body(&format!("{name}.side_1"), p.j_1, w_1, 0.0);
+        let side_2 = b.body(&format!("{name}.side_2"), p.j_2, w_2, 0.0);
+        Self::attach(b, name, p, side_1, side_2)
+    }
+
+    /// Adds the coupling between two existing bodies.
+    pub fn attach(b: &mut NetworkBuilder, name: &str, p: ClutchParams, side_1: BodyId, side_2: BodyId) -> ClutchHandle {
+        let coupling = b.coupling(name, Coupling::friction(Ports::two(side_1, 1.0, side_2, -1.0)));
+        ClutchHandle { params: p, side_1, side_2, coupling }
+    }
+
+    /// Sets the engagement (0 open .. 1 closed) for the next steps.
+    pub fn set_engagement(&self, net: &mut Network, engagement: f64) {
+        let (s, k) = self.params.capacity(engagement);
+        if let Some(c) = net.coupling_mut(self.coupling) {
+            c.set_capacity(s, k);
+        }
+    }
+
+    /// Slip speed ω_1 − ω_2.
+    pub fn slip(&self, net: &Network) -> f64 {
+        net.speed(self.side_1) - net.speed(self.side_2)
+    }
+
+    /// The torque the clutch transmits now (drives side 2).
+    pub fn torque(&self, net: &Network) -> f64 {
+        -net.element_eval(self.coupling).torque[0]
+    }
+
+    pub fn is_stuck(&self, net: &Network) -> bool {
+        net.coupling(self.coupling).is_some_and(|c| c.is_stuck())
+    }
+}

@@ -1,0 +1,88 @@
+//! Differential block (paper §2.6, eqs. 3–4), also as a transfer case with asymmetric split.
+//!
+//! ```text
+//!   T_c  = T_l + T_r,   T_l = s·T_c,  T_r = (1 − s)·T_c                          (3)
+//!   ω_c  = s·ω_l + (1 − s)·ω_r      (s = ½: ω_c = (ω_l + ω_r)/2)                 (4)
+//!   ω_in = i·ω_c                     pinion (input) side before the ratio i
+//! ```
+//!
+//! with driving torques T_l = η·s·i·T_in in driving and s·i·T_in/η in overrun. The input pinion
+//! and the two side shafts are bodies joined by one positive three-port mesh of rate
+//! ω_in/i − s·ω_l − (1 − s)·ω_r. The lock is a friction coupling between the two sides
+//! (capacity `lock_torque` × lock input): closed, it forces ω_l = ω_r up to its capacity.
+
+use crate::coupling::Coupling;
+use crate::network::{BodyId, ElementId, Network, NetworkBuilder, Ports};
+use crate::params::ParamSpec;
+
+pub const PARAMS: &[ParamSpec] = &[
+    ParamSpec { name: "ratio", unit: "1", display_unit: None, default: 4.7, min: 0.05, max: 50.0, description: "Ratio i of pinion speed to carrier speed" },
+    ParamSpec { name: "efficiency", unit: "1", display_unit: None, default: 0.96, min: 0.5, max: 1.0, description: "Mesh efficiency; losses oppose the power flow" },
+    ParamSpec { name: "split", unit: "1", display_unit: None, default: 0.5, min: 0.01, max: 0.99, description: "Share s of the carrier torque sent to the left output (0.5 = open differential)" },
+    ParamSpec { name: "J_in", unit: "kg.m2", display_unit: None, default: 0.05, min: 1e-9, max: 1e6, description: "Inertia of the input pinion" },
+    ParamSpec { name: "J_l", unit: "kg.m2", display_unit: None, default: 0.1, min: 1e-9, max: 1e6, description: "Inertia of the left side shaft gear" },
+    ParamSpec { name: "J_r", unit: "kg.m2", display_unit: None, default: 0.1, min: 1e-9, max: 1e6, description: "Inertia of the right side shaft gear" },
+    ParamSpec { name: "lock_torque", unit: "N.m", display_unit: None, default: 50000.0, min: 0.0, max: 1e8, description: "Torque capacity of the closed lock between the two sides" },
+];
+
+#[derive(Clone, Copy, Debug, PartialEq)]
+pub struct DifferentialParams {
+    pub ratio: f64,
+    pub efficiency: f64,
+    pub split: f64,
+    pub j_in: f64,
+    pub j_l: f64,
+    pub j_r: f64,
+    pub lock_torque: f64,
+}
+
+impl DifferentialParams {
+    pub fn from_values(v: &[f64]) -> Result<DifferentialParams, String> {
+        let c = |i: usize| PARAMS[i].check(v[i]);
+        Ok(DifferentialParams { ratio: c(0)?, efficiency: c(1)?, split: c(2)?, j_in: c(3)?, j_l: c(4)?, j_r: c(5)?, lock_torque: c(6)? })
+    }
+    pub fn defaults() -> DifferentialParams {
+        let v: Vec<f64> = PARAMS.iter().map(|p| p.default).collect();
+        Self::from_values(&v).expect("defaults are valid")
+    }
+}
+
+#[derive(Clone, Copy, Debug)]
+pub struct DifferentialHandle {
+    pub params: DifferentialParams,
+    pub input: BodyId,
+    pub left: BodyId,
+    pub right: BodyId,
+    pub mesh: ElementId,
+    pub lock: ElementId,
+}
+
+impl DifferentialHandle {
+    pub fn add(b: &mut NetworkBuilder, name: &str, p: DifferentialParams, w_carrier: f64) -> DifferentialHandle {
+        let input = b.body(&format!("{name}.input"), p.j_in, w_carrier * p.ratio, 0.0);
+        let left = b.body(&format!("{name}.left"), p.j_l, w_carrier, 0.0);
+        let right = b.body(&format!("{name}.right"), p.j_r, w_carrier, 0.0);
+        Self::attach(b, name, p, input, left, right)
+    }
+
+    /// Inertias of the bodies the differential needs: [input, left, right].
+    pub fn body_inertias(p: &DifferentialParams) -> Vec<f64> {
+        vec![p.j_in, p.j_l, p.j_r]
+    }
+
+    /// Adds the mesh and the lock between three existing bodies.
+    pub fn attach(b: &mut NetworkBuilder, name: &str, p: DifferentialParams, input: BodyId, left: BodyId, right: BodyId) -> DifferentialHandle {
+        let ports = Ports::three(input, 1.0 / p.ratio, left, -p.split, right, -(1.0 - p.split));
+        let mesh = b.coupling(name, Coupling::mesh(ports, p.efficiency, 1));
+        let lock = b.coupling(&format!("{name}.lock"), Coupling::friction(Ports::two(left, 1.0, right, -1.0)));
+        DifferentialHandle { params: p, input, left, right, mesh, lock }
+    }
+
+    /// Lock input in [0, 1] (fraction of the lock capacity).
+    pub fn set_lock(&self, net: &mut Network, lock: f64) {
+        let t = self.params.lock_torque * lock.clamp(0.0, 1.0);
+        if let Some(c) = net.coupling_mut(self.lock) {
+            c.set_capacity(t, t);
+        }
+    }
+}

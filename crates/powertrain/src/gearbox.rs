@@ -1,0 +1,204 @@
+//! Transmission blocks (paper §2.5; article (7)): 7 forward + reverse with a normal/reduced
+//! range (14 forward ratios), 5 forward + reverse, and a single ratio.
+//!
+//! ```text
+//!   ω_in = i·ω_out,   i = i_gear·i_range   (i < 0 in reverse)
+//!   driving  (power in → out):  T_out = η·i·T_in
+//!   overrun  (power out → in):  T_out = i·T_in/η
+//! ```
+//!
+//! The input shaft (J_in) and the output shaft (J_out) are bodies joined by a positive mesh
+//! coupling of port rate ω_in/i − ω_out, so the output inertia is reflected to the input through
+//! the engaged ratio by the solver itself. Neutral disconnects the two. The box is
+//! unsynchronised (article (7)): engaging a gear at a speed mismatch is a perfectly inelastic
+//! impact of the two shafts, with the energy lost booked to the gearbox; synchronisers are not
+//! modelled. Gear: −1 reverse, 0 neutral, 1..n forward; range: 0 normal, 1 reduced.
+
+use crate::coupling::Coupling;
+use crate::network::{BodyId, ElementId, Network, NetworkBuilder, Ports};
+use crate::params::ParamSpec;
+
+macro_rules! ratio {
+    ($name:expr, $default:expr, $desc:expr) => {
+        ParamSpec { name: $name, unit: "1", display_unit: None, default: $default, min: 0.05, max: 50.0, description: $desc }
+    };
+}
+
+const COMMON: [ParamSpec; 3] = [
+    ParamSpec { name: "efficiency", unit: "1", display_unit: None, default: 0.97, min: 0.5, max: 1.0, description: "Mesh efficiency; losses oppose the power flow in driving and overrun" },
+    ParamSpec { name: "J_in", unit: "kg.m2", display_unit: None, default: 0.1, min: 1e-9, max: 1e6, description: "Inertia of the input shaft with its gears" },
+    ParamSpec { name: "J_out", unit: "kg.m2", display_unit: None, default: 0.1, min: 1e-9, max: 1e6, description: "Inertia of the output shaft with its gears" },
+];
+
+pub const PARAMS_7R: &[ParamSpec] = &[
+    ratio!("ratio_1", 7.53, "Ratio of gear 1"),
+    ratio!("ratio_2", 5.38, "Ratio of gear 2"),
+    ratio!("ratio_3", 3.84, "Ratio of gear 3"),
+    ratio!("ratio_4", 2.74, "Ratio of gear 4"),
+    ratio!("ratio_5", 1.96, "Ratio of gear 5"),
+    ratio!("ratio_6", 1.40, "Ratio of gear 6"),
+    ratio!("ratio_7", 1.00, "Ratio of gear 7"),
+    ratio!("ratio_R", 7.0, "Ratio of reverse (magnitude)"),
+    ratio!("range_normal", 1.0, "Ratio of the normal range"),
+    ratio!("range_reduced", 1.7, "Ratio of the reduced range"),
+    COMMON[0],
+    COMMON[1],
+    COMMON[2],
+];
+
+pub const PARAMS_5R: &[ParamSpec] = &[
+    ratio!("ratio_1", 5.0, "Ratio of gear 1"),
+    ratio!("ratio_2", 3.0, "Ratio of gear 2"),
+    ratio!("ratio_3", 1.9, "Ratio of gear 3"),
+    ratio!("ratio_4", 1.3, "Ratio of gear 4"),
+    ratio!("ratio_5", 1.0, "Ratio of gear 5"),
+    ratio!("ratio_R", 4.5, "Ratio of reverse (magnitude)"),
+    COMMON[0],
+    COMMON[1],
+    COMMON[2],
+];
+
+pub const PARAMS_1: &[ParamSpec] = &[ratio!("ratio", 1.0, "Ratio"), COMMON[0], COMMON[1], COMMON[2]];
+
+#[derive(Clone, Copy, Debug, PartialEq, Eq)]
+pub enum GearboxKind {
+    SevenWithRange,
+    Five,
+    Single,
+}
+
+impl GearboxKind {
+    pub fn params(self) -> &'static [ParamSpec] {
+        match self {
+            GearboxKind::SevenWithRange => PARAMS_7R,
+            GearboxKind::Five => PARAMS_5R,
+            GearboxKind::Single => PARAMS_1,
+        }
+    }
+}
+
+/// Checked transmission parameters.
+#[derive(Clone, Debug, PartialEq)]
+pub struct GearboxParams {
+    pub kind: GearboxKind,
+    /// Forward ratios, gear 1 first.
+    pub forward: Vec<f64>,
+    pub reverse: Option<f64>,
+    /// (normal, reduced) range ratios.
+    pub range: Option<(f64, f64)>,
+    pub efficiency: f64,
+    pub j_in: f64,
+    pub j_out: f64,
+}
+
+impl GearboxParams {
+    /// From values in `kind.params()` order.
+    pub fn from_values(kind: GearboxKind, v: &[f64]) -> Result<GearboxParams, String> {
+        let specs = kind.params();
+        let checked: Vec<f64> = specs.iter().zip(v).map(|(s, x)| s.check(*x)).collect::<Result<_, _>>()?;
+        let n = specs.len();
+        let (efficiency, j_in, j_out) = (checked[n - 3], checked[n - 2], checked[n - 1]);
+        let (forward, reverse, range) = match kind {
+            GearboxKind::SevenWithRange => (checked[0..7].to_vec(), Some(checked[7]), Some((checked[8], checked[9]))),
+            GearboxKind::Five => (checked[0..5].to_vec(), Some(checked[5]), None),
+            GearboxKind::Single => (vec![checked[0]], None, None),
+        };
+        Ok(GearboxParams { kind, forward, reverse, range, efficiency, j_in, j_out })
+    }
+
+    pub fn defaults(kind: GearboxKind) -> GearboxParams {
+        let v: Vec<f64> = kind.params().iter().map(|p| p.default).collect();
+        Self::from_values(kind, &v).expect("defaults are valid")
+    }
+
+    pub fn gears(&self) -> usize {
+        self.forward.len()
+    }
+
+    /// Total ratio for a gear (−1 reverse, 0 neutral → None) and range (0 normal, 1 reduced).
+    pub fn ratio(&self, gear: i32, range: i32) -> Option<f64> {
+        let r = match self.range {
+            Some((normal, reduced)) => {
+                if range == 1 {
+                    reduced
+                } else {
+                    normal
+                }
+            }
+            None => 1.0,
+        };
+        match gear {
+            g if g >= 1 && (g as usize) <= self.forward.len() => Some(self.forward[g as usize - 1] * r),
+            -1 => self.reverse.map(|i| -i * r),
+            _ => None,
+        }
+    }
+}
+
+/// A transmission placed in a network.
+#[derive(Clone, Debug)]
+pub struct GearboxHandle {
+    pub params: GearboxParams,
+    pub input: BodyId,
+    pub output: BodyId,
+    pub mesh: ElementId,
+    gear: i32,
+    range: i32,
+}
+
+impl GearboxHandle {
+    /// Adds the two shafts and the mesh, in `gear`.
+    pub fn add(b: &mut NetworkBuilder, name: &str, p: GearboxParams, gear: i32, w_out: f64) -> GearboxHandle {
+        let i0 = p.ratio(gear, 0);
+        let input = b.body(&format!("{name}.input"), p.j_in, w_out * i0.unwrap_or(0.0), 0.0);
+        let output = b.body(&format!("{name}.output"), p.j_out, w_out, 0.0);
+        Self::attach(b, name, p, gear, input, output)
+    }
+
+    /// Inertias of the bodies the gearbox needs: [input, output].
+    pub fn body_inertias(p: &GearboxParams) -> Vec<f64> {
+        vec![p.j_in, p.j_out]
+    }
+
+    /// Adds the mesh between two existing bodies, in `gear`.
+    pub fn attach(b: &mut NetworkBuilder, name: &str, p: GearboxParams, gear: i32, input: BodyId, output: BodyId) -> GearboxHandle {
+        let i0 = p.ratio(gear, 0);
+        let mut mesh = Coupling::mesh(Ports::two(input, 1.0 / i0.unwrap_or(1.0), output, -1.0), p.efficiency, 1);
+        if i0.is_none() {
+            mesh.set_engaged(false);
+        }
+        let mesh = b.coupling(name, mesh);
+        GearboxHandle { params: p, input, output, mesh, gear, range: 0 }
+    }
+
+    pub fn gear(&self) -> i32 {
+        self.gear
+    }
+    pub fn range(&self) -> i32 {
+        self.range
+    }
+
+    /// Selects a gear (−1, 0 = neutral, 1..n) and range; an invalid gear selects neutral.
+    pub fn select(&mut self, net: &mut Network, gear: i32, range: i32) {
+        if gear == self.gear && range == self.range {
+            return;
+        }
+        let ratio = self.params.ratio(gear, range);
+        self.gear = if ratio.is_some() { gear } else { 0 };
+        self.range = range;
+        if let Some(c) = net.coupling_mut(self.mesh) {
+            match ratio {
+                Some(i) => {
+                    c.set_gains([1.0 / i, -1.0, 0.0]);
+                    c.set_engaged(true);
+                }
+                None => c.set_engaged(false),
+            }
+        }
+    }
+
+    /// The engaged total ratio (None in neutral).
+    pub fn ratio(&self) -> Option<f64> {
+        self.params.ratio(self.gear, self.range)
+    }
+}
