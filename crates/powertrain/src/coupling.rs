@@ -60,8 +60,6 @@ pub struct Coupling {
     stiffness: f64,
     damping: f64,
     flow: f64,
-    /// Set when the coupling locked at step start and its impact is still to be applied.
-    pub(crate) rigid_at_lock: bool,
 }
 
 impl Coupling {
@@ -79,7 +77,6 @@ impl Coupling {
             stiffness: 0.0,
             damping: 0.0,
             flow: 1.0,
-            rigid_at_lock: false,
         }
     }
 
@@ -186,7 +183,6 @@ impl Coupling {
         if locked_now {
             self.mode = Mode::Stuck;
             self.locks += 1;
-            self.rigid_at_lock = true;
         }
         self.stiffness = wn * wn * j_eff;
         self.damping = 2.0 * wn * j_eff;

@@ -499,56 +499,55 @@ impl Network {
     /// the new state should be visible before the next step.
     pub fn settle_modes(&mut self) {
         let nb = self.bodies.len();
+        let mut locked: Option<ElementId> = None;
         for e in 0..self.elements.len() {
             let Element::Coupling(c) = &mut self.elements[e] else { continue };
             let rate = c.ports.rate(&self.y[..nb]);
             let x = self.y[2 * nb + e];
-            let lock = c.update_mode_at_step_start(&self.y[..nb], rate, x, &self.inertia, self.step, self.method);
-            if lock {
+            if c.update_mode_at_step_start(&self.y[..nb], rate, x, &self.inertia, self.step, self.method) {
                 self.y[2 * nb + e] = 0.0;
-                self.lock_impact(e);
+                locked.get_or_insert(e);
             }
         }
-        for _ in 0..8 {
-            // Several couplings locking at once (coupled clutches) disturb each other's rates.
-            let mut worst: f64 = 0.0;
-            for e in 0..self.elements.len() {
-                if let Element::Coupling(c) = &self.elements[e] {
-                    if c.mode == Mode::Stuck && c.rigid_at_lock {
-                        worst = worst.max(c.ports.rate(&self.y[..nb]).abs());
-                        self.lock_impact(e);
-                    }
-                }
-            }
-            if worst < 1e-12 {
-                break;
-            }
-        }
-        for e in 0..self.elements.len() {
-            if let Element::Coupling(c) = &mut self.elements[e] {
-                c.rigid_at_lock = false;
-            }
+        if let Some(e) = locked {
+            self.lock_impact(e);
         }
     }
 
-    /// Equalises the port rate of coupling `e` to zero by an impulse on its bodies that conserves
-    /// their momentum (a perfectly inelastic impact), and books the energy it dissipates.
-    fn lock_impact(&mut self, e: ElementId) {
-        let Element::Coupling(c) = &self.elements[e] else { return };
-        let p = c.ports;
-        let rate = p.rate(&self.y);
-        let inv = p.inverse_inertia(&self.inertia);
-        if inv <= 0.0 || rate == 0.0 {
-            return;
+    /// The impact of a lock-up: the smallest change of the body speeds, in the kinetic-energy
+    /// metric, that brings every stuck coupling's rate to zero — a perfectly inelastic impact of
+    /// each rigid cluster, conserving its momentum. Computed by cyclic projections onto one
+    /// stuck coupling at a time, which converge to the projection onto all of them; the energy
+    /// the impact dissipates is booked to `booked_to` (the coupling that locked).
+    fn lock_impact(&mut self, booked_to: ElementId) {
+        let nb = self.bodies.len();
+        let before = self.kinetic_energy();
+        let scale = self.y[..nb].iter().fold(1.0_f64, |m, w| m.max(w.abs()));
+        for _sweep in 0..200 {
+            let mut worst: f64 = 0.0;
+            for e in 0..self.elements.len() {
+                let Element::Coupling(c) = &self.elements[e] else { continue };
+                if c.mode != Mode::Stuck {
+                    continue;
+                }
+                let p = c.ports;
+                let rate = p.rate(&self.y[..nb]);
+                let inv = p.inverse_inertia(&self.inertia);
+                if inv <= 0.0 || rate == 0.0 {
+                    continue;
+                }
+                worst = worst.max(rate.abs());
+                let impulse = rate / inv;
+                for k in 0..p.n {
+                    let b = p.body[k];
+                    self.y[b] -= p.gain[k] * impulse / self.inertia[b];
+                }
+            }
+            if worst <= 1e-14 * scale {
+                break;
+            }
         }
-        let impulse = rate / inv;
-        let before = self.kinetic_energy_of(&p);
-        for k in 0..p.n {
-            let b = p.body[k];
-            self.y[b] -= p.gain[k] * impulse / self.inertia[b];
-        }
-        let after = self.kinetic_energy_of(&p);
-        self.impulse_loss[e] += before - after;
+        self.impulse_loss[booked_to] += (before - self.kinetic_energy()).max(0.0);
     }
 
     fn kinetic_energy_of(&self, p: &Ports) -> f64 {
@@ -615,13 +614,17 @@ impl Network {
         }
         self.time += h;
         // Slip that reversed within the step locks the coupling (Karnopp).
+        let mut locked: Option<ElementId> = None;
         for e in 0..self.elements.len() {
             let Element::Coupling(c) = &mut self.elements[e] else { continue };
             let rate = c.ports.rate(&self.y[..nb]);
             if c.check_lock_at_step_end(rate) {
                 self.y[2 * nb + e] = 0.0;
-                self.lock_impact(e);
+                locked.get_or_insert(e);
             }
+        }
+        if let Some(e) = locked {
+            self.lock_impact(e);
         }
         Ok(())
     }
