@@ -1,17 +1,698 @@
-//! Engine block (placeholder, being written): external characteristic with governors.
+//! Engine block (paper §2.3, "Engine": the external characteristic of the engine).
+//!
+//! The engine is a mass block: the crank mechanism with flywheel is one body of inertia J_e,
+//! driven by the engine torque and loaded by the load torque at the flange (eq. 2):
+//!
+//! ```text
+//!   J_e·dω/dt = T(ω, u) − T_out,        dφ/dt = ω                                     (2)
+//!   T(ω, u)   = T_min(ω) + u_eff·(T_max(ω) − T_min(ω)) − b·ω                     (Engine)
+//!   u_eff     = min( max(u, u_idle(ω)), u_gov(ω) ),       u clamped to [0, 1]
+//!   u_idle(ω) = clamp( K·(ω_idle − ω)/ω_idle, 0, 1 )                       (idle governor)
+//!   u_gov(ω)  = clamp( (ω_cut − ω)/(ω_cut − ω_max), 0, 1 )            (max-speed governor)
+//!   P         = T·ω
+//! ```
+//!
+//! - T_max(ω): full-fuel (full-load) torque curve, T_min(ω): zero-fuel (motoring, friction and
+//!   pumping) torque curve, both tables of (ω in rad/s, torque in N·m) interpolated linearly.
+//!   **Outside the table's speed range the end values are held** (constant extrapolation, no
+//!   slope); the curves are brake (net flange) torques.
+//! - b (N·m·s/rad): an additional viscous friction, for users whose curves exclude it; the
+//!   default is 0 because the default curves are already net torques.
+//! - The idle governor is proportional (droop): below ω_idle it adds fuel in proportion to the
+//!   relative speed deficit with gain K; with the default K = 20 the speed droops by
+//!   (T_drag − T_min(ω_idle))/(K·(T_max − T_min)) ≈ 0.6 % of idle under a 100 N·m drag and stays
+//!   within 2 % for drags up to ≈ 500 N·m (the fuel it can add is limited to u = 1: "while fuel is
+//!   available"). It takes the larger of the driver's throttle and its own demand.
+//! - The maximum-speed governor droops the fuel linearly from full at ω_max to zero at ω_cut; at
+//!   and above ω_cut the fuel is cut and T = T_min(ω) − b·ω (≤ 0: the motoring torque).
+//! - The model is of a running engine: there is no stall or starter model. Below idle the idle
+//!   governor supplies fuel (an engine started at ω = 0 runs up to idle).
+//!
+//! Sign convention (blocks.md): T drives the crank, T_out is the load torque resisting at the
+//! flange; speeds are positive in the driving direction.
+//!
+//! Default truck map ([`EngineMap::default_truck`], vehicle6x6.md, an assumption fitted to the
+//! paper's 2100 N·m at 1100 rpm and 325 kW at 1800 rpm): full load through (600, 1300),
+//! (800, 1750), (1000, 2050), (1100, 2100), (1300, 2080), (1500, 1950), (1800, 1724),
+//! (2000, 1450), (2100, 1250) [rpm, N·m]; motoring linear from −80 N·m at 600 rpm to −220 N·m
+//! at 2100 rpm; idle 650 rpm; governed 2100 rpm, fuel zero at 2200 rpm; J_e = 3.5 kg·m².
+//!
+//! FMU table parameters ([`TABLE_PARAMS`]): both curves share one speed grid of
+//! [`N_TABLE`] points, exposed as `table.speed[i]` (rad/s, display rpm, strictly increasing),
+//! `full_load.torque[i]` and `motoring.torque[i]` (N·m), i = 1..N_TABLE (FMI's 1-based
+//! array-element naming). The speeds are parameters too, so an engine with another speed range
+//! fits; a curve with fewer points repeats its last point (a zero-length segment is refused,
+//! so give the extra points increasing speeds beyond the range: they are held anyway).
 
-use crate::network::{ElemEval, ElemState, ElementPhysics, Ports};
+use crate::network::{BodyId, ElemEval, ElemJac, ElemState, Element, ElementId, ElementPhysics, Method, Network, NetworkBuilder, Ports};
+use crate::params::{ParamSpec, SignalSpec};
 use serde::{Deserialize, Serialize};
 
-/// The engine's torque as a network element acting on the crank body.
+/// rad/s per rpm.
+pub const RPM: f64 = std::f64::consts::PI / 30.0;
+
+/// Linear interpolation in a table of (x, y) points sorted by x, holding the end values outside.
+#[inline]
+pub fn interp(table: &[(f64, f64)], x: f64) -> f64 {
+    let n = table.len();
+    if n == 0 {
+        return 0.0;
+    }
+    if x <= table[0].0 {
+        return table[0].1;
+    }
+    if x >= table[n - 1].0 {
+        return table[n - 1].1;
+    }
+    let i = segment(table, x);
+    let (x0, y0) = table[i];
+    let (x1, y1) = table[i + 1];
+    y0 + (y1 - y0) * (x - x0) / (x1 - x0)
+}
+
+/// Slope dy/dx of [`interp`]: the slope of the segment holding x (the right-hand segment at a
+/// table point), 0 outside the table.
+#[inline]
+pub fn interp_slope(table: &[(f64, f64)], x: f64) -> f64 {
+    let n = table.len();
+    if n < 2 || x < table[0].0 || x >= table[n - 1].0 {
+        return 0.0;
+    }
+    let i = segment(table, x);
+    let (x0, y0) = table[i];
+    let (x1, y1) = table[i + 1];
+    (y1 - y0) / (x1 - x0)
+}
+
+/// Index i of the segment [x_i, x_{i+1}) holding x, for x inside the table.
+#[inline]
+fn segment(table: &[(f64, f64)], x: f64) -> usize {
+    let n = table.len();
+    let mut i = 0;
+    while i + 2 < n && x >= table[i + 1].0 {
+        i += 1;
+    }
+    i
+}
+
+/// The engine's external characteristic with its idle and maximum-speed governors.
+#[derive(Clone, Debug, Serialize, Deserialize, PartialEq)]
+pub struct EngineMap {
+    /// Full-fuel torque T_max: (ω rad/s, N·m), speeds strictly increasing.
+    pub full_load: Vec<(f64, f64)>,
+    /// Zero-fuel (motoring) torque T_min: (ω rad/s, N·m), speeds strictly increasing.
+    pub motoring: Vec<(f64, f64)>,
+    /// Idle speed ω_idle (rad/s).
+    pub idle_speed: f64,
+    /// Governed maximum speed ω_max (rad/s): full fuel up to here.
+    pub max_speed: f64,
+    /// Cut speed ω_cut (rad/s): fuel zero from here.
+    pub cut_speed: f64,
+    /// Additional viscous friction b (N·m·s/rad).
+    pub viscous: f64,
+    /// Idle governor gain K (fuel fraction per relative speed deficit, dimensionless).
+    pub idle_gain: f64,
+}
+
+/// Full-load points of the default truck engine (rpm, N·m), vehicle6x6.md.
+pub const TRUCK_FULL_LOAD_RPM: [(f64, f64); 9] = [
+    (600.0, 1300.0),
+    (800.0, 1750.0),
+    (1000.0, 2050.0),
+    (1100.0, 2100.0),
+    (1300.0, 2080.0),
+    (1500.0, 1950.0),
+    (1800.0, 1724.0),
+    (2000.0, 1450.0),
+    (2100.0, 1250.0),
+];
+
+/// Motoring torque of the default truck engine at `rpm`: linear from −80 N·m at 600 rpm to
+/// −220 N·m at 2100 rpm (vehicle6x6.md).
+pub fn truck_motoring_at_rpm(rpm: f64) -> f64 {
+    -80.0 - 140.0 * (rpm - 600.0) / 1500.0
+}
+
+/// Number of points of each engine curve an FMU exposes as parameters.
+pub const N_TABLE: usize = 9;
+
+impl EngineMap {
+    /// The default truck engine of vehicle6x6.md.
+    pub fn default_truck() -> EngineMap {
+        let full_load: Vec<(f64, f64)> = TRUCK_FULL_LOAD_RPM.iter().map(|&(n, t)| (n * RPM, t)).collect();
+        let motoring: Vec<(f64, f64)> =
+            TRUCK_FULL_LOAD_RPM.iter().map(|&(n, _)| (n * RPM, truck_motoring_at_rpm(n))).collect();
+        EngineMap {
+            full_load,
+            motoring,
+            idle_speed: 650.0 * RPM,
+            max_speed: 2100.0 * RPM,
+            cut_speed: 2200.0 * RPM,
+            viscous: 0.0,
+            idle_gain: 20.0,
+        }
+    }
+
+    /// A map from the FMU parameter layout: one speed grid for both curves.
+    #[allow(clippy::too_many_arguments)]
+    pub fn from_table(
+        speeds: &[f64],
+        full_load: &[f64],
+        motoring: &[f64],
+        idle_speed: f64,
+        max_speed: f64,
+        cut_speed: f64,
+        viscous: f64,
+        idle_gain: f64,
+    ) -> Result<EngineMap, String> {
+        if speeds.len() != full_load.len() || speeds.len() != motoring.len() {
+            return Err(format!(
+                "engine table: {} speeds, {} full-load and {} motoring torques; the counts must agree",
+                speeds.len(),
+                full_load.len(),
+                motoring.len()
+            ));
+        }
+        let m = EngineMap {
+            full_load: speeds.iter().zip(full_load).map(|(&w, &t)| (w, t)).collect(),
+            motoring: speeds.iter().zip(motoring).map(|(&w, &t)| (w, t)).collect(),
+            idle_speed,
+            max_speed,
+            cut_speed,
+            viscous,
+            idle_gain,
+        };
+        m.validate()?;
+        Ok(m)
+    }
+
+    /// A map from named parameter values: [`PARAMS`] (`idle_speed`, `max_speed`, `cut_speed`,
+    /// `b`, `idle_gain`) and [`TABLE_PARAMS`], looked up by name through `get` (an FMU passes
+    /// its variable store). Values are range-checked by their specs.
+    pub fn from_params(get: impl Fn(&str) -> f64) -> Result<EngineMap, String> {
+        let val = |specs: &[ParamSpec], name: &str| crate::params::spec(specs, name).check(get(name));
+        let mut speeds = [0.0; N_TABLE];
+        let mut full = [0.0; N_TABLE];
+        let mut mot = [0.0; N_TABLE];
+        for i in 0..N_TABLE {
+            speeds[i] = TABLE_PARAMS[i].check(get(TABLE_PARAMS[i].name))?;
+            full[i] = TABLE_PARAMS[N_TABLE + i].check(get(TABLE_PARAMS[N_TABLE + i].name))?;
+            mot[i] = TABLE_PARAMS[2 * N_TABLE + i].check(get(TABLE_PARAMS[2 * N_TABLE + i].name))?;
+        }
+        EngineMap::from_table(
+            &speeds,
+            &full,
+            &mot,
+            val(PARAMS, "idle_speed")?,
+            val(PARAMS, "max_speed")?,
+            val(PARAMS, "cut_speed")?,
+            val(PARAMS, "b")?,
+            val(PARAMS, "idle_gain")?,
+        )
+    }
+
+    /// Checks the tables and the governor speeds; the error names what is wrong.
+    pub fn validate(&self) -> Result<(), String> {
+        for (name, t) in [("full_load", &self.full_load), ("motoring", &self.motoring)] {
+            if t.is_empty() {
+                return Err(format!("engine table '{name}' is empty"));
+            }
+            for (i, &(w, v)) in t.iter().enumerate() {
+                if !w.is_finite() || !v.is_finite() {
+                    return Err(format!("engine table '{name}' point {}: ({w}, {v}) is not finite", i + 1));
+                }
+                if w < 0.0 {
+                    return Err(format!("engine table '{name}' point {}: speed {w} rad/s is negative", i + 1));
+                }
+                if i > 0 && w <= t[i - 1].0 {
+                    return Err(format!(
+                        "engine table '{name}': speeds must increase strictly, but point {} ({w} rad/s) follows {} rad/s",
+                        i + 1,
+                        t[i - 1].0
+                    ));
+                }
+            }
+        }
+        for &(w, _) in self.full_load.iter().chain(self.motoring.iter()) {
+            let (hi, lo) = (interp(&self.full_load, w), interp(&self.motoring, w));
+            if hi < lo {
+                return Err(format!(
+                    "engine: full-load torque {hi} N·m is below the motoring torque {lo} N·m at {w} rad/s ({:.0} rpm)",
+                    w / RPM
+                ));
+            }
+        }
+        for (name, v) in [
+            ("idle_speed", self.idle_speed),
+            ("max_speed", self.max_speed),
+            ("cut_speed", self.cut_speed),
+            ("b", self.viscous),
+            ("idle_gain", self.idle_gain),
+        ] {
+            crate::params::spec(PARAMS, name).check(v)?;
+        }
+        if !(self.idle_speed < self.max_speed && self.max_speed < self.cut_speed) {
+            return Err(format!(
+                "engine: speeds must satisfy idle_speed < max_speed < cut_speed, got {} < {} < {} rad/s",
+                self.idle_speed, self.max_speed, self.cut_speed
+            ));
+        }
+        Ok(())
+    }
+
+    /// Full-fuel torque T_max(ω) (N·m).
+    #[inline]
+    pub fn full_load_torque(&self, w: f64) -> f64 {
+        interp(&self.full_load, w)
+    }
+    /// Zero-fuel torque T_min(ω) (N·m).
+    #[inline]
+    pub fn motoring_torque(&self, w: f64) -> f64 {
+        interp(&self.motoring, w)
+    }
+    /// Idle governor fuel demand u_idle(ω).
+    #[inline]
+    pub fn idle_fuel(&self, w: f64) -> f64 {
+        (self.idle_gain * (self.idle_speed - w) / self.idle_speed).clamp(0.0, 1.0)
+    }
+    /// Maximum-speed governor fuel limit u_gov(ω).
+    #[inline]
+    pub fn governor_limit(&self, w: f64) -> f64 {
+        ((self.cut_speed - w) / (self.cut_speed - self.max_speed)).clamp(0.0, 1.0)
+    }
+    /// Effective fuel u_eff(ω, u) ∈ [0, 1].
+    #[inline]
+    pub fn effective_fuel(&self, w: f64, throttle: f64) -> f64 {
+        let u = if throttle.is_nan() { 0.0 } else { throttle.clamp(0.0, 1.0) };
+        u.max(self.idle_fuel(w)).min(self.governor_limit(w))
+    }
+    /// d u_eff/dω (1/(rad/s)).
+    fn effective_fuel_slope(&self, w: f64, throttle: f64) -> f64 {
+        let u = if throttle.is_nan() { 0.0 } else { throttle.clamp(0.0, 1.0) };
+        let ui = self.idle_fuel(w);
+        let ug = self.governor_limit(w);
+        let (demand, d_demand) = if ui > u {
+            let raw = self.idle_gain * (self.idle_speed - w) / self.idle_speed;
+            (ui, if raw < 1.0 { -self.idle_gain / self.idle_speed } else { 0.0 })
+        } else {
+            (u, 0.0)
+        };
+        if ug < demand {
+            if ug > 0.0 && ug < 1.0 {
+                -1.0 / (self.cut_speed - self.max_speed)
+            } else {
+                0.0
+            }
+        } else {
+            d_demand
+        }
+    }
+
+    /// The fuelled part of the torque, u_eff·(T_max − T_min) (N·m): what the combustion adds to
+    /// the motoring torque.
+    #[inline]
+    pub fn fuel_torque(&self, w: f64, throttle: f64) -> f64 {
+        self.effective_fuel(w, throttle) * (self.full_load_torque(w) - self.motoring_torque(w))
+    }
+    /// d/dω of [`Self::fuel_torque`].
+    pub fn dfuel_torque_dw(&self, w: f64, throttle: f64) -> f64 {
+        let span = self.full_load_torque(w) - self.motoring_torque(w);
+        let dspan = interp_slope(&self.full_load, w) - interp_slope(&self.motoring, w);
+        self.effective_fuel(w, throttle) * dspan + self.effective_fuel_slope(w, throttle) * span
+    }
+    /// The friction part T_min(ω) − b·ω (N·m, the torque at zero fuel).
+    #[inline]
+    pub fn friction_torque(&self, w: f64) -> f64 {
+        self.motoring_torque(w) - self.viscous * w
+    }
+    /// d/dω of [`Self::friction_torque`].
+    #[inline]
+    pub fn dfriction_torque_dw(&self, w: f64) -> f64 {
+        interp_slope(&self.motoring, w) - self.viscous
+    }
+
+    /// Engine torque T(ω, u) = T_min + u_eff·(T_max − T_min) − b·ω (N·m).
+    #[inline]
+    pub fn torque(&self, w: f64, throttle: f64) -> f64 {
+        self.friction_torque(w) + self.fuel_torque(w, throttle)
+    }
+    /// ∂T/∂ω at (ω, u) (N·m·s/rad), piecewise: the table slopes, the governor droops and b.
+    pub fn dtorque_dw(&self, w: f64, throttle: f64) -> f64 {
+        self.dfriction_torque_dw(w) + self.dfuel_torque_dw(w, throttle)
+    }
+    /// The largest fuelled torque span max_ω (T_max − T_min) over the table points (N·m).
+    pub fn max_fuel_span(&self) -> f64 {
+        self.full_load
+            .iter()
+            .chain(self.motoring.iter())
+            .map(|&(w, _)| self.full_load_torque(w) - self.motoring_torque(w))
+            .fold(0.0, f64::max)
+    }
+}
+
+/// The engine's torque as a network element acting on the crank body (usually gain 1):
+/// τ = g·T(g·ω, throttle).
 #[derive(Clone, Debug, Serialize, Deserialize, PartialEq)]
 pub struct EngineElement {
     pub ports: Ports,
+    pub map: EngineMap,
+    /// Throttle u ∈ [0, 1], set each step from outside.
+    pub throttle: f64,
+}
+
+impl EngineElement {
+    pub fn new(body: BodyId, map: EngineMap) -> EngineElement {
+        EngineElement { ports: Ports::one(body, 1.0), map, throttle: 0.0 }
+    }
 }
 
 impl ElementPhysics for EngineElement {
     fn ports(&self) -> &Ports {
         &self.ports
     }
-    fn eval(&self, _s: &ElemState, _out: &mut ElemEval) {}
+    fn eval(&self, s: &ElemState, out: &mut ElemEval) {
+        let w = self.ports.rate(s.w);
+        let t = self.map.torque(w, self.throttle);
+        for k in 0..self.ports.n {
+            out.torque[k] = self.ports.gain[k] * t;
+        }
+    }
+    fn jacobian(&self, s: &ElemState, jac: &mut ElemJac) {
+        let w = self.ports.rate(s.w);
+        let d = self.map.dtorque_dw(w, self.throttle);
+        let p = &self.ports;
+        for k in 0..p.n {
+            for l in 0..p.n {
+                jac.ww[k][l] = p.gain[k] * d * p.gain[l];
+            }
+        }
+    }
+}
+
+pub const PARAMS: &[ParamSpec] = &[
+    ParamSpec {
+        name: "J",
+        unit: "kg.m2",
+        display_unit: None,
+        default: 3.5,
+        min: 1e-4,
+        max: 1e4,
+        description: "Inertia of the crank mechanism and flywheel",
+    },
+    ParamSpec {
+        name: "idle_speed",
+        unit: "rad/s",
+        display_unit: Some("rpm"),
+        default: 650.0 * RPM,
+        min: 1.0,
+        max: 2000.0,
+        description: "Idle speed held by the idle governor",
+    },
+    ParamSpec {
+        name: "max_speed",
+        unit: "rad/s",
+        display_unit: Some("rpm"),
+        default: 2100.0 * RPM,
+        min: 1.0,
+        max: 5000.0,
+        description: "Governed maximum speed: full fuel available up to here",
+    },
+    ParamSpec {
+        name: "cut_speed",
+        unit: "rad/s",
+        display_unit: Some("rpm"),
+        default: 2200.0 * RPM,
+        min: 1.0,
+        max: 5000.0,
+        description: "Fuel cut speed: the governor droops the fuel linearly to zero at this speed",
+    },
+    ParamSpec {
+        name: "b",
+        unit: "N.m.s/rad",
+        display_unit: None,
+        default: 0.0,
+        min: 0.0,
+        max: 1e3,
+        description: "Additional viscous friction (the default curves are net torques already)",
+    },
+    ParamSpec {
+        name: "idle_gain",
+        unit: "1",
+        display_unit: None,
+        default: 20.0,
+        min: 0.0,
+        max: 1e3,
+        description: "Idle governor gain K: fuel fraction added per relative speed deficit below idle",
+    },
+    ParamSpec {
+        name: "w_start",
+        unit: "rad/s",
+        display_unit: Some("rpm"),
+        default: 650.0 * RPM,
+        min: -1e4,
+        max: 1e4,
+        description: "Initial crank speed",
+    },
+    ParamSpec {
+        name: "phi_start",
+        unit: "rad",
+        display_unit: Some("deg"),
+        default: 0.0,
+        min: -1e9,
+        max: 1e9,
+        description: "Initial crank angle",
+    },
+];
+
+macro_rules! table_point {
+    ($name:literal, speed, $rpm:expr) => {
+        ParamSpec {
+            name: $name,
+            unit: "rad/s",
+            display_unit: Some("rpm"),
+            default: $rpm * RPM,
+            min: 0.0,
+            max: 5000.0,
+            description: "Speed of an engine-curve table point (shared by the full-load and motoring curves; strictly increasing)",
+        }
+    };
+    ($name:literal, full, $t:expr) => {
+        ParamSpec {
+            name: $name,
+            unit: "N.m",
+            display_unit: None,
+            default: $t,
+            min: -1e5,
+            max: 1e5,
+            description: "Full-fuel torque T_max at the table speed of the same index",
+        }
+    };
+    ($name:literal, motoring, $rpm:expr) => {
+        ParamSpec {
+            name: $name,
+            unit: "N.m",
+            display_unit: None,
+            default: -80.0 - 140.0 * ($rpm - 600.0) / 1500.0,
+            min: -1e5,
+            max: 1e5,
+            description: "Zero-fuel (motoring) torque T_min at the table speed of the same index",
+        }
+    };
+}
+
+/// The engine curves as FMU parameters: `table.speed[1..9]`, `full_load.torque[1..9]`,
+/// `motoring.torque[1..9]`, in that order, defaults from [`EngineMap::default_truck`].
+pub const TABLE_PARAMS: &[ParamSpec] = &[
+    table_point!("table.speed[1]", speed, 600.0),
+    table_point!("table.speed[2]", speed, 800.0),
+    table_point!("table.speed[3]", speed, 1000.0),
+    table_point!("table.speed[4]", speed, 1100.0),
+    table_point!("table.speed[5]", speed, 1300.0),
+    table_point!("table.speed[6]", speed, 1500.0),
+    table_point!("table.speed[7]", speed, 1800.0),
+    table_point!("table.speed[8]", speed, 2000.0),
+    table_point!("table.speed[9]", speed, 2100.0),
+    table_point!("full_load.torque[1]", full, 1300.0),
+    table_point!("full_load.torque[2]", full, 1750.0),
+    table_point!("full_load.torque[3]", full, 2050.0),
+    table_point!("full_load.torque[4]", full, 2100.0),
+    table_point!("full_load.torque[5]", full, 2080.0),
+    table_point!("full_load.torque[6]", full, 1950.0),
+    table_point!("full_load.torque[7]", full, 1724.0),
+    table_point!("full_load.torque[8]", full, 1450.0),
+    table_point!("full_load.torque[9]", full, 1250.0),
+    table_point!("motoring.torque[1]", motoring, 600.0),
+    table_point!("motoring.torque[2]", motoring, 800.0),
+    table_point!("motoring.torque[3]", motoring, 1000.0),
+    table_point!("motoring.torque[4]", motoring, 1100.0),
+    table_point!("motoring.torque[5]", motoring, 1300.0),
+    table_point!("motoring.torque[6]", motoring, 1500.0),
+    table_point!("motoring.torque[7]", motoring, 1800.0),
+    table_point!("motoring.torque[8]", motoring, 2000.0),
+    table_point!("motoring.torque[9]", motoring, 2100.0),
+];
+
+/// The table parameters (see the module documentation for the layout).
+pub fn table_params() -> &'static [ParamSpec] {
+    TABLE_PARAMS
+}
+
+pub const INPUTS: &[SignalSpec] = &[
+    SignalSpec { name: "u", unit: "1", display_unit: Some("%"), description: "Throttle (fuel demand) 0..1" },
+    SignalSpec { name: "T_out", unit: "N.m", display_unit: None, description: "Load torque at the flange" },
+];
+
+pub const OUTPUTS: &[SignalSpec] = &[
+    SignalSpec { name: "w", unit: "rad/s", display_unit: Some("rpm"), description: "Crank speed" },
+    SignalSpec { name: "phi", unit: "rad", display_unit: Some("deg"), description: "Crank angle" },
+    SignalSpec { name: "T", unit: "N.m", display_unit: None, description: "Engine torque T(w, u) with the governors" },
+    SignalSpec { name: "P", unit: "W", display_unit: Some("kW"), description: "Engine power T·w" },
+];
+
+/// A standalone engine: the crank body, the engine torque and the load torque.
+#[derive(Clone, Debug)]
+pub struct Engine {
+    net: Network,
+    crank: BodyId,
+    engine: ElementId,
+    load: ElementId,
+    j: f64,
+}
+
+impl Engine {
+    pub fn new(
+        map: EngineMap,
+        j: f64,
+        w_start: f64,
+        phi_start: f64,
+        internal_step: f64,
+        method: Method,
+    ) -> Result<Engine, String> {
+        map.validate()?;
+        let j = crate::params::spec(PARAMS, "J").check(j)?;
+        let w_start = crate::params::spec(PARAMS, "w_start").check(w_start)?;
+        let phi_start = crate::params::spec(PARAMS, "phi_start").check(phi_start)?;
+        let mut b = NetworkBuilder::new();
+        let crank = b.body("crank", j, w_start, phi_start);
+        let engine = b.element("engine", Element::Engine(EngineElement::new(crank, map)), 0.0);
+        let load = b.torque("T_out", Ports::one(crank, -1.0));
+        let net = b.build(internal_step, method)?;
+        Ok(Engine { net, crank, engine, load, j })
+    }
+
+    /// The default truck engine (J_e = 3.5 kg·m²) started at `w_start`.
+    pub fn default_truck(w_start: f64, internal_step: f64, method: Method) -> Result<Engine, String> {
+        Engine::new(EngineMap::default_truck(), 3.5, w_start, 0.0, internal_step, method)
+    }
+
+    fn element(&self) -> &EngineElement {
+        match self.net.element(self.engine) {
+            Element::Engine(e) => e,
+            _ => unreachable!("the engine element is an Engine"),
+        }
+    }
+    fn element_mut(&mut self) -> &mut EngineElement {
+        match self.net.element_mut(self.engine) {
+            Element::Engine(e) => e,
+            _ => unreachable!("the engine element is an Engine"),
+        }
+    }
+
+    pub fn map(&self) -> &EngineMap {
+        &self.element().map
+    }
+    pub fn throttle(&self) -> f64 {
+        self.element().throttle
+    }
+    /// Sets the throttle held from now on (also set by [`Self::advance`]).
+    pub fn set_throttle(&mut self, u: f64) {
+        self.element_mut().throttle = u;
+    }
+    pub fn inertia(&self) -> f64 {
+        self.j
+    }
+    pub fn speed(&self) -> f64 {
+        self.net.speed(self.crank)
+    }
+    pub fn angle(&self) -> f64 {
+        self.net.angle(self.crank)
+    }
+    /// Sets the crank speed (a test rig or an FMU re-initialisation).
+    pub fn set_speed(&mut self, w: f64) {
+        self.net.set_speed(self.crank, w);
+    }
+    /// Engine torque T(ω, u) at the current state and throttle (N·m).
+    pub fn torque(&self) -> f64 {
+        self.map().torque(self.speed(), self.throttle())
+    }
+    /// Engine power T·ω (W).
+    pub fn power(&self) -> f64 {
+        self.torque() * self.speed()
+    }
+    pub fn network(&self) -> &Network {
+        &self.net
+    }
+    pub fn network_mut(&mut self) -> &mut Network {
+        &mut self.net
+    }
+    pub fn crank_body(&self) -> BodyId {
+        self.crank
+    }
+    pub fn engine_element(&self) -> ElementId {
+        self.engine
+    }
+    pub fn load_element(&self) -> ElementId {
+        self.load
+    }
+    pub fn set_step_size(&mut self, h: f64) {
+        self.net.set_step_size(h);
+    }
+    pub fn step_size(&self) -> f64 {
+        self.net.step_size()
+    }
+
+    /// Advances by `substeps` internal steps with throttle and load torque held.
+    pub fn advance(&mut self, throttle: f64, load_torque: f64, substeps: usize) -> Result<(), String> {
+        self.set_throttle(throttle);
+        self.net.set_torque(self.load, load_torque);
+        for _ in 0..substeps {
+            self.net.step()?;
+        }
+        Ok(())
+    }
+}
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+
+    #[test]
+    fn interpolation_holds_the_ends_and_is_linear_inside() {
+        let t = [(1.0, 10.0), (2.0, 20.0), (4.0, 0.0)];
+        assert_eq!(interp(&t, 0.0), 10.0);
+        assert_eq!(interp(&t, 5.0), 0.0);
+        assert_eq!(interp(&t, 1.5), 15.0);
+        assert_eq!(interp(&t, 3.0), 10.0);
+        assert_eq!(interp_slope(&t, 3.0), -10.0);
+        assert_eq!(interp_slope(&t, 2.0), -10.0);
+        assert_eq!(interp_slope(&t, 0.5), 0.0);
+        assert_eq!(interp_slope(&t, 4.5), 0.0);
+    }
+
+    #[test]
+    fn default_map_is_valid_and_table_params_reproduce_it() {
+        let m = EngineMap::default_truck();
+        m.validate().unwrap();
+        assert_eq!(TABLE_PARAMS.len(), 3 * N_TABLE);
+        let get = |name: &str| {
+            TABLE_PARAMS.iter().chain(PARAMS.iter()).find(|p| p.name == name).map(|p| p.default).unwrap()
+        };
+        let m2 = EngineMap::from_params(get).unwrap();
+        for (a, b) in m.full_load.iter().zip(&m2.full_load) {
+            assert!((a.0 - b.0).abs() < 1e-12 && (a.1 - b.1).abs() < 1e-12);
+        }
+        for (a, b) in m.motoring.iter().zip(&m2.motoring) {
+            assert!((a.0 - b.0).abs() < 1e-12 && (a.1 - b.1).abs() < 1e-12);
+        }
+    }
 }
