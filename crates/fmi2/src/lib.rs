@@ -3,14 +3,26 @@
 //! - [`meta`]: the interface of a model (variables, units, capabilities) and its GUID;
 //! - [`xml`]: `modelDescription.xml` written from a [`meta::ModelInfo`];
 //! - [`model`]: the trait a model implements and the registry the runtime serves;
-//! - [`runtime`]: every `fmi2*` entry point as a safe Rust function, with call-state checks,
-//!   logging and value-reference dispatch; [`export_fmi2!`] binds them to C symbols in a cdylib.
+//! - [`runtime`]: every `fmi2*` entry point as a Rust function over the raw C arguments, with
+//!   call-state checks ([`state`]), time checks ([`clock`]), logging ([`logging`]),
+//!   value-reference dispatch and FMU states ([`snapshot`]); [`export_fmi2!`] binds them to
+//!   the C symbols (types in [`ffi`]) in a cdylib;
+//! - [`uri`]: the resource location URI decoded to a path.
 //!
 //! This crate knows nothing of vehicles.
 
+pub mod clock;
+mod export;
+pub mod ffi;
+pub mod logging;
 pub mod meta;
 pub mod model;
+pub mod runtime;
+pub mod snapshot;
+pub mod state;
 pub mod units;
+pub mod uri;
+pub mod xml;
 
 pub use meta::{ModelBuilder, ModelInfo};
 pub use model::{Log, Model, ModelType, Registry, StaticModel, Value, Values};

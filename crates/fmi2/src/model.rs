@@ -97,6 +97,28 @@ impl Values {
             _ => "",
         }
     }
+    /// Makes `self` equal to `other`, reusing `self`'s storage. When both hold the same
+    /// variables (as the runtime's rollback copy does) Real, Integer and Boolean slots are
+    /// copied without allocating and String slots reuse their capacity.
+    pub fn copy_from(&mut self, other: &Values) {
+        if self.slots.len() != other.slots.len() {
+            self.slots.clone_from(&other.slots);
+            return;
+        }
+        for (dst, src) in self.slots.iter_mut().zip(&other.slots) {
+            match (dst, src) {
+                (Value::Real(d), Value::Real(s)) => *d = *s,
+                (Value::Integer(d), Value::Integer(s)) => *d = *s,
+                (Value::Boolean(d), Value::Boolean(s)) => *d = *s,
+                (Value::String(d), Value::String(s)) => {
+                    d.clear();
+                    d.push_str(s);
+                }
+                (d, s) => *d = s.clone(),
+            }
+        }
+    }
+
     pub fn set_string(&mut self, vr: u32, s: &str) {
         if let Some(Value::String(slot)) = self.slots.get_mut(vr as usize) {
             slot.clear();
@@ -121,7 +143,9 @@ pub trait Model: Send {
     /// `fmi2ExitInitializationMode`: check parameters that depend on each other, build the
     /// internal state and compute every output.
     fn exit_initialization(&mut self, values: &mut Values, log: &mut dyn Log) -> Result<(), String>;
-    /// Advance from `time` by `step` (> 0). Must not allocate.
+    /// Advance from `time` by `step` (> 0). Must not allocate. On `Err` the model's own state
+    /// must be as before the call (compute into locals, commit at the end): the runtime
+    /// restores `values` from its copy but cannot copy the model without allocating.
     fn do_step(&mut self, values: &mut Values, time: f64, step: f64, log: &mut dyn Log) -> Result<(), String>;
     /// Recompute outputs with direct feedthrough after inputs changed (called before a get).
     fn update_outputs(&mut self, _values: &mut Values) {}

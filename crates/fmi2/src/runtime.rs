@@ -1,0 +1,1133 @@
+//! Every FMI 2.0 common and co-simulation function as a Rust function over raw C arguments.
+//! [`crate::export_fmi2!`] binds them to the C symbols; tests may call them directly.
+//!
+//! # Safety at the boundary
+//! - Every entry point runs inside `catch_unwind`: a panic never unwinds into C. It becomes
+//!   `fmi2Fatal`, the instance goes to state `fatal` (only `fmi2FreeInstance` is accepted
+//!   afterwards) and the panic message is logged. Instances share no mutable state, so a
+//!   fatal error in one leaves the others usable.
+//! - A NULL instance gives `fmi2Error` (nothing can be logged without an instance). A
+//!   non-NULL pointer that is not an instance of this library is detected by a magic number
+//!   on a best-effort basis (a dangling pointer remains undefined behaviour).
+//! - NULL array arguments with a non-zero length, NULL output pointers and NULL strings are
+//!   errors, never dereferenced.
+//!
+//! # Error policy
+//! - A call in a state where [`crate::state::CALL_TABLE`] does not allow it returns
+//!   `fmi2Error` and changes nothing.
+//! - Bad arguments (unknown or mistyped value reference, NaN/Inf, a value outside
+//!   `[min, max]`, a variable that may not be set in the current state, a NULL pointer, a
+//!   `fmi2DoStep` time that is not the end of the last step, a non-positive step, a step past
+//!   the stop time, a foreign FMU state) return `fmi2Error` and leave the instance unchanged
+//!   in its previous state: the standard lets the FMU decide whether it can continue after
+//!   `fmi2Error`, and here it always can. Every `fmi2Set*` call is atomic: all values are
+//!   checked before any is written.
+//! - A model failure (`Model::do_step`, `enter_initialization` or `exit_initialization`
+//!   returning `Err`) also returns `fmi2Error`: the values are restored from a copy taken
+//!   before the call (the copy buffer is preallocated, so `fmi2DoStep` does not allocate), the
+//!   model itself leaves its state unchanged by contract, and the instance stays in its state
+//!   (`stepComplete` at the last good communication point, or initialization mode).
+//!   `fmi2Discard` is not used: it means "computed only up to some point", which is never the
+//!   case, and it would move the instance to `stepFailed`, from which it cannot step again.
+//! - The instance enters state `error` only when it is really unusable: when `fmi2Reset`
+//!   cannot re-create the model. Then `fmi2Reset` (or an earlier FMU state) can recover it.
+//!
+//! # Time
+//! See [`crate::clock`]: `currentCommunicationPoint` must match the end of the last step
+//! within `1e-9·max(1, |t|)`; time is kept as `base + n·h`. `fmi2SetupExperiment` is
+//! optional: without it the start time is 0 and there is no stop time.
+//!
+//! # Variables
+//! Which variables may be set follows FMI 2.0 §4.2.4: before initialization (`instantiated`)
+//! inputs and variables with `initial` exact or approx; in initialization mode inputs and
+//! variables with `initial` exact; in `stepComplete` inputs and tunable parameters; constants,
+//! calculated variables and the independent variable never. Outputs with direct feedthrough
+//! are recomputed (`Model::update_outputs`) before the first get after a set.
+//!
+//! # Logging
+//! See [`crate::logging`]: errors are always passed to the importer's logger, debug messages
+//! only when enabled.
+
+// Patterns match the FMI constants under their C names (fmi2CoSimulation, fmi2Terminated, …).
+#![allow(non_upper_case_globals)]
+
+use crate::clock::show;
+use crate::clock::Clock;
+use crate::ffi::*;
+use crate::logging::{c_string, log_without_instance, Logger};
+use crate::meta::{Causality, Initial, ModelInfo, ScalarVariable, VarKind, VarType, Variability};
+use crate::model::{Model, ModelType, Registry, Values};
+use crate::snapshot::Snapshot;
+use crate::state::{Func, State};
+use std::any::Any;
+use std::ffi::{c_char, CStr, CString};
+use std::panic::{catch_unwind, AssertUnwindSafe};
+use std::path::PathBuf;
+use std::sync::Arc;
+
+const INSTANCE_MAGIC: u64 = u64::from_le_bytes(*b"PTFMI2IN");
+
+/// One FMU instance (`fmi2Component` points to a boxed `Instance`). `repr(C)` keeps the
+/// magic number at offset 0, where a foreign pointer is checked.
+#[repr(C)]
+pub struct Instance {
+    magic: u64,
+    model_type: &'static dyn ModelType,
+    resources: Option<PathBuf>,
+    info: Arc<ModelInfo>,
+    model: Box<dyn Model>,
+    values: Values,
+    /// Copy of `values` taken before each model call, to restore on failure. Same shape as
+    /// `values`, so `copy_from` does not allocate.
+    backup: Values,
+    state: State,
+    clock: Clock,
+    /// Inputs were set since the model last computed its outputs.
+    dirty: bool,
+    log: Logger,
+    /// The strings returned by the last `fmi2GetString`, valid until the next one.
+    strings: Vec<CString>,
+}
+
+impl Drop for Instance {
+    fn drop(&mut self) {
+        self.magic = 0;
+    }
+}
+
+type Outcome = Result<Status, String>;
+
+fn panic_message(payload: &(dyn Any + Send)) -> String {
+    if let Some(s) = payload.downcast_ref::<&str>() {
+        s.to_string()
+    } else if let Some(s) = payload.downcast_ref::<String>() {
+        s.clone()
+    } else {
+        "unknown panic payload".to_string()
+    }
+}
+
+/// The instance behind `c`, or `None` for NULL or a pointer that is not an instance.
+unsafe fn instance<'a>(c: fmi2Component) -> Option<&'a mut Instance> {
+    let ptr = c as *mut Instance;
+    if ptr.is_null() || (*ptr).magic != INSTANCE_MAGIC {
+        return None;
+    }
+    Some(&mut *ptr)
+}
+
+/// Runs `body` for the instance `c` after the call-state check, inside `catch_unwind`, and
+/// turns its outcome into a status (logging errors, naming `func`).
+unsafe fn guarded(c: fmi2Component, func: Func, body: impl FnOnce(&mut Instance) -> Outcome) -> Status {
+    let Some(inst) = instance(c) else {
+        return Status::Error;
+    };
+    let outcome = catch_unwind(AssertUnwindSafe(|| {
+        inst.log.warned = false;
+        func.check(inst.state)?;
+        body(&mut *inst).map_err(|m| format!("{}: {}", func.name(), m))
+    }));
+    match outcome {
+        Ok(Ok(status)) if status == Status::Ok && inst.log.warned => Status::Warning,
+        Ok(Ok(status)) => status,
+        Ok(Err(message)) => {
+            inst.log.error(Status::Error, &message);
+            Status::Error
+        }
+        Err(payload) => {
+            inst.state = State::Fatal;
+            let message = format!("{}: internal error (panic): {}", func.name(), panic_message(&*payload));
+            // The logger is C code and cannot panic; guard anyway so nothing unwinds into C.
+            let _ = catch_unwind(AssertUnwindSafe(|| inst.log.error(Status::Fatal, &message)));
+            Status::Fatal
+        }
+    }
+}
+
+/// The slice behind a C array argument; NULL is an error unless `n` is 0.
+unsafe fn slice<'a, T>(ptr: *const T, n: usize, what: &str) -> Result<&'a [T], String> {
+    if n == 0 {
+        Ok(&[])
+    } else if ptr.is_null() {
+        Err(format!("{what} is NULL (with {n} elements)"))
+    } else {
+        Ok(std::slice::from_raw_parts(ptr, n))
+    }
+}
+
+unsafe fn slice_mut<'a, T>(ptr: *mut T, n: usize, what: &str) -> Result<&'a mut [T], String> {
+    if n == 0 {
+        Ok(&mut [])
+    } else if ptr.is_null() {
+        Err(format!("{what} is NULL (with {n} elements)"))
+    } else {
+        Ok(std::slice::from_raw_parts_mut(ptr, n))
+    }
+}
+
+fn out_ptr<'a, T>(ptr: *mut T, what: &str) -> Result<&'a mut T, String> {
+    // SAFETY: the importer passes a pointer to writable storage for the result, or NULL.
+    unsafe { ptr.as_mut() }.ok_or_else(|| format!("{what} is NULL"))
+}
+
+fn type_name(t: VarType) -> &'static str {
+    match t {
+        VarType::Real => "Real",
+        VarType::Integer => "Integer",
+        VarType::Boolean => "Boolean",
+        VarType::String => "String",
+    }
+}
+
+/// The variable with value reference `vr`, checked to be of type `expected`.
+fn variable(info: &ModelInfo, vr: u32, expected: VarType) -> Result<&ScalarVariable, String> {
+    let v = info.by_vr(vr).ok_or_else(|| {
+        format!(
+            "unknown value reference {vr} (model {} has value references 0..{})",
+            info.model_name,
+            info.variables.len().saturating_sub(1)
+        )
+    })?;
+    let actual = v.kind.var_type();
+    if actual != expected {
+        return Err(format!(
+            "value reference {vr} is the {} variable '{}', not a {} variable",
+            type_name(actual),
+            v.name,
+            type_name(expected)
+        ));
+    }
+    Ok(v)
+}
+
+/// Whether `v` may be set in `state` (FMI 2.0 §4.2.4), else the rule that forbids it.
+fn check_settable(v: &ScalarVariable, state: State) -> Result<(), String> {
+    let input = v.causality == Causality::Input;
+    let not_constant = v.variability != Variability::Constant;
+    let (ok, rule) = match state {
+        State::Instantiated => (
+            input || (not_constant && matches!(v.initial, Some(Initial::Exact | Initial::Approx))),
+            "before initialization only inputs and variables with initial exact or approx can be set",
+        ),
+        State::InitializationMode => (
+            input || (not_constant && v.initial == Some(Initial::Exact)),
+            "in initialization mode only inputs and variables with initial exact can be set",
+        ),
+        State::StepComplete => (
+            input || (v.causality == Causality::Parameter && v.variability == Variability::Tunable),
+            "after initialization only inputs and tunable parameters can be set",
+        ),
+        _ => (false, "no variable can be set in this state"),
+    };
+    if ok {
+        return Ok(());
+    }
+    let initial = match v.initial {
+        Some(i) => format!(", initial {}", crate::xml::initial_name(i)),
+        None => String::new(),
+    };
+    Err(format!(
+        "variable '{}' (vr {}, causality {}, variability {}{}) cannot be set in state {}: {}",
+        v.name,
+        v.value_reference,
+        crate::xml::causality_name(v.causality),
+        crate::xml::variability_name(v.variability),
+        initial,
+        state.name(),
+        rule
+    ))
+}
+
+fn bound<T: std::fmt::Display>(b: Option<T>, infinite: &str) -> String {
+    b.map_or_else(|| infinite.to_string(), |x| x.to_string())
+}
+
+fn check_real(v: &ScalarVariable, x: f64) -> Result<(), String> {
+    if !x.is_finite() {
+        return Err(format!("variable '{}' (vr {}): {} is not a finite number", v.name, v.value_reference, show(x)));
+    }
+    if let VarKind::Real { min, max, .. } = &v.kind {
+        if min.is_some_and(|lo| x < lo) || max.is_some_and(|hi| x > hi) {
+            return Err(format!(
+                "variable '{}' (vr {}): {} is outside its range [{}, {}]",
+                v.name,
+                v.value_reference,
+                show(x),
+                min.map_or("-inf".to_string(), show),
+                max.map_or("inf".to_string(), show)
+            ));
+        }
+    }
+    Ok(())
+}
+
+fn check_integer(v: &ScalarVariable, x: i32) -> Result<(), String> {
+    if let VarKind::Integer { min, max, .. } = &v.kind {
+        if min.is_some_and(|lo| x < lo) || max.is_some_and(|hi| x > hi) {
+            return Err(format!(
+                "variable '{}' (vr {}): {x} is outside its range [{}, {}]",
+                v.name,
+                v.value_reference,
+                bound(*min, &i32::MIN.to_string()),
+                bound(*max, &i32::MAX.to_string())
+            ));
+        }
+    }
+    Ok(())
+}
+
+impl Instance {
+    /// The model's interface.
+    pub fn info(&self) -> &Arc<ModelInfo> {
+        &self.info
+    }
+    pub fn state(&self) -> State {
+        self.state
+    }
+    pub fn time(&self) -> f64 {
+        self.clock.time
+    }
+    /// The message of the last error or fatal error ("" if none).
+    pub fn last_error(&self) -> &str {
+        self.log.last_error()
+    }
+
+    /// Recomputes direct-feedthrough outputs if inputs changed since the model last did.
+    fn refresh_outputs(&mut self) {
+        if self.dirty && self.state != State::Instantiated {
+            self.model.update_outputs(&mut self.values);
+            self.dirty = false;
+        }
+    }
+
+    /// Checks every `(vr, value)` pair with `check` before `write` writes any: a call either
+    /// sets all its values or none.
+    fn set_all<T: Copy>(
+        &mut self,
+        vr: &[fmi2ValueReference],
+        values: &[T],
+        ty: VarType,
+        check: impl Fn(&ScalarVariable, T) -> Result<(), String>,
+        write: impl Fn(&mut Values, u32, T),
+    ) -> Outcome {
+        for (r, x) in vr.iter().zip(values) {
+            let v = variable(&self.info, *r, ty)?;
+            check_settable(v, self.state)?;
+            check(v, *x)?;
+        }
+        for (r, x) in vr.iter().zip(values) {
+            write(&mut self.values, *r, *x);
+        }
+        if !vr.is_empty() {
+            self.dirty = true;
+        }
+        Ok(Status::Ok)
+    }
+
+    /// Checks that every value reference is of type `ty`, then reads them with `read`.
+    fn get_all<T>(
+        &mut self,
+        vr: &[fmi2ValueReference],
+        out: &mut [T],
+        ty: VarType,
+        read: impl Fn(&Values, u32) -> T,
+    ) -> Outcome {
+        for r in vr {
+            variable(&self.info, *r, ty)?;
+        }
+        self.refresh_outputs();
+        for (r, o) in vr.iter().zip(out.iter_mut()) {
+            *o = read(&self.values, *r);
+        }
+        Ok(Status::Ok)
+    }
+
+    fn snapshot(&self) -> Snapshot {
+        Snapshot::new(&self.info, self.model.box_clone(), self.values.clone(), self.clock, self.state, self.dirty)
+    }
+
+    fn require_fmu_state(&self) -> Result<(), String> {
+        if self.info.capabilities.can_get_and_set_fmu_state {
+            Ok(())
+        } else {
+            Err(format!("model {} does not support FMU states (canGetAndSetFMUstate=\"false\")", self.info.model_name))
+        }
+    }
+
+    fn require_serialization(&self) -> Result<(), String> {
+        self.require_fmu_state()?;
+        if self.info.capabilities.can_serialize_fmu_state {
+            Ok(())
+        } else {
+            Err(format!(
+                "model {} does not support serializing FMU states (canSerializeFMUstate=\"false\")",
+                self.info.model_name
+            ))
+        }
+    }
+}
+
+// ---------------------------------------------------------------------------------------------
+// Functions without an instance.
+
+/// `fmi2GetTypesPlatform`: `"default"`.
+pub fn get_types_platform() -> *const c_char {
+    c"default".as_ptr()
+}
+
+/// `fmi2GetVersion`: `"2.0"`.
+pub fn get_version() -> *const c_char {
+    c"2.0".as_ptr()
+}
+
+/// `fmi2Instantiate`: an instance of the model in `registry` whose GUID is `guid`, or NULL
+/// (with a message through `functions->logger` when there is one).
+///
+/// # Safety
+/// Pointer arguments must be NULL or valid for their C types (NUL-terminated strings, a
+/// readable `fmi2CallbackFunctions`).
+#[allow(clippy::too_many_arguments)]
+pub unsafe fn instantiate(
+    registry: Registry,
+    instance_name: fmi2String,
+    fmu_type: fmi2Type,
+    guid: fmi2String,
+    resource_location: fmi2String,
+    functions: *const fmi2CallbackFunctions,
+    _visible: fmi2Boolean,
+    logging_on: fmi2Boolean,
+) -> fmi2Component {
+    let functions: Option<fmi2CallbackFunctions> = functions.as_ref().copied();
+    let name: &CStr = if instance_name.is_null() { c"" } else { CStr::from_ptr(instance_name) };
+    let outcome = catch_unwind(AssertUnwindSafe(|| {
+        create(registry, instance_name, name, fmu_type, guid, resource_location, functions.as_ref(), logging_on != 0)
+    }));
+    match outcome {
+        Ok(Ok(inst)) => Box::into_raw(inst) as fmi2Component,
+        Ok(Err(message)) => {
+            log_without_instance(functions.as_ref(), name, Status::Error, &format!("fmi2Instantiate: {message}"));
+            std::ptr::null_mut()
+        }
+        Err(payload) => {
+            let message = format!("fmi2Instantiate: internal error (panic): {}", panic_message(&*payload));
+            let _ = catch_unwind(AssertUnwindSafe(|| {
+                log_without_instance(functions.as_ref(), name, Status::Fatal, &message)
+            }));
+            std::ptr::null_mut()
+        }
+    }
+}
+
+#[allow(clippy::too_many_arguments)]
+unsafe fn create(
+    registry: Registry,
+    instance_name: fmi2String,
+    name: &CStr,
+    fmu_type: fmi2Type,
+    guid: fmi2String,
+    resource_location: fmi2String,
+    functions: Option<&fmi2CallbackFunctions>,
+    logging_on: bool,
+) -> Result<Box<Instance>, String> {
+    if instance_name.is_null() {
+        return Err("instanceName is NULL".to_string());
+    }
+    let shown = name.to_string_lossy();
+    match fmu_type {
+        fmi2CoSimulation => {}
+        fmi2ModelExchange => {
+            return Err(format!(
+                "instance '{shown}': fmuType fmi2ModelExchange (0) is not supported; this library implements only fmi2CoSimulation (1)"
+            ))
+        }
+        other => {
+            return Err(format!(
+                "instance '{shown}': invalid fmuType {other}; this library implements only fmi2CoSimulation (1)"
+            ))
+        }
+    }
+    if guid.is_null() {
+        return Err(format!("instance '{shown}': fmuGUID is NULL"));
+    }
+    let guid = CStr::from_ptr(guid).to_string_lossy();
+
+    let mut warnings = Vec::new();
+    let resources = if resource_location.is_null() {
+        None
+    } else {
+        match CStr::from_ptr(resource_location).to_str() {
+            Ok(uri) => match crate::uri::resource_path(uri) {
+                Ok(path) => Some(path),
+                Err(e) => {
+                    warnings.push(format!("fmi2Instantiate: {e}; continuing without resources"));
+                    None
+                }
+            },
+            Err(_) => {
+                warnings.push(
+                    "fmi2Instantiate: the resource location is not UTF-8; continuing without resources".to_string(),
+                );
+                None
+            }
+        }
+    };
+
+    let mut known = Vec::new();
+    let mut found = None;
+    for model_type in registry.iter().copied() {
+        match model_type.info(resources.as_deref()) {
+            Ok(info) if info.guid == guid => {
+                found = Some((model_type, info));
+                break;
+            }
+            Ok(info) => known.push(format!("{} {}", info.model_name, info.guid)),
+            Err(e) => known.push(format!("<a model whose interface could not be built: {e}>")),
+        }
+    }
+    let Some((model_type, info)) = found else {
+        return Err(format!(
+            "instance '{shown}': GUID {guid} does not match any model in this library (models: {})",
+            if known.is_empty() { "none".to_string() } else { known.join(", ") }
+        ));
+    };
+    let model = model_type
+        .instantiate(&info, resources.as_deref())
+        .map_err(|e| format!("instance '{shown}': model {} could not be instantiated: {e}", info.model_name))?;
+
+    let values = Values::from_info(&info);
+    let log = Logger::new(functions, name.to_owned(), logging_on, &info);
+    for w in &warnings {
+        log.debug_warning(w);
+    }
+    log.trace(|| {
+        format!(
+            "fmi2Instantiate: instance '{shown}' of model {} (resources: {})",
+            info.model_name,
+            resources.as_ref().map_or("none".to_string(), |p| p.display().to_string())
+        )
+    });
+    Ok(Box::new(Instance {
+        magic: INSTANCE_MAGIC,
+        model_type,
+        resources,
+        backup: values.clone(),
+        values,
+        model,
+        info,
+        state: State::Instantiated,
+        clock: Clock::new(0.0, None),
+        dirty: false,
+        log,
+        strings: Vec::new(),
+    }))
+}
+
+/// `fmi2FreeInstance`. NULL is ignored.
+///
+/// # Safety
+/// `c` must be NULL or a pointer returned by [`instantiate`] and not yet freed.
+pub unsafe fn free_instance(c: fmi2Component) {
+    let Some(inst) = instance(c) else { return };
+    let freed = catch_unwind(AssertUnwindSafe(|| {
+        if let Err(message) = Func::FreeInstance.check(inst.state) {
+            inst.log.error(Status::Error, &message);
+            return false;
+        }
+        inst.log.trace(|| "fmi2FreeInstance".to_string());
+        true
+    }));
+    if matches!(freed, Ok(true) | Err(_)) {
+        // Dropping runs model code; a panic there is contained and the memory leaked.
+        let _ = catch_unwind(AssertUnwindSafe(|| drop(Box::from_raw(c as *mut Instance))));
+    }
+}
+
+/// The last error message logged by instance `c` (for tests and diagnostics).
+///
+/// # Safety
+/// `c` must be NULL or a live instance.
+pub unsafe fn last_error(c: fmi2Component) -> Option<String> {
+    instance(c).map(|i| i.last_error().to_string())
+}
+
+/// The call state of instance `c`.
+///
+/// # Safety
+/// `c` must be NULL or a live instance.
+pub unsafe fn instance_state(c: fmi2Component) -> Option<State> {
+    instance(c).map(|i| i.state)
+}
+
+// ---------------------------------------------------------------------------------------------
+// Common functions with an instance. Safety, for all: `c` must be NULL or a live instance
+// from `instantiate`; array pointers must be NULL or valid for their length.
+
+/// `fmi2SetDebugLogging`.
+///
+/// # Safety
+/// See the section comment.
+pub unsafe fn set_debug_logging(
+    c: fmi2Component,
+    logging_on: fmi2Boolean,
+    n_categories: usize,
+    categories: *const fmi2String,
+) -> Status {
+    guarded(c, Func::SetDebugLogging, |inst| {
+        let ptrs = slice(categories, n_categories, "categories")?;
+        let mut names = Vec::with_capacity(ptrs.len());
+        for (i, p) in ptrs.iter().enumerate() {
+            if p.is_null() {
+                return Err(format!("categories[{i}] is NULL"));
+            }
+            names.push(CStr::from_ptr(*p));
+        }
+        inst.log.set_debug_logging(logging_on != 0, &names)?;
+        Ok(Status::Ok)
+    })
+}
+
+/// `fmi2SetupExperiment`: start time and optional stop time (the tolerance is not used).
+///
+/// # Safety
+/// See the section comment.
+pub unsafe fn setup_experiment(
+    c: fmi2Component,
+    _tolerance_defined: fmi2Boolean,
+    _tolerance: fmi2Real,
+    start_time: fmi2Real,
+    stop_time_defined: fmi2Boolean,
+    stop_time: fmi2Real,
+) -> Status {
+    guarded(c, Func::SetupExperiment, |inst| {
+        if !start_time.is_finite() {
+            return Err(format!("startTime {start_time} is not a finite number"));
+        }
+        let stop = if stop_time_defined != 0 {
+            if !stop_time.is_finite() || stop_time < start_time {
+                return Err(format!("stopTime {stop_time} must be a finite number >= startTime {start_time}"));
+            }
+            Some(stop_time)
+        } else {
+            None
+        };
+        inst.clock = Clock::new(start_time, stop);
+        inst.log.trace(|| format!("fmi2SetupExperiment: startTime {start_time}, stopTime {stop:?}"));
+        Ok(Status::Ok)
+    })
+}
+
+/// `fmi2EnterInitializationMode`: calls `Model::enter_initialization`.
+///
+/// # Safety
+/// See the section comment.
+pub unsafe fn enter_initialization_mode(c: fmi2Component) -> Status {
+    guarded(c, Func::EnterInitializationMode, |inst| {
+        inst.backup.copy_from(&inst.values);
+        if let Err(e) = inst.model.enter_initialization(&mut inst.values, &mut inst.log) {
+            inst.values.copy_from(&inst.backup);
+            return Err(format!("model {}: {e}", inst.info.model_name));
+        }
+        inst.state = State::InitializationMode;
+        inst.log.trace(|| "fmi2EnterInitializationMode".to_string());
+        Ok(Status::Ok)
+    })
+}
+
+/// `fmi2ExitInitializationMode`: calls `Model::exit_initialization`, which computes every
+/// output; on failure the values are restored and the instance stays in initialization mode.
+///
+/// # Safety
+/// See the section comment.
+pub unsafe fn exit_initialization_mode(c: fmi2Component) -> Status {
+    guarded(c, Func::ExitInitializationMode, |inst| {
+        inst.backup.copy_from(&inst.values);
+        if let Err(e) = inst.model.exit_initialization(&mut inst.values, &mut inst.log) {
+            inst.values.copy_from(&inst.backup);
+            return Err(format!("model {}: {e}", inst.info.model_name));
+        }
+        inst.state = State::StepComplete;
+        inst.dirty = false;
+        inst.log.trace(|| "fmi2ExitInitializationMode".to_string());
+        Ok(Status::Ok)
+    })
+}
+
+/// `fmi2Terminate`.
+///
+/// # Safety
+/// See the section comment.
+pub unsafe fn terminate(c: fmi2Component) -> Status {
+    guarded(c, Func::Terminate, |inst| {
+        inst.state = State::Terminated;
+        inst.log.trace(|| format!("fmi2Terminate at time {}", inst.clock.time));
+        Ok(Status::Ok)
+    })
+}
+
+/// `fmi2Reset`: back to the state right after `fmi2Instantiate` (new model instance, start
+/// values, time 0, no stop time). The debug-logging settings are kept.
+///
+/// # Safety
+/// See the section comment.
+pub unsafe fn reset(c: fmi2Component) -> Status {
+    guarded(c, Func::Reset, |inst| {
+        match inst.model_type.instantiate(&inst.info, inst.resources.as_deref()) {
+            Ok(model) => inst.model = model,
+            Err(e) => {
+                inst.state = State::Error;
+                return Err(format!(
+                    "model {} could not be re-created: {e}; the instance is unusable until a successful fmi2Reset",
+                    inst.info.model_name
+                ));
+            }
+        }
+        inst.values = Values::from_info(&inst.info);
+        inst.backup = inst.values.clone();
+        inst.clock = Clock::new(0.0, None);
+        inst.state = State::Instantiated;
+        inst.dirty = false;
+        inst.strings.clear();
+        inst.log.trace(|| "fmi2Reset".to_string());
+        Ok(Status::Ok)
+    })
+}
+
+/// `fmi2GetReal`.
+///
+/// # Safety
+/// See the section comment.
+pub unsafe fn get_real(c: fmi2Component, vr: *const fmi2ValueReference, nvr: usize, value: *mut fmi2Real) -> Status {
+    guarded(c, Func::GetReal, |inst| {
+        let vr = slice(vr, nvr, "vr")?;
+        let out = slice_mut(value, nvr, "value")?;
+        inst.get_all(vr, out, VarType::Real, |v, r| v.real(r))
+    })
+}
+
+/// `fmi2GetInteger`.
+///
+/// # Safety
+/// See the section comment.
+pub unsafe fn get_integer(
+    c: fmi2Component,
+    vr: *const fmi2ValueReference,
+    nvr: usize,
+    value: *mut fmi2Integer,
+) -> Status {
+    guarded(c, Func::GetInteger, |inst| {
+        let vr = slice(vr, nvr, "vr")?;
+        let out = slice_mut(value, nvr, "value")?;
+        inst.get_all(vr, out, VarType::Integer, |v, r| v.integer(r))
+    })
+}
+
+/// `fmi2GetBoolean`.
+///
+/// # Safety
+/// See the section comment.
+pub unsafe fn get_boolean(
+    c: fmi2Component,
+    vr: *const fmi2ValueReference,
+    nvr: usize,
+    value: *mut fmi2Boolean,
+) -> Status {
+    guarded(c, Func::GetBoolean, |inst| {
+        let vr = slice(vr, nvr, "vr")?;
+        let out = slice_mut(value, nvr, "value")?;
+        inst.get_all(vr, out, VarType::Boolean, |v, r| if v.boolean(r) { fmi2True } else { fmi2False })
+    })
+}
+
+/// `fmi2GetString`. The returned pointers stay valid until the next `fmi2GetString` (or
+/// `fmi2Reset`/`fmi2FreeInstance`) on the instance.
+///
+/// # Safety
+/// See the section comment.
+pub unsafe fn get_string(
+    c: fmi2Component,
+    vr: *const fmi2ValueReference,
+    nvr: usize,
+    value: *mut fmi2String,
+) -> Status {
+    guarded(c, Func::GetString, |inst| {
+        let vr = slice(vr, nvr, "vr")?;
+        let out = slice_mut(value, nvr, "value")?;
+        for r in vr {
+            variable(&inst.info, *r, VarType::String)?;
+        }
+        inst.refresh_outputs();
+        inst.strings.clear();
+        for r in vr {
+            inst.strings.push(c_string(inst.values.string(*r)));
+        }
+        for (o, s) in out.iter_mut().zip(&inst.strings) {
+            *o = s.as_ptr();
+        }
+        Ok(Status::Ok)
+    })
+}
+
+/// `fmi2SetReal`: refuses NaN/Inf and values outside `[min, max]`; atomic.
+///
+/// # Safety
+/// See the section comment.
+pub unsafe fn set_real(c: fmi2Component, vr: *const fmi2ValueReference, nvr: usize, value: *const fmi2Real) -> Status {
+    guarded(c, Func::SetReal, |inst| {
+        let vr = slice(vr, nvr, "vr")?;
+        let values = slice(value, nvr, "value")?;
+        inst.set_all(vr, values, VarType::Real, check_real, |v, r, x| v.set_real(r, x))
+    })
+}
+
+/// `fmi2SetInteger`: refuses values outside `[min, max]`; atomic.
+///
+/// # Safety
+/// See the section comment.
+pub unsafe fn set_integer(
+    c: fmi2Component,
+    vr: *const fmi2ValueReference,
+    nvr: usize,
+    value: *const fmi2Integer,
+) -> Status {
+    guarded(c, Func::SetInteger, |inst| {
+        let vr = slice(vr, nvr, "vr")?;
+        let values = slice(value, nvr, "value")?;
+        inst.set_all(vr, values, VarType::Integer, check_integer, |v, r, x| v.set_integer(r, x))
+    })
+}
+
+/// `fmi2SetBoolean`: any non-zero value is true; atomic.
+///
+/// # Safety
+/// See the section comment.
+pub unsafe fn set_boolean(
+    c: fmi2Component,
+    vr: *const fmi2ValueReference,
+    nvr: usize,
+    value: *const fmi2Boolean,
+) -> Status {
+    guarded(c, Func::SetBoolean, |inst| {
+        let vr = slice(vr, nvr, "vr")?;
+        let values = slice(value, nvr, "value")?;
+        inst.set_all(vr, values, VarType::Boolean, |_, _| Ok(()), |v, r, x| v.set_boolean(r, x != 0))
+    })
+}
+
+/// `fmi2SetString`: refuses NULL and non-UTF-8 strings; copies the text; atomic.
+///
+/// # Safety
+/// See the section comment; every non-NULL string must be NUL-terminated.
+pub unsafe fn set_string(
+    c: fmi2Component,
+    vr: *const fmi2ValueReference,
+    nvr: usize,
+    value: *const fmi2String,
+) -> Status {
+    guarded(c, Func::SetString, |inst| {
+        let vr = slice(vr, nvr, "vr")?;
+        let values = slice(value, nvr, "value")?;
+        let check = |v: &ScalarVariable, p: fmi2String| {
+            if p.is_null() {
+                return Err(format!("variable '{}' (vr {}): the string is NULL", v.name, v.value_reference));
+            }
+            match CStr::from_ptr(p).to_str() {
+                Ok(_) => Ok(()),
+                Err(_) => Err(format!("variable '{}' (vr {}): the string is not UTF-8", v.name, v.value_reference)),
+            }
+        };
+        let write = |v: &mut Values, r: u32, p: fmi2String| {
+            // Checked above: non-NULL and UTF-8.
+            if let Ok(s) = CStr::from_ptr(p).to_str() {
+                v.set_string(r, s)
+            }
+        };
+        inst.set_all(vr, values, VarType::String, check, write)
+    })
+}
+
+// ---------------------------------------------------------------------------------------------
+// FMU state.
+
+/// `fmi2GetFMUstate`: a new snapshot, or the snapshot `*state` overwritten when it is not NULL.
+///
+/// # Safety
+/// See the section comment; `*state` must be NULL or an FMU state of this library.
+pub unsafe fn get_fmu_state(c: fmi2Component, state: *mut fmi2FMUstate) -> Status {
+    guarded(c, Func::GetFMUstate, |inst| {
+        inst.require_fmu_state()?;
+        let out = out_ptr(state, "FMUstate")?;
+        let snapshot = inst.snapshot();
+        if out.is_null() {
+            *out = Box::into_raw(Box::new(snapshot)) as fmi2FMUstate;
+        } else {
+            *Snapshot::from_ptr(*out)? = snapshot;
+        }
+        Ok(Status::Ok)
+    })
+}
+
+/// `fmi2SetFMUstate`: restores a snapshot of an instance of the same model.
+///
+/// # Safety
+/// See the section comment; `state` must be NULL or an FMU state of this library.
+pub unsafe fn set_fmu_state(c: fmi2Component, state: fmi2FMUstate) -> Status {
+    guarded(c, Func::SetFMUstate, |inst| {
+        inst.require_fmu_state()?;
+        let snapshot = Snapshot::from_ptr(state)?;
+        snapshot.check_model(&inst.info)?;
+        inst.model = snapshot.model.box_clone();
+        inst.values.copy_from(&snapshot.values);
+        inst.clock = snapshot.clock;
+        inst.state = snapshot.state;
+        inst.dirty = snapshot.dirty;
+        Ok(Status::Ok)
+    })
+}
+
+/// `fmi2FreeFMUstate`: frees `*state` and sets it to NULL (a NULL `*state` is ignored).
+///
+/// # Safety
+/// See the section comment; `*state` must be NULL or an FMU state of this library.
+pub unsafe fn free_fmu_state(c: fmi2Component, state: *mut fmi2FMUstate) -> Status {
+    guarded(c, Func::FreeFMUstate, |inst| {
+        inst.require_fmu_state()?;
+        let slot = out_ptr(state, "FMUstate")?;
+        if slot.is_null() {
+            return Ok(Status::Ok);
+        }
+        let snapshot: *mut Snapshot = Snapshot::from_ptr(*slot)?;
+        drop(Box::from_raw(snapshot));
+        *slot = std::ptr::null_mut();
+        Ok(Status::Ok)
+    })
+}
+
+/// `fmi2SerializedFMUstateSize`.
+///
+/// # Safety
+/// See the section comment; `state` must be NULL or an FMU state of this library.
+pub unsafe fn serialized_fmu_state_size(c: fmi2Component, state: fmi2FMUstate, size: *mut usize) -> Status {
+    guarded(c, Func::SerializedFMUstateSize, |inst| {
+        inst.require_serialization()?;
+        let out = out_ptr(size, "size")?;
+        let snapshot = Snapshot::from_ptr(state)?;
+        snapshot.check_model(&inst.info)?;
+        *out = snapshot.to_bytes()?.len();
+        Ok(Status::Ok)
+    })
+}
+
+/// `fmi2SerializeFMUstate`: writes the bytes into `bytes[..size]`; `size` must be at least
+/// the size reported by `fmi2SerializedFMUstateSize`.
+///
+/// # Safety
+/// See the section comment; `bytes` must be writable for `size` bytes.
+pub unsafe fn serialize_fmu_state(c: fmi2Component, state: fmi2FMUstate, bytes: *mut fmi2Byte, size: usize) -> Status {
+    guarded(c, Func::SerializeFMUstate, |inst| {
+        inst.require_serialization()?;
+        let snapshot = Snapshot::from_ptr(state)?;
+        snapshot.check_model(&inst.info)?;
+        let data = snapshot.to_bytes()?;
+        if size < data.len() {
+            return Err(format!("the buffer has {size} bytes; the FMU state needs {}", data.len()));
+        }
+        let out = slice_mut(bytes as *mut u8, data.len(), "serializedState")?;
+        out.copy_from_slice(&data);
+        Ok(Status::Ok)
+    })
+}
+
+/// `fmi2DeSerializeFMUstate`: a snapshot from bytes (into `*state` when it is not NULL).
+/// Truncated or corrupted bytes, another format version and another model's state are
+/// refused.
+///
+/// # Safety
+/// See the section comment; `bytes` must be readable for `size` bytes.
+pub unsafe fn deserialize_fmu_state(
+    c: fmi2Component,
+    bytes: *const fmi2Byte,
+    size: usize,
+    state: *mut fmi2FMUstate,
+) -> Status {
+    guarded(c, Func::DeSerializeFMUstate, |inst| {
+        inst.require_serialization()?;
+        let out = out_ptr(state, "FMUstate")?;
+        let data = slice(bytes as *const u8, size, "serializedState")?;
+        let snapshot = Snapshot::from_bytes(data, &inst.info, inst.model.box_clone())?;
+        if out.is_null() {
+            *out = Box::into_raw(Box::new(snapshot)) as fmi2FMUstate;
+        } else {
+            *Snapshot::from_ptr(*out)? = snapshot;
+        }
+        Ok(Status::Ok)
+    })
+}
+
+/// `fmi2GetDirectionalDerivative`: not provided.
+///
+/// # Safety
+/// See the section comment.
+pub unsafe fn get_directional_derivative(
+    c: fmi2Component,
+    _v_unknown: *const fmi2ValueReference,
+    _n_unknown: usize,
+    _v_known: *const fmi2ValueReference,
+    _n_known: usize,
+    _dv_known: *const fmi2Real,
+    _dv_unknown: *mut fmi2Real,
+) -> Status {
+    guarded(c, Func::GetDirectionalDerivative, |_| {
+        Err("directional derivatives are not provided by this runtime (providesDirectionalDerivative=\"false\")"
+            .to_string())
+    })
+}
+
+// ---------------------------------------------------------------------------------------------
+// Co-simulation functions.
+
+/// `fmi2SetRealInputDerivatives`: inputs are not interpolated.
+///
+/// # Safety
+/// See the section comment.
+pub unsafe fn set_real_input_derivatives(
+    c: fmi2Component,
+    _vr: *const fmi2ValueReference,
+    _nvr: usize,
+    _order: *const fmi2Integer,
+    _value: *const fmi2Real,
+) -> Status {
+    guarded(c, Func::SetRealInputDerivatives, |_| {
+        Err("input derivatives are not supported by this runtime (canInterpolateInputs=\"false\")".to_string())
+    })
+}
+
+/// `fmi2GetRealOutputDerivatives`: output derivatives are not provided.
+///
+/// # Safety
+/// See the section comment.
+pub unsafe fn get_real_output_derivatives(
+    c: fmi2Component,
+    _vr: *const fmi2ValueReference,
+    _nvr: usize,
+    _order: *const fmi2Integer,
+    _value: *mut fmi2Real,
+) -> Status {
+    guarded(c, Func::GetRealOutputDerivatives, |_| {
+        Err("output derivatives are not provided by this runtime (maxOutputDerivativeOrder=\"0\")".to_string())
+    })
+}
+
+/// `fmi2DoStep`: advances from the end of the last step by `h`. Does not allocate unless it
+/// fails or call tracing is on.
+///
+/// # Safety
+/// See the section comment.
+pub unsafe fn do_step(
+    c: fmi2Component,
+    current_communication_point: fmi2Real,
+    communication_step_size: fmi2Real,
+    _no_set_fmu_state_prior_to_current_point: fmi2Boolean,
+) -> Status {
+    guarded(c, Func::DoStep, |inst| {
+        let h = communication_step_size;
+        let planned = inst.clock.plan(current_communication_point, h)?;
+        inst.log.trace(|| format!("fmi2DoStep: from {} by {h}", planned.start));
+        inst.backup.copy_from(&inst.values);
+        if let Err(e) = inst.model.do_step(&mut inst.values, planned.start, h, &mut inst.log) {
+            inst.values.copy_from(&inst.backup);
+            return Err(format!(
+                "model {} failed in the step from {} by {h}: {e}; the instance stays at time {}",
+                inst.info.model_name, planned.start, planned.start
+            ));
+        }
+        inst.clock.commit(planned, h);
+        inst.dirty = false;
+        Ok(Status::Ok)
+    })
+}
+
+/// `fmi2CancelStep`: never allowed, since `fmi2DoStep` is synchronous.
+///
+/// # Safety
+/// See the section comment.
+pub unsafe fn cancel_step(c: fmi2Component) -> Status {
+    guarded(c, Func::CancelStep, |_| Err("fmi2DoStep is synchronous: there is no step to cancel".to_string()))
+}
+
+/// The error for a status query whose kind the called function does not provide.
+fn no_status(kind: fmi2StatusKind) -> String {
+    match kind {
+        fmi2DoStepStatus | fmi2PendingStatus => format!(
+            "{}: fmi2DoStep is synchronous and never returns fmi2Pending, so there is no step status to query",
+            if kind == fmi2DoStepStatus { "fmi2DoStepStatus" } else { "fmi2PendingStatus" }
+        ),
+        fmi2LastSuccessfulTime => "fmi2LastSuccessfulTime is a Real status; use fmi2GetRealStatus".to_string(),
+        fmi2Terminated => "fmi2Terminated is a Boolean status; use fmi2GetBooleanStatus".to_string(),
+        other => format!("invalid fmi2StatusKind {other}"),
+    }
+}
+
+/// `fmi2GetStatus`: no kind applies (`fmi2DoStepStatus` is only defined after `fmi2Pending`).
+///
+/// # Safety
+/// See the section comment.
+pub unsafe fn get_status(c: fmi2Component, kind: fmi2StatusKind, value: *mut fmi2Status) -> Status {
+    guarded(c, Func::GetStatus, |_| {
+        out_ptr(value, "value")?;
+        Err(no_status(kind))
+    })
+}
+
+/// `fmi2GetRealStatus`: `fmi2LastSuccessfulTime` is the end of the last successful step.
+///
+/// # Safety
+/// See the section comment.
+pub unsafe fn get_real_status(c: fmi2Component, kind: fmi2StatusKind, value: *mut fmi2Real) -> Status {
+    guarded(c, Func::GetRealStatus, |inst| {
+        let out = out_ptr(value, "value")?;
+        if kind != fmi2LastSuccessfulTime {
+            return Err(no_status(kind));
+        }
+        *out = inst.clock.time;
+        Ok(Status::Ok)
+    })
+}
+
+/// `fmi2GetIntegerStatus`: FMI 2.0 defines no Integer status.
+///
+/// # Safety
+/// See the section comment.
+pub unsafe fn get_integer_status(c: fmi2Component, kind: fmi2StatusKind, value: *mut fmi2Integer) -> Status {
+    guarded(c, Func::GetIntegerStatus, |_| {
+        out_ptr(value, "value")?;
+        Err(no_status(kind))
+    })
+}
+
+/// `fmi2GetBooleanStatus`: `fmi2Terminated` is always false (the slave never asks to end
+/// the simulation).
+///
+/// # Safety
+/// See the section comment.
+pub unsafe fn get_boolean_status(c: fmi2Component, kind: fmi2StatusKind, value: *mut fmi2Boolean) -> Status {
+    guarded(c, Func::GetBooleanStatus, |_| {
+        let out = out_ptr(value, "value")?;
+        if kind != fmi2Terminated {
+            return Err(no_status(kind));
+        }
+        *out = fmi2False;
+        Ok(Status::Ok)
+    })
+}
+
+/// `fmi2GetStringStatus`: `fmi2PendingStatus` is only defined while a step is pending, which
+/// never happens.
+///
+/// # Safety
+/// See the section comment.
+pub unsafe fn get_string_status(c: fmi2Component, kind: fmi2StatusKind, value: *mut fmi2String) -> Status {
+    guarded(c, Func::GetStringStatus, |_| {
+        out_ptr(value, "value")?;
+        Err(no_status(kind))
+    })
+}
