@@ -11,6 +11,7 @@
 
 pub mod brake;
 pub mod clutch;
+pub mod control;
 pub mod coupling;
 pub mod differential;
 pub mod engine;

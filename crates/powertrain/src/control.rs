@@ -1,0 +1,397 @@
+//! Control block (paper §4): the driver of the start–shift–stop run as a state machine.
+//!
+//! The paper gives the algorithm in words (no equations): stand still with the clutch open in
+//! the lowest gear; after a set time engage the clutch and move off; shift up each time the
+//! engine reaches a set speed (clutch open, throttle minimum, next gear, clutch close, throttle
+//! up) until no gear is left; in top gear at the speed limit open the clutch, throttle to
+//! minimum, brake until the vehicle stops, and hold. The set points (vehicle6x6.md) are all
+//! parameters ([`ControlParams`], [`PARAMS`]).
+//!
+//! Phases and commands (t_s the start of the phase; ramp(x) = clamp(x, 0, 1), and a ramp of
+//! zero duration is a step):
+//!
+//! ```text
+//!   phase        throttle          clutch engagement               gear   brake                     ends
+//!   Stand        0                 0                               1      0                         t ≥ t_start
+//!   Launch       u_launch          ramp((t − t_s)/T_launch)        1      0                         t ≥ t_s + T_launch
+//!   Drive        u_drive           1                               g      0                         ω_e ≥ ω_up (g < n) → ShiftOpen
+//!                                                                                                   top gear and (ω_e ≥ ω_brake or v ≥ v_brake) → Brake
+//!   ShiftOpen    0                 1 − ramp((t − t_s)/T_open)      g      0                         t ≥ t_s + T_open
+//!   ShiftChange  0                 0                               0      0                         t ≥ t_s + T_change, then g ← g + 1
+//!   ShiftClose   0                 ramp((t − t_s)/T_close)         g      0                         t ≥ t_s + T_close → Drive
+//!   Brake        0                 1 − ramp((t − t_s)/T_bopen)     n      b·ramp((t − t_s)/T_ramp)  |v| ≤ v_stand → Hold
+//!   Hold         0                 0                               n      b·ramp((t − t_b)/T_ramp)  never (brakes held on)
+//! ```
+//!
+//! Timing: a phase triggered by a condition (upshift, brake) starts at the time of the update
+//! that saw the condition; the phases that follow start at the scheduled end of the previous
+//! one (t_s + duration), so the ramps follow the ideal timeline and the commands are its samples
+//! at the update times (each event is seen within one update step). Several phases may pass in
+//! one update if the update step is longer than a phase. Upshifts are only decided in Drive (not
+//! while launching), the brake condition only in Drive in the top gear. Gear 0 is neutral,
+//! the gearbox is in neutral during the gear-change time.
+//!
+//! Units: SI inside (rad/s, m/s, s); commands are dimensionless fractions (throttle, clutch
+//! engagement, brake force fraction of its maximum). `update` is deterministic and allocation
+//! free; the controller is `Clone` (an FMU state copy).
+
+use crate::params::{ParamSpec, SignalSpec};
+use serde::{Deserialize, Serialize};
+
+const RPM: f64 = std::f64::consts::PI / 30.0;
+const KMH: f64 = 1.0 / 3.6;
+
+/// The set points of the control block (SI units).
+#[derive(Clone, Copy, Debug, PartialEq, Serialize, Deserialize)]
+pub struct ControlParams {
+    /// Time standing still before the clutch starts to close (s).
+    pub start_delay: f64,
+    /// Clutch closing time when moving off (s).
+    pub launch_time: f64,
+    /// Throttle while moving off (0..1).
+    pub launch_throttle: f64,
+    /// Throttle while driving (0..1, "full throttle").
+    pub drive_throttle: f64,
+    /// Engine speed at which to shift up (rad/s).
+    pub upshift_speed: f64,
+    /// Clutch opening time at a shift (s).
+    pub shift_open_time: f64,
+    /// Gear change time with the clutch open, in neutral (s).
+    pub shift_change_time: f64,
+    /// Clutch closing time after a shift (s).
+    pub shift_close_time: f64,
+    /// Engine speed in top gear at which to stop (rad/s).
+    pub brake_engine_speed: f64,
+    /// Vehicle speed in top gear at which to stop (m/s).
+    pub brake_vehicle_speed: f64,
+    /// Clutch opening time when the braking starts (s).
+    pub brake_clutch_open_time: f64,
+    /// Time to ramp the brake up to its level (s).
+    pub brake_ramp_time: f64,
+    /// Brake level (fraction of the maximum clamp force, 0..1).
+    pub brake_level: f64,
+    /// Number of forward gears (the top gear).
+    pub n_gears: i32,
+    /// Vehicle speed below which the vehicle counts as stopped (m/s).
+    pub standstill_speed: f64,
+}
+
+impl Default for ControlParams {
+    fn default() -> Self {
+        ControlParams {
+            start_delay: 1.0,
+            launch_time: 1.5,
+            launch_throttle: 0.6,
+            drive_throttle: 1.0,
+            upshift_speed: 1800.0 * RPM,
+            shift_open_time: 0.3,
+            shift_change_time: 0.2,
+            shift_close_time: 0.5,
+            brake_engine_speed: 1900.0 * RPM,
+            brake_vehicle_speed: 85.0 * KMH,
+            brake_clutch_open_time: 0.3,
+            brake_ramp_time: 0.5,
+            brake_level: 0.6,
+            n_gears: 7,
+            standstill_speed: 0.05,
+        }
+    }
+}
+
+pub const PARAMS: &[ParamSpec] = &[
+    ParamSpec { name: "start_delay", unit: "s", display_unit: None, default: 1.0, min: 0.0, max: 1e6, description: "Time standing still (clutch open, lowest gear) before moving off" },
+    ParamSpec { name: "launch_time", unit: "s", display_unit: None, default: 1.5, min: 0.0, max: 1e3, description: "Clutch closing time when moving off" },
+    ParamSpec { name: "launch_throttle", unit: "1", display_unit: Some("%"), default: 0.6, min: 0.0, max: 1.0, description: "Throttle while the clutch closes at moving off" },
+    ParamSpec { name: "drive_throttle", unit: "1", display_unit: Some("%"), default: 1.0, min: 0.0, max: 1.0, description: "Throttle while driving between shifts" },
+    ParamSpec { name: "upshift_speed", unit: "rad/s", display_unit: Some("rpm"), default: 1800.0 * RPM, min: 0.0, max: 1e4, description: "Engine speed at which the next gear is selected" },
+    ParamSpec { name: "shift_open_time", unit: "s", display_unit: None, default: 0.3, min: 0.0, max: 100.0, description: "Clutch opening time at a shift (throttle at 0)" },
+    ParamSpec { name: "shift_change_time", unit: "s", display_unit: None, default: 0.2, min: 0.0, max: 100.0, description: "Gear change time (neutral, clutch open)" },
+    ParamSpec { name: "shift_close_time", unit: "s", display_unit: None, default: 0.5, min: 0.0, max: 100.0, description: "Clutch closing time after a shift (then the drive throttle)" },
+    ParamSpec { name: "brake_engine_speed", unit: "rad/s", display_unit: Some("rpm"), default: 1900.0 * RPM, min: 0.0, max: 1e4, description: "Engine speed in top gear at which the run ends by braking" },
+    ParamSpec { name: "brake_vehicle_speed", unit: "m/s", display_unit: Some("km/h"), default: 85.0 * KMH, min: 0.0, max: 1e3, description: "Vehicle speed in top gear at which the run ends by braking" },
+    ParamSpec { name: "brake_clutch_open_time", unit: "s", display_unit: None, default: 0.3, min: 0.0, max: 100.0, description: "Clutch opening time when the braking starts" },
+    ParamSpec { name: "brake_ramp_time", unit: "s", display_unit: None, default: 0.5, min: 0.0, max: 100.0, description: "Time over which the brake rises to its level" },
+    ParamSpec { name: "brake_level", unit: "1", display_unit: Some("%"), default: 0.6, min: 0.0, max: 1.0, description: "Brake demand (fraction of the maximum clamp force) when stopping and holding" },
+    ParamSpec { name: "n_gears", unit: "1", display_unit: None, default: 7.0, min: 1.0, max: 32.0, description: "Number of forward gears used (an integer): shifts go 1, 2, ..., n_gears" },
+    ParamSpec { name: "standstill_speed", unit: "m/s", display_unit: Some("km/h"), default: 0.05, min: 0.0, max: 10.0, description: "Vehicle speed below which the vehicle counts as stopped (then the brakes hold)" },
+];
+
+pub const INPUTS: &[SignalSpec] = &[
+    SignalSpec { name: "w_engine", unit: "rad/s", display_unit: Some("rpm"), description: "Engine speed" },
+    SignalSpec { name: "v_vehicle", unit: "m/s", display_unit: Some("km/h"), description: "Vehicle speed" },
+];
+
+pub const OUTPUTS: &[SignalSpec] = &[
+    SignalSpec { name: "throttle", unit: "1", display_unit: Some("%"), description: "Throttle command 0..1" },
+    SignalSpec { name: "clutch", unit: "1", display_unit: Some("%"), description: "Clutch engagement command 0 (open)..1 (closed)" },
+    SignalSpec { name: "gear", unit: "1", display_unit: None, description: "Gear command (integer): 0 neutral, 1..n_gears" },
+    SignalSpec { name: "brake", unit: "1", display_unit: Some("%"), description: "Brake command 0..1 (fraction of the maximum clamp force)" },
+    SignalSpec { name: "phase", unit: "1", display_unit: None, description: "Control phase: 0 stand, 1 launch, 2 drive, 3 shift-open, 4 shift-change, 5 shift-close, 6 brake, 7 hold" },
+];
+
+impl ControlParams {
+    /// Parameters from named values (an FMU's variable store), range-checked by [`PARAMS`].
+    pub fn from_params(get: impl Fn(&str) -> f64) -> Result<ControlParams, String> {
+        let v = |name: &str| crate::params::spec(PARAMS, name).check(get(name));
+        let n = v("n_gears")?;
+        if n.fract() != 0.0 {
+            return Err(format!("parameter 'n_gears' = {n} must be a whole number"));
+        }
+        Ok(ControlParams {
+            start_delay: v("start_delay")?,
+            launch_time: v("launch_time")?,
+            launch_throttle: v("launch_throttle")?,
+            drive_throttle: v("drive_throttle")?,
+            upshift_speed: v("upshift_speed")?,
+            shift_open_time: v("shift_open_time")?,
+            shift_change_time: v("shift_change_time")?,
+            shift_close_time: v("shift_close_time")?,
+            brake_engine_speed: v("brake_engine_speed")?,
+            brake_vehicle_speed: v("brake_vehicle_speed")?,
+            brake_clutch_open_time: v("brake_clutch_open_time")?,
+            brake_ramp_time: v("brake_ramp_time")?,
+            brake_level: v("brake_level")?,
+            n_gears: n as i32,
+            standstill_speed: v("standstill_speed")?,
+        })
+    }
+
+    /// Checks every value against its spec.
+    pub fn validate(&self) -> Result<(), String> {
+        let p = *self;
+        let get = |name: &str| match name {
+            "start_delay" => p.start_delay,
+            "launch_time" => p.launch_time,
+            "launch_throttle" => p.launch_throttle,
+            "drive_throttle" => p.drive_throttle,
+            "upshift_speed" => p.upshift_speed,
+            "shift_open_time" => p.shift_open_time,
+            "shift_change_time" => p.shift_change_time,
+            "shift_close_time" => p.shift_close_time,
+            "brake_engine_speed" => p.brake_engine_speed,
+            "brake_vehicle_speed" => p.brake_vehicle_speed,
+            "brake_clutch_open_time" => p.brake_clutch_open_time,
+            "brake_ramp_time" => p.brake_ramp_time,
+            "brake_level" => p.brake_level,
+            "n_gears" => p.n_gears as f64,
+            "standstill_speed" => p.standstill_speed,
+            _ => f64::NAN,
+        };
+        ControlParams::from_params(get).map(|_| ())
+    }
+}
+
+/// The phase of the run.
+#[derive(Clone, Copy, Debug, PartialEq, Eq, Serialize, Deserialize)]
+pub enum Phase {
+    Stand,
+    Launch,
+    Drive,
+    ShiftOpen,
+    ShiftChange,
+    ShiftClose,
+    Brake,
+    Hold,
+}
+
+impl Phase {
+    /// The number the `phase` output carries.
+    pub fn code(self) -> i32 {
+        match self {
+            Phase::Stand => 0,
+            Phase::Launch => 1,
+            Phase::Drive => 2,
+            Phase::ShiftOpen => 3,
+            Phase::ShiftChange => 4,
+            Phase::ShiftClose => 5,
+            Phase::Brake => 6,
+            Phase::Hold => 7,
+        }
+    }
+}
+
+/// The commands of one update.
+#[derive(Clone, Copy, Debug, PartialEq, Serialize, Deserialize)]
+pub struct Commands {
+    /// Throttle 0..1.
+    pub throttle: f64,
+    /// Clutch engagement 0 (open) .. 1 (closed).
+    pub clutch: f64,
+    /// Gear: 0 neutral, 1..n_gears.
+    pub gear: i32,
+    /// Brake 0..1 (fraction of the maximum clamp force).
+    pub brake: f64,
+    pub phase: Phase,
+}
+
+/// The control state machine.
+#[derive(Clone, Debug, PartialEq, Serialize, Deserialize)]
+pub struct Controller {
+    params: ControlParams,
+    phase: Phase,
+    /// Start time of the current phase (s).
+    phase_start: f64,
+    /// Start time of the braking (s), for the brake ramp that continues into Hold.
+    brake_start: f64,
+    /// The engaged (or last engaged) forward gear.
+    gear: i32,
+    /// Number of upshifts made.
+    shifts: u32,
+}
+
+/// Slack on time comparisons (s), so that a scheduled event at t = k·h is not missed by rounding.
+const TIME_EPS: f64 = 1e-9;
+
+#[inline]
+fn ramp(elapsed: f64, duration: f64) -> f64 {
+    if duration <= 0.0 {
+        1.0
+    } else {
+        (elapsed / duration).clamp(0.0, 1.0)
+    }
+}
+
+impl Controller {
+    pub fn new(params: ControlParams) -> Result<Controller, String> {
+        params.validate()?;
+        Ok(Controller { params, phase: Phase::Stand, phase_start: 0.0, brake_start: 0.0, gear: 1, shifts: 0 })
+    }
+
+    /// Back to standing still at t = 0.
+    pub fn reset(&mut self) {
+        *self = Controller { params: self.params, phase: Phase::Stand, phase_start: 0.0, brake_start: 0.0, gear: 1, shifts: 0 };
+    }
+
+    pub fn params(&self) -> &ControlParams {
+        &self.params
+    }
+    pub fn phase(&self) -> Phase {
+        self.phase
+    }
+    /// Start time of the current phase (s).
+    pub fn phase_start(&self) -> f64 {
+        self.phase_start
+    }
+    /// Number of upshifts made so far.
+    pub fn shifts(&self) -> u32 {
+        self.shifts
+    }
+
+    fn enter(&mut self, phase: Phase, start: f64) {
+        self.phase = phase;
+        self.phase_start = start;
+    }
+
+    /// Advances the state machine to time `t` (s) with the measured engine speed (rad/s) and
+    /// vehicle speed (m/s), and gives the commands for the time from `t` on.
+    pub fn update(&mut self, t: f64, engine_speed: f64, vehicle_speed: f64) -> Commands {
+        let p = self.params;
+        let due = |start: f64, dur: f64| t + TIME_EPS >= start + dur;
+        // Each pass makes at most one transition; with zero-length phases one update may run
+        // through all shifts, so the bound covers 4 passes per gear.
+        for _ in 0..(4 * p.n_gears.max(1) as usize + 8) {
+            let s = self.phase_start;
+            match self.phase {
+                Phase::Stand => {
+                    if due(0.0, p.start_delay) {
+                        self.enter(Phase::Launch, p.start_delay);
+                        continue;
+                    }
+                }
+                Phase::Launch => {
+                    if due(s, p.launch_time) {
+                        self.enter(Phase::Drive, s + p.launch_time);
+                        continue;
+                    }
+                }
+                Phase::Drive => {
+                    if self.gear < p.n_gears {
+                        if engine_speed >= p.upshift_speed {
+                            self.enter(Phase::ShiftOpen, t);
+                            continue;
+                        }
+                    } else if engine_speed >= p.brake_engine_speed || vehicle_speed >= p.brake_vehicle_speed {
+                        self.enter(Phase::Brake, t);
+                        self.brake_start = t;
+                        continue;
+                    }
+                }
+                Phase::ShiftOpen => {
+                    if due(s, p.shift_open_time) {
+                        self.enter(Phase::ShiftChange, s + p.shift_open_time);
+                        continue;
+                    }
+                }
+                Phase::ShiftChange => {
+                    if due(s, p.shift_change_time) {
+                        self.gear = (self.gear + 1).min(p.n_gears);
+                        self.shifts += 1;
+                        self.enter(Phase::ShiftClose, s + p.shift_change_time);
+                        continue;
+                    }
+                }
+                Phase::ShiftClose => {
+                    if due(s, p.shift_close_time) {
+                        self.enter(Phase::Drive, s + p.shift_close_time);
+                        continue;
+                    }
+                }
+                Phase::Brake => {
+                    if vehicle_speed.abs() <= p.standstill_speed {
+                        self.enter(Phase::Hold, t);
+                        continue;
+                    }
+                }
+                Phase::Hold => {}
+            }
+            break;
+        }
+        self.commands(t)
+    }
+
+    /// The commands of the current phase at time `t` (no state change).
+    pub fn commands(&self, t: f64) -> Commands {
+        let p = &self.params;
+        let e = t - self.phase_start;
+        let (throttle, clutch, gear, brake) = match self.phase {
+            Phase::Stand => (0.0, 0.0, 1, 0.0),
+            Phase::Launch => (p.launch_throttle, ramp(e, p.launch_time), 1, 0.0),
+            Phase::Drive => (p.drive_throttle, 1.0, self.gear, 0.0),
+            Phase::ShiftOpen => (0.0, 1.0 - ramp(e, p.shift_open_time), self.gear, 0.0),
+            Phase::ShiftChange => (0.0, 0.0, 0, 0.0),
+            Phase::ShiftClose => (0.0, ramp(e, p.shift_close_time), self.gear, 0.0),
+            Phase::Brake => (
+                0.0,
+                1.0 - ramp(e, p.brake_clutch_open_time),
+                self.gear,
+                p.brake_level * ramp(e, p.brake_ramp_time),
+            ),
+            Phase::Hold => (0.0, 0.0, self.gear, p.brake_level * ramp(t - self.brake_start, p.brake_ramp_time)),
+        };
+        Commands { throttle, clutch, gear, brake, phase: self.phase }
+    }
+}
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+
+    #[test]
+    fn defaults_agree_with_the_specs() {
+        let d = ControlParams::default();
+        let from = ControlParams::from_params(|n| crate::params::spec(PARAMS, n).default).unwrap();
+        assert_eq!(d, from);
+        d.validate().unwrap();
+    }
+
+    #[test]
+    fn bad_parameters_are_refused_by_name() {
+        let p = ControlParams { brake_level: 1.5, ..ControlParams::default() };
+        assert!(Controller::new(p).unwrap_err().contains("'brake_level'"));
+        let p = ControlParams { n_gears: 0, ..ControlParams::default() };
+        assert!(Controller::new(p).unwrap_err().contains("'n_gears'"));
+        let e = ControlParams::from_params(|n| if n == "n_gears" { 2.5 } else { crate::params::spec(PARAMS, n).default })
+            .unwrap_err();
+        assert!(e.contains("whole number"), "{e}");
+    }
+}
