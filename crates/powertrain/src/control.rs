@@ -156,34 +156,49 @@ impl ControlParams {
         })
     }
 
+    /// Parameters from values in [`PARAMS`] order, range-checked.
+    pub fn from_values(values: &[f64]) -> Result<ControlParams, String> {
+        if values.len() != PARAMS.len() {
+            return Err(format!("control block: {} parameter values given, {} expected", values.len(), PARAMS.len()));
+        }
+        ControlParams::from_params(|name| {
+            PARAMS.iter().position(|p| p.name == name).map(|i| values[i]).unwrap_or(f64::NAN)
+        })
+    }
+
+    /// The values in [`PARAMS`] order.
+    pub fn to_values(&self) -> [f64; 15] {
+        let p = self;
+        [
+            p.start_delay,
+            p.launch_time,
+            p.launch_throttle,
+            p.drive_throttle,
+            p.upshift_speed,
+            p.shift_open_time,
+            p.shift_change_time,
+            p.shift_close_time,
+            p.brake_engine_speed,
+            p.brake_vehicle_speed,
+            p.brake_clutch_open_time,
+            p.brake_ramp_time,
+            p.brake_level,
+            p.n_gears as f64,
+            p.standstill_speed,
+        ]
+    }
+
     /// Checks every value against its spec.
     pub fn validate(&self) -> Result<(), String> {
-        let p = *self;
-        let get = |name: &str| match name {
-            "start_delay" => p.start_delay,
-            "launch_time" => p.launch_time,
-            "launch_throttle" => p.launch_throttle,
-            "drive_throttle" => p.drive_throttle,
-            "upshift_speed" => p.upshift_speed,
-            "shift_open_time" => p.shift_open_time,
-            "shift_change_time" => p.shift_change_time,
-            "shift_close_time" => p.shift_close_time,
-            "brake_engine_speed" => p.brake_engine_speed,
-            "brake_vehicle_speed" => p.brake_vehicle_speed,
-            "brake_clutch_open_time" => p.brake_clutch_open_time,
-            "brake_ramp_time" => p.brake_ramp_time,
-            "brake_level" => p.brake_level,
-            "n_gears" => p.n_gears as f64,
-            "standstill_speed" => p.standstill_speed,
-            _ => f64::NAN,
-        };
-        ControlParams::from_params(get).map(|_| ())
+        ControlParams::from_values(&self.to_values()).map(|_| ())
     }
 }
 
 /// The phase of the run.
 #[derive(Clone, Copy, Debug, PartialEq, Eq, Serialize, Deserialize)]
+#[repr(i32)]
 pub enum Phase {
+    /// `Phase as i32` equals [`Phase::code`].
     Stand,
     Launch,
     Drive,
@@ -252,9 +267,17 @@ fn ramp(elapsed: f64, duration: f64) -> f64 {
 }
 
 impl Controller {
-    pub fn new(params: ControlParams) -> Result<Controller, String> {
+    /// A controller standing still at t = 0. The parameters are taken as they are (build them
+    /// with [`ControlParams::from_values`] / [`ControlParams::from_params`], which check them,
+    /// or use [`Controller::checked`]).
+    pub fn new(params: ControlParams) -> Controller {
+        Controller { params, phase: Phase::Stand, phase_start: 0.0, brake_start: 0.0, gear: 1, shifts: 0 }
+    }
+
+    /// [`Controller::new`] after checking every parameter against its spec.
+    pub fn checked(params: ControlParams) -> Result<Controller, String> {
         params.validate()?;
-        Ok(Controller { params, phase: Phase::Stand, phase_start: 0.0, brake_start: 0.0, gear: 1, shifts: 0 })
+        Ok(Controller::new(params))
     }
 
     /// Back to standing still at t = 0.
@@ -387,9 +410,12 @@ mod tests {
     #[test]
     fn bad_parameters_are_refused_by_name() {
         let p = ControlParams { brake_level: 1.5, ..ControlParams::default() };
-        assert!(Controller::new(p).unwrap_err().contains("'brake_level'"));
+        assert!(Controller::checked(p).unwrap_err().contains("'brake_level'"));
         let p = ControlParams { n_gears: 0, ..ControlParams::default() };
-        assert!(Controller::new(p).unwrap_err().contains("'n_gears'"));
+        assert!(Controller::checked(p).unwrap_err().contains("'n_gears'"));
+        let d = ControlParams::default();
+        assert_eq!(ControlParams::from_values(&d.to_values()).unwrap(), d);
+        assert!(ControlParams::from_values(&[1.0]).is_err());
         let e = ControlParams::from_params(|n| if n == "n_gears" { 2.5 } else { crate::params::spec(PARAMS, n).default })
             .unwrap_err();
         assert!(e.contains("whole number"), "{e}");

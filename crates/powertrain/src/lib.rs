@@ -14,6 +14,7 @@ pub mod clutch;
 pub mod control;
 pub mod coupling;
 pub mod differential;
+pub mod dynamometer;
 pub mod engine;
 pub mod gearbox;
 pub mod inertia;

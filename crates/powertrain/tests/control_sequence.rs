@@ -56,7 +56,7 @@ struct Sample {
 fn run(params: ControlParams, t_end: f64) -> (Vec<Sample>, usize) {
     let n = (t_end / DT).round() as usize;
     let mut out = Vec::with_capacity(n + 1);
-    let mut ctl = Controller::new(params).unwrap();
+    let mut ctl = Controller::checked(params).unwrap();
     let (mut w, mut v) = (650.0 * RPM, 0.0);
     let mut last_gear = 1;
     let before = allocs();
@@ -224,7 +224,7 @@ fn the_run_is_deterministic() {
         assert_eq!(x.c, y.c);
     }
     // A clone mid-run continues identically (an FMU state copy).
-    let mut c1 = Controller::new(ControlParams::default()).unwrap();
+    let mut c1 = Controller::new(ControlParams::default());
     for x in &a[..12_345] {
         c1.update(x.t, x.w, x.v);
     }
@@ -237,7 +237,7 @@ fn the_run_is_deterministic() {
 #[test]
 fn long_update_steps_still_pass_every_phase_in_order() {
     // With 0.25 s updates several phases may pass in one update; the gear still steps by one.
-    let mut ctl = Controller::new(ControlParams::default()).unwrap();
+    let mut ctl = Controller::new(ControlParams::default());
     let mut gears = vec![];
     let mut t = 0.0;
     while t < 40.0 {

@@ -1,0 +1,395 @@
+//! Dynamometer block (paper §2.3, the last of the engine blocks): a virtual test bed that holds
+//! an engine at a speed set-point, or loads it with a given torque, and measures its torque and
+//! power.
+//!
+//! Speed mode — a PI speed controller sets the absorbed (load) torque at the engine flange:
+//!
+//! ```text
+//!   e = ω − ω_set,     T_load = K_p·e + I,     dI/dt = K_i·e
+//!   K_p = 2·ζ·ω_c·J,   K_i = ω_c²·J
+//! ```
+//!
+//! J the engine's total inertia, ω_c (rad/s) the closed-loop bandwidth and ζ its damping ratio:
+//! with a flat torque curve the speed error then obeys J·ë + K_p·ė + K_i·e = 0 (poles at
+//! −ζω_c ± ω_c·√(ζ² − 1)). The integrator starts at the engine's own torque estimate at the
+//! set point so the transient is short; I and T_load are limited to ±T_max (anti-windup). The
+//! load torque is computed from the speed at the start of each internal step and held over it.
+//!
+//! Load mode — the load torque is the given T_set (the engine finds its own speed).
+//!
+//! Measurement — the means over a window of N working cycles (N·θ_cycle/ω, θ_cycle = 4π for a
+//! four-stroke engine; rounded to whole internal steps) of the load torque, the speed and the
+//! power T_load·ω: for a steady periodic run this is the engine's cycle-mean torque and power,
+//! because the kinetic and spring energies return to their values after whole cycles.
+//! [`Dynamometer::run_to_steady`] repeats windows until two consecutive windows agree within
+//! the tolerance (relative, with the speed within the tolerance of its set-point).
+//!
+//! Sign convention: T_load > 0 absorbs power (the engine drives the dynamometer); P = T_load·ω.
+//! Units SI: N·m, rad/s, W, s.
+
+use crate::engine::Engine;
+use crate::params::{ParamSpec, SignalSpec};
+
+/// What a dynamometer needs of an engine: a flange speed, a load torque input and a step.
+pub trait DynoEngine {
+    /// Speed of the flange the dynamometer holds (rad/s).
+    fn flange_speed(&self) -> f64;
+    /// Advances by `substeps` internal steps with the throttle and the load torque held.
+    fn advance(&mut self, throttle: f64, load_torque: f64, substeps: usize) -> Result<(), String>;
+    /// The internal step (s).
+    fn step_size(&self) -> f64;
+    /// Total rotating inertia seen at the flange at low frequency (kg·m²).
+    fn total_inertia(&self) -> f64;
+    /// Sets every body of the engine to speed `w` (rad/s), to start a run near the set point.
+    fn set_all_speeds(&mut self, w: f64);
+    /// The engine's expected mean torque at (ω, u), to preload the controller (N·m).
+    fn torque_hint(&self, _w: f64, _throttle: f64) -> f64 {
+        0.0
+    }
+    /// Crank angle of one working cycle (rad): 4π for a four-stroke engine.
+    fn cycle_angle(&self) -> f64 {
+        4.0 * std::f64::consts::PI
+    }
+}
+
+impl DynoEngine for Engine {
+    fn flange_speed(&self) -> f64 {
+        self.speed()
+    }
+    fn advance(&mut self, throttle: f64, load_torque: f64, substeps: usize) -> Result<(), String> {
+        Engine::advance(self, throttle, load_torque, substeps)
+    }
+    fn step_size(&self) -> f64 {
+        Engine::step_size(self)
+    }
+    fn total_inertia(&self) -> f64 {
+        self.inertia()
+    }
+    fn set_all_speeds(&mut self, w: f64) {
+        self.set_speed(w);
+    }
+    fn torque_hint(&self, w: f64, throttle: f64) -> f64 {
+        self.map().torque(w, throttle)
+    }
+}
+
+pub const PARAMS: &[ParamSpec] = &[
+    ParamSpec {
+        name: "bandwidth",
+        unit: "rad/s",
+        display_unit: None,
+        default: 20.0,
+        min: 1e-3,
+        max: 1e4,
+        description: "Closed-loop bandwidth w_c of the PI speed controller",
+    },
+    ParamSpec {
+        name: "damping_ratio",
+        unit: "1",
+        display_unit: None,
+        default: 1.0,
+        min: 0.05,
+        max: 10.0,
+        description: "Damping ratio of the speed control loop",
+    },
+    ParamSpec {
+        name: "window_cycles",
+        unit: "1",
+        display_unit: None,
+        default: 10.0,
+        min: 1.0,
+        max: 1e5,
+        description: "Measurement window in working cycles (720 deg each for a four-stroke engine)",
+    },
+    ParamSpec {
+        name: "tolerance",
+        unit: "1",
+        display_unit: None,
+        default: 1e-5,
+        min: 1e-12,
+        max: 0.1,
+        description: "Steady when two consecutive window means agree within this relative tolerance",
+    },
+    ParamSpec {
+        name: "max_time",
+        unit: "s",
+        display_unit: None,
+        default: 60.0,
+        min: 1e-3,
+        max: 1e6,
+        description: "Longest run allowed to reach a steady state",
+    },
+    ParamSpec {
+        name: "max_torque",
+        unit: "N.m",
+        display_unit: None,
+        default: 2e4,
+        min: 1.0,
+        max: 1e7,
+        description: "Torque capacity of the dynamometer (limits the controller, anti-windup)",
+    },
+];
+
+pub const INPUTS: &[SignalSpec] = &[
+    SignalSpec { name: "u", unit: "1", display_unit: Some("%"), description: "Engine throttle 0..1" },
+    SignalSpec { name: "w_set", unit: "rad/s", display_unit: Some("rpm"), description: "Speed set-point (speed mode)" },
+    SignalSpec { name: "T_set", unit: "N.m", display_unit: None, description: "Load torque (load mode)" },
+];
+
+pub const OUTPUTS: &[SignalSpec] = &[
+    SignalSpec { name: "w", unit: "rad/s", display_unit: Some("rpm"), description: "Engine flange speed" },
+    SignalSpec { name: "T_load", unit: "N.m", display_unit: None, description: "Load torque the dynamometer applies now" },
+    SignalSpec { name: "T_mean", unit: "N.m", display_unit: None, description: "Mean load torque over the last measurement window" },
+    SignalSpec { name: "P_mean", unit: "W", display_unit: Some("kW"), description: "Mean power T_load·w over the last measurement window" },
+    SignalSpec { name: "w_mean", unit: "rad/s", display_unit: Some("rpm"), description: "Mean speed over the last measurement window" },
+];
+
+/// Settings of the test bed (see [`PARAMS`]).
+#[derive(Clone, Copy, Debug, PartialEq)]
+pub struct DynoParams {
+    pub bandwidth: f64,
+    pub damping_ratio: f64,
+    pub window_cycles: f64,
+    pub tolerance: f64,
+    pub max_time: f64,
+    pub max_torque: f64,
+}
+
+impl Default for DynoParams {
+    fn default() -> Self {
+        DynoParams { bandwidth: 20.0, damping_ratio: 1.0, window_cycles: 10.0, tolerance: 1e-5, max_time: 60.0, max_torque: 2e4 }
+    }
+}
+
+impl DynoParams {
+    pub fn validate(&self) -> Result<(), String> {
+        let s = |n: &str| crate::params::spec(PARAMS, n);
+        s("bandwidth").check(self.bandwidth)?;
+        s("damping_ratio").check(self.damping_ratio)?;
+        s("window_cycles").check(self.window_cycles)?;
+        s("tolerance").check(self.tolerance)?;
+        s("max_time").check(self.max_time)?;
+        s("max_torque").check(self.max_torque)?;
+        Ok(())
+    }
+}
+
+/// Hold a speed (PI control of the load torque) or apply a load torque.
+#[derive(Clone, Copy, Debug, PartialEq)]
+pub enum DynoMode {
+    /// Speed set-point (rad/s).
+    Speed(f64),
+    /// Load torque (N·m).
+    Load(f64),
+}
+
+/// Means over one measurement window.
+#[derive(Clone, Copy, Debug, PartialEq, Default)]
+pub struct Measurement {
+    /// Mean flange speed (rad/s).
+    pub speed: f64,
+    /// Mean load torque (N·m).
+    pub torque: f64,
+    /// Mean absorbed power T_load·ω (W).
+    pub power: f64,
+    /// Window length (s).
+    pub duration: f64,
+}
+
+/// A dynamometer holding an engine.
+#[derive(Clone, Debug)]
+pub struct Dynamometer<E: DynoEngine> {
+    engine: E,
+    params: DynoParams,
+    mode: DynoMode,
+    kp: f64,
+    ki: f64,
+    integral: f64,
+    load: f64,
+    time: f64,
+    // Window accumulators.
+    win_steps: usize,
+    win_target: usize,
+    acc_w: f64,
+    acc_t: f64,
+    acc_p: f64,
+    last: Option<Measurement>,
+}
+
+impl<E: DynoEngine> Dynamometer<E> {
+    pub fn new(engine: E, params: DynoParams) -> Result<Dynamometer<E>, String> {
+        params.validate()?;
+        let j = engine.total_inertia();
+        let kp = 2.0 * params.damping_ratio * params.bandwidth * j;
+        let ki = params.bandwidth * params.bandwidth * j;
+        Ok(Dynamometer {
+            engine,
+            params,
+            mode: DynoMode::Load(0.0),
+            kp,
+            ki,
+            integral: 0.0,
+            load: 0.0,
+            time: 0.0,
+            win_steps: 0,
+            win_target: 1,
+            acc_w: 0.0,
+            acc_t: 0.0,
+            acc_p: 0.0,
+            last: None,
+        })
+    }
+
+    pub fn engine(&self) -> &E {
+        &self.engine
+    }
+    pub fn engine_mut(&mut self) -> &mut E {
+        &mut self.engine
+    }
+    pub fn into_engine(self) -> E {
+        self.engine
+    }
+    pub fn params(&self) -> &DynoParams {
+        &self.params
+    }
+    pub fn mode(&self) -> DynoMode {
+        self.mode
+    }
+    /// Controller gains (K_p in N·m·s/rad, K_i in N·m/rad).
+    pub fn gains(&self) -> (f64, f64) {
+        (self.kp, self.ki)
+    }
+    /// Time since the dynamometer was created (s).
+    pub fn time(&self) -> f64 {
+        self.time
+    }
+    /// The load torque applied over the last step (N·m).
+    pub fn load_torque(&self) -> f64 {
+        self.load
+    }
+    /// The means of the last completed window, if any.
+    pub fn last_measurement(&self) -> Option<Measurement> {
+        self.last
+    }
+
+    /// Switches the mode; the speed controller's integrator starts from the engine's torque
+    /// estimate at the set point with throttle `throttle`. Restarts the measurement window.
+    pub fn set_mode(&mut self, mode: DynoMode, throttle: f64) {
+        self.mode = mode;
+        if let DynoMode::Speed(w) = mode {
+            let cap = self.params.max_torque;
+            self.integral = self.engine.torque_hint(w, throttle).clamp(-cap, cap);
+        }
+        self.restart_window();
+    }
+
+    fn window_steps(&self) -> usize {
+        let w = match self.mode {
+            DynoMode::Speed(w) => w,
+            DynoMode::Load(_) => self.engine.flange_speed(),
+        }
+        .abs()
+        .max(1.0);
+        let t = self.params.window_cycles * self.engine.cycle_angle() / w;
+        ((t / self.engine.step_size()).round() as usize).max(1)
+    }
+
+    fn restart_window(&mut self) {
+        self.win_steps = 0;
+        self.win_target = self.window_steps();
+        self.acc_w = 0.0;
+        self.acc_t = 0.0;
+        self.acc_p = 0.0;
+    }
+
+    /// One internal step of the engine with the dynamometer's load. Returns the measurement
+    /// when this step completed a window.
+    pub fn step(&mut self, throttle: f64) -> Result<Option<Measurement>, String> {
+        let h = self.engine.step_size();
+        let w0 = self.engine.flange_speed();
+        let cap = self.params.max_torque;
+        self.load = match self.mode {
+            DynoMode::Speed(ws) => {
+                let e = w0 - ws;
+                let t = (self.kp * e + self.integral).clamp(-cap, cap);
+                // Integrate only while the output is not limited (anti-windup).
+                if (self.kp * e + self.integral).abs() < cap {
+                    self.integral = (self.integral + self.ki * e * h).clamp(-cap, cap);
+                }
+                t
+            }
+            DynoMode::Load(t) => t,
+        };
+        self.engine.advance(throttle, self.load, 1)?;
+        self.time += h;
+        let w1 = self.engine.flange_speed();
+        // Trapezoid over the step with the load held.
+        self.acc_w += 0.5 * (w0 + w1) * h;
+        self.acc_t += self.load * h;
+        self.acc_p += self.load * 0.5 * (w0 + w1) * h;
+        self.win_steps += 1;
+        if self.win_steps >= self.win_target {
+            let d = self.win_steps as f64 * h;
+            let m = Measurement { speed: self.acc_w / d, torque: self.acc_t / d, power: self.acc_p / d, duration: d };
+            self.last = Some(m);
+            self.restart_window();
+            return Ok(Some(m));
+        }
+        Ok(None)
+    }
+
+    /// Runs for at least `duration` s (whole windows) and gives the last window's means.
+    pub fn run_for(&mut self, duration: f64, throttle: f64) -> Result<Measurement, String> {
+        let end = self.time + duration;
+        loop {
+            if let Some(m) = self.step(throttle)? {
+                if self.time >= end - 1e-12 {
+                    return Ok(m);
+                }
+            }
+        }
+    }
+
+    fn run_until_steady(&mut self, throttle: f64, target_speed: Option<f64>) -> Result<Measurement, String> {
+        let tol = self.params.tolerance;
+        let end = self.time + self.params.max_time;
+        let mut prev: Option<Measurement> = None;
+        while self.time < end {
+            let Some(m) = self.step(throttle)? else { continue };
+            if let Some(p) = prev {
+                let scale = m.torque.abs().max(1e-3 * self.params.max_torque);
+                let torque_ok = (m.torque - p.torque).abs() <= tol * scale;
+                let speed_ok = match target_speed {
+                    Some(ws) => (m.speed - ws).abs() <= tol * ws.abs().max(1.0),
+                    None => (m.speed - p.speed).abs() <= tol * m.speed.abs().max(1.0),
+                };
+                if torque_ok && speed_ok {
+                    return Ok(m);
+                }
+            }
+            prev = Some(m);
+            // The window follows the speed in load mode.
+            self.win_target = self.window_steps();
+        }
+        Err(format!(
+            "dynamometer: no steady state within {} s (last window: {:?})",
+            self.params.max_time, self.last
+        ))
+    }
+
+    /// Holds the engine at `speed` (rad/s) with throttle `throttle` until the window means are
+    /// steady; gives the mean (torque N·m, power W).
+    pub fn run_to_steady(&mut self, speed: f64, throttle: f64) -> Result<(f64, f64), String> {
+        self.engine.set_all_speeds(speed);
+        self.set_mode(DynoMode::Speed(speed), throttle);
+        let m = self.run_until_steady(throttle, Some(speed))?;
+        Ok((m.torque, m.power))
+    }
+
+    /// Loads the engine with `torque` (N·m) at throttle `throttle` until steady; gives the
+    /// window means (the speed is where the engine torque meets the load on a stable branch).
+    pub fn run_load_to_steady(&mut self, torque: f64, throttle: f64) -> Result<Measurement, String> {
+        self.set_mode(DynoMode::Load(torque), throttle);
+        self.run_until_steady(throttle, None)
+    }
+}
