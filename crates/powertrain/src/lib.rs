@@ -9,6 +9,7 @@
 //! - blocks: [`shaft`] (eq. 1), [`inertia`] (eq. 2), [`coupling`] (Karnopp friction and gear
 //!   meshes).
 
+pub mod assembly;
 pub mod brake;
 pub mod clutch;
 pub mod control;

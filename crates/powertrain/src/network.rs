@@ -400,6 +400,9 @@ pub struct Network {
 }
 
 impl Network {
+    pub fn n_elements(&self) -> usize {
+        self.elements.len()
+    }
     pub fn n_bodies(&self) -> usize {
         self.bodies.len()
     }

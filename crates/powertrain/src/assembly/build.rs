@@ -1,0 +1,897 @@
+//! Compiles a [`Description`] onto one [`Network`] and runs it: the block catalog's bodies are
+//! created (flanges joined directly become one rigid body), shafts and couplings connect them,
+//! and every internal step applies the signals (control block, constants, sines, steps, FMU
+//! inputs), the axle loads and the slope before the solver step.
+
+use super::desc::{BlockDesc, Description};
+use super::kinds::{self, Command, KindSpec, PortKind, SignalDef};
+use super::signal::Source;
+use crate::brake::{BrakeHandle, BrakeParams};
+use crate::clutch::{ClutchHandle, ClutchParams};
+use crate::control::{ControlParams, Controller};
+use crate::coupling::Coupling;
+use crate::differential::{DifferentialHandle, DifferentialParams};
+use crate::engine::{EngineElement, EngineMap};
+use crate::gearbox::{GearboxHandle, GearboxKind, GearboxParams};
+use crate::longitudinal::{RoadLoad, VehicleParams};
+use crate::network::{BodyId, Element, ElementId, Method, Network, NetworkBuilder, Ports};
+use crate::tire::{MfLongitudinal, TireElement, TirFile};
+use std::collections::BTreeMap;
+use std::path::{Path, PathBuf};
+
+/// Commands of the control block, or the vehicle's external inputs.
+#[derive(Clone, Copy, Debug, PartialEq)]
+pub struct Commands {
+    pub throttle: f64,
+    pub clutch: f64,
+    pub gear: i32,
+    pub range: i32,
+    pub brake: f64,
+    pub lock: f64,
+    pub slope: f64,
+}
+
+impl Default for Commands {
+    fn default() -> Self {
+        Commands { throttle: 0.0, clutch: 0.0, gear: 0, range: 0, brake: 0.0, lock: 0.0, slope: 0.0 }
+    }
+}
+
+impl Commands {
+    fn get(&self, c: Command) -> f64 {
+        match c {
+            Command::Throttle => self.throttle,
+            Command::Clutch => self.clutch,
+            Command::Gear => self.gear as f64,
+            Command::Range => self.range as f64,
+            Command::Brake => self.brake,
+            Command::Lock => self.lock,
+            Command::Slope => self.slope,
+            Command::None => 0.0,
+        }
+    }
+}
+
+/// Energy bookkeeping groups.
+#[derive(Clone, Copy, Debug, PartialEq, Eq)]
+enum Category {
+    Engine,
+    Clutch,
+    Gears,
+    Tire,
+    Rolling,
+    Air,
+    Grade,
+    Brake,
+    Shaft,
+    External,
+}
+
+#[derive(Clone, Debug)]
+enum BlockRt {
+    Inertia { body: BodyId },
+    Shaft { spring: ElementId },
+    Torque { element: ElementId },
+    Engine { body: BodyId, element: ElementId },
+    Clutch(ClutchHandle),
+    Gearbox(GearboxHandle),
+    Differential(DifferentialHandle),
+    Wheel { body: BodyId, tire: ElementId, brake: BrakeHandle, axle: usize, r_e: f64 },
+    Vehicle { body: BodyId, air: ElementId, grade: ElementId, rolling: ElementId, params: VehicleParams },
+    Control,
+}
+
+#[derive(Clone, Debug)]
+struct SignalRt {
+    block: usize,
+    def: SignalDef,
+    source: Source,
+    /// Index into `inputs` when the source is an FMU input.
+    input: Option<usize>,
+}
+
+/// The type of an exposed value.
+#[derive(Clone, Copy, Debug, PartialEq, Eq)]
+pub enum ValueType {
+    Real,
+    Integer,
+}
+
+/// One value the assembly exposes (an FMU output).
+#[derive(Clone, Debug, PartialEq)]
+pub struct OutputDef {
+    pub name: String,
+    pub unit: &'static str,
+    pub display_unit: Option<&'static str>,
+    pub description: String,
+    pub ty: ValueType,
+}
+
+/// One parameter the assembly exposes, with its value in the description.
+#[derive(Clone, Debug, PartialEq)]
+pub struct ParamDef {
+    pub name: String,
+    pub spec: crate::params::ParamSpec,
+    pub value: f64,
+}
+
+#[derive(Clone, Debug, PartialEq)]
+pub struct StringParamDef {
+    pub name: String,
+    pub description: &'static str,
+    pub value: String,
+}
+
+/// An own input of the assembly (a signal with source "input").
+#[derive(Clone, Debug, PartialEq)]
+pub struct InputDef {
+    pub name: String,
+    pub unit: &'static str,
+    pub description: &'static str,
+    pub start: f64,
+}
+
+/// The interface an assembly exposes; built from the description alone.
+#[derive(Clone, Debug, PartialEq)]
+pub struct Interface {
+    pub params: Vec<ParamDef>,
+    pub strings: Vec<StringParamDef>,
+    pub inputs: Vec<InputDef>,
+    pub outputs: Vec<OutputDef>,
+    /// Whether a control block drives the vehicle commands (then `external_control` and the
+    /// command inputs are offered too).
+    pub has_control: bool,
+}
+
+struct Checked<'a> {
+    block: &'a BlockDesc,
+    spec: KindSpec,
+    /// Parameter values from the description (or defaults), in `spec.params` order.
+    values: Vec<f64>,
+    strings: Vec<String>,
+    sources: Vec<Source>,
+}
+
+fn check_blocks(desc: &Description) -> Result<Vec<Checked<'_>>, String> {
+    let has_control = desc.blocks.iter().any(|b| b.kind == "control");
+    let mut out = Vec::new();
+    for b in &desc.blocks {
+        let spec = kinds::kind(&b.kind).ok_or_else(|| {
+            desc.error_at(
+                b.kind_span.clone(),
+                &format!("block '{}': unknown block type '{}' (known: {})", b.name, b.kind, kinds::KIND_NAMES.join(", ")),
+            )
+        })?;
+        let mut values: Vec<f64> = spec.params.iter().map(|p| p.default).collect();
+        let mut strings: Vec<String> = spec.strings.iter().map(|s| s.default.to_string()).collect();
+        let mut sources: Vec<Source> = spec.signals.iter().map(|s| Source::default_for(s, has_control)).collect();
+        for (key, value, span) in &b.entries {
+            let at = |msg: String| desc.error_at(span.clone(), &format!("block '{}': {msg}", b.name));
+            if let Some(i) = spec.params.iter().position(|p| p.name == key) {
+                let x = match value {
+                    toml::Value::Float(x) => *x,
+                    toml::Value::Integer(i) => *i as f64,
+                    other => return Err(at(format!("parameter '{key}' must be a number, not {other}"))),
+                };
+                values[i] = spec.params[i].check(x).map_err(at)?;
+            } else if let Some(i) = spec.strings.iter().position(|s| s.name == key) {
+                match value {
+                    toml::Value::String(s) => strings[i] = s.clone(),
+                    other => return Err(at(format!("parameter '{key}' must be a string, not {other}"))),
+                }
+            } else if let Some(i) = spec.signals.iter().position(|s| s.name == key) {
+                sources[i] = Source::parse(value, &spec.signals[i]).map_err(at)?;
+            } else {
+                let mut known: Vec<&str> = spec.params.iter().map(|p| p.name).collect();
+                known.extend(spec.strings.iter().map(|s| s.name));
+                known.extend(spec.signals.iter().map(|s| s.name));
+                return Err(at(format!("unknown parameter '{key}' of block type '{}' (known: {})", spec.name, known.join(", "))));
+            }
+        }
+        out.push(Checked { block: b, spec, values, strings, sources });
+    }
+    let count = |k: &str| desc.blocks.iter().filter(|b| b.kind == k).count();
+    for single in ["vehicle", "control"] {
+        if count(single) > 1 {
+            let b = desc.blocks.iter().filter(|b| b.kind == single).nth(1).unwrap();
+            return Err(desc.error_at(b.span.clone(), &format!("block '{}': a description has at most one '{single}' block", b.name)));
+        }
+    }
+    if count("wheel") > 0 && count("vehicle") == 0 {
+        let b = desc.blocks.iter().find(|b| b.kind == "wheel").unwrap();
+        return Err(desc.error_at(b.span.clone(), &format!("block '{}': wheels need a 'vehicle' block to act on", b.name)));
+    }
+    if has_control {
+        let c = desc.blocks.iter().find(|b| b.kind == "control").unwrap();
+        for needed in ["engine", "vehicle"] {
+            if count(needed) != 1 {
+                return Err(desc.error_at(c.span.clone(), &format!("block '{}': the control block needs exactly one '{needed}' block", c.name)));
+            }
+        }
+        if count("gearbox_7r") + count("gearbox_5r") + count("gearbox_1") != 1 || count("clutch") != 1 {
+            return Err(desc.error_at(c.span.clone(), &format!("block '{}': the control block needs exactly one clutch and one gearbox", c.name)));
+        }
+    }
+    Ok(out)
+}
+
+/// A port reference "block.port" resolved.
+fn resolve<'a>(desc: &Description, checked: &'a [Checked], name: &str, span: &std::ops::Range<usize>) -> Result<(usize, usize), String> {
+    let (b, p) = name
+        .split_once('.')
+        .ok_or_else(|| desc.error_at(span.clone(), &format!("'{name}' is not of the form \"block.port\"")))?;
+    let bi = checked
+        .iter()
+        .position(|c| c.block.name == b)
+        .ok_or_else(|| desc.error_at(span.clone(), &format!("connection '{name}': there is no block '{b}'")))?;
+    let pi = checked[bi].spec.ports.iter().position(|q| q.name == p).ok_or_else(|| {
+        let known: Vec<&str> = checked[bi].spec.ports.iter().map(|q| q.name).collect();
+        desc.error_at(span.clone(), &format!("connection '{name}': block '{b}' ({}) has no port '{p}' (ports: {})", checked[bi].spec.name, known.join(", ")))
+    })?;
+    Ok((bi, pi))
+}
+
+fn local_inertias(c: &Checked) -> Vec<f64> {
+    let v = |name: &str| c.values[c.spec.params.iter().position(|p| p.name == name).unwrap()];
+    match c.spec.name {
+        "inertia" | "engine" | "wheel" => vec![v("J")],
+        "clutch" => vec![v("J_1"), v("J_2")],
+        "gearbox_7r" | "gearbox_5r" | "gearbox_1" => vec![v("J_in"), v("J_out")],
+        "differential" => vec![v("J_in"), v("J_l"), v("J_r")],
+        _ => vec![],
+    }
+}
+
+impl Interface {
+    /// The interface a description exposes: every block parameter as `block.param` (its value in
+    /// the description as start), the own inputs, and the outputs.
+    pub fn of(desc: &Description) -> Result<Interface, String> {
+        let checked = check_blocks(desc)?;
+        let mut itf = Interface { params: vec![], strings: vec![], inputs: vec![], outputs: vec![], has_control: false };
+        for c in &checked {
+            let n = &c.block.name;
+            for (p, v) in c.spec.params.iter().zip(&c.values) {
+                itf.params.push(ParamDef { name: format!("{n}.{}", p.name), spec: *p, value: *v });
+            }
+            for (s, v) in c.spec.strings.iter().zip(&c.strings) {
+                itf.strings.push(StringParamDef { name: format!("{n}.{}", s.name), description: s.description, value: v.clone() });
+            }
+            for (s, src) in c.spec.signals.iter().zip(&c.sources) {
+                if *src == Source::Input {
+                    itf.inputs.push(InputDef { name: format!("{n}.{}", s.name), unit: s.unit, description: s.description, start: s.default });
+                }
+            }
+            itf.has_control |= c.spec.name == "control";
+            let real = |name: &str, unit: &'static str, du: Option<&'static str>, d: &str| OutputDef {
+                name: format!("{n}.{name}"),
+                unit,
+                display_unit: du,
+                description: d.to_string(),
+                ty: ValueType::Real,
+            };
+            let outs: Vec<OutputDef> = match c.spec.name {
+                "inertia" => vec![real("w", "rad/s", Some("rpm"), "Speed"), real("phi", "rad", Some("deg"), "Angle")],
+                "shaft" => vec![real("T", "N.m", None, "Shaft torque (eq. 1)"), real("twist", "rad", Some("deg"), "Twist")],
+                "torque" => vec![],
+                "engine" => vec![
+                    real("speed", "rad/s", Some("rpm"), "Engine speed"),
+                    real("torque", "N.m", None, "Engine torque with the governors"),
+                    real("power", "W", Some("kW"), "Engine power"),
+                ],
+                "clutch" => vec![
+                    real("slip", "rad/s", Some("rpm"), "Slip speed, driving minus driven side"),
+                    real("torque", "N.m", None, "Transmitted torque"),
+                    OutputDef { name: format!("{n}.stuck"), unit: "1", display_unit: None, description: "1 when stuck, 0 when slipping or open".into(), ty: ValueType::Integer },
+                ],
+                "gearbox_7r" | "gearbox_5r" | "gearbox_1" => vec![
+                    OutputDef { name: format!("{n}.gear"), unit: "1", display_unit: None, description: "Engaged gear (-1 reverse, 0 neutral)".into(), ty: ValueType::Integer },
+                    real("speed_in", "rad/s", Some("rpm"), "Input shaft speed"),
+                    real("speed_out", "rad/s", Some("rpm"), "Output shaft speed"),
+                ],
+                "differential" => vec![
+                    real("speed_left", "rad/s", Some("rpm"), "Left output speed"),
+                    real("speed_right", "rad/s", Some("rpm"), "Right output speed"),
+                ],
+                "wheel" => vec![
+                    real("speed", "rad/s", Some("rpm"), "Wheel speed"),
+                    real("Fx", "N", Some("kN"), "Longitudinal tire force"),
+                    real("slip", "1", Some("%"), "Transient longitudinal slip"),
+                    real("Fz", "N", Some("kN"), "Vertical tire load"),
+                    real("brake_torque", "N.m", None, "Brake torque"),
+                ],
+                "vehicle" => {
+                    let mut v = vec![
+                        real("speed", "m/s", Some("km/h"), "Vehicle speed"),
+                        real("distance", "m", None, "Distance travelled"),
+                        real("acceleration", "m/s2", None, "Longitudinal acceleration"),
+                    ];
+                    let axles = c.values[1] as usize;
+                    for a in 1..=axles {
+                        v.push(real(&format!("axle[{a}].Fz"), "N", Some("kN"), &format!("Vertical load of axle {a}")));
+                    }
+                    v
+                }
+                "control" => vec![OutputDef { name: format!("{n}.phase"), unit: "1", display_unit: None, description: "Phase of the control sequence".into(), ty: ValueType::Integer }],
+                _ => vec![],
+            };
+            itf.outputs.extend(outs);
+        }
+        for (name, d) in ENERGY_OUTPUTS {
+            itf.outputs.push(OutputDef { name: format!("energy.{name}"), unit: "J", display_unit: Some("kJ"), description: d.to_string(), ty: ValueType::Real });
+        }
+        Ok(itf)
+    }
+}
+
+/// The energy audit: engine work + external work = kinetic + every loss + grade + stored + balance.
+pub const ENERGY_OUTPUTS: &[(&str, &str)] = &[
+    ("engine_work", "Work the engine delivered to the crank since the start"),
+    ("external_work", "Work of external torque sources since the start"),
+    ("kinetic", "Kinetic energy gained since the start"),
+    ("clutch", "Energy dissipated in clutch slip and lock-up"),
+    ("gears", "Energy lost in gear meshes, differentials and their locks"),
+    ("tire_slip", "Energy dissipated in tire slip"),
+    ("rolling", "Energy lost to rolling resistance"),
+    ("air", "Energy lost to air drag"),
+    ("brakes", "Energy dissipated in the brakes"),
+    ("shafts", "Energy dissipated in shaft damping"),
+    ("grade", "Potential energy gained on the slope"),
+    ("stored", "Elastic energy stored in shafts, tires and stuck couplings (change since the start)"),
+    ("balance", "Residual of the energy audit (engine + external work minus everything above)"),
+];
+
+/// An assembled drivetrain, ready to step.
+#[derive(Clone, Debug)]
+pub struct Assembly {
+    pub name: String,
+    net: Network,
+    blocks: Vec<BlockRt>,
+    signals: Vec<SignalRt>,
+    inputs: Vec<f64>,
+    control: Option<Controller>,
+    /// External commands (used when there is no control block or `external_control` is set).
+    pub external: Commands,
+    pub external_control: bool,
+    commands: Commands,
+    engine: Option<usize>,
+    gearbox: Option<usize>,
+    vehicle: Option<usize>,
+    wheels_per_axle: [usize; 3],
+    acceleration: f64,
+    categories: Vec<Option<Category>>,
+    stored0: Vec<f64>,
+    kinetic0: f64,
+    interface: Interface,
+}
+
+/// Parameter values that override the description (an FMU's parameters).
+pub trait Overrides {
+    fn real(&self, name: &str) -> Option<f64>;
+    fn string(&self, name: &str) -> Option<String>;
+}
+
+/// No overrides: the description's values.
+pub struct NoOverrides;
+impl Overrides for NoOverrides {
+    fn real(&self, _: &str) -> Option<f64> {
+        None
+    }
+    fn string(&self, _: &str) -> Option<String> {
+        None
+    }
+}
+
+impl Assembly {
+    /// Builds the assembly; relative file parameters (tire files) are looked up in `dir`.
+    pub fn new(desc: &Description, overrides: &dyn Overrides, dir: &Path) -> Result<Assembly, String> {
+        let mut checked = check_blocks(desc)?;
+        let interface = Interface::of(desc)?;
+        for c in checked.iter_mut() {
+            for (i, p) in c.spec.params.iter().enumerate() {
+                if let Some(v) = overrides.real(&format!("{}.{}", c.block.name, p.name)) {
+                    c.values[i] = p.check(v).map_err(|e| format!("block '{}': {e}", c.block.name))?;
+                }
+            }
+            for (i, s) in c.spec.strings.iter().enumerate() {
+                if let Some(v) = overrides.string(&format!("{}.{}", c.block.name, s.name)) {
+                    c.strings[i] = v;
+                }
+            }
+        }
+        // Ports and connections: mass flanges joined directly merge (union–find); ends meet flanges.
+        let mut first_body = Vec::with_capacity(checked.len());
+        let mut inertias: Vec<f64> = Vec::new();
+        let mut body_names: Vec<String> = Vec::new();
+        for c in &checked {
+            first_body.push(inertias.len());
+            for (k, j) in local_inertias(c).into_iter().enumerate() {
+                inertias.push(j);
+                body_names.push(format!("{}#{k}", c.block.name));
+            }
+        }
+        let mut parent: Vec<usize> = (0..inertias.len()).collect();
+        fn find(p: &mut [usize], mut i: usize) -> usize {
+            while p[i] != i {
+                p[i] = p[p[i]];
+                i = p[i];
+            }
+            i
+        }
+        let mut used: BTreeMap<(usize, usize), std::ops::Range<usize>> = BTreeMap::new();
+        let mut end_at: BTreeMap<(usize, usize), usize> = BTreeMap::new(); // (block, end) -> local body
+        for conn in &desc.connections {
+            let a = resolve(desc, &checked, &conn.a, &conn.span)?;
+            let b = resolve(desc, &checked, &conn.b, &conn.span)?;
+            for (end, name) in [(a, &conn.a), (b, &conn.b)] {
+                if let Some(prev) = used.insert(end, conn.span.clone()) {
+                    return Err(desc.error_at(
+                        conn.span.clone(),
+                        &format!("port '{name}' is connected twice (first on line {})", super::desc::line_of(&desc.text, prev.start)),
+                    ));
+                }
+            }
+            let ka = checked[a.0].spec.ports[a.1].kind;
+            let kb = checked[b.0].spec.ports[b.1].kind;
+            match (ka, kb) {
+                (PortKind::Mass(la), PortKind::Mass(lb)) => {
+                    let (ra, rb) = (find(&mut parent, first_body[a.0] + la), find(&mut parent, first_body[b.0] + lb));
+                    parent[ra] = rb;
+                }
+                (PortKind::End(e), PortKind::Mass(l)) => {
+                    end_at.insert((a.0, e), first_body[b.0] + l);
+                }
+                (PortKind::Mass(l), PortKind::End(e)) => {
+                    end_at.insert((b.0, e), first_body[a.0] + l);
+                }
+                (PortKind::End(_), PortKind::End(_)) => {
+                    return Err(desc.error_at(
+                        conn.span.clone(),
+                        &format!(
+                            "'{}' and '{}' are both compliance ends: a loop of blocks with no mass to integrate \
+                             (put an inertia between them)",
+                            conn.a, conn.b
+                        ),
+                    ))
+                }
+            }
+        }
+        for (bi, c) in checked.iter().enumerate() {
+            for (pi, p) in c.spec.ports.iter().enumerate() {
+                if !p.optional && !used.contains_key(&(bi, pi)) {
+                    return Err(desc.error_at(c.block.span.clone(), &format!("port '{}.{}' is not connected", c.block.name, p.name)));
+                }
+            }
+        }
+        // One network body per rigid group.
+        let mut b = NetworkBuilder::new();
+        let mut group_body: BTreeMap<usize, BodyId> = BTreeMap::new();
+        let mut body_of = vec![0usize; inertias.len()];
+        let mut group_j: BTreeMap<usize, (f64, String)> = BTreeMap::new();
+        for i in 0..inertias.len() {
+            let r = find(&mut parent, i);
+            let e = group_j.entry(r).or_insert((0.0, String::new()));
+            e.0 += inertias[i];
+            if !e.1.is_empty() {
+                e.1.push('+');
+            }
+            e.1.push_str(&body_names[i]);
+        }
+        for (r, (j, name)) in &group_j {
+            group_body.insert(*r, b.body(name, *j, 0.0, 0.0));
+        }
+        for i in 0..inertias.len() {
+            body_of[i] = group_body[&find(&mut parent, i)];
+        }
+        let body = |bi: usize, local: usize| body_of[first_body[bi] + local];
+
+        let mut blocks = Vec::with_capacity(checked.len());
+        let mut categories: Vec<Option<Category>> = Vec::new();
+        let tag = |cats: &mut Vec<Option<Category>>, e: ElementId, c: Category| {
+            if cats.len() <= e {
+                cats.resize(e + 1, None);
+            }
+            cats[e] = Some(c);
+        };
+        let mut control = None;
+        let mut engine = None;
+        let mut gearbox = None;
+        let mut vehicle = None;
+        let vehicle_body = checked
+            .iter()
+            .position(|c| c.spec.name == "vehicle")
+            .map(|vi| {
+                let p = VehicleParams::from_values(&checked[vi].values)?;
+                Ok::<_, String>((vi, p, b.body("vehicle", p.mass, p.v_start, 0.0)))
+            })
+            .transpose()
+            .map_err(|e| format!("{}: block 'vehicle': {e}", desc.file))?;
+        let mut wheels_per_axle = [0usize; 3];
+        for (bi, c) in checked.iter().enumerate() {
+            let name = c.block.name.as_str();
+            let err = |e: String| format!("{}: block '{name}': {e}", desc.file);
+            let v = |pname: &str| c.values[c.spec.params.iter().position(|p| p.name == pname).unwrap()];
+            let rt = match c.spec.name {
+                "inertia" => BlockRt::Inertia { body: body(bi, 0) },
+                "shaft" => {
+                    let (Some(&ea), Some(&eb)) = (end_at.get(&(bi, 0)), end_at.get(&(bi, 1))) else {
+                        return Err(desc.error_at(c.block.span.clone(), &format!("block '{name}': both shaft ends must meet a mass flange")));
+                    };
+                    let (ba, bb) = (body_of[ea], body_of[eb]);
+                    if ba == bb {
+                        return Err(desc.error_at(c.block.span.clone(), &format!("block '{name}': both ends are on one rigid body")));
+                    }
+                    let spring = b.spring(name, Ports::two(ba, 1.0, bb, -1.0), v("c"), v("k"), v("phi_i"));
+                    tag(&mut categories, spring, Category::Shaft);
+                    BlockRt::Shaft { spring }
+                }
+                "torque" => {
+                    let Some(&e) = end_at.get(&(bi, 0)) else {
+                        return Err(desc.error_at(c.block.span.clone(), &format!("block '{name}': its flange must meet a mass flange")));
+                    };
+                    let element = b.torque(name, Ports::one(body_of[e], 1.0));
+                    tag(&mut categories, element, Category::External);
+                    BlockRt::Torque { element }
+                }
+                "engine" => {
+                    let map = EngineMap::from_params(|p| v(p)).map_err(err)?;
+                    let element = b.element(name, Element::Engine(EngineElement::new(body(bi, 0), map)), 0.0);
+                    tag(&mut categories, element, Category::Engine);
+                    engine = Some(bi);
+                    BlockRt::Engine { body: body(bi, 0), element }
+                }
+                "clutch" => {
+                    let p = ClutchParams::from_values(&c.values).map_err(err)?;
+                    let h = ClutchHandle::attach(&mut b, name, p, body(bi, 0), body(bi, 1));
+                    tag(&mut categories, h.coupling, Category::Clutch);
+                    BlockRt::Clutch(h)
+                }
+                "gearbox_7r" | "gearbox_5r" | "gearbox_1" => {
+                    let kind = match c.spec.name {
+                        "gearbox_7r" => GearboxKind::SevenWithRange,
+                        "gearbox_5r" => GearboxKind::Five,
+                        _ => GearboxKind::Single,
+                    };
+                    let p = GearboxParams::from_values(kind, &c.values).map_err(err)?;
+                    let h = GearboxHandle::attach(&mut b, name, p, 0, body(bi, 0), body(bi, 1));
+                    tag(&mut categories, h.mesh, Category::Gears);
+                    gearbox = Some(bi);
+                    BlockRt::Gearbox(h)
+                }
+                "differential" => {
+                    let p = DifferentialParams::from_values(&c.values).map_err(err)?;
+                    let h = DifferentialHandle::attach(&mut b, name, p, body(bi, 0), body(bi, 1), body(bi, 2));
+                    tag(&mut categories, h.mesh, Category::Gears);
+                    tag(&mut categories, h.lock, Category::Gears);
+                    BlockRt::Differential(h)
+                }
+                "wheel" => {
+                    let (_, vp, vbody) = vehicle_body.as_ref().expect("checked: a vehicle exists");
+                    let axle = v("axle");
+                    if axle.fract() != 0.0 || axle as usize > vp.axles {
+                        return Err(err(format!("parameter 'axle' = {axle} must be a whole number in [1, {}] (the vehicle's axles)", vp.axles)));
+                    }
+                    let axle = axle as usize - 1;
+                    wheels_per_axle[axle] += 1;
+                    let file = &c.strings[0];
+                    let path = if Path::new(file).is_absolute() { PathBuf::from(file) } else { dir.join(file) };
+                    let tir = TirFile::load(&path).map_err(err)?;
+                    let mf = MfLongitudinal::from_tir(&tir).map_err(|e| err(e.to_string()))?;
+                    let r_e = v("r_e");
+                    let wheel = body(bi, 0);
+                    let mut t = TireElement::new(wheel, *vbody, r_e, mf);
+                    t.fz = vp.axle_loads(0.0, 0.0)[axle] / 2.0;
+                    let tire = b.element(name, Element::Tire(t), 0.0);
+                    tag(&mut categories, tire, Category::Tire);
+                    let bp = BrakeParams::from_values(&[v("brake.mu"), v("brake.R_m"), v("brake.surfaces"), v("brake.F_max")]).map_err(err)?;
+                    let brake = BrakeHandle::add(&mut b, &format!("{name}.brake"), bp, wheel);
+                    tag(&mut categories, brake.coupling, Category::Brake);
+                    BlockRt::Wheel { body: wheel, tire, brake, axle, r_e }
+                }
+                "vehicle" => {
+                    let (_, p, vbody) = vehicle_body.as_ref().unwrap();
+                    let air = b.element("air", Element::Road(RoadLoad { ports: Ports::one(*vbody, 1.0), drag: 0.5 * p.rho_air * p.cd_a, force: 0.0 }), 0.0);
+                    tag(&mut categories, air, Category::Air);
+                    let grade = b.element("grade", Element::Road(RoadLoad { ports: Ports::one(*vbody, 1.0), drag: 0.0, force: 0.0 }), 0.0);
+                    tag(&mut categories, grade, Category::Grade);
+                    let rolling = b.coupling("rolling", Coupling::friction(Ports::one(*vbody, 1.0)));
+                    tag(&mut categories, rolling, Category::Rolling);
+                    vehicle = Some(bi);
+                    BlockRt::Vehicle { body: *vbody, air, grade, rolling, params: *p }
+                }
+                "control" => {
+                    let p = ControlParams::from_params(|n| v(n)).map_err(err)?;
+                    control = Some(Controller::new(p));
+                    BlockRt::Control
+                }
+                other => unreachable!("block type {other} is in the catalog"),
+            };
+            blocks.push(rt);
+        }
+        let method = match desc.solver.method.as_str() {
+            "implicit" => Method::Implicit { order: desc.solver.order },
+            "rk4" => Method::Rk4,
+            other => return Err(format!("{}: [solver] method '{other}' is not \"implicit\" or \"rk4\"", desc.file)),
+        };
+        let mut net = b.build(desc.solver.internal_step, method).map_err(|e| format!("{}: {e}", desc.file))?;
+        let mut signals = Vec::new();
+        let mut n_inputs = 0;
+        for (bi, c) in checked.iter().enumerate() {
+            for (def, src) in c.spec.signals.iter().zip(&c.sources) {
+                let input = if *src == Source::Input {
+                    n_inputs += 1;
+                    Some(n_inputs - 1)
+                } else {
+                    None
+                };
+                signals.push(SignalRt { block: bi, def: *def, source: *src, input });
+            }
+        }
+        let stored0 = Vec::new();
+        let mut a = Assembly {
+            name: desc.name.clone(),
+            net: {
+                net.settle_modes();
+                net
+            },
+            blocks,
+            inputs: interface.inputs.iter().map(|i| i.start).collect(),
+            signals,
+            control,
+            external: Commands::default(),
+            external_control: false,
+            commands: Commands::default(),
+            engine,
+            gearbox,
+            vehicle,
+            wheels_per_axle,
+            acceleration: 0.0,
+            categories,
+            stored0,
+            kinetic0: 0.0,
+            interface,
+        };
+        a.apply_signals(0.0);
+        a.net.settle_modes();
+        a.reset_energy_baseline();
+        Ok(a)
+    }
+
+    fn reset_energy_baseline(&mut self) {
+        let n = self.categories.len();
+        self.categories.resize(n.max(self.element_count()), None);
+        self.stored0 = (0..self.element_count()).map(|e| self.net.stored_energy(e)).collect();
+        self.kinetic0 = self.net.kinetic_energy();
+    }
+
+    fn element_count(&self) -> usize {
+        self.net.n_elements()
+    }
+
+    pub fn interface(&self) -> &Interface {
+        &self.interface
+    }
+    pub fn network(&self) -> &Network {
+        &self.net
+    }
+    pub fn time(&self) -> f64 {
+        self.net.time()
+    }
+    pub fn internal_step(&self) -> f64 {
+        self.net.step_size()
+    }
+    pub fn set_internal_step(&mut self, h: f64) {
+        self.net.set_step_size(h);
+    }
+    /// Sets the value of own input `i` (in `interface().inputs` order).
+    pub fn set_input(&mut self, i: usize, value: f64) {
+        if let Some(x) = self.inputs.get_mut(i) {
+            *x = value;
+        }
+    }
+    pub fn commands(&self) -> Commands {
+        self.commands
+    }
+
+    fn apply_signals(&mut self, t: f64) {
+        let Assembly { net, blocks, signals, inputs, commands, .. } = self;
+        for s in signals.iter() {
+            let input = s.input.map(|i| inputs[i]).unwrap_or(0.0);
+            let value = s.source.value(t, commands.get(s.def.command), input);
+            match (&mut blocks[s.block], s.def.name) {
+                (BlockRt::Engine { element, .. }, "throttle") => {
+                    if let Element::Engine(e) = net.element_mut(*element) {
+                        e.throttle = value.clamp(0.0, 1.0);
+                    }
+                }
+                (BlockRt::Clutch(h), "engagement") => h.set_engagement(net, value),
+                (BlockRt::Gearbox(h), "gear") => {
+                    let range = h.range();
+                    h.select(net, value.round() as i32, range);
+                }
+                (BlockRt::Gearbox(h), "range") => {
+                    let gear = h.gear();
+                    h.select(net, gear, value.round() as i32);
+                }
+                (BlockRt::Differential(h), "lock") => h.set_lock(net, value),
+                (BlockRt::Wheel { brake, .. }, "brake") => brake.set_demand(net, value),
+                (BlockRt::Torque { element }, "torque") => net.set_torque(*element, value),
+                (BlockRt::Vehicle { grade, rolling, params, .. }, "slope") => {
+                    let alpha = value;
+                    if let Element::Road(r) = net.element_mut(*grade) {
+                        r.force = params.mass * params.g * alpha.sin();
+                    }
+                    let f = params.rolling_force(alpha);
+                    if let Some(c) = net.coupling_mut(*rolling) {
+                        c.set_capacity(f, f);
+                    }
+                    commands.slope = alpha;
+                }
+                _ => {}
+            }
+        }
+    }
+
+    fn update_loads(&mut self) {
+        let Some(vi) = self.vehicle else { return };
+        let BlockRt::Vehicle { params, .. } = &self.blocks[vi] else { return };
+        let loads = params.axle_loads(self.acceleration, self.commands.slope);
+        let per_axle = self.wheels_per_axle;
+        for blk in &self.blocks {
+            if let BlockRt::Wheel { tire, axle, .. } = blk {
+                if let Element::Tire(t) = self.net.element_mut(*tire) {
+                    t.fz = (loads[*axle] / per_axle[*axle].max(1) as f64).max(0.0);
+                }
+            }
+        }
+    }
+
+    /// Advances by one internal step.
+    pub fn step(&mut self) -> Result<(), String> {
+        let t = self.net.time();
+        self.commands = if self.control.is_some() && !self.external_control {
+            let w_engine = self.engine_speed();
+            let v = self.vehicle_speed();
+            let c = self.control.as_mut().unwrap().update(t, w_engine, v);
+            Commands { throttle: c.throttle, clutch: c.clutch, gear: c.gear, range: 0, brake: c.brake, lock: 0.0, slope: self.external.slope }
+        } else {
+            self.external
+        };
+        self.apply_signals(t);
+        self.update_loads();
+        let v0 = self.vehicle_speed();
+        self.net.step()?;
+        let h = self.net.step_size();
+        self.acceleration = (self.vehicle_speed() - v0) / h;
+        Ok(())
+    }
+
+    /// Advances by `h` in equal internal steps no longer than the internal step setting.
+    pub fn advance(&mut self, h: f64, internal_step: f64) -> Result<(), String> {
+        let n = crate::params::substeps(h, internal_step);
+        self.net.set_step_size(h / n as f64);
+        for _ in 0..n {
+            self.step()?;
+        }
+        Ok(())
+    }
+
+    pub fn engine_speed(&self) -> f64 {
+        match self.engine.map(|i| &self.blocks[i]) {
+            Some(BlockRt::Engine { body, .. }) => self.net.speed(*body),
+            _ => 0.0,
+        }
+    }
+    pub fn vehicle_speed(&self) -> f64 {
+        match self.vehicle.map(|i| &self.blocks[i]) {
+            Some(BlockRt::Vehicle { body, .. }) => self.net.speed(*body),
+            _ => 0.0,
+        }
+    }
+    pub fn distance(&self) -> f64 {
+        match self.vehicle.map(|i| &self.blocks[i]) {
+            Some(BlockRt::Vehicle { body, .. }) => self.net.angle(*body),
+            _ => 0.0,
+        }
+    }
+    pub fn gear(&self) -> i32 {
+        match self.gearbox.map(|i| &self.blocks[i]) {
+            Some(BlockRt::Gearbox(h)) => h.gear(),
+            _ => 0,
+        }
+    }
+    pub fn control_phase(&self) -> i32 {
+        self.control.as_ref().map(|c| c.phase().code()).unwrap_or(0)
+    }
+
+    fn energy(&self) -> [f64; 13] {
+        let mut work = [0.0; 10];
+        let mut lost = [0.0; 10];
+        let mut stored = 0.0;
+        for e in 0..self.net.n_elements() {
+            let Some(cat) = self.categories.get(e).copied().flatten() else { continue };
+            let i = cat as usize;
+            work[i] += self.net.work(e);
+            lost[i] += self.net.dissipated(e, self.stored0[e]);
+            stored += self.net.stored_energy(e) - self.stored0[e];
+        }
+        use Category as C;
+        let engine = work[C::Engine as usize];
+        let external = work[C::External as usize];
+        let kinetic = self.net.kinetic_energy() - self.kinetic0;
+        let grade = -work[C::Grade as usize];
+        let losses = [C::Clutch, C::Gears, C::Tire, C::Rolling, C::Air, C::Brake, C::Shaft].map(|c| lost[c as usize]);
+        let balance = engine + external - kinetic - losses.iter().sum::<f64>() - grade - stored;
+        [engine, external, kinetic, losses[0], losses[1], losses[2], losses[3], losses[4], losses[5], losses[6], grade, stored, balance]
+    }
+
+    /// Writes every output, in `interface().outputs` order, into `out` (no allocation).
+    pub fn outputs(&self, out: &mut [f64]) {
+        let mut k = 0;
+        let mut put = |x: f64| {
+            if k < out.len() {
+                out[k] = x;
+            }
+            k += 1;
+        };
+        let net = &self.net;
+        for blk in &self.blocks {
+            match blk {
+                BlockRt::Inertia { body } => {
+                    put(net.speed(*body));
+                    put(net.angle(*body));
+                }
+                BlockRt::Shaft { spring } => {
+                    let s = net.element_eval(*spring);
+                    put(-s.torque[0]);
+                    put(net.element_state(*spring));
+                }
+                BlockRt::Torque { .. } => {}
+                BlockRt::Engine { body, element } => {
+                    let t = net.element_eval(*element).torque[0];
+                    put(net.speed(*body));
+                    put(t);
+                    put(t * net.speed(*body));
+                }
+                BlockRt::Clutch(h) => {
+                    put(h.slip(net));
+                    put(h.torque(net));
+                    put(h.is_stuck(net) as i32 as f64);
+                }
+                BlockRt::Gearbox(h) => {
+                    put(h.gear() as f64);
+                    put(net.speed(h.input));
+                    put(net.speed(h.output));
+                }
+                BlockRt::Differential(h) => {
+                    put(net.speed(h.left));
+                    put(net.speed(h.right));
+                }
+                BlockRt::Wheel { body, tire, brake, .. } => {
+                    put(net.speed(*body));
+                    let f = net.element_eval(*tire).torque[1];
+                    put(f);
+                    let (slip, fz) = match net.element(*tire) {
+                        Element::Tire(t) => (t.transient_slip(net.element_state(*tire)), t.fz),
+                        _ => (0.0, 0.0),
+                    };
+                    put(slip);
+                    put(fz);
+                    put(brake.torque(net));
+                }
+                BlockRt::Vehicle { body, params, .. } => {
+                    put(net.speed(*body));
+                    put(net.angle(*body));
+                    put(self.acceleration);
+                    let loads = params.axle_loads(self.acceleration, self.commands.slope);
+                    for l in loads.iter().take(params.axles) {
+                        put(*l);
+                    }
+                }
+                BlockRt::Control => put(self.control_phase() as f64),
+            }
+        }
+        for x in self.energy() {
+            put(x);
+        }
+    }
+}

@@ -1,0 +1,13 @@
+//! Assemblies: any drivetrain described in a short declarative file, solved as one system.
+//!
+//! A description ([`desc`]) lists blocks of the catalog ([`kinds`]) with their parameters and
+//! the connections between their ports; [`build`] turns it into one [`crate::Network`] with the
+//! signals that drive it (control block, constants, sines, steps, or inputs).
+
+pub mod build;
+pub mod desc;
+pub mod kinds;
+pub mod signal;
+
+pub use build::{Assembly, Commands, Interface, NoOverrides, Overrides, OutputDef, ValueType};
+pub use desc::Description;
