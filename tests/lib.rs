@@ -1,1 +1,357 @@
-//! Helpers for loading libfmus.so through its C ABI.
+//! Helpers for loading libfmus.so through its C ABI, as an FMI importer does.
+//!
+//! - [`api`] builds the library once per test process (`cargo build --release -p fmus`,
+//!   unless `FMUS_LIB` names a library to load instead), loads it with libloading and looks
+//!   up every FMI 2.0 common and co-simulation function with the header's signature.
+//! - [`model`] reads a model's interface (GUID, value references) from `fmus::REGISTRY`, the
+//!   same registry the library serves.
+//! - [`Instance`] is a minimal importer: one FMU instance with a recording logger, freed on
+//!   drop.
+//!
+//! The logger: FMI's logger callback is variadic, which stable Rust cannot define. The
+//! recording logger is a non-variadic `extern "C"` function with the five fixed parameters
+//! and one `*const c_char` for the single argument of the `"%s"` format the runtime always
+//! passes, transmuted to the variadic pointer type. On x86_64 System V (and aarch64 Linux) a
+//! variadic call passes these pointer/integer arguments in the same registers as a
+//! non-variadic call, so the callee reads them correctly. The logger checks the format.
+
+use fmi2::ffi::*;
+use fmi2::ModelInfo;
+use std::cell::RefCell;
+use std::ffi::{c_char, c_void, CStr, CString};
+use std::path::PathBuf;
+use std::process::Command;
+use std::sync::{Arc, OnceLock};
+
+/// The workspace root (this crate lives in `<root>/tests`).
+pub fn workspace_root() -> PathBuf {
+    let here = PathBuf::from(env!("CARGO_MANIFEST_DIR"));
+    here.parent().map(PathBuf::from).unwrap_or(here)
+}
+
+/// Where cargo puts release artifacts: `$CARGO_TARGET_DIR/release` or `<root>/target/release`.
+pub fn release_dir() -> PathBuf {
+    let target = match std::env::var_os("CARGO_TARGET_DIR") {
+        Some(dir) => {
+            let dir = PathBuf::from(dir);
+            if dir.is_absolute() {
+                dir
+            } else {
+                workspace_root().join(dir)
+            }
+        }
+        None => workspace_root().join("target"),
+    };
+    target.join("release")
+}
+
+/// Builds the release library (once) and returns its path, or `FMUS_LIB` if set.
+fn library_path() -> Result<PathBuf, String> {
+    if let Some(p) = std::env::var_os("FMUS_LIB") {
+        return Ok(PathBuf::from(p));
+    }
+    let cargo = std::env::var("CARGO").unwrap_or_else(|_| option_env!("CARGO").unwrap_or("cargo").to_string());
+    let status = Command::new(&cargo)
+        .args(["build", "--release", "-p", "fmus"])
+        .current_dir(workspace_root())
+        .status()
+        .map_err(|e| format!("cannot run {cargo}: {e}"))?;
+    if !status.success() {
+        return Err(format!("`cargo build --release -p fmus` failed: {status}"));
+    }
+    Ok(release_dir().join(format!("{}fmus{}", std::env::consts::DLL_PREFIX, std::env::consts::DLL_SUFFIX)))
+}
+
+/// Every FMI 2.0 common and co-simulation function of the loaded library.
+#[allow(non_snake_case)]
+pub struct Api {
+    pub library: libloading::Library,
+    pub path: PathBuf,
+    pub fmi2GetTypesPlatform: fmi2GetTypesPlatformTYPE,
+    pub fmi2GetVersion: fmi2GetVersionTYPE,
+    pub fmi2SetDebugLogging: fmi2SetDebugLoggingTYPE,
+    pub fmi2Instantiate: fmi2InstantiateTYPE,
+    pub fmi2FreeInstance: fmi2FreeInstanceTYPE,
+    pub fmi2SetupExperiment: fmi2SetupExperimentTYPE,
+    pub fmi2EnterInitializationMode: fmi2EnterInitializationModeTYPE,
+    pub fmi2ExitInitializationMode: fmi2ExitInitializationModeTYPE,
+    pub fmi2Terminate: fmi2TerminateTYPE,
+    pub fmi2Reset: fmi2ResetTYPE,
+    pub fmi2GetReal: fmi2GetRealTYPE,
+    pub fmi2GetInteger: fmi2GetIntegerTYPE,
+    pub fmi2GetBoolean: fmi2GetBooleanTYPE,
+    pub fmi2GetString: fmi2GetStringTYPE,
+    pub fmi2SetReal: fmi2SetRealTYPE,
+    pub fmi2SetInteger: fmi2SetIntegerTYPE,
+    pub fmi2SetBoolean: fmi2SetBooleanTYPE,
+    pub fmi2SetString: fmi2SetStringTYPE,
+    pub fmi2GetFMUstate: fmi2GetFMUstateTYPE,
+    pub fmi2SetFMUstate: fmi2SetFMUstateTYPE,
+    pub fmi2FreeFMUstate: fmi2FreeFMUstateTYPE,
+    pub fmi2SerializedFMUstateSize: fmi2SerializedFMUstateSizeTYPE,
+    pub fmi2SerializeFMUstate: fmi2SerializeFMUstateTYPE,
+    pub fmi2DeSerializeFMUstate: fmi2DeSerializeFMUstateTYPE,
+    pub fmi2GetDirectionalDerivative: fmi2GetDirectionalDerivativeTYPE,
+    pub fmi2SetRealInputDerivatives: fmi2SetRealInputDerivativesTYPE,
+    pub fmi2GetRealOutputDerivatives: fmi2GetRealOutputDerivativesTYPE,
+    pub fmi2DoStep: fmi2DoStepTYPE,
+    pub fmi2CancelStep: fmi2CancelStepTYPE,
+    pub fmi2GetStatus: fmi2GetStatusTYPE,
+    pub fmi2GetRealStatus: fmi2GetRealStatusTYPE,
+    pub fmi2GetIntegerStatus: fmi2GetIntegerStatusTYPE,
+    pub fmi2GetBooleanStatus: fmi2GetBooleanStatusTYPE,
+    pub fmi2GetStringStatus: fmi2GetStringStatusTYPE,
+}
+
+impl Api {
+    /// The raw address of `name` in the library (dlsym), if exported.
+    pub fn symbol(&self, name: &str) -> Option<*const c_void> {
+        // SAFETY: the symbol is only read as an address.
+        unsafe { self.library.get::<*const c_void>(name) }.ok().map(|s| *s)
+    }
+}
+
+/// The function `name` of `library`, typed by the caller (the field it is assigned to).
+fn sym<T: Copy>(library: &libloading::Library, path: &std::path::Path, name: &str) -> Result<T, String> {
+    // SAFETY: every caller assigns the symbol to a field of the header's function type.
+    let symbol = unsafe { library.get::<T>(name) }.map_err(|e| {
+        format!(
+            "{} does not export {name}: {e} (does crates/fmus invoke fmi2::export_fmi2!(REGISTRY)?)",
+            path.display()
+        )
+    })?;
+    Ok(*symbol)
+}
+
+fn load() -> Result<Api, String> {
+    let path = library_path()?;
+    // SAFETY: loading runs no initialisers of concern (a Rust cdylib).
+    let library =
+        unsafe { libloading::Library::new(&path) }.map_err(|e| format!("cannot load {}: {e}", path.display()))?;
+    Ok(Api {
+        fmi2GetTypesPlatform: sym(&library, &path, "fmi2GetTypesPlatform")?,
+        fmi2GetVersion: sym(&library, &path, "fmi2GetVersion")?,
+        fmi2SetDebugLogging: sym(&library, &path, "fmi2SetDebugLogging")?,
+        fmi2Instantiate: sym(&library, &path, "fmi2Instantiate")?,
+        fmi2FreeInstance: sym(&library, &path, "fmi2FreeInstance")?,
+        fmi2SetupExperiment: sym(&library, &path, "fmi2SetupExperiment")?,
+        fmi2EnterInitializationMode: sym(&library, &path, "fmi2EnterInitializationMode")?,
+        fmi2ExitInitializationMode: sym(&library, &path, "fmi2ExitInitializationMode")?,
+        fmi2Terminate: sym(&library, &path, "fmi2Terminate")?,
+        fmi2Reset: sym(&library, &path, "fmi2Reset")?,
+        fmi2GetReal: sym(&library, &path, "fmi2GetReal")?,
+        fmi2GetInteger: sym(&library, &path, "fmi2GetInteger")?,
+        fmi2GetBoolean: sym(&library, &path, "fmi2GetBoolean")?,
+        fmi2GetString: sym(&library, &path, "fmi2GetString")?,
+        fmi2SetReal: sym(&library, &path, "fmi2SetReal")?,
+        fmi2SetInteger: sym(&library, &path, "fmi2SetInteger")?,
+        fmi2SetBoolean: sym(&library, &path, "fmi2SetBoolean")?,
+        fmi2SetString: sym(&library, &path, "fmi2SetString")?,
+        fmi2GetFMUstate: sym(&library, &path, "fmi2GetFMUstate")?,
+        fmi2SetFMUstate: sym(&library, &path, "fmi2SetFMUstate")?,
+        fmi2FreeFMUstate: sym(&library, &path, "fmi2FreeFMUstate")?,
+        fmi2SerializedFMUstateSize: sym(&library, &path, "fmi2SerializedFMUstateSize")?,
+        fmi2SerializeFMUstate: sym(&library, &path, "fmi2SerializeFMUstate")?,
+        fmi2DeSerializeFMUstate: sym(&library, &path, "fmi2DeSerializeFMUstate")?,
+        fmi2GetDirectionalDerivative: sym(&library, &path, "fmi2GetDirectionalDerivative")?,
+        fmi2SetRealInputDerivatives: sym(&library, &path, "fmi2SetRealInputDerivatives")?,
+        fmi2GetRealOutputDerivatives: sym(&library, &path, "fmi2GetRealOutputDerivatives")?,
+        fmi2DoStep: sym(&library, &path, "fmi2DoStep")?,
+        fmi2CancelStep: sym(&library, &path, "fmi2CancelStep")?,
+        fmi2GetStatus: sym(&library, &path, "fmi2GetStatus")?,
+        fmi2GetRealStatus: sym(&library, &path, "fmi2GetRealStatus")?,
+        fmi2GetIntegerStatus: sym(&library, &path, "fmi2GetIntegerStatus")?,
+        fmi2GetBooleanStatus: sym(&library, &path, "fmi2GetBooleanStatus")?,
+        fmi2GetStringStatus: sym(&library, &path, "fmi2GetStringStatus")?,
+        library,
+        path,
+    })
+}
+
+/// The loaded library (built and loaded on first use; panics with the reason if it cannot be).
+pub fn api() -> &'static Api {
+    static API: OnceLock<Result<Api, String>> = OnceLock::new();
+    match API.get_or_init(load) {
+        Ok(api) => api,
+        Err(e) => panic!("{e}"),
+    }
+}
+
+/// The interface of the model called `name`, from `fmus::REGISTRY`.
+pub fn model(name: &str) -> Arc<ModelInfo> {
+    for m in fmus::REGISTRY.iter() {
+        let info = m.info(None).unwrap_or_else(|e| panic!("a model's interface does not build: {e}"));
+        if info.model_name == name {
+            return info;
+        }
+    }
+    panic!("fmus::REGISTRY has no model {name}")
+}
+
+// ----------------------------------------------------------------------------------------
+// The recording logger.
+
+#[derive(Clone, Debug, PartialEq)]
+pub struct Message {
+    pub env: usize,
+    pub instance: String,
+    pub status: Status,
+    pub category: String,
+    pub text: String,
+}
+
+thread_local! {
+    static MESSAGES: RefCell<Vec<Message>> = const { RefCell::new(Vec::new()) };
+}
+
+unsafe extern "C" fn record(
+    env: *mut c_void,
+    instance: *const c_char,
+    status: Status,
+    category: *const c_char,
+    format: *const c_char,
+    arg: *const c_char,
+) {
+    let s = |p: *const c_char| {
+        if p.is_null() {
+            "<NULL>".to_string()
+        } else {
+            CStr::from_ptr(p).to_string_lossy().into_owned()
+        }
+    };
+    let message = Message { env: env as usize, instance: s(instance), status, category: s(category), text: s(arg) };
+    assert_eq!(s(format), "%s", "the message must be an argument, not the format: {message:?}");
+    assert!(!category.is_null(), "the category must never be NULL: {message:?}");
+    MESSAGES.with(|m| m.borrow_mut().push(message));
+}
+
+/// The recording logger as the variadic callback type (see the crate documentation).
+pub fn logger() -> fmi2CallbackLogger {
+    type Fixed = unsafe extern "C" fn(*mut c_void, *const c_char, Status, *const c_char, *const c_char, *const c_char);
+    let f: Fixed = record;
+    // SAFETY: see the crate documentation.
+    unsafe { std::mem::transmute::<Fixed, fmi2CallbackLogger>(f) }
+}
+
+/// The componentEnvironment the tests pass; the logger receives it back.
+pub const ENV: usize = 0xfee1;
+
+pub fn callbacks() -> fmi2CallbackFunctions {
+    fmi2CallbackFunctions {
+        logger: Some(logger()),
+        allocateMemory: None,
+        freeMemory: None,
+        stepFinished: None,
+        componentEnvironment: ENV as *mut c_void,
+    }
+}
+
+/// Takes the messages logged on this thread so far.
+pub fn take_messages() -> Vec<Message> {
+    MESSAGES.with(|m| std::mem::take(&mut *m.borrow_mut()))
+}
+
+/// Takes the messages and returns the last error's text ("" if there was none).
+pub fn last_error() -> String {
+    take_messages().into_iter().rev().find(|m| m.status == Status::Error).map(|m| m.text).unwrap_or_default()
+}
+
+// ----------------------------------------------------------------------------------------
+// A minimal importer.
+
+/// One FMU instance of the loaded library, freed on drop.
+pub struct Instance {
+    pub c: fmi2Component,
+    pub info: Arc<ModelInfo>,
+    pub api: &'static Api,
+    _callbacks: Box<fmi2CallbackFunctions>,
+}
+
+impl Drop for Instance {
+    fn drop(&mut self) {
+        unsafe { (self.api.fmi2FreeInstance)(self.c) }
+    }
+}
+
+impl Instance {
+    /// An instance of `model` (debug logging off), or a panic with the logged reason.
+    pub fn new(model_name: &str) -> Instance {
+        let api = api();
+        let info = model(model_name);
+        let callbacks = Box::new(callbacks());
+        let name = CString::new(format!("{model_name}-under-test")).unwrap();
+        let guid = CString::new(info.guid.clone()).unwrap();
+        let c = unsafe {
+            (api.fmi2Instantiate)(name.as_ptr(), fmi2CoSimulation, guid.as_ptr(), std::ptr::null(), &*callbacks, 0, 0)
+        };
+        assert!(!c.is_null(), "fmi2Instantiate({model_name}) failed: {:?}", take_messages());
+        Instance { c, info, api, _callbacks: callbacks }
+    }
+
+    /// Instantiated, set up on [0, stop], parameters set, initialized.
+    pub fn initialized(model_name: &str, stop: Option<f64>, parameters: &[(&str, f64)]) -> Instance {
+        let i = Instance::new(model_name);
+        assert_eq!(i.setup(0.0, stop), Status::Ok);
+        for (name, x) in parameters {
+            assert_eq!(i.set(name, *x), Status::Ok, "{name} = {x}: {}", last_error());
+        }
+        assert_eq!(i.enter(), Status::Ok, "{}", last_error());
+        assert_eq!(i.exit(), Status::Ok, "{}", last_error());
+        i
+    }
+
+    pub fn vr(&self, name: &str) -> u32 {
+        self.info.vr(name).unwrap()
+    }
+    pub fn setup(&self, start: f64, stop: Option<f64>) -> Status {
+        unsafe { (self.api.fmi2SetupExperiment)(self.c, 0, 0.0, start, stop.is_some() as i32, stop.unwrap_or(0.0)) }
+    }
+    pub fn enter(&self) -> Status {
+        unsafe { (self.api.fmi2EnterInitializationMode)(self.c) }
+    }
+    pub fn exit(&self) -> Status {
+        unsafe { (self.api.fmi2ExitInitializationMode)(self.c) }
+    }
+    pub fn terminate(&self) -> Status {
+        unsafe { (self.api.fmi2Terminate)(self.c) }
+    }
+    pub fn reset(&self) -> Status {
+        unsafe { (self.api.fmi2Reset)(self.c) }
+    }
+    pub fn step(&self, t: f64, h: f64) -> Status {
+        unsafe { (self.api.fmi2DoStep)(self.c, t, h, fmi2True) }
+    }
+    pub fn set(&self, name: &str, x: f64) -> Status {
+        let vr = self.vr(name);
+        unsafe { (self.api.fmi2SetReal)(self.c, &vr, 1, &x) }
+    }
+    /// `fmi2GetReal` of one variable, asserting fmi2OK.
+    pub fn get(&self, name: &str) -> f64 {
+        let vr = self.vr(name);
+        let mut x = f64::NAN;
+        let status = unsafe { (self.api.fmi2GetReal)(self.c, &vr, 1, &mut x) };
+        assert_eq!(status, Status::Ok, "fmi2GetReal({name}): {}", last_error());
+        x
+    }
+    /// The values of every Real variable, in value-reference order.
+    pub fn all_reals(&self) -> Vec<f64> {
+        let vrs: Vec<u32> = self
+            .info
+            .variables
+            .iter()
+            .filter(|v| v.kind.var_type() == fmi2::meta::VarType::Real)
+            .map(|v| v.value_reference)
+            .collect();
+        let mut out = vec![f64::NAN; vrs.len()];
+        let status = unsafe { (self.api.fmi2GetReal)(self.c, vrs.as_ptr(), vrs.len(), out.as_mut_ptr()) };
+        assert_eq!(status, Status::Ok, "{}", last_error());
+        out
+    }
+    /// `fmi2GetRealStatus(fmi2LastSuccessfulTime)`, asserting fmi2OK.
+    pub fn time(&self) -> f64 {
+        let mut t = f64::NAN;
+        let status = unsafe { (self.api.fmi2GetRealStatus)(self.c, fmi2LastSuccessfulTime, &mut t) };
+        assert_eq!(status, Status::Ok, "{}", last_error());
+        t
+    }
+}

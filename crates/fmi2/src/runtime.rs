@@ -191,9 +191,10 @@ fn variable(info: &ModelInfo, vr: u32, expected: VarType) -> Result<&ScalarVaria
     let actual = v.kind.var_type();
     if actual != expected {
         return Err(format!(
-            "value reference {vr} is the {} variable '{}', not a {} variable",
+            "value reference {vr} is the {} variable '{}', not {} {} variable",
             type_name(actual),
             v.name,
+            if expected == VarType::Integer { "an" } else { "a" },
             type_name(expected)
         ));
     }
