@@ -177,15 +177,11 @@ pub fn api() -> &'static Api {
     }
 }
 
-/// The interface of the model called `name`, from `fmus::REGISTRY`.
+/// The interface of the model called `name`, from `fmus::REGISTRY` (models whose interface
+/// needs an FMU's resources are skipped).
 pub fn model(name: &str) -> Arc<ModelInfo> {
-    for m in fmus::REGISTRY.iter() {
-        let info = m.info(None).unwrap_or_else(|e| panic!("a model's interface does not build: {e}"));
-        if info.model_name == name {
-            return info;
-        }
-    }
-    panic!("fmus::REGISTRY has no model {name}")
+    let found = fmus::REGISTRY.iter().filter_map(|m| m.info(None).ok()).find(|info| info.model_name == name);
+    found.unwrap_or_else(|| panic!("fmus::REGISTRY has no model {name}"))
 }
 
 // ----------------------------------------------------------------------------------------

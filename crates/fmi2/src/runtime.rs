@@ -474,6 +474,7 @@ unsafe fn create(
     };
 
     let mut known = Vec::new();
+    let mut unavailable = Vec::new();
     let mut found = None;
     for model_type in registry.iter().copied() {
         match model_type.info(resources.as_deref()) {
@@ -482,14 +483,18 @@ unsafe fn create(
                 break;
             }
             Ok(info) => known.push(format!("{} {}", info.model_name, info.guid)),
-            Err(e) => known.push(format!("<a model whose interface could not be built: {e}>")),
+            Err(e) => unavailable.push(e),
         }
     }
     let Some((model_type, info)) = found else {
-        return Err(format!(
+        let mut message = format!(
             "instance '{shown}': GUID {guid} does not match any model in this library (models: {})",
             if known.is_empty() { "none".to_string() } else { known.join(", ") }
-        ));
+        );
+        if !unavailable.is_empty() {
+            message.push_str(&format!("; not available with these resources: {}", unavailable.join("; ")));
+        }
+        return Err(message);
     };
     let model = model_type
         .instantiate(&info, resources.as_deref())
