@@ -3,22 +3,41 @@
 //! An FMU archive carries this library under its model's name; `fmi2Instantiate` picks the
 //! model whose GUID the importer passes.
 
+pub mod assembly;
 mod iface;
 mod inertia;
 mod shaft;
 
+use assembly::DescribedModel;
 use fmi2::{ModelInfo, Registry, StaticModel};
 use std::sync::Arc;
 
 static INERTIA: StaticModel = StaticModel::new(inertia::info, inertia::make);
 static SHAFT: StaticModel = StaticModel::new(shaft::info, shaft::make);
 
+const TIRE_315: (&str, &str) = ("315_80R22.5_pac2002.tir", include_str!("../../../vehicles/315_80R22.5_pac2002.tir"));
+
+static VEHICLE6X6: DescribedModel =
+    DescribedModel::preset("vehicle6x6.toml", include_str!("../../../vehicles/vehicle6x6.toml"), &[TIRE_315]);
+/// Any other description, packaged by `fmu-build --from FILE`, read from the FMU's resources.
+static DESCRIBED: DescribedModel = DescribedModel::from_resources();
+
 /// Every model this library serves.
-pub static REGISTRY: Registry = &[&INERTIA, &SHAFT];
+pub static REGISTRY: Registry = &[&INERTIA, &SHAFT, &VEHICLE6X6, &DESCRIBED];
+
+/// The models shipped as FMUs (all but the resource-described one).
+const SHIPPED: usize = 3;
+
+fmi2::export_fmi2!(REGISTRY);
 
 /// The interfaces of every model the project ships as an FMU, in registry order.
 pub fn shipped_models() -> Result<Vec<Arc<ModelInfo>>, String> {
-    REGISTRY.iter().map(|m| m.info(None)).collect()
+    REGISTRY[..SHIPPED].iter().map(|m| m.info(None)).collect()
+}
+
+/// The interface of a user description (for `fmu-build --from FILE`).
+pub fn described_model(file: &std::path::Path) -> Result<ModelInfo, String> {
+    assembly::info(&assembly::Source::load(file)?)
 }
 
 #[cfg(test)]

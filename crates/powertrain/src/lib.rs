@@ -22,6 +22,7 @@ pub mod inertia;
 pub mod longitudinal;
 pub mod network;
 pub mod params;
+pub mod piston;
 pub mod shaft;
 pub mod sparse;
 pub mod tire;

@@ -247,6 +247,10 @@ impl NetworkBuilder {
         self.phi0.push(phi0);
         self.bodies.len() - 1
     }
+    /// Sets the initial speed of a body already added.
+    pub fn set_initial_speed(&mut self, b: BodyId, w0: f64) {
+        self.w0[b] = w0;
+    }
     /// Adds an element with its initial own state `x0`.
     pub fn element(&mut self, name: &str, e: Element, x0: f64) -> ElementId {
         self.elements.push((name.to_string(), e, x0));
@@ -553,9 +557,6 @@ impl Network {
         self.impulse_loss[booked_to] += (before - self.kinetic_energy()).max(0.0);
     }
 
-    fn kinetic_energy_of(&self, p: &Ports) -> f64 {
-        (0..p.n).map(|k| 0.5 * self.inertia[p.body[k]] * self.y[p.body[k]].powi(2)).sum()
-    }
 
     /// Evaluates f(y) into `f` and each element's power into `power` (no allocation).
     fn derivatives(

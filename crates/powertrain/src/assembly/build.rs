@@ -76,8 +76,8 @@ enum BlockRt {
     Clutch(ClutchHandle),
     Gearbox(GearboxHandle),
     Differential(DifferentialHandle),
-    Wheel { body: BodyId, tire: ElementId, brake: BrakeHandle, axle: usize, r_e: f64 },
-    Vehicle { body: BodyId, air: ElementId, grade: ElementId, rolling: ElementId, params: VehicleParams },
+    Wheel { body: BodyId, tire: ElementId, brake: BrakeHandle, axle: usize },
+    Vehicle { body: BodyId, grade: ElementId, rolling: ElementId, params: VehicleParams },
     Control,
 }
 
@@ -384,6 +384,15 @@ impl Overrides for NoOverrides {
 impl Assembly {
     /// Builds the assembly; relative file parameters (tire files) are looked up in `dir`.
     pub fn new(desc: &Description, overrides: &dyn Overrides, dir: &Path) -> Result<Assembly, String> {
+        let read = |file: &str| -> Result<String, String> {
+            let path = if Path::new(file).is_absolute() { PathBuf::from(file) } else { dir.join(file) };
+            std::fs::read_to_string(&path).map_err(|e| format!("cannot read {}: {e}", path.display()))
+        };
+        Self::with_files(desc, overrides, &read)
+    }
+
+    /// Builds the assembly; `read(name)` gives the text of a file the description names.
+    pub fn with_files(desc: &Description, overrides: &dyn Overrides, read: &dyn Fn(&str) -> Result<String, String>) -> Result<Assembly, String> {
         let mut checked = check_blocks(desc)?;
         let interface = Interface::of(desc)?;
         for c in checked.iter_mut() {
@@ -534,6 +543,7 @@ impl Assembly {
                 }
                 "engine" => {
                     let map = EngineMap::from_params(|p| v(p)).map_err(err)?;
+                    b.set_initial_speed(body(bi, 0), v("w_start"));
                     let element = b.element(name, Element::Engine(EngineElement::new(body(bi, 0), map)), 0.0);
                     tag(&mut categories, element, Category::Engine);
                     engine = Some(bi);
@@ -573,8 +583,8 @@ impl Assembly {
                     let axle = axle as usize - 1;
                     wheels_per_axle[axle] += 1;
                     let file = &c.strings[0];
-                    let path = if Path::new(file).is_absolute() { PathBuf::from(file) } else { dir.join(file) };
-                    let tir = TirFile::load(&path).map_err(err)?;
+                    let text = read(file).map_err(err)?;
+                    let tir = TirFile::parse(&text, file).map_err(|e| err(e.to_string()))?;
                     let mf = MfLongitudinal::from_tir(&tir).map_err(|e| err(e.to_string()))?;
                     let r_e = v("r_e");
                     let wheel = body(bi, 0);
@@ -585,7 +595,7 @@ impl Assembly {
                     let bp = BrakeParams::from_values(&[v("brake.mu"), v("brake.R_m"), v("brake.surfaces"), v("brake.F_max")]).map_err(err)?;
                     let brake = BrakeHandle::add(&mut b, &format!("{name}.brake"), bp, wheel);
                     tag(&mut categories, brake.coupling, Category::Brake);
-                    BlockRt::Wheel { body: wheel, tire, brake, axle, r_e }
+                    BlockRt::Wheel { body: wheel, tire, brake, axle }
                 }
                 "vehicle" => {
                     let (_, p, vbody) = vehicle_body.as_ref().unwrap();
@@ -596,7 +606,7 @@ impl Assembly {
                     let rolling = b.coupling("rolling", Coupling::friction(Ports::one(*vbody, 1.0)));
                     tag(&mut categories, rolling, Category::Rolling);
                     vehicle = Some(bi);
-                    BlockRt::Vehicle { body: *vbody, air, grade, rolling, params: *p }
+                    BlockRt::Vehicle { body: *vbody, grade, rolling, params: *p }
                 }
                 "control" => {
                     let p = ControlParams::from_params(|n| v(n)).map_err(err)?;

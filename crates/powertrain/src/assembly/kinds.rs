@@ -119,7 +119,7 @@ pub fn kind(name: &str) -> Option<KindSpec> {
         "engine" => KindSpec {
             name: "engine",
             description: "Engine: external characteristic with idle and maximum-speed governors",
-            params: engine::PARAMS.iter().filter(|p| p.name != "w_start" && p.name != "phi_start").copied().chain(engine::TABLE_PARAMS.iter().copied()).collect(),
+            params: engine::PARAMS.iter().filter(|p| p.name != "phi_start").copied().chain(engine::TABLE_PARAMS.iter().copied()).collect(),
             strings: &[],
             ports: P_ENGINE,
             signals: &[SignalDef { name: "throttle", unit: "1", description: "Throttle 0..1", default: 0.0, command: Command::Throttle }],

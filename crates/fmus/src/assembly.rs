@@ -1,0 +1,320 @@
+//! Assemblies (vehicle presets and user descriptions) as FMUs.
+//!
+//! The interface comes from the description alone (`powertrain::assembly::Interface`): every
+//! block parameter as `block.param`, the solver settings, the vehicle command inputs when a
+//! control block is present (used when `external_control` is true), the description's own
+//! inputs and every output. The FMU carries its description as `resources/model.toml` with the
+//! files it names (tire files). Presets are also compiled into the library, so they run even
+//! when an importer passes no resource location.
+
+use crate::iface;
+use fmi2::{Log, Model, ModelInfo, ModelType, Values};
+use powertrain::assembly::{Assembly, Description, Interface, Overrides, ValueType};
+use std::collections::HashMap;
+use std::path::Path;
+use std::sync::{Arc, OnceLock};
+
+/// The resource that holds the description inside an FMU.
+pub const DESCRIPTION_RESOURCE: &str = "model.toml";
+
+/// Vehicle command inputs of a description with a control block.
+const COMMANDS: &[(&str, &str, &str, f64)] = &[
+    ("throttle", "1", "Throttle 0..1 (used when external_control)", 0.0),
+    ("clutch", "1", "Clutch engagement 0 (open)..1 (closed) (used when external_control)", 0.0),
+    ("brake", "1", "Brake demand 0..1 of every wheel (used when external_control)", 0.0),
+    ("diff_lock", "1", "Lock of every differential 0..1 (used when external_control)", 0.0),
+];
+
+/// A description with the files it names.
+#[derive(Clone, Debug)]
+pub struct Source {
+    pub desc: Description,
+    /// (file name, text) for every file the description names.
+    pub files: Vec<(String, String)>,
+}
+
+impl Source {
+    fn read(&self, name: &str) -> Result<String, String> {
+        self.files
+            .iter()
+            .find(|(n, _)| n == name)
+            .map(|(_, t)| t.clone())
+            .ok_or_else(|| format!("file '{name}' is not among the description's files"))
+    }
+
+    /// Reads `file` and the files it names from `dir`.
+    pub fn load(file: &Path) -> Result<Source, String> {
+        let text = std::fs::read_to_string(file).map_err(|e| format!("{}: {e}", file.display()))?;
+        let name = file.file_name().map(|n| n.to_string_lossy().into_owned()).unwrap_or_default();
+        let desc = Description::parse(&text, &name)?;
+        let dir = file.parent().unwrap_or(Path::new("."));
+        let itf = Interface::of(&desc)?;
+        let mut files = Vec::new();
+        for s in &itf.strings {
+            if files.iter().any(|(n, _): &(String, String)| n == &s.value) {
+                continue;
+            }
+            let path = dir.join(&s.value);
+            let t = std::fs::read_to_string(&path)
+                .map_err(|e| format!("{}: parameter '{}' names {}: {e}", desc.file, s.name, path.display()))?;
+            files.push((s.value.clone(), t));
+        }
+        Ok(Source { desc, files })
+    }
+}
+
+/// The FMU interface of a description. Checks that the assembly builds (so a bad description
+/// fails at packaging, not in the importer).
+pub fn info(src: &Source) -> Result<ModelInfo, String> {
+    let d = &src.desc;
+    let itf = Interface::of(d)?;
+    Assembly::with_files(d, &powertrain::assembly::NoOverrides, &|n| src.read(n))?;
+    let mut doc = String::new();
+    doc.push_str(&format!("<h2>{}</h2>\n<p>{}</p>\n", escape(&d.name), escape(&d.description)));
+    doc.push_str(
+        "<p>An assembly of blocks solved as one system by a fixed-step solver (extrapolated linearly \
+         implicit Euler steps, like Simulink's ode14x, or RK4). Each block's equations are in its own \
+         FMU's documentation. Parameters are named <code>block.parameter</code>. The energy outputs \
+         close the audit: engine_work + external_work = kinetic + clutch + gears + tire_slip + rolling \
+         + air + brakes + shafts + grade + stored + balance.</p>\n<h3>Description</h3>\n<pre>\n",
+    );
+    doc.push_str(&escape(&d.text));
+    doc.push_str("</pre>\n");
+    let mut b = iface::builder(&d.name, if d.description.is_empty() { "Assembled drivetrain" } else { &d.description }, &doc);
+    for p in &itf.params {
+        let mut v = b.real(&p.name, p.spec.description).parameter().unit(p.spec.unit).start(p.value).range(p.spec.min, p.spec.max);
+        if let Some(du) = p.spec.display_unit {
+            v = v.display_unit(du);
+        }
+        let _ = v;
+    }
+    for s in &itf.strings {
+        b.string(&s.name, s.description).parameter().start_str(&s.value);
+    }
+    b.real("solver.internal_step", "Internal step of the fixed-step solver; a communication step is cut into equal substeps no longer than this")
+        .parameter()
+        .unit("s")
+        .display_unit("ms")
+        .start(d.solver.internal_step)
+        .range(1e-6, 0.1);
+    let method = if d.solver.method == "rk4" { 2.0 } else { 1.0 };
+    b.integer("solver.method", "Solver: 1 = extrapolated linearly implicit Euler (ode14x-like), 2 = classic RK4 (non-stiff models only)")
+        .parameter()
+        .start(method)
+        .range(1.0, 2.0);
+    b.integer("solver.order", "Extrapolation order of the implicit solver (substep counts 1..order)")
+        .parameter()
+        .start(d.solver.order as f64)
+        .range(1.0, powertrain::network::MAX_ORDER as f64);
+    if itf.has_control {
+        b.boolean("external_control", "false: the built-in control block drives the vehicle (the paper's scenario); true: the command inputs do")
+            .parameter()
+            .start_bool(false);
+        for (name, unit, desc, start) in COMMANDS {
+            b.real(name, desc).input().unit(unit).start(*start).range(0.0, 1.0);
+        }
+        b.integer("gear", "Gear: -1 reverse, 0 neutral, 1..n (used when external_control)").input().start(0.0);
+        b.integer("range", "Range: 0 normal, 1 reduced (used when external_control)").input().start(0.0).range(0.0, 1.0);
+        b.real("slope", "Road slope, positive uphill").input().unit("rad").display_unit("deg").start(0.0).range(-0.8, 0.8);
+    }
+    for i in &itf.inputs {
+        b.real(&i.name, i.description).input().unit(i.unit).start(i.start);
+    }
+    for o in &itf.outputs {
+        match o.ty {
+            ValueType::Real => {
+                let mut v = b.real(&o.name, &o.description).output().unit(o.unit).depends_on(&[]);
+                if let Some(du) = o.display_unit {
+                    v = v.display_unit(du);
+                }
+                let _ = v;
+            }
+            ValueType::Integer => {
+                b.integer(&o.name, &o.description).output().depends_on(&[]);
+            }
+        }
+    }
+    b.default_experiment(d.experiment.start_time, d.experiment.stop_time, Some(d.experiment.step_size));
+    b.resource(DESCRIPTION_RESOURCE, d.text.as_bytes().to_vec());
+    for (n, t) in &src.files {
+        b.resource(n, t.as_bytes().to_vec());
+    }
+    b.build()
+}
+
+fn escape(s: &str) -> String {
+    s.replace('&', "&amp;").replace('<', "&lt;").replace('>', "&gt;")
+}
+
+/// A model type for descriptions: a preset compiled in, or whatever `resources/model.toml` holds.
+pub struct DescribedModel {
+    preset: Option<(&'static str, &'static str, &'static [(&'static str, &'static str)])>,
+    cache: OnceLock<Result<(Arc<ModelInfo>, Arc<Source>), String>>,
+}
+
+impl DescribedModel {
+    /// A preset: its description file name, text, and the files it names.
+    pub const fn preset(file: &'static str, text: &'static str, files: &'static [(&'static str, &'static str)]) -> Self {
+        DescribedModel { preset: Some((file, text, files)), cache: OnceLock::new() }
+    }
+    /// Any description packaged by `fmu-build --from`: read from the FMU's resources.
+    pub const fn from_resources() -> Self {
+        DescribedModel { preset: None, cache: OnceLock::new() }
+    }
+
+    fn source(&self, resources: Option<&Path>) -> Result<(Arc<ModelInfo>, Arc<Source>), String> {
+        match self.preset {
+            Some((file, text, files)) => self
+                .cache
+                .get_or_init(|| {
+                    let desc = Description::parse(text, file)?;
+                    let src = Source { desc, files: files.iter().map(|(n, t)| (n.to_string(), t.to_string())).collect() };
+                    Ok((Arc::new(info(&src)?), Arc::new(src)))
+                })
+                .clone(),
+            None => {
+                let dir = resources.ok_or("no resource location: a described model reads resources/model.toml")?;
+                let src = Source::load(&dir.join(DESCRIPTION_RESOURCE))?;
+                Ok((Arc::new(info(&src)?), Arc::new(src)))
+            }
+        }
+    }
+}
+
+impl ModelType for DescribedModel {
+    fn info(&self, resources: Option<&Path>) -> Result<Arc<ModelInfo>, String> {
+        self.source(resources).map(|(i, _)| i)
+    }
+    fn instantiate(&self, info: &Arc<ModelInfo>, resources: Option<&Path>) -> Result<Box<dyn Model>, String> {
+        let (_, src) = self.source(resources)?;
+        AssemblyFmu::new(info, src).map(|m| Box::new(m) as Box<dyn Model>)
+    }
+}
+
+#[derive(Clone)]
+struct AssemblyFmu {
+    src: Arc<Source>,
+    /// Parameter name → value reference.
+    params: Arc<HashMap<String, u32>>,
+    strings: Arc<HashMap<String, u32>>,
+    internal_step: u32,
+    method: u32,
+    order: u32,
+    external_control: Option<u32>,
+    commands: Option<[u32; 7]>,
+    inputs: Vec<u32>,
+    outputs: Vec<(u32, ValueType)>,
+    out: Vec<f64>,
+    asm: Option<Assembly>,
+}
+
+struct ValuesOverrides<'a> {
+    values: &'a Values,
+    params: &'a HashMap<String, u32>,
+    strings: &'a HashMap<String, u32>,
+}
+
+impl Overrides for ValuesOverrides<'_> {
+    fn real(&self, name: &str) -> Option<f64> {
+        self.params.get(name).map(|&vr| self.values.real(vr))
+    }
+    fn string(&self, name: &str) -> Option<String> {
+        self.strings.get(name).map(|&vr| self.values.string(vr).to_string())
+    }
+}
+
+impl AssemblyFmu {
+    fn new(info: &Arc<ModelInfo>, src: Arc<Source>) -> Result<AssemblyFmu, String> {
+        let itf = Interface::of(&src.desc)?;
+        let mut params = HashMap::new();
+        for p in &itf.params {
+            params.insert(p.name.clone(), info.vr(&p.name)?);
+        }
+        let mut strings = HashMap::new();
+        for s in &itf.strings {
+            strings.insert(s.name.clone(), info.vr(&s.name)?);
+        }
+        let (external_control, commands) = if itf.has_control {
+            let v = |n: &str| info.vr(n);
+            (
+                Some(v("external_control")?),
+                Some([v("throttle")?, v("clutch")?, v("brake")?, v("diff_lock")?, v("gear")?, v("range")?, v("slope")?]),
+            )
+        } else {
+            (None, None)
+        };
+        let inputs = itf.inputs.iter().map(|i| info.vr(&i.name)).collect::<Result<_, _>>()?;
+        let outputs: Vec<(u32, ValueType)> = itf.outputs.iter().map(|o| Ok((info.vr(&o.name)?, o.ty))).collect::<Result<_, String>>()?;
+        Ok(AssemblyFmu {
+            out: vec![0.0; outputs.len()],
+            src,
+            params: Arc::new(params),
+            strings: Arc::new(strings),
+            internal_step: info.vr("solver.internal_step")?,
+            method: info.vr("solver.method")?,
+            order: info.vr("solver.order")?,
+            external_control,
+            commands,
+            inputs,
+            outputs,
+            asm: None,
+        })
+    }
+
+    fn write_outputs(&mut self, v: &mut Values) {
+        let Some(a) = &self.asm else { return };
+        a.outputs(&mut self.out);
+        for (k, (vr, ty)) in self.outputs.iter().enumerate() {
+            match ty {
+                ValueType::Real => v.set_real(*vr, self.out[k]),
+                ValueType::Integer => v.set_integer(*vr, self.out[k].round() as i32),
+            }
+        }
+    }
+
+    fn read_inputs(&mut self, v: &Values) {
+        let Some(a) = &mut self.asm else { return };
+        if let (Some(ec), Some(c)) = (self.external_control, self.commands) {
+            a.external_control = v.boolean(ec);
+            a.external.throttle = v.real(c[0]);
+            a.external.clutch = v.real(c[1]);
+            a.external.brake = v.real(c[2]);
+            a.external.lock = v.real(c[3]);
+            a.external.gear = v.integer(c[4]);
+            a.external.range = v.integer(c[5]);
+            a.external.slope = v.real(c[6]);
+        }
+        for (i, vr) in self.inputs.iter().enumerate() {
+            a.set_input(i, v.real(*vr));
+        }
+    }
+}
+
+impl Model for AssemblyFmu {
+    fn exit_initialization(&mut self, v: &mut Values, _log: &mut dyn Log) -> Result<(), String> {
+        let mut desc = self.src.desc.clone();
+        desc.solver.internal_step = v.real(self.internal_step);
+        desc.solver.method = if v.integer(self.method) == 2 { "rk4".into() } else { "implicit".into() };
+        desc.solver.order = v.integer(self.order).clamp(1, powertrain::network::MAX_ORDER as i32) as usize;
+        let ov = ValuesOverrides { values: v, params: &self.params, strings: &self.strings };
+        let src = self.src.clone();
+        let asm = Assembly::with_files(&desc, &ov, &|n| src.read(n))?;
+        self.asm = Some(asm);
+        self.read_inputs(v);
+        self.write_outputs(v);
+        Ok(())
+    }
+
+    fn do_step(&mut self, v: &mut Values, _time: f64, h: f64, _log: &mut dyn Log) -> Result<(), String> {
+        self.read_inputs(v);
+        let internal = v.real(self.internal_step);
+        let a = self.asm.as_mut().ok_or("the model is not initialized")?;
+        a.advance(h, internal)?;
+        self.write_outputs(v);
+        Ok(())
+    }
+
+    fn box_clone(&self) -> Box<dyn Model> {
+        Box::new(self.clone())
+    }
+}

@@ -1,0 +1,68 @@
+<?xml version="1.0" encoding="UTF-8"?>
+<fmiModelDescription fmiVersion="2.0" modelName="Shaft" guid="{6669fed1-5fce-755a-fc5c-b1437f3c4ea8}" description="Torsional shaft T = c·(φ_i + φ_1 − φ_2) + k·(ω_1 − ω_2) (Kučera &amp; Píštěk eq. 1)" author="powertrain-fmu contributors" version="0.1.0" generationTool="powertrain-fmu 0.1.0" license="MIT" variableNamingConvention="structured" numberOfEventIndicators="0">
+  <CoSimulation modelIdentifier="Shaft" needsExecutionTool="false" canHandleVariableCommunicationStepSize="true" canInterpolateInputs="false" maxOutputDerivativeOrder="0" canRunAsynchronuously="false" canBeInstantiatedOnlyOncePerProcess="false" canNotUseMemoryManagementFunctions="true" canGetAndSetFMUstate="false" canSerializeFMUstate="false" providesDirectionalDerivative="false"/>
+  <UnitDefinitions>
+    <Unit name="N.m">
+      <BaseUnit kg="1" m="2" s="-2"/>
+      <DisplayUnit name="kN.m" factor="0.001"/>
+    </Unit>
+    <Unit name="N.m.s/rad">
+      <BaseUnit kg="1" m="2" s="-1" rad="-2"/>
+    </Unit>
+    <Unit name="N.m/rad">
+      <BaseUnit kg="1" m="2" s="-2" rad="-1"/>
+      <DisplayUnit name="kN.m/rad" factor="0.001"/>
+    </Unit>
+    <Unit name="rad">
+      <BaseUnit rad="1"/>
+      <DisplayUnit name="deg" factor="57.29577951308232"/>
+    </Unit>
+    <Unit name="rad/s">
+      <BaseUnit s="-1" rad="1"/>
+      <DisplayUnit name="rpm" factor="9.549296585513721"/>
+    </Unit>
+  </UnitDefinitions>
+  <LogCategories>
+    <Category name="logEvents" description="Mode changes of the model (clutch lock/unlock, gear changes)"/>
+    <Category name="logStatusWarning" description="Calls that return fmi2Warning"/>
+    <Category name="logStatusDiscard" description="Calls that return fmi2Discard"/>
+    <Category name="logStatusError" description="Calls that return fmi2Error"/>
+    <Category name="logStatusFatal" description="Calls that return fmi2Fatal"/>
+    <Category name="logAll" description="Every call with its arguments"/>
+  </LogCategories>
+  <DefaultExperiment startTime="0" stopTime="1" stepSize="0.001"/>
+  <ModelVariables>
+    <ScalarVariable name="c" valueReference="0" description="Torsional stiffness" causality="parameter" variability="fixed" initial="exact">
+      <Real unit="N.m/rad" min="0" max="10000000000" start="10000"/>
+    </ScalarVariable>
+    <ScalarVariable name="k" valueReference="1" description="Internal (viscous) damping" causality="parameter" variability="fixed" initial="exact">
+      <Real unit="N.m.s/rad" min="0" max="100000000" start="10"/>
+    </ScalarVariable>
+    <ScalarVariable name="phi_i" valueReference="2" description="Initial twist: the twist at which the shaft carries no torque is -phi_i" causality="parameter" variability="fixed" initial="exact">
+      <Real unit="rad" displayUnit="deg" min="-1000" max="1000" start="0"/>
+    </ScalarVariable>
+    <ScalarVariable name="phi_1" valueReference="3" description="Angle of end 1" causality="input" variability="continuous">
+      <Real unit="rad" displayUnit="deg" start="0"/>
+    </ScalarVariable>
+    <ScalarVariable name="w_1" valueReference="4" description="Speed of end 1" causality="input" variability="continuous">
+      <Real unit="rad/s" displayUnit="rpm" start="0"/>
+    </ScalarVariable>
+    <ScalarVariable name="phi_2" valueReference="5" description="Angle of end 2" causality="input" variability="continuous">
+      <Real unit="rad" displayUnit="deg" start="0"/>
+    </ScalarVariable>
+    <ScalarVariable name="w_2" valueReference="6" description="Speed of end 2" causality="input" variability="continuous">
+      <Real unit="rad/s" displayUnit="rpm" start="0"/>
+    </ScalarVariable>
+    <ScalarVariable name="T" valueReference="7" description="Shaft torque, eq. 1: loads end 1, drives end 2" causality="output" variability="continuous" initial="calculated">
+      <Real unit="N.m"/>
+    </ScalarVariable>
+  </ModelVariables>
+  <ModelStructure>
+    <Outputs>
+      <Unknown index="8" dependencies="4 5 6 7"/>
+    </Outputs>
+    <InitialUnknowns>
+      <Unknown index="8"/>
+    </InitialUnknowns>
+  </ModelStructure>
+</fmiModelDescription>
