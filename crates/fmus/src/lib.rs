@@ -22,11 +22,20 @@ static VEHICLE6X6: DescribedModel =
 /// Any other description, packaged by `fmu-build --from FILE`, read from the FMU's resources.
 static DESCRIBED: DescribedModel = DescribedModel::from_resources();
 
-/// Every model this library serves.
-pub static REGISTRY: Registry = &[&INERTIA, &SHAFT, &VEHICLE6X6, &DESCRIBED];
+/// Every model this library serves: the blocks, the vehicle presets, and last the model type
+/// for any other description.
+pub static REGISTRY: Registry = &[
+    // blocks
+    &INERTIA,
+    &SHAFT,
+    // vehicle presets
+    &VEHICLE6X6,
+    // any description packaged with `fmu-build --from`
+    &DESCRIBED,
+];
 
-/// The models shipped as FMUs (all but the resource-described one).
-const SHIPPED: usize = 3;
+/// The models shipped as FMUs: all but the last, resource-described one.
+const SHIPPED: usize = REGISTRY.len() - 1;
 
 fmi2::export_fmi2!(REGISTRY);
 
