@@ -17,10 +17,14 @@
 //!
 //! Load mode — the load torque is the given T_set (the engine finds its own speed).
 //!
-//! Measurement — the means over a window of N working cycles (N·θ_cycle/ω, θ_cycle = 4π for a
-//! four-stroke engine; rounded to whole internal steps) of the load torque, the speed and the
-//! power T_load·ω: for a steady periodic run this is the engine's cycle-mean torque and power,
-//! because the kinetic and spring energies return to their values after whole cycles.
+//! Measurement — over a window of N working cycles (N·θ_cycle/ω, θ_cycle = 4π for a four-stroke
+//! engine; rounded to whole internal steps) the mean speed ω̄ = Δφ/Δt, the mean power
+//! P̄ = ∫T_load·ω dt/Δt and the cycle-mean torque T̄ = ∫T_load dφ/Δφ = P̄/ω̄ (the work per unit
+//! crank angle at the flange). For a steady periodic run these are the engine's cycle-mean
+//! (brake) torque and power, because the kinetic and spring energies return to their values
+//! after whole cycles. The angle weighting matters for a piston engine: the controller's
+//! proportional action makes T_load ripple with the speed, and the time mean of T_load then
+//! misses the power K_p·⟨δω²⟩ the dynamometer absorbs from the speed ripple.
 //! [`Dynamometer::run_to_steady`] repeats windows until two consecutive windows agree within
 //! the tolerance (relative, with the speed within the tolerance of its set-point).
 //!
@@ -139,7 +143,7 @@ pub const INPUTS: &[SignalSpec] = &[
 pub const OUTPUTS: &[SignalSpec] = &[
     SignalSpec { name: "w", unit: "rad/s", display_unit: Some("rpm"), description: "Engine flange speed" },
     SignalSpec { name: "T_load", unit: "N.m", display_unit: None, description: "Load torque the dynamometer applies now" },
-    SignalSpec { name: "T_mean", unit: "N.m", display_unit: None, description: "Mean load torque over the last measurement window" },
+    SignalSpec { name: "T_mean", unit: "N.m", display_unit: None, description: "Cycle-mean torque (work per crank angle) over the last measurement window" },
     SignalSpec { name: "P_mean", unit: "W", display_unit: Some("kW"), description: "Mean power T_load·w over the last measurement window" },
     SignalSpec { name: "w_mean", unit: "rad/s", display_unit: Some("rpm"), description: "Mean speed over the last measurement window" },
 ];
@@ -188,7 +192,7 @@ pub enum DynoMode {
 pub struct Measurement {
     /// Mean flange speed (rad/s).
     pub speed: f64,
-    /// Mean load torque (N·m).
+    /// Cycle-mean load torque ∫T_load dφ/Δφ = P̄/ω̄ (N·m).
     pub torque: f64,
     /// Mean absorbed power T_load·ω (W).
     pub power: f64,
@@ -211,7 +215,6 @@ pub struct Dynamometer<E: DynoEngine> {
     win_steps: usize,
     win_target: usize,
     acc_w: f64,
-    acc_t: f64,
     acc_p: f64,
     last: Option<Measurement>,
 }
@@ -234,7 +237,6 @@ impl<E: DynoEngine> Dynamometer<E> {
             win_steps: 0,
             win_target: 1,
             acc_w: 0.0,
-            acc_t: 0.0,
             acc_p: 0.0,
             last: None,
         })
@@ -298,7 +300,6 @@ impl<E: DynoEngine> Dynamometer<E> {
         self.win_steps = 0;
         self.win_target = self.window_steps();
         self.acc_w = 0.0;
-        self.acc_t = 0.0;
         self.acc_p = 0.0;
     }
 
@@ -325,12 +326,12 @@ impl<E: DynoEngine> Dynamometer<E> {
         let w1 = self.engine.flange_speed();
         // Trapezoid over the step with the load held.
         self.acc_w += 0.5 * (w0 + w1) * h;
-        self.acc_t += self.load * h;
         self.acc_p += self.load * 0.5 * (w0 + w1) * h;
         self.win_steps += 1;
         if self.win_steps >= self.win_target {
             let d = self.win_steps as f64 * h;
-            let m = Measurement { speed: self.acc_w / d, torque: self.acc_t / d, power: self.acc_p / d, duration: d };
+            let torque = if self.acc_w != 0.0 { self.acc_p / self.acc_w } else { self.load };
+            let m = Measurement { speed: self.acc_w / d, torque, power: self.acc_p / d, duration: d };
             self.last = Some(m);
             self.restart_window();
             return Ok(Some(m));

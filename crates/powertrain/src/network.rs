@@ -36,6 +36,7 @@
 
 use crate::coupling::{Coupling, Mode};
 use crate::engine::EngineElement;
+use crate::piston::CylinderElement;
 use crate::longitudinal::RoadLoad;
 use crate::tire::TireElement;
 use crate::sparse::SparseLu;
@@ -190,6 +191,7 @@ pub enum Element {
     Torque(Torque),
     Coupling(Coupling),
     Engine(EngineElement),
+    Cylinder(CylinderElement),
     Tire(TireElement),
     Road(RoadLoad),
 }
@@ -201,6 +203,7 @@ macro_rules! dispatch {
             Element::Torque($e) => $body,
             Element::Coupling($e) => $body,
             Element::Engine($e) => $body,
+            Element::Cylinder($e) => $body,
             Element::Tire($e) => $body,
             Element::Road($e) => $body,
         }

@@ -7,17 +7,25 @@
 //! ## Cylinder torque (per cylinder, on its crank-throw body)
 //!
 //! ```text
-//!   T_cyl(θ, ω, u) = M(θ, L) + (T_min(ω) − b·ω)/n_cyl − m_osc·ω²·x'(θ)·x''(θ)
-//!   L(ω, u)        = u_eff(ω, u)·(T_max(ω) − T_min(ω))/n_cyl        (indicated mean torque)
+//!   T_cyl(θ, ω, ω_f, u) = M(θ, L) + (T_min(ω) − b·ω)/n_cyl − m_osc·ω²·x'(θ)·x''(θ)
+//!   L(ω_f, u)      = u_eff(ω_f, u)·(T_max(ω_f) − T_min(ω_f))/n_cyl   (indicated mean torque)
+//!   τ_f·dω_f/dt    = ω − ω_f                                          (fuel-speed filter)
 //!   θ              = φ_throw + 2π − δ_c   (mod 4π)                   (cycle angle)
 //! ```
+//!
+//! - ω_f: the speed the fuel metering (and its governors) sees, a first-order low-pass of the
+//!   throw speed with time constant τ_f (default 0.02 s). The fuel per cycle of a real engine is
+//!   set per injection, not by the speed ripple within the cycle; without the filter the fuel
+//!   would follow the firing ripple and bias the cycle mean. It is the element's own state.
 //!
 //! - M(θ, L): the gas-torque map, a table over the cycle angle θ ∈ [0, 4π) (uniform grid,
 //!   periodic linear interpolation) for a set of loads; the load coordinate of a row is its
 //!   cycle-mean torque (N·m), and rows are interpolated linearly in L (held outside the rows).
 //!   Hence the cycle mean of M(·, L) is exactly L, and at constant speed the cycle mean of the
 //!   whole engine is `T_min + u_eff·(T_max − T_min) − b·ω`: the Engine block's torque
-//!   ([`crate::engine`]) with the same map, governors included.
+//!   ([`crate::engine`]) with the same map, governors included. At the flywheel the mean is
+//!   lower by the power the crank, damper and flywheel-section damping dissipate from the
+//!   torsional vibration, divided by the speed (0.03–0.4 % for the default V8).
 //! - The friction (the Engine block's motoring curve and b) is shared equally by the cylinders.
 //! - The oscillating-mass torque −m_osc·ω²·x'·x'' is the constant-speed form of the inertia
 //!   force of piston, pin, rings and the oscillating part of the rod (m_osc) acting through
@@ -75,11 +83,13 @@
 //! flywheel; a crank-section torque is positive when it carries torque rearwards.
 //!
 //! ## Network integration
-//! [`CylinderElement`] implements [`ElementPhysics`] (τ = T_cyl, ∂τ/∂ω in the Jacobian; the
-//! angle dependence is explicit). The network's `Element` enum has no variant for it yet, so
-//! [`PistonEngine`] evaluates its cylinder elements at the start of every internal step and
-//! applies them through `Torque` elements (held over the step: the angle and speed
-//! dependence is explicit, of first order in the internal step — use steps ≲ 1° of crank angle).
+//! [`CylinderElement`] implements [`ElementPhysics`] (τ = T_cyl with ∂τ/∂ω, ∂τ/∂ω_f and the
+//! filter in the Jacobian; the angle dependence is explicit). The network's `Element` enum has
+//! no variant for it yet, so [`PistonEngine`] evaluates its cylinder elements at the start of
+//! every internal step and applies them through `Torque` elements, and integrates the fuel-speed
+//! filters itself (implicit Euler): the torque is held over the step, so its angle and speed
+//! dependence is explicit, of first order in the internal step — use steps ≲ 1° of crank angle
+//! (the default 5e-5 s is 0.6° at 2100 rpm; the cycle mean converges in h, see the tests).
 
 use crate::dynamometer::DynoEngine;
 use crate::engine::{EngineMap, RPM};
@@ -396,24 +406,36 @@ pub struct CylinderModel {
     /// Oscillating mass per cylinder (kg).
     pub m_osc: f64,
     pub n_cyl: usize,
+    /// Time constant τ_f of the fuel-speed filter (s).
+    pub fuel_filter_time: f64,
 }
 
 impl CylinderModel {
-    /// Torque of one cylinder at cycle angle θ, speed ω, throttle u (N·m).
+    /// Torque of one cylinder at cycle angle θ, speed ω, fuel speed ω_f, throttle u (N·m).
     #[inline]
-    pub fn torque(&self, theta: f64, w: f64, u: f64) -> f64 {
+    pub fn torque_filtered(&self, theta: f64, w: f64, w_fuel: f64, u: f64) -> f64 {
         let n = self.n_cyl as f64;
-        let load = self.engine.fuel_torque(w, u) / n;
+        let load = self.engine.fuel_torque(w_fuel, u) / n;
         self.map.torque_at(theta, load) + self.engine.friction_torque(w) / n
             - self.m_osc * w * w * self.geometry.dx(theta) * self.geometry.ddx(theta)
     }
-    /// ∂T_cyl/∂ω (N·m·s/rad).
+    /// Torque at steady speed (ω_f = ω) (N·m).
     #[inline]
-    pub fn dtorque_dw(&self, theta: f64, w: f64, u: f64) -> f64 {
+    pub fn torque(&self, theta: f64, w: f64, u: f64) -> f64 {
+        self.torque_filtered(theta, w, w, u)
+    }
+    /// ∂T_cyl/∂ω (N·m·s/rad) at fixed fuel speed.
+    #[inline]
+    pub fn dtorque_dw(&self, theta: f64, w: f64, _w_fuel: f64, _u: f64) -> f64 {
         let n = self.n_cyl as f64;
-        let load = self.engine.fuel_torque(w, u) / n;
-        self.map.dtorque_dload(theta, load) * self.engine.dfuel_torque_dw(w, u) / n + self.engine.dfriction_torque_dw(w) / n
-            - 2.0 * self.m_osc * w * self.geometry.dx(theta) * self.geometry.ddx(theta)
+        self.engine.dfriction_torque_dw(w) / n - 2.0 * self.m_osc * w * self.geometry.dx(theta) * self.geometry.ddx(theta)
+    }
+    /// ∂T_cyl/∂ω_f (N·m·s/rad).
+    #[inline]
+    pub fn dtorque_dw_fuel(&self, theta: f64, w_fuel: f64, u: f64) -> f64 {
+        let n = self.n_cyl as f64;
+        let load = self.engine.fuel_torque(w_fuel, u) / n;
+        self.map.dtorque_dload(theta, load) * self.engine.dfuel_torque_dw(w_fuel, u) / n
     }
 }
 
@@ -428,7 +450,9 @@ mod arc_serde {
     }
 }
 
-/// One cylinder as a network element on its crank-throw body: τ = g·T_cyl(g·φ + phase, g·ω, u).
+/// One cylinder as a network element on its crank-throw body: τ = g·T_cyl(g·φ + phase, g·ω,
+/// x, u), with its own state x = ω_f the filtered speed the fuel metering sees
+/// (dx/dt = (g·ω − x)/τ_f; start it at the initial speed).
 #[derive(Clone, Debug, PartialEq, Serialize, Deserialize)]
 pub struct CylinderElement {
     pub ports: Ports,
@@ -452,10 +476,10 @@ impl CylinderElement {
         }
         (phi + self.phase, w)
     }
-    /// The cylinder torque at a state (N·m).
+    /// The cylinder torque at a state (N·m); `s.x` is the fuel speed ω_f.
     pub fn torque(&self, s: &ElemState) -> f64 {
         let (theta, w) = self.angle_rate(s);
-        self.model.torque(theta, w, self.throttle)
+        self.model.torque_filtered(theta, w, s.x, self.throttle)
     }
 }
 
@@ -463,21 +487,31 @@ impl ElementPhysics for CylinderElement {
     fn ports(&self) -> &Ports {
         &self.ports
     }
+    fn has_state(&self) -> bool {
+        true
+    }
     fn eval(&self, s: &ElemState, out: &mut ElemEval) {
-        let t = self.torque(s);
+        let (theta, w) = self.angle_rate(s);
+        let t = self.model.torque_filtered(theta, w, s.x, self.throttle);
         for k in 0..self.ports.n {
             out.torque[k] = self.ports.gain[k] * t;
         }
+        out.dx = (w - s.x) / self.model.fuel_filter_time;
     }
     fn jacobian(&self, s: &ElemState, jac: &mut ElemJac) {
         let (theta, w) = self.angle_rate(s);
-        let d = self.model.dtorque_dw(theta, w, self.throttle);
+        let d = self.model.dtorque_dw(theta, w, s.x, self.throttle);
+        let dx = self.model.dtorque_dw_fuel(theta, s.x, self.throttle);
+        let tf = self.model.fuel_filter_time;
         let p = &self.ports;
         for k in 0..p.n {
             for l in 0..p.n {
                 jac.ww[k][l] = p.gain[k] * d * p.gain[l];
             }
+            jac.wx[k] = p.gain[k] * dx;
+            jac.xw[k] = p.gain[k] / tf;
         }
+        jac.xx = -1.0 / tf;
     }
 }
 
@@ -580,6 +614,8 @@ pub struct PistonConfig {
     pub layout: Layout,
     /// Oscillating mass per cylinder (kg).
     pub m_osc: f64,
+    /// Time constant of the fuel-speed filter (s).
+    pub fuel_filter_time: f64,
     /// Inertia of each crank throw with its rods' rotating parts (kg·m²).
     pub j_throw: f64,
     /// Torsional damper ring inertia (kg·m²).
@@ -613,6 +649,7 @@ impl PistonConfig {
             gas: GasModel::default(),
             layout: Layout::v8_crossplane(),
             m_osc: v("m_osc"),
+            fuel_filter_time: v("fuel_filter_time"),
             j_throw: v("J_throw"),
             j_damper: v("J_damper"),
             j_flywheel: v("J_flywheel"),
@@ -652,7 +689,15 @@ impl PistonConfig {
                 CylinderMap::from_gas_model(&self.geometry, &self.gas, &loads, self.n_angle)?
             }
         };
-        Ok(CylinderModel { map, engine: self.engine.clone(), geometry: self.geometry, m_osc: self.m_osc, n_cyl })
+        crate::params::spec(PARAMS, "fuel_filter_time").check(self.fuel_filter_time)?;
+        Ok(CylinderModel {
+            map,
+            engine: self.engine.clone(),
+            geometry: self.geometry,
+            m_osc: self.m_osc,
+            n_cyl,
+            fuel_filter_time: self.fuel_filter_time,
+        })
     }
 }
 
@@ -669,6 +714,7 @@ pub const PARAMS: &[ParamSpec] = &[
     ParamSpec { name: "wiebe_a", unit: "1", display_unit: None, default: 6.908, min: 0.1, max: 20.0, description: "Wiebe efficiency parameter a" },
     ParamSpec { name: "wiebe_m", unit: "1", display_unit: None, default: 1.5, min: 0.0, max: 10.0, description: "Wiebe shape factor m" },
     ParamSpec { name: "m_osc", unit: "kg", display_unit: None, default: 3.0, min: 0.0, max: 1e3, description: "Oscillating mass per cylinder (piston, pin, rings, small end of the rod)" },
+    ParamSpec { name: "fuel_filter_time", unit: "s", display_unit: Some("ms"), default: 0.02, min: 1e-4, max: 10.0, description: "Time constant of the low-pass filter on the speed the fuel metering and governors see" },
     ParamSpec { name: "J_throw", unit: "kg.m2", display_unit: None, default: 0.15, min: 1e-5, max: 1e3, description: "Inertia of each crank throw with the rotating part of its rods" },
     ParamSpec { name: "J_damper", unit: "kg.m2", display_unit: None, default: 0.3, min: 1e-5, max: 1e3, description: "Torsional damper ring inertia" },
     ParamSpec { name: "J_flywheel", unit: "kg.m2", display_unit: None, default: 2.6, min: 1e-5, max: 1e4, description: "Flywheel inertia" },
@@ -703,6 +749,8 @@ pub struct PistonEngine {
     throws: Vec<BodyId>,
     flywheel: BodyId,
     cylinders: Vec<CylinderElement>,
+    /// Each cylinder's own state, the fuel speed ω_f (rad/s).
+    fuel_speed: Vec<f64>,
     cylinder_torque: Vec<ElementId>,
     sections: Vec<ElementId>,
     damper_spring: ElementId,
@@ -765,6 +813,7 @@ impl PistonEngine {
             damper,
             throws,
             flywheel,
+            fuel_speed: vec![w_start; cylinders.len()],
             cylinders,
             cylinder_torque,
             sections,
@@ -837,7 +886,7 @@ impl PistonEngine {
         let nb = self.net.n_bodies();
         let w: Vec<f64> = (0..nb).map(|b| self.net.speed(b)).collect();
         let phi: Vec<f64> = (0..nb).map(|b| self.net.angle(b)).collect();
-        self.cylinders[c].torque(&ElemState { w: &w, phi: &phi, x: 0.0, time: self.net.time() })
+        self.cylinders[c].torque(&ElemState { w: &w, phi: &phi, x: self.fuel_speed[c], time: self.net.time() })
     }
     pub fn total_inertia(&self) -> f64 {
         self.j_total
@@ -845,11 +894,16 @@ impl PistonEngine {
     pub fn set_step_size(&mut self, h: f64) {
         self.net.set_step_size(h);
     }
-    /// Sets every body to speed `w` (the twists are kept).
+    /// Sets every body and every fuel speed to `w` (the twists are kept).
     pub fn set_all_speeds(&mut self, w: f64) {
         for b in 0..self.net.n_bodies() {
             self.net.set_speed(b, w);
         }
+        self.fuel_speed.iter_mut().for_each(|x| *x = w);
+    }
+    /// The fuel speeds ω_f of the cylinders (rad/s).
+    pub fn fuel_speeds(&self) -> &[f64] {
+        &self.fuel_speed
     }
 
     /// Applies the cylinder torques of the current state to their Torque elements.
@@ -859,9 +913,14 @@ impl PistonEngine {
             self.w_scratch[b] = self.net.speed(b);
             self.phi_scratch[b] = self.net.angle(b);
         }
-        let s = ElemState { w: &self.w_scratch, phi: &self.phi_scratch, x: 0.0, time: self.net.time() };
+        let h = self.net.step_size();
         for (c, cyl) in self.cylinders.iter_mut().enumerate() {
             cyl.throttle = self.throttle;
+            // The fuel-speed filter, one implicit Euler step (exact steady state, stable).
+            let (_, w) = cyl.angle_rate(&ElemState { w: &self.w_scratch, phi: &self.phi_scratch, x: 0.0, time: 0.0 });
+            let a = h / cyl.model.fuel_filter_time;
+            self.fuel_speed[c] = (self.fuel_speed[c] + a * w) / (1.0 + a);
+            let s = ElemState { w: &self.w_scratch, phi: &self.phi_scratch, x: self.fuel_speed[c], time: self.net.time() };
             let t = cyl.torque(&s);
             self.net.set_torque(self.cylinder_torque[c], t);
         }

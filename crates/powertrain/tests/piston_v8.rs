@@ -11,7 +11,7 @@
 
 use powertrain::dynamometer::{DynoParams, Dynamometer};
 use powertrain::engine::{EngineMap, RPM};
-use powertrain::network::{ElemJac, ElemState, ElementPhysics};
+use powertrain::network::{ElemEval, ElemJac, ElemState, ElementPhysics};
 use powertrain::piston::{CylinderMap, Layout, PistonConfig, PistonEngine};
 use std::f64::consts::PI;
 
@@ -132,22 +132,30 @@ fn inconsistent_firing_order_is_refused() {
 fn cylinder_element_jacobian_matches_finite_differences() {
     let e = PistonEngine::default_v8(1000.0 * RPM).unwrap();
     let c = &e.cylinders()[2];
-    for (w, phi, u) in [(90.0, 0.3, 1.0), (150.0, 6.5, 0.5), (200.0, 10.0, 0.0), (69.0, 1.0, 0.0), (225.0, 2.0, 1.0)] {
-        let nb = e.network().n_bodies();
-        let mut ws = vec![w; nb];
-        let phis = vec![phi; nb];
+    let nb = e.network().n_bodies();
+    let b = c.ports.body[0];
+    for (w, wf, phi, u) in [(90.0, 91.0, 0.3, 1.0), (150.0, 149.0, 6.5, 0.5), (200.0, 200.5, 10.0, 0.0), (69.0, 68.5, 1.0, 0.0), (225.0, 226.0, 2.0, 1.0)] {
         let mut cyl = c.clone();
         cyl.throttle = u;
+        let phis = vec![phi; nb];
+        let eval = |w: f64, x: f64| {
+            let mut ws = vec![w; nb];
+            ws[b] = w;
+            let mut out = ElemEval::default();
+            cyl.eval(&ElemState { w: &ws, phi: &phis, x, time: 0.0 }, &mut out);
+            (out.torque[0], out.dx)
+        };
         let mut jac = ElemJac::default();
-        cyl.jacobian(&ElemState { w: &ws, phi: &phis, x: 0.0, time: 0.0 }, &mut jac);
+        cyl.jacobian(&ElemState { w: &vec![w; nb], phi: &phis, x: wf, time: 0.0 }, &mut jac);
         let d = 1e-5;
-        let b = c.ports.body[0];
-        ws[b] = w + d;
-        let tp = cyl.torque(&ElemState { w: &ws, phi: &phis, x: 0.0, time: 0.0 });
-        ws[b] = w - d;
-        let tm = cyl.torque(&ElemState { w: &ws, phi: &phis, x: 0.0, time: 0.0 });
-        let fd = (tp - tm) / (2.0 * d);
-        assert!((jac.ww[0][0] - fd).abs() < 1e-4 * (1.0 + fd.abs()), "w {w}: {} vs {fd}", jac.ww[0][0]);
+        let (tp, xp) = eval(w + d, wf);
+        let (tm, xm) = eval(w - d, wf);
+        let (tq, xq) = eval(w, wf + d);
+        let (tn, xn) = eval(w, wf - d);
+        let close = |a: f64, b: f64| (a - b).abs() < 1e-4 * (1.0 + b.abs());
+        assert!(close(jac.ww[0][0], (tp - tm) / (2.0 * d)), "w {w}: ww {} vs {}", jac.ww[0][0], (tp - tm) / (2.0 * d));
+        assert!(close(jac.wx[0], (tq - tn) / (2.0 * d)), "w {w}: wx {} vs {}", jac.wx[0], (tq - tn) / (2.0 * d));
+        assert!(close(jac.xw[0], (xp - xm) / (2.0 * d)) && close(jac.xx, (xq - xn) / (2.0 * d)));
     }
 }
 
