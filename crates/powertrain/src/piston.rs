@@ -83,17 +83,14 @@
 //! flywheel; a crank-section torque is positive when it carries torque rearwards.
 //!
 //! ## Network integration
-//! [`CylinderElement`] implements [`ElementPhysics`] (τ = T_cyl with ∂τ/∂ω, ∂τ/∂ω_f and the
-//! filter in the Jacobian; the angle dependence is explicit). The network's `Element` enum has
-//! no variant for it yet, so [`PistonEngine`] evaluates its cylinder elements at the start of
-//! every internal step and applies them through `Torque` elements, and integrates the fuel-speed
-//! filters itself (implicit Euler): the torque is held over the step, so its angle and speed
-//! dependence is explicit, of first order in the internal step — use steps ≲ 1° of crank angle
-//! (the default 5e-5 s is 0.6° at 2100 rpm; the cycle mean converges in h, see the tests).
+//! [`CylinderElement`] implements [`ElementPhysics`] and is the network's `Element::Cylinder`:
+//! τ = T_cyl, with ∂τ/∂ω, ∂τ/∂ω_f and the filter in the Jacobian (treated implicitly); the angle
+//! dependence is explicit (evaluated at every substep), so keep the internal step ≲ 1° of crank
+//! angle (the default 5e-5 s is 0.6° at 2100 rpm; the cycle mean converges in h, see the tests).
 
 use crate::dynamometer::DynoEngine;
 use crate::engine::{EngineMap, RPM};
-use crate::network::{BodyId, ElemEval, ElemJac, ElemState, ElementId, ElementPhysics, Method, Network, NetworkBuilder, Ports};
+use crate::network::{BodyId, ElemEval, ElemJac, ElemState, Element, ElementId, ElementPhysics, Method, Network, NetworkBuilder, Ports};
 use crate::params::{ParamSpec, SignalSpec};
 use serde::{Deserialize, Serialize};
 use std::f64::consts::PI;
@@ -748,17 +745,14 @@ pub struct PistonEngine {
     damper: BodyId,
     throws: Vec<BodyId>,
     flywheel: BodyId,
-    cylinders: Vec<CylinderElement>,
-    /// Each cylinder's own state, the fuel speed ω_f (rad/s).
-    fuel_speed: Vec<f64>,
-    cylinder_torque: Vec<ElementId>,
+    /// The `Element::Cylinder` elements, in cylinder order.
+    cylinders: Vec<ElementId>,
     sections: Vec<ElementId>,
     damper_spring: ElementId,
     load: ElementId,
     throttle: f64,
     j_total: f64,
-    w_scratch: Vec<f64>,
-    phi_scratch: Vec<f64>,
+    model: Arc<CylinderModel>,
 }
 
 impl PistonEngine {
@@ -794,35 +788,30 @@ impl PistonEngine {
             sections.push(b.spring(&format!("crank section {}", k + 1), Ports::two(throws[k], 1.0, next, -1.0), c, d, 0.0));
         }
         let mut cylinders = Vec::new();
-        let mut cylinder_torque = Vec::new();
         for (c, place) in cfg.layout.cylinders.iter().enumerate() {
-            let body = throws[place.throw];
-            cylinders.push(CylinderElement {
-                ports: Ports::one(body, 1.0),
+            let el = CylinderElement {
+                ports: Ports::one(throws[place.throw], 1.0),
                 model: model.clone(),
                 phase: 2.0 * PI - delays[c],
                 throttle: 0.0,
-            });
-            cylinder_torque.push(b.torque(&format!("cylinder {}", c + 1), Ports::one(body, 1.0)));
+            };
+            // Own state: the fuel speed, starting at the initial speed.
+            cylinders.push(b.element(&format!("cylinder {}", c + 1), Element::Cylinder(el), w_start));
         }
         let load = b.torque("T_out", Ports::one(flywheel, -1.0));
         let net = b.build(internal_step, method)?;
-        let nb = net.n_bodies();
         Ok(PistonEngine {
             net,
             damper,
             throws,
             flywheel,
-            fuel_speed: vec![w_start; cylinders.len()],
             cylinders,
-            cylinder_torque,
             sections,
             damper_spring,
             load,
             throttle: 0.0,
             j_total: cfg.total_inertia(),
-            w_scratch: vec![0.0; nb],
-            phi_scratch: vec![0.0; nb],
+            model,
         })
     }
 
@@ -832,9 +821,20 @@ impl PistonEngine {
     }
 
     pub fn model(&self) -> &CylinderModel {
-        &self.cylinders[0].model
+        &self.model
     }
-    pub fn cylinders(&self) -> &[CylinderElement] {
+    pub fn n_cylinders(&self) -> usize {
+        self.cylinders.len()
+    }
+    /// Cylinder c (0-based) as it sits in the network.
+    pub fn cylinder(&self, c: usize) -> &CylinderElement {
+        match self.net.element(self.cylinders[c]) {
+            Element::Cylinder(e) => e,
+            _ => unreachable!("cylinder elements are Element::Cylinder"),
+        }
+    }
+    /// The network ids of the cylinder elements.
+    pub fn cylinder_elements(&self) -> &[ElementId] {
         &self.cylinders
     }
     pub fn network(&self) -> &Network {
@@ -883,10 +883,11 @@ impl PistonEngine {
     }
     /// Torque of cylinder c (0-based) at the current state (N·m).
     pub fn cylinder_torque(&self, c: usize) -> f64 {
-        let nb = self.net.n_bodies();
-        let w: Vec<f64> = (0..nb).map(|b| self.net.speed(b)).collect();
-        let phi: Vec<f64> = (0..nb).map(|b| self.net.angle(b)).collect();
-        self.cylinders[c].torque(&ElemState { w: &w, phi: &phi, x: self.fuel_speed[c], time: self.net.time() })
+        self.net.element_eval(self.cylinders[c]).torque[0]
+    }
+    /// The fuel speed ω_f of cylinder c (rad/s).
+    pub fn fuel_speed(&self, c: usize) -> f64 {
+        self.net.element_state(self.cylinders[c])
     }
     pub fn total_inertia(&self) -> f64 {
         self.j_total
@@ -894,45 +895,28 @@ impl PistonEngine {
     pub fn set_step_size(&mut self, h: f64) {
         self.net.set_step_size(h);
     }
-    /// Sets every body and every fuel speed to `w` (the twists are kept).
+    /// Sets every body to speed `w` (the twists are kept; the fuel speeds follow within τ_f,
+    /// the network offers no setter for an element's own state).
     pub fn set_all_speeds(&mut self, w: f64) {
         for b in 0..self.net.n_bodies() {
             self.net.set_speed(b, w);
         }
-        self.fuel_speed.iter_mut().for_each(|x| *x = w);
     }
-    /// The fuel speeds ω_f of the cylinders (rad/s).
-    pub fn fuel_speeds(&self) -> &[f64] {
-        &self.fuel_speed
-    }
-
-    /// Applies the cylinder torques of the current state to their Torque elements.
-    fn apply_cylinders(&mut self) {
-        let nb = self.net.n_bodies();
-        for b in 0..nb {
-            self.w_scratch[b] = self.net.speed(b);
-            self.phi_scratch[b] = self.net.angle(b);
-        }
-        let h = self.net.step_size();
-        for (c, cyl) in self.cylinders.iter_mut().enumerate() {
-            cyl.throttle = self.throttle;
-            // The fuel-speed filter, one implicit Euler step (exact steady state, stable).
-            let (_, w) = cyl.angle_rate(&ElemState { w: &self.w_scratch, phi: &self.phi_scratch, x: 0.0, time: 0.0 });
-            let a = h / cyl.model.fuel_filter_time;
-            self.fuel_speed[c] = (self.fuel_speed[c] + a * w) / (1.0 + a);
-            let s = ElemState { w: &self.w_scratch, phi: &self.phi_scratch, x: self.fuel_speed[c], time: self.net.time() };
-            let t = cyl.torque(&s);
-            self.net.set_torque(self.cylinder_torque[c], t);
+    /// Sets the throttle of every cylinder (also done by [`Self::advance`]).
+    pub fn set_throttle(&mut self, u: f64) {
+        self.throttle = u;
+        for &e in &self.cylinders {
+            if let Element::Cylinder(c) = self.net.element_mut(e) {
+                c.throttle = u;
+            }
         }
     }
 
-    /// Advances by `substeps` internal steps with throttle and load torque held; the cylinder
-    /// torques are re-evaluated at every internal step.
+    /// Advances by `substeps` internal steps with throttle and load torque held.
     pub fn advance(&mut self, throttle: f64, load_torque: f64, substeps: usize) -> Result<(), String> {
-        self.throttle = throttle;
+        self.set_throttle(throttle);
         self.net.set_torque(self.load, load_torque);
         for _ in 0..substeps {
-            self.apply_cylinders();
             self.net.step()?;
         }
         Ok(())

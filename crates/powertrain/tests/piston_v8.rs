@@ -73,7 +73,7 @@ fn rigid_crank_torque(e: &PistonEngine, w: f64, u: f64, n: usize) -> Vec<f64> {
     (0..n)
         .map(|i| {
             let phi = i as f64 * 4.0 * PI / n as f64;
-            e.cylinders().iter().map(|c| m.torque(phi + c.phase, w, u)).sum()
+            (0..e.n_cylinders()).map(|c| m.torque(phi + e.cylinder(c).phase, w, u)).sum()
         })
         .collect()
 }
@@ -131,7 +131,7 @@ fn inconsistent_firing_order_is_refused() {
 #[test]
 fn cylinder_element_jacobian_matches_finite_differences() {
     let e = PistonEngine::default_v8(1000.0 * RPM).unwrap();
-    let c = &e.cylinders()[2];
+    let c = e.cylinder(2);
     let nb = e.network().n_bodies();
     let b = c.ports.body[0];
     for (w, wf, phi, u) in [(90.0, 91.0, 0.3, 1.0), (150.0, 149.0, 6.5, 0.5), (200.0, 200.5, 10.0, 0.0), (69.0, 68.5, 1.0, 0.0), (225.0, 226.0, 2.0, 1.0)] {
@@ -215,4 +215,61 @@ fn piston_engine_idles_within_2_percent_against_a_drag() {
     let mut d = dyno(PistonEngine::default_v8(800.0 * RPM).unwrap());
     let m = d.run_load_to_steady(100.0, 0.0).unwrap();
     assert!(rel(m.speed, 650.0 * RPM) < 0.02, "{} rpm", m.speed / RPM);
+}
+
+#[test]
+fn flywheel_mean_is_the_engine_block_torque_less_the_torsional_damping_losses() {
+    // At 1800 rpm full load: over whole cycles, the cylinders' work minus the work dissipated in
+    // the damper and crank-section damping is the work delivered to the dynamometer.
+    let map = EngineMap::default_truck();
+    let w = 1800.0 * RPM;
+    let mut d = dyno(PistonEngine::default_v8(w).unwrap());
+    d.run_to_steady(w, 1.0).unwrap();
+    let e = d.engine();
+    let springs: Vec<usize> = std::iter::once(e.damper_element()).chain(e.section_elements().iter().copied()).collect();
+    let cyls: Vec<usize> = e.cylinder_elements().to_vec();
+    let net = e.network();
+    let work0: Vec<f64> = springs.iter().map(|&s| net.work(s)).collect();
+    let stored0: Vec<f64> = springs.iter().map(|&s| net.stored_energy(s)).collect();
+    let cyl0: f64 = cyls.iter().map(|&c| net.work(c)).sum();
+    let load0 = net.work(e.load_element());
+    let ke0 = net.kinetic_energy();
+    let t0 = d.time();
+    let m = d.run_for(8.0 * 4.0 * PI / w, 1.0).unwrap();
+    let dt = d.time() - t0;
+    let e = d.engine();
+    let net = e.network();
+    let diss: f64 = springs
+        .iter()
+        .enumerate()
+        .map(|(i, &s)| -(net.work(s) - work0[i]) - (net.stored_energy(s) - stored0[i]))
+        .sum();
+    let cyl_work: f64 = cyls.iter().map(|&c| net.work(c)).sum::<f64>() - cyl0;
+    let load_work = net.work(e.load_element()) - load0;
+    // The network's energy balance over the window (work integrated by the trapezoid rule).
+    let stored1: f64 = springs.iter().map(|&s| net.stored_energy(s)).sum();
+    let balance = cyl_work + load_work - (net.kinetic_energy() - ke0) - (stored1 - stored0.iter().sum::<f64>()) - diss;
+    assert!(balance.abs() < 2e-5 * cyl_work, "energy balance off by {balance} J of {cyl_work} J");
+    assert!(diss > 0.0);
+    // Cylinders: the Engine block's torque at the same speed and load (cycle mean, to 0.2 %).
+    let cyl_mean = cyl_work / (m.speed * dt);
+    let target = map.torque(w, 1.0);
+    println!("cylinders {cyl_mean:.1} N·m, engine block {target:.1}, damping {:.2} N·m, flywheel {:.1}", diss / (m.speed * dt), m.torque);
+    assert!(rel(cyl_mean, target) < 2e-3, "cylinders {cyl_mean} vs {target}");
+    // Flange: the dynamometer's measured mean = cylinders − damping losses (the rest is the
+    // difference between the last window and this energy window: tiny).
+    assert!(rel(m.torque, cyl_mean - diss / (m.speed * dt)) < 1e-3, "flange {} vs {}", m.torque, cyl_mean - diss / (m.speed * dt));
+}
+
+#[test]
+fn cycle_mean_converges_in_the_internal_step() {
+    let w = 1400.0 * RPM;
+    let mut means = vec![];
+    for h in [1e-4, 5e-5, 2.5e-5] {
+        let e = PistonEngine::new(&PistonConfig::default_v8(), w, h, powertrain::Method::Implicit { order: 2 }).unwrap();
+        let mut d = dyno(e);
+        means.push(d.run_to_steady(w, 0.8).unwrap().0);
+    }
+    println!("means at h = 1e-4, 5e-5, 2.5e-5: {means:?}");
+    assert!(rel(means[1], means[2]) < 1e-3 && rel(means[0], means[2]) < 2e-3, "{means:?}");
 }
