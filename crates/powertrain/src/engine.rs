@@ -41,8 +41,10 @@
 //! [`N_TABLE`] points, exposed as `table.speed[i]` (rad/s, display rpm, strictly increasing),
 //! `full_load.torque[i]` and `motoring.torque[i]` (N·m), i = 1..N_TABLE (FMI's 1-based
 //! array-element naming). The speeds are parameters too, so an engine with another speed range
-//! fits; a curve with fewer points repeats its last point (a zero-length segment is refused,
-//! so give the extra points increasing speeds beyond the range: they are held anyway).
+//! fits. The speeds must increase strictly (a zero-length segment is refused), so a curve known
+//! at fewer points puts the spare points at increasing speeds beyond its range, with the end
+//! torque (outside the range the end value is held anyway). [`EngineMap::from_params`] builds
+//! the map from these names (and [`PARAMS`]), [`EngineMap::from_table`] from the three arrays.
 
 use crate::network::{BodyId, ElemEval, ElemJac, ElemState, Element, ElementId, ElementPhysics, Method, Network, NetworkBuilder, Ports};
 use crate::params::{ParamSpec, SignalSpec};

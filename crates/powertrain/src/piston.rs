@@ -78,6 +78,12 @@
 //! 1.5 MN·m/rad, throw 4 – flywheel 2.0 MN·m/rad (damping 5 N·m·s/rad each); damper ring on
 //! 0.4 MN·m/rad and 100 N·m·s/rad (a rubber damper tuned near the first mode, ≈ 190 Hz).
 //!
+//! FMU parameters ([`PARAMS`]): the geometry, the gas model, the inertias and stiffnesses; the
+//! torque map is regenerated from them and from the Engine block's curves ([`crate::engine`]
+//! `PARAMS`/`TABLE_PARAMS`) at instantiation. A measured map is a Rust-side option
+//! ([`PistonConfig::map`], [`CylinderMap::from_rows`]); the layout is fixed to the V8 in the FMU
+//! parameters (a Rust [`Layout`] for others).
+//!
 //! Bodies: damper ring, throw 1 … throw n (front to rear), flywheel. Sign convention as for the
 //! Engine block: cylinder torques drive their throws, the load torque T_out resists at the
 //! flywheel; a crank-section torque is positive when it carries torque rearwards.
@@ -259,7 +265,7 @@ pub struct CylinderMap {
     pub n_angle: usize,
     /// Load coordinate of each row: its cycle-mean torque (N·m), strictly increasing.
     pub loads: Vec<f64>,
-    /// Torque rows, row-major: `torque[k·n_angle + i]` = M(θ_i, loads[k]) (N·m).
+    /// Torque rows, row-major: `torque[k·n_angle + i]` = M(θ_i, `loads[k]`) (N·m).
     pub torque: Vec<f64>,
     /// Heat released per cycle for each row (J), when made by the gas model.
     pub heat_release: Vec<f64>,
