@@ -19,6 +19,12 @@ const TIRE_315: (&str, &str) = ("315_80R22.5_pac2002.tir", include_str!("../../.
 
 static VEHICLE6X6: DescribedModel =
     DescribedModel::preset("vehicle6x6.toml", include_str!("../../../vehicles/vehicle6x6.toml"), &[TIRE_315]);
+static VEHICLE4X2: DescribedModel =
+    DescribedModel::preset("vehicle4x2.toml", include_str!("../../../vehicles/vehicle4x2.toml"), &[TIRE_315]);
+static VEHICLE4X4: DescribedModel =
+    DescribedModel::preset("vehicle4x4.toml", include_str!("../../../vehicles/vehicle4x4.toml"), &[TIRE_315]);
+static VEHICLE6X4: DescribedModel =
+    DescribedModel::preset("vehicle6x4.toml", include_str!("../../../vehicles/vehicle6x4.toml"), &[TIRE_315]);
 /// Any other description, packaged by `fmu-build --from FILE`, read from the FMU's resources.
 static DESCRIBED: DescribedModel = DescribedModel::from_resources();
 
@@ -30,6 +36,9 @@ pub static REGISTRY: Registry = &[
     &SHAFT,
     // vehicle presets
     &VEHICLE6X6,
+    &VEHICLE4X2,
+    &VEHICLE4X4,
+    &VEHICLE6X4,
     // any description packaged with `fmu-build --from`
     &DESCRIBED,
 ];

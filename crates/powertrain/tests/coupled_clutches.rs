@@ -88,11 +88,56 @@ fn simulate(h: f64) -> (Vec<f64>, [Vec<f64>; 4], [Vec<bool>; 3]) {
     (t_out, w_out, stuck)
 }
 
+/// The same model from its description file, validation/CoupledClutches.toml.
+fn simulate_description() -> (f64, Vec<f64>, [Vec<f64>; 4], [Vec<bool>; 3]) {
+    use powertrain::assembly::{Assembly, Description, NoOverrides};
+    let path = PathBuf::from(env!("CARGO_MANIFEST_DIR")).join("../../validation/CoupledClutches.toml");
+    let text = std::fs::read_to_string(&path).unwrap();
+    let desc = Description::parse(&text, "CoupledClutches.toml").unwrap();
+    let mut a = Assembly::new(&desc, &NoOverrides, path.parent().unwrap()).unwrap();
+    let names: Vec<String> = a.interface().outputs.iter().map(|o| o.name.clone()).collect();
+    let idx = |n: &str| names.iter().position(|x| x == n).unwrap_or_else(|| panic!("no output {n}"));
+    let wi: Vec<usize> = (1..=4).map(|k| idx(&format!("J{k}.w"))).collect();
+    let si: Vec<usize> = (1..=3).map(|k| idx(&format!("clutch{k}.stuck"))).collect();
+    let h = desc.solver.internal_step;
+    let mut out = vec![0.0; names.len()];
+    let mut t = vec![0.0];
+    let mut w: [Vec<f64>; 4] = Default::default();
+    let mut stuck: [Vec<bool>; 3] = Default::default();
+    let mut record = |a: &Assembly, w: &mut [Vec<f64>; 4], stuck: &mut [Vec<bool>; 3]| {
+        a.outputs(&mut out);
+        for k in 0..4 {
+            w[k].push(out[wi[k]]);
+        }
+        for k in 0..3 {
+            stuck[k].push(out[si[k]] > 0.5);
+        }
+    };
+    record(&a, &mut w, &mut stuck);
+    let n = (desc.experiment.stop_time / h).round() as usize;
+    for i in 0..n {
+        a.step().unwrap();
+        t.push((i + 1) as f64 * h);
+        record(&a, &mut w, &mut stuck);
+    }
+    (h, t, w, stuck)
+}
+
 #[test]
-fn coupled_clutches_match_dymola() {
-    let r = reference();
+fn coupled_clutches_from_the_network_match_dymola() {
     let h = 5e-4; // the reference's output interval
     let (t, w, stuck) = simulate(h);
+    compare(h, &t, &w, &stuck);
+}
+
+#[test]
+fn coupled_clutches_from_the_description_file_match_dymola() {
+    let (h, t, w, stuck) = simulate_description();
+    compare(h, &t, &w, &stuck);
+}
+
+fn compare(h: f64, t: &[f64], w: &[Vec<f64>; 4], stuck: &[Vec<bool>; 3]) {
+    let r = reference();
     // The reference repeats a time at each event; compare with our value at the same instant.
     let at = |tr: f64| ((tr / h).round() as usize).min(t.len() - 1);
     for k in 0..4 {
@@ -105,7 +150,7 @@ fn coupled_clutches_match_dymola() {
     for k in 0..3 {
         let ref_stuck: Vec<bool> = r.mode[k].iter().map(|&m| m == 0).collect();
         let expected = transitions(&r.t, &ref_stuck);
-        let got = transitions(&t, &stuck[k]);
+        let got = transitions(t, &stuck[k]);
         eprintln!("clutch{}: reference {:?}\n          ours      {:?}", k + 1, expected, got);
         assert_eq!(expected.len(), got.len(), "clutch{}: number of lock/unlock events", k + 1);
         for (e, g) in expected.iter().zip(&got) {

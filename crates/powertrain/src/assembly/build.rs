@@ -520,7 +520,10 @@ impl Assembly {
             let err = |e: String| format!("{}: block '{name}': {e}", desc.file);
             let v = |pname: &str| c.values[c.spec.params.iter().position(|p| p.name == pname).unwrap()];
             let rt = match c.spec.name {
-                "inertia" => BlockRt::Inertia { body: body(bi, 0) },
+                "inertia" => {
+                    b.set_initial_speed(body(bi, 0), v("w_start"));
+                    BlockRt::Inertia { body: body(bi, 0) }
+                }
                 "shaft" => {
                     let (Some(&ea), Some(&eb)) = (end_at.get(&(bi, 0)), end_at.get(&(bi, 1))) else {
                         return Err(desc.error_at(c.block.span.clone(), &format!("block '{name}': both shaft ends must meet a mass flange")));

@@ -74,7 +74,7 @@ const P_TORQUE: &[PortSpec] = &[end("flange", 0)];
 const P_ENGINE: &[PortSpec] = &[mass("flange", 0)];
 const P_TWO: &[PortSpec] = &[mass("in", 0), mass("out", 1)];
 const P_DIFF: &[PortSpec] = &[mass("in", 0), mass("left", 1), mass("right", 2)];
-const P_WHEEL: &[PortSpec] = &[mass("hub", 0)];
+const P_WHEEL: &[PortSpec] = &[PortSpec { name: "hub", kind: PortKind::Mass(0), optional: true }];
 
 pub const WHEEL_PARAMS: &[ParamSpec] = &[
     ParamSpec { name: "J", unit: "kg.m2", display_unit: None, default: 14.0, min: 1e-6, max: 1e4, description: "Inertia of wheel, tire and brake disc" },
@@ -95,7 +95,7 @@ pub fn kind(name: &str) -> Option<KindSpec> {
         "inertia" => KindSpec {
             name: "inertia",
             description: "Rigid rotating mass (eq. 2)",
-            params: inertia::PARAMS[..1].to_vec(),
+            params: inertia::PARAMS[..2].to_vec(),
             strings: &[],
             ports: P_INERTIA,
             signals: &[],

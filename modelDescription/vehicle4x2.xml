@@ -1,0 +1,800 @@
+<?xml version="1.0" encoding="UTF-8"?>
+<fmiModelDescription fmiVersion="2.0" modelName="vehicle4x2" guid="{b3ce8afb-7eb4-d4f0-75ad-e0597bfd6def}" description="18 t 4x2 truck: engine, clutch, 5F+R gearbox, rear axle differential, four braked wheels, built-in start/shift/brake control" author="powertrain-fmu contributors" version="0.1.0" generationTool="powertrain-fmu 0.1.0" license="MIT" variableNamingConvention="structured" numberOfEventIndicators="0">
+  <CoSimulation modelIdentifier="vehicle4x2" needsExecutionTool="false" canHandleVariableCommunicationStepSize="true" canInterpolateInputs="false" maxOutputDerivativeOrder="0" canRunAsynchronuously="false" canBeInstantiatedOnlyOncePerProcess="false" canNotUseMemoryManagementFunctions="true" canGetAndSetFMUstate="false" canSerializeFMUstate="false" providesDirectionalDerivative="false"/>
+  <UnitDefinitions>
+    <Unit name="1">
+      <BaseUnit/>
+      <DisplayUnit name="%" factor="100"/>
+    </Unit>
+    <Unit name="J">
+      <BaseUnit kg="1" m="2" s="-2"/>
+      <DisplayUnit name="kJ" factor="0.001"/>
+      <DisplayUnit name="MJ" factor="1e-6"/>
+    </Unit>
+    <Unit name="N">
+      <BaseUnit kg="1" m="1" s="-2"/>
+      <DisplayUnit name="kN" factor="0.001"/>
+    </Unit>
+    <Unit name="N.m">
+      <BaseUnit kg="1" m="2" s="-2"/>
+      <DisplayUnit name="kN.m" factor="0.001"/>
+    </Unit>
+    <Unit name="N.m.s/rad">
+      <BaseUnit kg="1" m="2" s="-1" rad="-2"/>
+    </Unit>
+    <Unit name="N.m/rad">
+      <BaseUnit kg="1" m="2" s="-2" rad="-1"/>
+      <DisplayUnit name="kN.m/rad" factor="0.001"/>
+    </Unit>
+    <Unit name="W">
+      <BaseUnit kg="1" m="2" s="-3"/>
+      <DisplayUnit name="kW" factor="0.001"/>
+    </Unit>
+    <Unit name="kg">
+      <BaseUnit kg="1"/>
+      <DisplayUnit name="t" factor="0.001"/>
+    </Unit>
+    <Unit name="kg.m2">
+      <BaseUnit kg="1" m="2"/>
+    </Unit>
+    <Unit name="kg/m3">
+      <BaseUnit kg="1" m="-3"/>
+    </Unit>
+    <Unit name="m">
+      <BaseUnit m="1"/>
+      <DisplayUnit name="mm" factor="1000"/>
+      <DisplayUnit name="km" factor="0.001"/>
+    </Unit>
+    <Unit name="m/s">
+      <BaseUnit m="1" s="-1"/>
+      <DisplayUnit name="km/h" factor="3.6"/>
+    </Unit>
+    <Unit name="m/s2">
+      <BaseUnit m="1" s="-2"/>
+      <DisplayUnit name="g" factor="0.10197162129779283"/>
+    </Unit>
+    <Unit name="m2">
+      <BaseUnit m="2"/>
+    </Unit>
+    <Unit name="rad">
+      <BaseUnit rad="1"/>
+      <DisplayUnit name="deg" factor="57.29577951308232"/>
+    </Unit>
+    <Unit name="rad/s">
+      <BaseUnit s="-1" rad="1"/>
+      <DisplayUnit name="rpm" factor="9.549296585513721"/>
+    </Unit>
+    <Unit name="s">
+      <BaseUnit s="1"/>
+      <DisplayUnit name="ms" factor="1000"/>
+      <DisplayUnit name="h" factor="0.0002777777777777778"/>
+    </Unit>
+  </UnitDefinitions>
+  <LogCategories>
+    <Category name="logEvents" description="Mode changes of the model (clutch lock/unlock, gear changes)"/>
+    <Category name="logStatusWarning" description="Calls that return fmi2Warning"/>
+    <Category name="logStatusDiscard" description="Calls that return fmi2Discard"/>
+    <Category name="logStatusError" description="Calls that return fmi2Error"/>
+    <Category name="logStatusFatal" description="Calls that return fmi2Fatal"/>
+    <Category name="logAll" description="Every call with its arguments"/>
+  </LogCategories>
+  <DefaultExperiment startTime="0" stopTime="60" stepSize="0.01"/>
+  <ModelVariables>
+    <ScalarVariable name="clutch.r_o" valueReference="0" description="Outer radius of the friction lining" causality="parameter" variability="fixed" initial="exact">
+      <Real unit="m" displayUnit="mm" min="0.001" max="2" start="0.215"/>
+    </ScalarVariable>
+    <ScalarVariable name="clutch.r_i" valueReference="1" description="Inner radius of the friction lining (&lt; r_o)" causality="parameter" variability="fixed" initial="exact">
+      <Real unit="m" displayUnit="mm" min="0" max="2" start="0.125"/>
+    </ScalarVariable>
+    <ScalarVariable name="clutch.surfaces" valueReference="2" description="Number of friction surfaces N" causality="parameter" variability="fixed" initial="exact">
+      <Real unit="1" min="1" max="40" start="2"/>
+    </ScalarVariable>
+    <ScalarVariable name="clutch.mu_k" valueReference="3" description="Kinetic friction coefficient" causality="parameter" variability="fixed" initial="exact">
+      <Real unit="1" min="0" max="2" start="0.27"/>
+    </ScalarVariable>
+    <ScalarVariable name="clutch.mu_s" valueReference="4" description="Static friction coefficient (&gt;= mu_k)" causality="parameter" variability="fixed" initial="exact">
+      <Real unit="1" min="0" max="2" start="0.3"/>
+    </ScalarVariable>
+    <ScalarVariable name="clutch.F_max" valueReference="5" description="Clamp force at full engagement" causality="parameter" variability="fixed" initial="exact">
+      <Real unit="N" displayUnit="kN" min="0" max="10000000" start="22000"/>
+    </ScalarVariable>
+    <ScalarVariable name="clutch.uniform_pressure" valueReference="6" description="Effective radius: 0 = uniform wear (r_o+r_i)/2, 1 = uniform pressure" causality="parameter" variability="fixed" initial="exact">
+      <Real unit="1" min="0" max="1" start="0"/>
+    </ScalarVariable>
+    <ScalarVariable name="clutch.J_1" valueReference="7" description="Inertia of the driving side (pressure plate)" causality="parameter" variability="fixed" initial="exact">
+      <Real unit="kg.m2" min="1e-9" max="1000000" start="0.01"/>
+    </ScalarVariable>
+    <ScalarVariable name="clutch.J_2" valueReference="8" description="Inertia of the driven side (disc and input shaft)" causality="parameter" variability="fixed" initial="exact">
+      <Real unit="kg.m2" min="1e-9" max="1000000" start="0.2"/>
+    </ScalarVariable>
+    <ScalarVariable name="control.start_delay" valueReference="9" description="Time standing still (clutch open, lowest gear) before moving off" causality="parameter" variability="fixed" initial="exact">
+      <Real unit="s" min="0" max="1000000" start="1"/>
+    </ScalarVariable>
+    <ScalarVariable name="control.launch_time" valueReference="10" description="Clutch closing time when moving off" causality="parameter" variability="fixed" initial="exact">
+      <Real unit="s" min="0" max="1000" start="1.5"/>
+    </ScalarVariable>
+    <ScalarVariable name="control.launch_throttle" valueReference="11" description="Throttle while the clutch closes at moving off" causality="parameter" variability="fixed" initial="exact">
+      <Real unit="1" displayUnit="%" min="0" max="1" start="0.6"/>
+    </ScalarVariable>
+    <ScalarVariable name="control.drive_throttle" valueReference="12" description="Throttle while driving between shifts" causality="parameter" variability="fixed" initial="exact">
+      <Real unit="1" displayUnit="%" min="0" max="1" start="1"/>
+    </ScalarVariable>
+    <ScalarVariable name="control.upshift_speed" valueReference="13" description="Engine speed at which the next gear is selected" causality="parameter" variability="fixed" initial="exact">
+      <Real unit="rad/s" displayUnit="rpm" min="0" max="10000" start="188.49555921538757"/>
+    </ScalarVariable>
+    <ScalarVariable name="control.shift_open_time" valueReference="14" description="Clutch opening time at a shift (throttle at 0)" causality="parameter" variability="fixed" initial="exact">
+      <Real unit="s" min="0" max="100" start="0.3"/>
+    </ScalarVariable>
+    <ScalarVariable name="control.shift_change_time" valueReference="15" description="Gear change time (neutral, clutch open)" causality="parameter" variability="fixed" initial="exact">
+      <Real unit="s" min="0" max="100" start="0.2"/>
+    </ScalarVariable>
+    <ScalarVariable name="control.shift_close_time" valueReference="16" description="Clutch closing time after a shift (then the drive throttle)" causality="parameter" variability="fixed" initial="exact">
+      <Real unit="s" min="0" max="100" start="0.5"/>
+    </ScalarVariable>
+    <ScalarVariable name="control.brake_engine_speed" valueReference="17" description="Engine speed in top gear at which the run ends by braking" causality="parameter" variability="fixed" initial="exact">
+      <Real unit="rad/s" displayUnit="rpm" min="0" max="10000" start="198.96753472735355"/>
+    </ScalarVariable>
+    <ScalarVariable name="control.brake_vehicle_speed" valueReference="18" description="Vehicle speed in top gear at which the run ends by braking" causality="parameter" variability="fixed" initial="exact">
+      <Real unit="m/s" displayUnit="km/h" min="0" max="1000" start="23.61111111111111"/>
+    </ScalarVariable>
+    <ScalarVariable name="control.brake_clutch_open_time" valueReference="19" description="Clutch opening time when the braking starts" causality="parameter" variability="fixed" initial="exact">
+      <Real unit="s" min="0" max="100" start="0.3"/>
+    </ScalarVariable>
+    <ScalarVariable name="control.brake_ramp_time" valueReference="20" description="Time over which the brake rises to its level" causality="parameter" variability="fixed" initial="exact">
+      <Real unit="s" min="0" max="100" start="0.5"/>
+    </ScalarVariable>
+    <ScalarVariable name="control.brake_level" valueReference="21" description="Brake demand (fraction of the maximum clamp force) when stopping and holding" causality="parameter" variability="fixed" initial="exact">
+      <Real unit="1" displayUnit="%" min="0" max="1" start="0.6"/>
+    </ScalarVariable>
+    <ScalarVariable name="control.n_gears" valueReference="22" description="Number of forward gears used (an integer): shifts go 1, 2, ..., n_gears" causality="parameter" variability="fixed" initial="exact">
+      <Real unit="1" min="1" max="32" start="5"/>
+    </ScalarVariable>
+    <ScalarVariable name="control.standstill_speed" valueReference="23" description="Vehicle speed below which the vehicle counts as stopped (then the brakes hold)" causality="parameter" variability="fixed" initial="exact">
+      <Real unit="m/s" displayUnit="km/h" min="0" max="10" start="0.05"/>
+    </ScalarVariable>
+    <ScalarVariable name="diff_rear.ratio" valueReference="24" description="Ratio i of pinion speed to carrier speed" causality="parameter" variability="fixed" initial="exact">
+      <Real unit="1" min="0.05" max="50" start="4.7"/>
+    </ScalarVariable>
+    <ScalarVariable name="diff_rear.efficiency" valueReference="25" description="Mesh efficiency; losses oppose the power flow" causality="parameter" variability="fixed" initial="exact">
+      <Real unit="1" min="0.5" max="1" start="0.96"/>
+    </ScalarVariable>
+    <ScalarVariable name="diff_rear.split" valueReference="26" description="Share s of the carrier torque sent to the left output (0.5 = open differential)" causality="parameter" variability="fixed" initial="exact">
+      <Real unit="1" min="0.01" max="0.99" start="0.5"/>
+    </ScalarVariable>
+    <ScalarVariable name="diff_rear.J_in" valueReference="27" description="Inertia of the input pinion" causality="parameter" variability="fixed" initial="exact">
+      <Real unit="kg.m2" min="1e-9" max="1000000" start="0.05"/>
+    </ScalarVariable>
+    <ScalarVariable name="diff_rear.J_l" valueReference="28" description="Inertia of the left side shaft gear" causality="parameter" variability="fixed" initial="exact">
+      <Real unit="kg.m2" min="1e-9" max="1000000" start="0.1"/>
+    </ScalarVariable>
+    <ScalarVariable name="diff_rear.J_r" valueReference="29" description="Inertia of the right side shaft gear" causality="parameter" variability="fixed" initial="exact">
+      <Real unit="kg.m2" min="1e-9" max="1000000" start="0.1"/>
+    </ScalarVariable>
+    <ScalarVariable name="diff_rear.lock_torque" valueReference="30" description="Torque capacity of the closed lock between the two sides" causality="parameter" variability="fixed" initial="exact">
+      <Real unit="N.m" min="0" max="100000000" start="50000"/>
+    </ScalarVariable>
+    <ScalarVariable name="engine.J" valueReference="31" description="Inertia of the crank mechanism and flywheel" causality="parameter" variability="fixed" initial="exact">
+      <Real unit="kg.m2" min="0.0001" max="10000" start="3.5"/>
+    </ScalarVariable>
+    <ScalarVariable name="engine.idle_speed" valueReference="32" description="Idle speed held by the idle governor" causality="parameter" variability="fixed" initial="exact">
+      <Real unit="rad/s" displayUnit="rpm" min="1" max="2000" start="68.06784082777885"/>
+    </ScalarVariable>
+    <ScalarVariable name="engine.max_speed" valueReference="33" description="Governed maximum speed: full fuel available up to here" causality="parameter" variability="fixed" initial="exact">
+      <Real unit="rad/s" displayUnit="rpm" min="1" max="5000" start="219.9114857512855"/>
+    </ScalarVariable>
+    <ScalarVariable name="engine.cut_speed" valueReference="34" description="Fuel cut speed: the governor droops the fuel linearly to zero at this speed" causality="parameter" variability="fixed" initial="exact">
+      <Real unit="rad/s" displayUnit="rpm" min="1" max="5000" start="230.3834612632515"/>
+    </ScalarVariable>
+    <ScalarVariable name="engine.b" valueReference="35" description="Additional viscous friction (the default curves are net torques already)" causality="parameter" variability="fixed" initial="exact">
+      <Real unit="N.m.s/rad" min="0" max="1000" start="0"/>
+    </ScalarVariable>
+    <ScalarVariable name="engine.idle_gain" valueReference="36" description="Idle governor gain K: fuel fraction added per relative speed deficit below idle" causality="parameter" variability="fixed" initial="exact">
+      <Real unit="1" min="0" max="1000" start="20"/>
+    </ScalarVariable>
+    <ScalarVariable name="engine.w_start" valueReference="37" description="Initial crank speed" causality="parameter" variability="fixed" initial="exact">
+      <Real unit="rad/s" displayUnit="rpm" min="-10000" max="10000" start="68.06784082777885"/>
+    </ScalarVariable>
+    <ScalarVariable name="engine.table.speed[1]" valueReference="38" description="Speed of an engine-curve table point (shared by the full-load and motoring curves; strictly increasing)" causality="parameter" variability="fixed" initial="exact">
+      <Real unit="rad/s" displayUnit="rpm" min="0" max="5000" start="62.83185307179586"/>
+    </ScalarVariable>
+    <ScalarVariable name="engine.table.speed[2]" valueReference="39" description="Speed of an engine-curve table point (shared by the full-load and motoring curves; strictly increasing)" causality="parameter" variability="fixed" initial="exact">
+      <Real unit="rad/s" displayUnit="rpm" min="0" max="5000" start="83.7758040957278"/>
+    </ScalarVariable>
+    <ScalarVariable name="engine.table.speed[3]" valueReference="40" description="Speed of an engine-curve table point (shared by the full-load and motoring curves; strictly increasing)" causality="parameter" variability="fixed" initial="exact">
+      <Real unit="rad/s" displayUnit="rpm" min="0" max="5000" start="104.71975511965977"/>
+    </ScalarVariable>
+    <ScalarVariable name="engine.table.speed[4]" valueReference="41" description="Speed of an engine-curve table point (shared by the full-load and motoring curves; strictly increasing)" causality="parameter" variability="fixed" initial="exact">
+      <Real unit="rad/s" displayUnit="rpm" min="0" max="5000" start="115.19173063162575"/>
+    </ScalarVariable>
+    <ScalarVariable name="engine.table.speed[5]" valueReference="42" description="Speed of an engine-curve table point (shared by the full-load and motoring curves; strictly increasing)" causality="parameter" variability="fixed" initial="exact">
+      <Real unit="rad/s" displayUnit="rpm" min="0" max="5000" start="136.1356816555577"/>
+    </ScalarVariable>
+    <ScalarVariable name="engine.table.speed[6]" valueReference="43" description="Speed of an engine-curve table point (shared by the full-load and motoring curves; strictly increasing)" causality="parameter" variability="fixed" initial="exact">
+      <Real unit="rad/s" displayUnit="rpm" min="0" max="5000" start="157.07963267948966"/>
+    </ScalarVariable>
+    <ScalarVariable name="engine.table.speed[7]" valueReference="44" description="Speed of an engine-curve table point (shared by the full-load and motoring curves; strictly increasing)" causality="parameter" variability="fixed" initial="exact">
+      <Real unit="rad/s" displayUnit="rpm" min="0" max="5000" start="188.49555921538757"/>
+    </ScalarVariable>
+    <ScalarVariable name="engine.table.speed[8]" valueReference="45" description="Speed of an engine-curve table point (shared by the full-load and motoring curves; strictly increasing)" causality="parameter" variability="fixed" initial="exact">
+      <Real unit="rad/s" displayUnit="rpm" min="0" max="5000" start="209.43951023931953"/>
+    </ScalarVariable>
+    <ScalarVariable name="engine.table.speed[9]" valueReference="46" description="Speed of an engine-curve table point (shared by the full-load and motoring curves; strictly increasing)" causality="parameter" variability="fixed" initial="exact">
+      <Real unit="rad/s" displayUnit="rpm" min="0" max="5000" start="219.9114857512855"/>
+    </ScalarVariable>
+    <ScalarVariable name="engine.full_load.torque[1]" valueReference="47" description="Full-fuel torque T_max at the table speed of the same index" causality="parameter" variability="fixed" initial="exact">
+      <Real unit="N.m" min="-100000" max="100000" start="1300"/>
+    </ScalarVariable>
+    <ScalarVariable name="engine.full_load.torque[2]" valueReference="48" description="Full-fuel torque T_max at the table speed of the same index" causality="parameter" variability="fixed" initial="exact">
+      <Real unit="N.m" min="-100000" max="100000" start="1750"/>
+    </ScalarVariable>
+    <ScalarVariable name="engine.full_load.torque[3]" valueReference="49" description="Full-fuel torque T_max at the table speed of the same index" causality="parameter" variability="fixed" initial="exact">
+      <Real unit="N.m" min="-100000" max="100000" start="2050"/>
+    </ScalarVariable>
+    <ScalarVariable name="engine.full_load.torque[4]" valueReference="50" description="Full-fuel torque T_max at the table speed of the same index" causality="parameter" variability="fixed" initial="exact">
+      <Real unit="N.m" min="-100000" max="100000" start="2100"/>
+    </ScalarVariable>
+    <ScalarVariable name="engine.full_load.torque[5]" valueReference="51" description="Full-fuel torque T_max at the table speed of the same index" causality="parameter" variability="fixed" initial="exact">
+      <Real unit="N.m" min="-100000" max="100000" start="2080"/>
+    </ScalarVariable>
+    <ScalarVariable name="engine.full_load.torque[6]" valueReference="52" description="Full-fuel torque T_max at the table speed of the same index" causality="parameter" variability="fixed" initial="exact">
+      <Real unit="N.m" min="-100000" max="100000" start="1950"/>
+    </ScalarVariable>
+    <ScalarVariable name="engine.full_load.torque[7]" valueReference="53" description="Full-fuel torque T_max at the table speed of the same index" causality="parameter" variability="fixed" initial="exact">
+      <Real unit="N.m" min="-100000" max="100000" start="1724"/>
+    </ScalarVariable>
+    <ScalarVariable name="engine.full_load.torque[8]" valueReference="54" description="Full-fuel torque T_max at the table speed of the same index" causality="parameter" variability="fixed" initial="exact">
+      <Real unit="N.m" min="-100000" max="100000" start="1450"/>
+    </ScalarVariable>
+    <ScalarVariable name="engine.full_load.torque[9]" valueReference="55" description="Full-fuel torque T_max at the table speed of the same index" causality="parameter" variability="fixed" initial="exact">
+      <Real unit="N.m" min="-100000" max="100000" start="1250"/>
+    </ScalarVariable>
+    <ScalarVariable name="engine.motoring.torque[1]" valueReference="56" description="Zero-fuel (motoring) torque T_min at the table speed of the same index" causality="parameter" variability="fixed" initial="exact">
+      <Real unit="N.m" min="-100000" max="100000" start="-80"/>
+    </ScalarVariable>
+    <ScalarVariable name="engine.motoring.torque[2]" valueReference="57" description="Zero-fuel (motoring) torque T_min at the table speed of the same index" causality="parameter" variability="fixed" initial="exact">
+      <Real unit="N.m" min="-100000" max="100000" start="-98.66666666666667"/>
+    </ScalarVariable>
+    <ScalarVariable name="engine.motoring.torque[3]" valueReference="58" description="Zero-fuel (motoring) torque T_min at the table speed of the same index" causality="parameter" variability="fixed" initial="exact">
+      <Real unit="N.m" min="-100000" max="100000" start="-117.33333333333334"/>
+    </ScalarVariable>
+    <ScalarVariable name="engine.motoring.torque[4]" valueReference="59" description="Zero-fuel (motoring) torque T_min at the table speed of the same index" causality="parameter" variability="fixed" initial="exact">
+      <Real unit="N.m" min="-100000" max="100000" start="-126.66666666666666"/>
+    </ScalarVariable>
+    <ScalarVariable name="engine.motoring.torque[5]" valueReference="60" description="Zero-fuel (motoring) torque T_min at the table speed of the same index" causality="parameter" variability="fixed" initial="exact">
+      <Real unit="N.m" min="-100000" max="100000" start="-145.33333333333331"/>
+    </ScalarVariable>
+    <ScalarVariable name="engine.motoring.torque[6]" valueReference="61" description="Zero-fuel (motoring) torque T_min at the table speed of the same index" causality="parameter" variability="fixed" initial="exact">
+      <Real unit="N.m" min="-100000" max="100000" start="-164"/>
+    </ScalarVariable>
+    <ScalarVariable name="engine.motoring.torque[7]" valueReference="62" description="Zero-fuel (motoring) torque T_min at the table speed of the same index" causality="parameter" variability="fixed" initial="exact">
+      <Real unit="N.m" min="-100000" max="100000" start="-192"/>
+    </ScalarVariable>
+    <ScalarVariable name="engine.motoring.torque[8]" valueReference="63" description="Zero-fuel (motoring) torque T_min at the table speed of the same index" causality="parameter" variability="fixed" initial="exact">
+      <Real unit="N.m" min="-100000" max="100000" start="-210.66666666666666"/>
+    </ScalarVariable>
+    <ScalarVariable name="engine.motoring.torque[9]" valueReference="64" description="Zero-fuel (motoring) torque T_min at the table speed of the same index" causality="parameter" variability="fixed" initial="exact">
+      <Real unit="N.m" min="-100000" max="100000" start="-220"/>
+    </ScalarVariable>
+    <ScalarVariable name="gearbox.ratio_1" valueReference="65" description="Ratio of gear 1" causality="parameter" variability="fixed" initial="exact">
+      <Real unit="1" min="0.05" max="50" start="6"/>
+    </ScalarVariable>
+    <ScalarVariable name="gearbox.ratio_2" valueReference="66" description="Ratio of gear 2" causality="parameter" variability="fixed" initial="exact">
+      <Real unit="1" min="0.05" max="50" start="3.6"/>
+    </ScalarVariable>
+    <ScalarVariable name="gearbox.ratio_3" valueReference="67" description="Ratio of gear 3" causality="parameter" variability="fixed" initial="exact">
+      <Real unit="1" min="0.05" max="50" start="2.2"/>
+    </ScalarVariable>
+    <ScalarVariable name="gearbox.ratio_4" valueReference="68" description="Ratio of gear 4" causality="parameter" variability="fixed" initial="exact">
+      <Real unit="1" min="0.05" max="50" start="1.4"/>
+    </ScalarVariable>
+    <ScalarVariable name="gearbox.ratio_5" valueReference="69" description="Ratio of gear 5" causality="parameter" variability="fixed" initial="exact">
+      <Real unit="1" min="0.05" max="50" start="1"/>
+    </ScalarVariable>
+    <ScalarVariable name="gearbox.ratio_R" valueReference="70" description="Ratio of reverse (magnitude)" causality="parameter" variability="fixed" initial="exact">
+      <Real unit="1" min="0.05" max="50" start="4.5"/>
+    </ScalarVariable>
+    <ScalarVariable name="gearbox.efficiency" valueReference="71" description="Mesh efficiency; losses oppose the power flow in driving and overrun" causality="parameter" variability="fixed" initial="exact">
+      <Real unit="1" min="0.5" max="1" start="0.97"/>
+    </ScalarVariable>
+    <ScalarVariable name="gearbox.J_in" valueReference="72" description="Inertia of the input shaft with its gears" causality="parameter" variability="fixed" initial="exact">
+      <Real unit="kg.m2" min="1e-9" max="1000000" start="0.1"/>
+    </ScalarVariable>
+    <ScalarVariable name="gearbox.J_out" valueReference="73" description="Inertia of the output shaft with its gears" causality="parameter" variability="fixed" initial="exact">
+      <Real unit="kg.m2" min="1e-9" max="1000000" start="0.1"/>
+    </ScalarVariable>
+    <ScalarVariable name="halfshaft_2l.c" valueReference="74" description="Torsional stiffness" causality="parameter" variability="fixed" initial="exact">
+      <Real unit="N.m/rad" min="0" max="10000000000" start="60000"/>
+    </ScalarVariable>
+    <ScalarVariable name="halfshaft_2l.k" valueReference="75" description="Internal (viscous) damping" causality="parameter" variability="fixed" initial="exact">
+      <Real unit="N.m.s/rad" min="0" max="100000000" start="50"/>
+    </ScalarVariable>
+    <ScalarVariable name="halfshaft_2l.phi_i" valueReference="76" description="Initial twist: the twist at which the shaft carries no torque is -phi_i" causality="parameter" variability="fixed" initial="exact">
+      <Real unit="rad" displayUnit="deg" min="-1000" max="1000" start="0"/>
+    </ScalarVariable>
+    <ScalarVariable name="halfshaft_2r.c" valueReference="77" description="Torsional stiffness" causality="parameter" variability="fixed" initial="exact">
+      <Real unit="N.m/rad" min="0" max="10000000000" start="60000"/>
+    </ScalarVariable>
+    <ScalarVariable name="halfshaft_2r.k" valueReference="78" description="Internal (viscous) damping" causality="parameter" variability="fixed" initial="exact">
+      <Real unit="N.m.s/rad" min="0" max="100000000" start="50"/>
+    </ScalarVariable>
+    <ScalarVariable name="halfshaft_2r.phi_i" valueReference="79" description="Initial twist: the twist at which the shaft carries no torque is -phi_i" causality="parameter" variability="fixed" initial="exact">
+      <Real unit="rad" displayUnit="deg" min="-1000" max="1000" start="0"/>
+    </ScalarVariable>
+    <ScalarVariable name="input_shaft.c" valueReference="80" description="Torsional stiffness" causality="parameter" variability="fixed" initial="exact">
+      <Real unit="N.m/rad" min="0" max="10000000000" start="5000"/>
+    </ScalarVariable>
+    <ScalarVariable name="input_shaft.k" valueReference="81" description="Internal (viscous) damping" causality="parameter" variability="fixed" initial="exact">
+      <Real unit="N.m.s/rad" min="0" max="100000000" start="10"/>
+    </ScalarVariable>
+    <ScalarVariable name="input_shaft.phi_i" valueReference="82" description="Initial twist: the twist at which the shaft carries no torque is -phi_i" causality="parameter" variability="fixed" initial="exact">
+      <Real unit="rad" displayUnit="deg" min="-1000" max="1000" start="0"/>
+    </ScalarVariable>
+    <ScalarVariable name="propshaft.c" valueReference="83" description="Torsional stiffness" causality="parameter" variability="fixed" initial="exact">
+      <Real unit="N.m/rad" min="0" max="10000000000" start="20000"/>
+    </ScalarVariable>
+    <ScalarVariable name="propshaft.k" valueReference="84" description="Internal (viscous) damping" causality="parameter" variability="fixed" initial="exact">
+      <Real unit="N.m.s/rad" min="0" max="100000000" start="20"/>
+    </ScalarVariable>
+    <ScalarVariable name="propshaft.phi_i" valueReference="85" description="Initial twist: the twist at which the shaft carries no torque is -phi_i" causality="parameter" variability="fixed" initial="exact">
+      <Real unit="rad" displayUnit="deg" min="-1000" max="1000" start="0"/>
+    </ScalarVariable>
+    <ScalarVariable name="vehicle.mass" valueReference="86" description="Vehicle mass (including wheels)" causality="parameter" variability="fixed" initial="exact">
+      <Real unit="kg" displayUnit="t" min="1" max="1000000" start="18000"/>
+    </ScalarVariable>
+    <ScalarVariable name="vehicle.axles" valueReference="87" description="Number of axles (1-3)" causality="parameter" variability="fixed" initial="exact">
+      <Real unit="1" min="1" max="3" start="2"/>
+    </ScalarVariable>
+    <ScalarVariable name="vehicle.x_axle_2" valueReference="88" description="Axle 2 position behind the front axle" causality="parameter" variability="fixed" initial="exact">
+      <Real unit="m" min="0" max="50" start="4.2"/>
+    </ScalarVariable>
+    <ScalarVariable name="vehicle.x_axle_3" valueReference="89" description="Axle 3 position behind the front axle" causality="parameter" variability="fixed" initial="exact">
+      <Real unit="m" min="0" max="50" start="5.15"/>
+    </ScalarVariable>
+    <ScalarVariable name="vehicle.x_cg" valueReference="90" description="Centre of gravity behind the front axle" causality="parameter" variability="fixed" initial="exact">
+      <Real unit="m" min="0" max="50" start="2.6"/>
+    </ScalarVariable>
+    <ScalarVariable name="vehicle.h_cg" valueReference="91" description="Centre of gravity height" causality="parameter" variability="fixed" initial="exact">
+      <Real unit="m" min="0" max="10" start="1.2"/>
+    </ScalarVariable>
+    <ScalarVariable name="vehicle.f_roll" valueReference="92" description="Rolling resistance coefficient" causality="parameter" variability="fixed" initial="exact">
+      <Real unit="1" min="0" max="0.5" start="0.008"/>
+    </ScalarVariable>
+    <ScalarVariable name="vehicle.cd_a" valueReference="93" description="Drag coefficient times frontal area" causality="parameter" variability="fixed" initial="exact">
+      <Real unit="m2" min="0" max="100" start="5"/>
+    </ScalarVariable>
+    <ScalarVariable name="vehicle.rho_air" valueReference="94" description="Air density" causality="parameter" variability="fixed" initial="exact">
+      <Real unit="kg/m3" min="0" max="10" start="1.2"/>
+    </ScalarVariable>
+    <ScalarVariable name="vehicle.g" valueReference="95" description="Gravitational acceleration" causality="parameter" variability="fixed" initial="exact">
+      <Real unit="m/s2" min="0" max="100" start="9.81"/>
+    </ScalarVariable>
+    <ScalarVariable name="vehicle.v_start" valueReference="96" description="Initial vehicle speed" causality="parameter" variability="fixed" initial="exact">
+      <Real unit="m/s" displayUnit="km/h" min="-100" max="100" start="0"/>
+    </ScalarVariable>
+    <ScalarVariable name="wheel_1l.J" valueReference="97" description="Inertia of wheel, tire and brake disc" causality="parameter" variability="fixed" initial="exact">
+      <Real unit="kg.m2" min="1e-6" max="10000" start="14"/>
+    </ScalarVariable>
+    <ScalarVariable name="wheel_1l.r_e" valueReference="98" description="Effective rolling radius" causality="parameter" variability="fixed" initial="exact">
+      <Real unit="m" displayUnit="mm" min="0.05" max="3" start="0.52"/>
+    </ScalarVariable>
+    <ScalarVariable name="wheel_1l.axle" valueReference="99" description="Axle the wheel is on (1 = front)" causality="parameter" variability="fixed" initial="exact">
+      <Real unit="1" min="1" max="3" start="1"/>
+    </ScalarVariable>
+    <ScalarVariable name="wheel_1l.brake.mu" valueReference="100" description="Brake pad friction coefficient" causality="parameter" variability="fixed" initial="exact">
+      <Real unit="1" min="0" max="2" start="0.4"/>
+    </ScalarVariable>
+    <ScalarVariable name="wheel_1l.brake.R_m" valueReference="101" description="Brake mean friction radius" causality="parameter" variability="fixed" initial="exact">
+      <Real unit="m" displayUnit="mm" min="0.001" max="2" start="0.18"/>
+    </ScalarVariable>
+    <ScalarVariable name="wheel_1l.brake.surfaces" valueReference="102" description="Brake friction surfaces" causality="parameter" variability="fixed" initial="exact">
+      <Real unit="1" min="1" max="20" start="2"/>
+    </ScalarVariable>
+    <ScalarVariable name="wheel_1l.brake.F_max" valueReference="103" description="Brake clamp force at full demand" causality="parameter" variability="fixed" initial="exact">
+      <Real unit="N" displayUnit="kN" min="0" max="10000000" start="70000"/>
+    </ScalarVariable>
+    <ScalarVariable name="wheel_1r.J" valueReference="104" description="Inertia of wheel, tire and brake disc" causality="parameter" variability="fixed" initial="exact">
+      <Real unit="kg.m2" min="1e-6" max="10000" start="14"/>
+    </ScalarVariable>
+    <ScalarVariable name="wheel_1r.r_e" valueReference="105" description="Effective rolling radius" causality="parameter" variability="fixed" initial="exact">
+      <Real unit="m" displayUnit="mm" min="0.05" max="3" start="0.52"/>
+    </ScalarVariable>
+    <ScalarVariable name="wheel_1r.axle" valueReference="106" description="Axle the wheel is on (1 = front)" causality="parameter" variability="fixed" initial="exact">
+      <Real unit="1" min="1" max="3" start="1"/>
+    </ScalarVariable>
+    <ScalarVariable name="wheel_1r.brake.mu" valueReference="107" description="Brake pad friction coefficient" causality="parameter" variability="fixed" initial="exact">
+      <Real unit="1" min="0" max="2" start="0.4"/>
+    </ScalarVariable>
+    <ScalarVariable name="wheel_1r.brake.R_m" valueReference="108" description="Brake mean friction radius" causality="parameter" variability="fixed" initial="exact">
+      <Real unit="m" displayUnit="mm" min="0.001" max="2" start="0.18"/>
+    </ScalarVariable>
+    <ScalarVariable name="wheel_1r.brake.surfaces" valueReference="109" description="Brake friction surfaces" causality="parameter" variability="fixed" initial="exact">
+      <Real unit="1" min="1" max="20" start="2"/>
+    </ScalarVariable>
+    <ScalarVariable name="wheel_1r.brake.F_max" valueReference="110" description="Brake clamp force at full demand" causality="parameter" variability="fixed" initial="exact">
+      <Real unit="N" displayUnit="kN" min="0" max="10000000" start="70000"/>
+    </ScalarVariable>
+    <ScalarVariable name="wheel_2l.J" valueReference="111" description="Inertia of wheel, tire and brake disc" causality="parameter" variability="fixed" initial="exact">
+      <Real unit="kg.m2" min="1e-6" max="10000" start="14"/>
+    </ScalarVariable>
+    <ScalarVariable name="wheel_2l.r_e" valueReference="112" description="Effective rolling radius" causality="parameter" variability="fixed" initial="exact">
+      <Real unit="m" displayUnit="mm" min="0.05" max="3" start="0.52"/>
+    </ScalarVariable>
+    <ScalarVariable name="wheel_2l.axle" valueReference="113" description="Axle the wheel is on (1 = front)" causality="parameter" variability="fixed" initial="exact">
+      <Real unit="1" min="1" max="3" start="2"/>
+    </ScalarVariable>
+    <ScalarVariable name="wheel_2l.brake.mu" valueReference="114" description="Brake pad friction coefficient" causality="parameter" variability="fixed" initial="exact">
+      <Real unit="1" min="0" max="2" start="0.4"/>
+    </ScalarVariable>
+    <ScalarVariable name="wheel_2l.brake.R_m" valueReference="115" description="Brake mean friction radius" causality="parameter" variability="fixed" initial="exact">
+      <Real unit="m" displayUnit="mm" min="0.001" max="2" start="0.18"/>
+    </ScalarVariable>
+    <ScalarVariable name="wheel_2l.brake.surfaces" valueReference="116" description="Brake friction surfaces" causality="parameter" variability="fixed" initial="exact">
+      <Real unit="1" min="1" max="20" start="2"/>
+    </ScalarVariable>
+    <ScalarVariable name="wheel_2l.brake.F_max" valueReference="117" description="Brake clamp force at full demand" causality="parameter" variability="fixed" initial="exact">
+      <Real unit="N" displayUnit="kN" min="0" max="10000000" start="70000"/>
+    </ScalarVariable>
+    <ScalarVariable name="wheel_2r.J" valueReference="118" description="Inertia of wheel, tire and brake disc" causality="parameter" variability="fixed" initial="exact">
+      <Real unit="kg.m2" min="1e-6" max="10000" start="14"/>
+    </ScalarVariable>
+    <ScalarVariable name="wheel_2r.r_e" valueReference="119" description="Effective rolling radius" causality="parameter" variability="fixed" initial="exact">
+      <Real unit="m" displayUnit="mm" min="0.05" max="3" start="0.52"/>
+    </ScalarVariable>
+    <ScalarVariable name="wheel_2r.axle" valueReference="120" description="Axle the wheel is on (1 = front)" causality="parameter" variability="fixed" initial="exact">
+      <Real unit="1" min="1" max="3" start="2"/>
+    </ScalarVariable>
+    <ScalarVariable name="wheel_2r.brake.mu" valueReference="121" description="Brake pad friction coefficient" causality="parameter" variability="fixed" initial="exact">
+      <Real unit="1" min="0" max="2" start="0.4"/>
+    </ScalarVariable>
+    <ScalarVariable name="wheel_2r.brake.R_m" valueReference="122" description="Brake mean friction radius" causality="parameter" variability="fixed" initial="exact">
+      <Real unit="m" displayUnit="mm" min="0.001" max="2" start="0.18"/>
+    </ScalarVariable>
+    <ScalarVariable name="wheel_2r.brake.surfaces" valueReference="123" description="Brake friction surfaces" causality="parameter" variability="fixed" initial="exact">
+      <Real unit="1" min="1" max="20" start="2"/>
+    </ScalarVariable>
+    <ScalarVariable name="wheel_2r.brake.F_max" valueReference="124" description="Brake clamp force at full demand" causality="parameter" variability="fixed" initial="exact">
+      <Real unit="N" displayUnit="kN" min="0" max="10000000" start="70000"/>
+    </ScalarVariable>
+    <ScalarVariable name="wheel_1l.tire" valueReference="125" description="Tire property file (.tir, PAC2002), relative to the description" causality="parameter" variability="fixed" initial="exact">
+      <String start="315_80R22.5_pac2002.tir"/>
+    </ScalarVariable>
+    <ScalarVariable name="wheel_1r.tire" valueReference="126" description="Tire property file (.tir, PAC2002), relative to the description" causality="parameter" variability="fixed" initial="exact">
+      <String start="315_80R22.5_pac2002.tir"/>
+    </ScalarVariable>
+    <ScalarVariable name="wheel_2l.tire" valueReference="127" description="Tire property file (.tir, PAC2002), relative to the description" causality="parameter" variability="fixed" initial="exact">
+      <String start="315_80R22.5_pac2002.tir"/>
+    </ScalarVariable>
+    <ScalarVariable name="wheel_2r.tire" valueReference="128" description="Tire property file (.tir, PAC2002), relative to the description" causality="parameter" variability="fixed" initial="exact">
+      <String start="315_80R22.5_pac2002.tir"/>
+    </ScalarVariable>
+    <ScalarVariable name="solver.internal_step" valueReference="129" description="Internal step of the fixed-step solver; a communication step is cut into equal substeps no longer than this" causality="parameter" variability="fixed" initial="exact">
+      <Real unit="s" displayUnit="ms" min="1e-6" max="0.1" start="0.001"/>
+    </ScalarVariable>
+    <ScalarVariable name="solver.method" valueReference="130" description="Solver: 1 = extrapolated linearly implicit Euler (ode14x-like), 2 = classic RK4 (non-stiff models only)" causality="parameter" variability="fixed" initial="exact">
+      <Integer min="1" max="2" start="1"/>
+    </ScalarVariable>
+    <ScalarVariable name="solver.order" valueReference="131" description="Extrapolation order of the implicit solver (substep counts 1..order)" causality="parameter" variability="fixed" initial="exact">
+      <Integer min="1" max="6" start="2"/>
+    </ScalarVariable>
+    <ScalarVariable name="external_control" valueReference="132" description="false: the built-in control block drives the vehicle (the paper&apos;s scenario); true: the command inputs do" causality="parameter" variability="fixed" initial="exact">
+      <Boolean start="false"/>
+    </ScalarVariable>
+    <ScalarVariable name="throttle" valueReference="133" description="Throttle 0..1 (used when external_control)" causality="input" variability="continuous">
+      <Real unit="1" min="0" max="1" start="0"/>
+    </ScalarVariable>
+    <ScalarVariable name="clutch" valueReference="134" description="Clutch engagement 0 (open)..1 (closed) (used when external_control)" causality="input" variability="continuous">
+      <Real unit="1" min="0" max="1" start="0"/>
+    </ScalarVariable>
+    <ScalarVariable name="brake" valueReference="135" description="Brake demand 0..1 of every wheel (used when external_control)" causality="input" variability="continuous">
+      <Real unit="1" min="0" max="1" start="0"/>
+    </ScalarVariable>
+    <ScalarVariable name="diff_lock" valueReference="136" description="Lock of every differential 0..1 (used when external_control)" causality="input" variability="continuous">
+      <Real unit="1" min="0" max="1" start="0"/>
+    </ScalarVariable>
+    <ScalarVariable name="gear" valueReference="137" description="Gear: -1 reverse, 0 neutral, 1..n (used when external_control)" causality="input" variability="discrete">
+      <Integer start="0"/>
+    </ScalarVariable>
+    <ScalarVariable name="range" valueReference="138" description="Range: 0 normal, 1 reduced (used when external_control)" causality="input" variability="discrete">
+      <Integer min="0" max="1" start="0"/>
+    </ScalarVariable>
+    <ScalarVariable name="slope" valueReference="139" description="Road slope, positive uphill" causality="input" variability="continuous">
+      <Real unit="rad" displayUnit="deg" min="-0.8" max="0.8" start="0"/>
+    </ScalarVariable>
+    <ScalarVariable name="clutch.slip" valueReference="140" description="Slip speed, driving minus driven side" causality="output" variability="continuous" initial="calculated">
+      <Real unit="rad/s" displayUnit="rpm"/>
+    </ScalarVariable>
+    <ScalarVariable name="clutch.torque" valueReference="141" description="Transmitted torque" causality="output" variability="continuous" initial="calculated">
+      <Real unit="N.m"/>
+    </ScalarVariable>
+    <ScalarVariable name="clutch.stuck" valueReference="142" description="1 when stuck, 0 when slipping or open" causality="output" variability="discrete" initial="calculated">
+      <Integer/>
+    </ScalarVariable>
+    <ScalarVariable name="control.phase" valueReference="143" description="Phase of the control sequence" causality="output" variability="discrete" initial="calculated">
+      <Integer/>
+    </ScalarVariable>
+    <ScalarVariable name="diff_rear.speed_left" valueReference="144" description="Left output speed" causality="output" variability="continuous" initial="calculated">
+      <Real unit="rad/s" displayUnit="rpm"/>
+    </ScalarVariable>
+    <ScalarVariable name="diff_rear.speed_right" valueReference="145" description="Right output speed" causality="output" variability="continuous" initial="calculated">
+      <Real unit="rad/s" displayUnit="rpm"/>
+    </ScalarVariable>
+    <ScalarVariable name="engine.speed" valueReference="146" description="Engine speed" causality="output" variability="continuous" initial="calculated">
+      <Real unit="rad/s" displayUnit="rpm"/>
+    </ScalarVariable>
+    <ScalarVariable name="engine.torque" valueReference="147" description="Engine torque with the governors" causality="output" variability="continuous" initial="calculated">
+      <Real unit="N.m"/>
+    </ScalarVariable>
+    <ScalarVariable name="engine.power" valueReference="148" description="Engine power" causality="output" variability="continuous" initial="calculated">
+      <Real unit="W" displayUnit="kW"/>
+    </ScalarVariable>
+    <ScalarVariable name="gearbox.gear" valueReference="149" description="Engaged gear (-1 reverse, 0 neutral)" causality="output" variability="discrete" initial="calculated">
+      <Integer/>
+    </ScalarVariable>
+    <ScalarVariable name="gearbox.speed_in" valueReference="150" description="Input shaft speed" causality="output" variability="continuous" initial="calculated">
+      <Real unit="rad/s" displayUnit="rpm"/>
+    </ScalarVariable>
+    <ScalarVariable name="gearbox.speed_out" valueReference="151" description="Output shaft speed" causality="output" variability="continuous" initial="calculated">
+      <Real unit="rad/s" displayUnit="rpm"/>
+    </ScalarVariable>
+    <ScalarVariable name="halfshaft_2l.T" valueReference="152" description="Shaft torque (eq. 1)" causality="output" variability="continuous" initial="calculated">
+      <Real unit="N.m"/>
+    </ScalarVariable>
+    <ScalarVariable name="halfshaft_2l.twist" valueReference="153" description="Twist" causality="output" variability="continuous" initial="calculated">
+      <Real unit="rad" displayUnit="deg"/>
+    </ScalarVariable>
+    <ScalarVariable name="halfshaft_2r.T" valueReference="154" description="Shaft torque (eq. 1)" causality="output" variability="continuous" initial="calculated">
+      <Real unit="N.m"/>
+    </ScalarVariable>
+    <ScalarVariable name="halfshaft_2r.twist" valueReference="155" description="Twist" causality="output" variability="continuous" initial="calculated">
+      <Real unit="rad" displayUnit="deg"/>
+    </ScalarVariable>
+    <ScalarVariable name="input_shaft.T" valueReference="156" description="Shaft torque (eq. 1)" causality="output" variability="continuous" initial="calculated">
+      <Real unit="N.m"/>
+    </ScalarVariable>
+    <ScalarVariable name="input_shaft.twist" valueReference="157" description="Twist" causality="output" variability="continuous" initial="calculated">
+      <Real unit="rad" displayUnit="deg"/>
+    </ScalarVariable>
+    <ScalarVariable name="propshaft.T" valueReference="158" description="Shaft torque (eq. 1)" causality="output" variability="continuous" initial="calculated">
+      <Real unit="N.m"/>
+    </ScalarVariable>
+    <ScalarVariable name="propshaft.twist" valueReference="159" description="Twist" causality="output" variability="continuous" initial="calculated">
+      <Real unit="rad" displayUnit="deg"/>
+    </ScalarVariable>
+    <ScalarVariable name="vehicle.speed" valueReference="160" description="Vehicle speed" causality="output" variability="continuous" initial="calculated">
+      <Real unit="m/s" displayUnit="km/h"/>
+    </ScalarVariable>
+    <ScalarVariable name="vehicle.distance" valueReference="161" description="Distance travelled" causality="output" variability="continuous" initial="calculated">
+      <Real unit="m"/>
+    </ScalarVariable>
+    <ScalarVariable name="vehicle.acceleration" valueReference="162" description="Longitudinal acceleration" causality="output" variability="continuous" initial="calculated">
+      <Real unit="m/s2"/>
+    </ScalarVariable>
+    <ScalarVariable name="vehicle.axle[1].Fz" valueReference="163" description="Vertical load of axle 1" causality="output" variability="continuous" initial="calculated">
+      <Real unit="N" displayUnit="kN"/>
+    </ScalarVariable>
+    <ScalarVariable name="vehicle.axle[2].Fz" valueReference="164" description="Vertical load of axle 2" causality="output" variability="continuous" initial="calculated">
+      <Real unit="N" displayUnit="kN"/>
+    </ScalarVariable>
+    <ScalarVariable name="wheel_1l.speed" valueReference="165" description="Wheel speed" causality="output" variability="continuous" initial="calculated">
+      <Real unit="rad/s" displayUnit="rpm"/>
+    </ScalarVariable>
+    <ScalarVariable name="wheel_1l.Fx" valueReference="166" description="Longitudinal tire force" causality="output" variability="continuous" initial="calculated">
+      <Real unit="N" displayUnit="kN"/>
+    </ScalarVariable>
+    <ScalarVariable name="wheel_1l.slip" valueReference="167" description="Transient longitudinal slip" causality="output" variability="continuous" initial="calculated">
+      <Real unit="1" displayUnit="%"/>
+    </ScalarVariable>
+    <ScalarVariable name="wheel_1l.Fz" valueReference="168" description="Vertical tire load" causality="output" variability="continuous" initial="calculated">
+      <Real unit="N" displayUnit="kN"/>
+    </ScalarVariable>
+    <ScalarVariable name="wheel_1l.brake_torque" valueReference="169" description="Brake torque" causality="output" variability="continuous" initial="calculated">
+      <Real unit="N.m"/>
+    </ScalarVariable>
+    <ScalarVariable name="wheel_1r.speed" valueReference="170" description="Wheel speed" causality="output" variability="continuous" initial="calculated">
+      <Real unit="rad/s" displayUnit="rpm"/>
+    </ScalarVariable>
+    <ScalarVariable name="wheel_1r.Fx" valueReference="171" description="Longitudinal tire force" causality="output" variability="continuous" initial="calculated">
+      <Real unit="N" displayUnit="kN"/>
+    </ScalarVariable>
+    <ScalarVariable name="wheel_1r.slip" valueReference="172" description="Transient longitudinal slip" causality="output" variability="continuous" initial="calculated">
+      <Real unit="1" displayUnit="%"/>
+    </ScalarVariable>
+    <ScalarVariable name="wheel_1r.Fz" valueReference="173" description="Vertical tire load" causality="output" variability="continuous" initial="calculated">
+      <Real unit="N" displayUnit="kN"/>
+    </ScalarVariable>
+    <ScalarVariable name="wheel_1r.brake_torque" valueReference="174" description="Brake torque" causality="output" variability="continuous" initial="calculated">
+      <Real unit="N.m"/>
+    </ScalarVariable>
+    <ScalarVariable name="wheel_2l.speed" valueReference="175" description="Wheel speed" causality="output" variability="continuous" initial="calculated">
+      <Real unit="rad/s" displayUnit="rpm"/>
+    </ScalarVariable>
+    <ScalarVariable name="wheel_2l.Fx" valueReference="176" description="Longitudinal tire force" causality="output" variability="continuous" initial="calculated">
+      <Real unit="N" displayUnit="kN"/>
+    </ScalarVariable>
+    <ScalarVariable name="wheel_2l.slip" valueReference="177" description="Transient longitudinal slip" causality="output" variability="continuous" initial="calculated">
+      <Real unit="1" displayUnit="%"/>
+    </ScalarVariable>
+    <ScalarVariable name="wheel_2l.Fz" valueReference="178" description="Vertical tire load" causality="output" variability="continuous" initial="calculated">
+      <Real unit="N" displayUnit="kN"/>
+    </ScalarVariable>
+    <ScalarVariable name="wheel_2l.brake_torque" valueReference="179" description="Brake torque" causality="output" variability="continuous" initial="calculated">
+      <Real unit="N.m"/>
+    </ScalarVariable>
+    <ScalarVariable name="wheel_2r.speed" valueReference="180" description="Wheel speed" causality="output" variability="continuous" initial="calculated">
+      <Real unit="rad/s" displayUnit="rpm"/>
+    </ScalarVariable>
+    <ScalarVariable name="wheel_2r.Fx" valueReference="181" description="Longitudinal tire force" causality="output" variability="continuous" initial="calculated">
+      <Real unit="N" displayUnit="kN"/>
+    </ScalarVariable>
+    <ScalarVariable name="wheel_2r.slip" valueReference="182" description="Transient longitudinal slip" causality="output" variability="continuous" initial="calculated">
+      <Real unit="1" displayUnit="%"/>
+    </ScalarVariable>
+    <ScalarVariable name="wheel_2r.Fz" valueReference="183" description="Vertical tire load" causality="output" variability="continuous" initial="calculated">
+      <Real unit="N" displayUnit="kN"/>
+    </ScalarVariable>
+    <ScalarVariable name="wheel_2r.brake_torque" valueReference="184" description="Brake torque" causality="output" variability="continuous" initial="calculated">
+      <Real unit="N.m"/>
+    </ScalarVariable>
+    <ScalarVariable name="energy.engine_work" valueReference="185" description="Work the engine delivered to the crank since the start" causality="output" variability="continuous" initial="calculated">
+      <Real unit="J" displayUnit="kJ"/>
+    </ScalarVariable>
+    <ScalarVariable name="energy.external_work" valueReference="186" description="Work of external torque sources since the start" causality="output" variability="continuous" initial="calculated">
+      <Real unit="J" displayUnit="kJ"/>
+    </ScalarVariable>
+    <ScalarVariable name="energy.kinetic" valueReference="187" description="Kinetic energy gained since the start" causality="output" variability="continuous" initial="calculated">
+      <Real unit="J" displayUnit="kJ"/>
+    </ScalarVariable>
+    <ScalarVariable name="energy.clutch" valueReference="188" description="Energy dissipated in clutch slip and lock-up" causality="output" variability="continuous" initial="calculated">
+      <Real unit="J" displayUnit="kJ"/>
+    </ScalarVariable>
+    <ScalarVariable name="energy.gears" valueReference="189" description="Energy lost in gear meshes, differentials and their locks" causality="output" variability="continuous" initial="calculated">
+      <Real unit="J" displayUnit="kJ"/>
+    </ScalarVariable>
+    <ScalarVariable name="energy.tire_slip" valueReference="190" description="Energy dissipated in tire slip" causality="output" variability="continuous" initial="calculated">
+      <Real unit="J" displayUnit="kJ"/>
+    </ScalarVariable>
+    <ScalarVariable name="energy.rolling" valueReference="191" description="Energy lost to rolling resistance" causality="output" variability="continuous" initial="calculated">
+      <Real unit="J" displayUnit="kJ"/>
+    </ScalarVariable>
+    <ScalarVariable name="energy.air" valueReference="192" description="Energy lost to air drag" causality="output" variability="continuous" initial="calculated">
+      <Real unit="J" displayUnit="kJ"/>
+    </ScalarVariable>
+    <ScalarVariable name="energy.brakes" valueReference="193" description="Energy dissipated in the brakes" causality="output" variability="continuous" initial="calculated">
+      <Real unit="J" displayUnit="kJ"/>
+    </ScalarVariable>
+    <ScalarVariable name="energy.shafts" valueReference="194" description="Energy dissipated in shaft damping" causality="output" variability="continuous" initial="calculated">
+      <Real unit="J" displayUnit="kJ"/>
+    </ScalarVariable>
+    <ScalarVariable name="energy.grade" valueReference="195" description="Potential energy gained on the slope" causality="output" variability="continuous" initial="calculated">
+      <Real unit="J" displayUnit="kJ"/>
+    </ScalarVariable>
+    <ScalarVariable name="energy.stored" valueReference="196" description="Elastic energy stored in shafts, tires and stuck couplings (change since the start)" causality="output" variability="continuous" initial="calculated">
+      <Real unit="J" displayUnit="kJ"/>
+    </ScalarVariable>
+    <ScalarVariable name="energy.balance" valueReference="197" description="Residual of the energy audit (engine + external work minus everything above)" causality="output" variability="continuous" initial="calculated">
+      <Real unit="J" displayUnit="kJ"/>
+    </ScalarVariable>
+  </ModelVariables>
+  <ModelStructure>
+    <Outputs>
+      <Unknown index="141" dependencies=""/>
+      <Unknown index="142" dependencies=""/>
+      <Unknown index="143" dependencies=""/>
+      <Unknown index="144" dependencies=""/>
+      <Unknown index="145" dependencies=""/>
+      <Unknown index="146" dependencies=""/>
+      <Unknown index="147" dependencies=""/>
+      <Unknown index="148" dependencies=""/>
+      <Unknown index="149" dependencies=""/>
+      <Unknown index="150" dependencies=""/>
+      <Unknown index="151" dependencies=""/>
+      <Unknown index="152" dependencies=""/>
+      <Unknown index="153" dependencies=""/>
+      <Unknown index="154" dependencies=""/>
+      <Unknown index="155" dependencies=""/>
+      <Unknown index="156" dependencies=""/>
+      <Unknown index="157" dependencies=""/>
+      <Unknown index="158" dependencies=""/>
+      <Unknown index="159" dependencies=""/>
+      <Unknown index="160" dependencies=""/>
+      <Unknown index="161" dependencies=""/>
+      <Unknown index="162" dependencies=""/>
+      <Unknown index="163" dependencies=""/>
+      <Unknown index="164" dependencies=""/>
+      <Unknown index="165" dependencies=""/>
+      <Unknown index="166" dependencies=""/>
+      <Unknown index="167" dependencies=""/>
+      <Unknown index="168" dependencies=""/>
+      <Unknown index="169" dependencies=""/>
+      <Unknown index="170" dependencies=""/>
+      <Unknown index="171" dependencies=""/>
+      <Unknown index="172" dependencies=""/>
+      <Unknown index="173" dependencies=""/>
+      <Unknown index="174" dependencies=""/>
+      <Unknown index="175" dependencies=""/>
+      <Unknown index="176" dependencies=""/>
+      <Unknown index="177" dependencies=""/>
+      <Unknown index="178" dependencies=""/>
+      <Unknown index="179" dependencies=""/>
+      <Unknown index="180" dependencies=""/>
+      <Unknown index="181" dependencies=""/>
+      <Unknown index="182" dependencies=""/>
+      <Unknown index="183" dependencies=""/>
+      <Unknown index="184" dependencies=""/>
+      <Unknown index="185" dependencies=""/>
+      <Unknown index="186" dependencies=""/>
+      <Unknown index="187" dependencies=""/>
+      <Unknown index="188" dependencies=""/>
+      <Unknown index="189" dependencies=""/>
+      <Unknown index="190" dependencies=""/>
+      <Unknown index="191" dependencies=""/>
+      <Unknown index="192" dependencies=""/>
+      <Unknown index="193" dependencies=""/>
+      <Unknown index="194" dependencies=""/>
+      <Unknown index="195" dependencies=""/>
+      <Unknown index="196" dependencies=""/>
+      <Unknown index="197" dependencies=""/>
+      <Unknown index="198" dependencies=""/>
+    </Outputs>
+    <InitialUnknowns>
+      <Unknown index="141"/>
+      <Unknown index="142"/>
+      <Unknown index="143"/>
+      <Unknown index="144"/>
+      <Unknown index="145"/>
+      <Unknown index="146"/>
+      <Unknown index="147"/>
+      <Unknown index="148"/>
+      <Unknown index="149"/>
+      <Unknown index="150"/>
+      <Unknown index="151"/>
+      <Unknown index="152"/>
+      <Unknown index="153"/>
+      <Unknown index="154"/>
+      <Unknown index="155"/>
+      <Unknown index="156"/>
+      <Unknown index="157"/>
+      <Unknown index="158"/>
+      <Unknown index="159"/>
+      <Unknown index="160"/>
+      <Unknown index="161"/>
+      <Unknown index="162"/>
+      <Unknown index="163"/>
+      <Unknown index="164"/>
+      <Unknown index="165"/>
+      <Unknown index="166"/>
+      <Unknown index="167"/>
+      <Unknown index="168"/>
+      <Unknown index="169"/>
+      <Unknown index="170"/>
+      <Unknown index="171"/>
+      <Unknown index="172"/>
+      <Unknown index="173"/>
+      <Unknown index="174"/>
+      <Unknown index="175"/>
+      <Unknown index="176"/>
+      <Unknown index="177"/>
+      <Unknown index="178"/>
+      <Unknown index="179"/>
+      <Unknown index="180"/>
+      <Unknown index="181"/>
+      <Unknown index="182"/>
+      <Unknown index="183"/>
+      <Unknown index="184"/>
+      <Unknown index="185"/>
+      <Unknown index="186"/>
+      <Unknown index="187"/>
+      <Unknown index="188"/>
+      <Unknown index="189"/>
+      <Unknown index="190"/>
+      <Unknown index="191"/>
+      <Unknown index="192"/>
+      <Unknown index="193"/>
+      <Unknown index="194"/>
+      <Unknown index="195"/>
+      <Unknown index="196"/>
+      <Unknown index="197"/>
+      <Unknown index="198"/>
+    </InitialUnknowns>
+  </ModelStructure>
+</fmiModelDescription>
