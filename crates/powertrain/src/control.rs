@@ -19,9 +19,18 @@
 //!   ShiftOpen    0                 1 − ramp((t − t_s)/T_open)      g      0                         t ≥ t_s + T_open
 //!   ShiftChange  0                 0                               0      0                         t ≥ t_s + T_change, then g ← g + 1
 //!   ShiftClose   0                 ramp((t − t_s)/T_close)         g      0                         t ≥ t_s + T_close → Drive
-//!   Brake        0                 1 − ramp((t − t_s)/T_bopen)     n      b·ramp((t − t_s)/T_ramp)  |v| ≤ v_stand → Hold
-//!   Hold         0                 0                               n      b·ramp((t − t_b)/T_ramp)  never (brakes held on)
+//!   Brake        0                 1 − ramp((t − t_s)/T_bopen)     n      min(b·ramp((t − t_s)/T_ramp),  |v| ≤ v_stand → Hold
+//!                                                                         b_s + (b − b_s)·|v|/v_rel)
+//!   Hold         0                 0                               n      b_s + (b − b_s)·ramp((t − t_h)/T_ramp)  never (held)
 //! ```
+//!
+//! Easing off at the stop (v_rel, b_s): below the release speed v_rel the brake demand falls
+//! with the speed towards b_s, as a driver eases off for a stop without a jerk. Braking at full
+//! demand down to standstill would leave the tires wound up by the whole braking force, and on
+//! standstill that elastic carcass deflection springs the vehicle back (centimetres for this
+//! truck tire's relaxation length); with the demand eased off, the deflection at the stop is
+//! small and the vehicle stays where it stopped. Once stopped the brakes ramp back up to b and
+//! hold (t_h the start of Hold).
 //!
 //! Timing: a phase triggered by a condition (upshift, brake) starts at the time of the update
 //! that saw the condition; the phases that follow start at the scheduled end of the previous
@@ -74,6 +83,10 @@ pub struct ControlParams {
     pub n_gears: i32,
     /// Vehicle speed below which the vehicle counts as stopped (m/s).
     pub standstill_speed: f64,
+    /// Speed below which the brake demand eases off towards `stop_brake_level` (m/s).
+    pub stop_release_speed: f64,
+    /// Brake demand at the moment of standstill (0..1).
+    pub stop_brake_level: f64,
 }
 
 impl Default for ControlParams {
@@ -94,6 +107,8 @@ impl Default for ControlParams {
             brake_level: 0.6,
             n_gears: 7,
             standstill_speed: 0.05,
+            stop_release_speed: 2.0,
+            stop_brake_level: 0.01,
         }
     }
 }
@@ -114,6 +129,8 @@ pub const PARAMS: &[ParamSpec] = &[
     ParamSpec { name: "brake_level", unit: "1", display_unit: Some("%"), default: 0.6, min: 0.0, max: 1.0, description: "Brake demand (fraction of the maximum clamp force) when stopping and holding" },
     ParamSpec { name: "n_gears", unit: "1", display_unit: None, default: 7.0, min: 1.0, max: 32.0, description: "Number of forward gears used (an integer): shifts go 1, 2, ..., n_gears" },
     ParamSpec { name: "standstill_speed", unit: "m/s", display_unit: Some("km/h"), default: 0.05, min: 0.0, max: 10.0, description: "Vehicle speed below which the vehicle counts as stopped (then the brakes hold)" },
+    ParamSpec { name: "stop_release_speed", unit: "m/s", display_unit: Some("km/h"), default: 2.0, min: 0.0, max: 100.0, description: "Speed below which the brake demand eases off towards stop_brake_level for a stop without a jerk (0: no easing)" },
+    ParamSpec { name: "stop_brake_level", unit: "1", display_unit: Some("%"), default: 0.01, min: 0.0, max: 1.0, description: "Brake demand at the moment of standstill when easing off" },
 ];
 
 pub const INPUTS: &[SignalSpec] = &[
@@ -153,6 +170,8 @@ impl ControlParams {
             brake_level: v("brake_level")?,
             n_gears: n as i32,
             standstill_speed: v("standstill_speed")?,
+            stop_release_speed: v("stop_release_speed")?,
+            stop_brake_level: v("stop_brake_level")?,
         })
     }
 
@@ -167,7 +186,7 @@ impl ControlParams {
     }
 
     /// The values in [`PARAMS`] order.
-    pub fn to_values(&self) -> [f64; 15] {
+    pub fn to_values(&self) -> [f64; 17] {
         let p = self;
         [
             p.start_delay,
@@ -185,6 +204,8 @@ impl ControlParams {
             p.brake_level,
             p.n_gears as f64,
             p.standstill_speed,
+            p.stop_release_speed,
+            p.stop_brake_level,
         ]
     }
 
@@ -252,6 +273,8 @@ pub struct Controller {
     gear: i32,
     /// Number of upshifts made.
     shifts: u32,
+    /// Vehicle speed at the last update (m/s), for easing off the brake at the stop.
+    vehicle_speed: f64,
 }
 
 /// Slack on time comparisons (s), so that a scheduled event at t = k·h is not missed by rounding.
@@ -271,7 +294,7 @@ impl Controller {
     /// with [`ControlParams::from_values`] / [`ControlParams::from_params`], which check them,
     /// or use [`Controller::checked`]).
     pub fn new(params: ControlParams) -> Controller {
-        Controller { params, phase: Phase::Stand, phase_start: 0.0, brake_start: 0.0, gear: 1, shifts: 0 }
+        Controller { params, phase: Phase::Stand, phase_start: 0.0, brake_start: 0.0, gear: 1, shifts: 0, vehicle_speed: 0.0 }
     }
 
     /// [`Controller::new`] after checking every parameter against its spec.
@@ -282,7 +305,7 @@ impl Controller {
 
     /// Back to standing still at t = 0.
     pub fn reset(&mut self) {
-        *self = Controller { params: self.params, phase: Phase::Stand, phase_start: 0.0, brake_start: 0.0, gear: 1, shifts: 0 };
+        *self = Controller { params: self.params, phase: Phase::Stand, phase_start: 0.0, brake_start: 0.0, gear: 1, shifts: 0, vehicle_speed: 0.0 };
     }
 
     pub fn params(&self) -> &ControlParams {
@@ -308,6 +331,7 @@ impl Controller {
     /// Advances the state machine to time `t` (s) with the measured engine speed (rad/s) and
     /// vehicle speed (m/s), and gives the commands for the time from `t` on.
     pub fn update(&mut self, t: f64, engine_speed: f64, vehicle_speed: f64) -> Commands {
+        self.vehicle_speed = vehicle_speed;
         let p = self.params;
         let due = |start: f64, dur: f64| t + TIME_EPS >= start + dur;
         // Each pass makes at most one transition; with zero-length phases one update may run
@@ -383,13 +407,18 @@ impl Controller {
             Phase::ShiftOpen => (0.0, 1.0 - ramp(e, p.shift_open_time), self.gear, 0.0),
             Phase::ShiftChange => (0.0, 0.0, 0, 0.0),
             Phase::ShiftClose => (0.0, ramp(e, p.shift_close_time), self.gear, 0.0),
-            Phase::Brake => (
-                0.0,
-                1.0 - ramp(e, p.brake_clutch_open_time),
-                self.gear,
-                p.brake_level * ramp(e, p.brake_ramp_time),
-            ),
-            Phase::Hold => (0.0, 0.0, self.gear, p.brake_level * ramp(t - self.brake_start, p.brake_ramp_time)),
+            Phase::Brake => {
+                let mut brake = p.brake_level * ramp(e, p.brake_ramp_time);
+                if p.stop_release_speed > 0.0 && self.vehicle_speed.abs() < p.stop_release_speed {
+                    let eased = p.stop_brake_level + (p.brake_level - p.stop_brake_level) * self.vehicle_speed.abs() / p.stop_release_speed;
+                    brake = brake.min(eased);
+                }
+                (0.0, 1.0 - ramp(e, p.brake_clutch_open_time), self.gear, brake)
+            }
+            Phase::Hold => {
+                let from = if p.stop_release_speed > 0.0 { p.stop_brake_level.min(p.brake_level) } else { p.brake_level };
+                (0.0, 0.0, self.gear, from + (p.brake_level - from) * ramp(e, p.brake_ramp_time))
+            }
         };
         Commands { throttle, clutch, gear, brake, phase: self.phase }
     }

@@ -187,8 +187,11 @@ fn stand_launch_seven_shifts_brake_and_hold() {
     assert!(close(at(&s, tb + 0.15).c.clutch, 0.5, DT / 0.3 + 1e-9));
     for x in &s[b_i..] {
         assert_eq!(x.c.throttle, 0.0);
-        if x.t >= tb + 0.5 + DT {
-            assert!(close(x.c.brake, 0.6, 1e-12), "brake {} at {}", x.c.brake, x.t);
+        // Full demand once ramped up, eased off with the speed below the release speed, then
+        // back up to the full demand over the ramp time after standstill.
+        if x.t >= tb + 0.5 + DT && x.c.phase == Phase::Brake {
+            let eased = p.stop_brake_level + (p.brake_level - p.stop_brake_level) * x.v.abs() / p.stop_release_speed;
+            assert!(close(x.c.brake, 0.6_f64.min(eased), 1e-12), "brake {} at {} ({} m/s)", x.c.brake, x.t, x.v);
         }
         if x.t >= tb + 0.3 + DT {
             assert_eq!(x.c.clutch, 0.0);
@@ -198,8 +201,11 @@ fn stand_launch_seven_shifts_brake_and_hold() {
     let h_i = first(&s, b_i, |x| x.c.phase == Phase::Hold).unwrap();
     assert!(s[h_i].v <= p.standstill_speed && s[h_i - 1].v > p.standstill_speed);
     assert!(s.last().unwrap().t - s[h_i].t > 10.0, "the run must go on after the stop");
+    let th = s[h_i].t;
+    assert!(close(s[h_i].c.brake, p.stop_brake_level, 0.6 * DT / 0.5 + 1e-9), "hold starts eased: {}", s[h_i].c.brake);
+    assert!(s[h_i..].iter().filter(|x| x.t >= th + 0.5 + DT).all(|x| close(x.c.brake, 0.6, 1e-12)), "then holds at 0.6");
     for x in &s[h_i..] {
-        assert_eq!((x.c.phase, x.c.brake, x.c.throttle, x.c.clutch), (Phase::Hold, 0.6, 0.0, 0.0));
+        assert_eq!((x.c.phase, x.c.throttle, x.c.clutch), (Phase::Hold, 0.0, 0.0));
         assert!(x.v <= p.standstill_speed);
     }
     assert_eq!(s.last().unwrap().v, 0.0);
