@@ -1,5 +1,5 @@
 <?xml version="1.0" encoding="UTF-8"?>
-<fmiModelDescription fmiVersion="2.0" modelName="vehicle4x2" guid="{42951972-224e-17cf-7a55-a620621a3513}" description="18 t 4x2 truck: engine, clutch, 5F+R gearbox, rear axle differential, four braked wheels, built-in start/shift/brake control" author="powertrain-fmu contributors" version="0.1.0" generationTool="powertrain-fmu 0.1.0" license="MIT" variableNamingConvention="structured" numberOfEventIndicators="0">
+<fmiModelDescription fmiVersion="2.0" modelName="vehicle4x2" guid="{52a12246-d196-cf58-75da-be6295d9828d}" description="18 t 4x2 truck: engine, clutch, 5F+R gearbox, rear axle differential, four braked wheels, built-in start/shift/brake control" author="powertrain-fmu contributors" version="0.1.0" generationTool="powertrain-fmu 0.1.0" license="MIT" variableNamingConvention="structured" numberOfEventIndicators="0">
   <CoSimulation modelIdentifier="vehicle4x2" needsExecutionTool="false" canHandleVariableCommunicationStepSize="true" canInterpolateInputs="false" maxOutputDerivativeOrder="0" canRunAsynchronuously="false" canBeInstantiatedOnlyOncePerProcess="false" canNotUseMemoryManagementFunctions="true" canGetAndSetFMUstate="false" canSerializeFMUstate="false" providesDirectionalDerivative="false"/>
   <UnitDefinitions>
     <Unit name="1">
@@ -150,7 +150,7 @@
       <Real unit="1" min="1" max="32" start="5"/>
     </ScalarVariable>
     <ScalarVariable name="control.standstill_speed" valueReference="23" description="Vehicle speed below which the vehicle counts as stopped (then the brakes hold)" causality="parameter" variability="fixed" initial="exact">
-      <Real unit="m/s" displayUnit="km/h" min="0" max="10" start="0.05"/>
+      <Real unit="m/s" displayUnit="km/h" min="0" max="10" start="0.005"/>
     </ScalarVariable>
     <ScalarVariable name="control.stop_release_speed" valueReference="24" description="Speed below which the brake demand eases off towards stop_brake_level for a stop without a jerk (0: no easing)" causality="parameter" variability="fixed" initial="exact">
       <Real unit="m/s" displayUnit="km/h" min="0" max="100" start="2"/>

@@ -1,5 +1,5 @@
 <?xml version="1.0" encoding="UTF-8"?>
-<fmiModelDescription fmiVersion="2.0" modelName="vehicle6x4" guid="{5c0e27b4-143b-5edf-caa2-63ff27b3f1a6}" description="33 t 6x4 truck: engine, clutch, 7F+R gearbox, inter-axle and two axle differentials, six braked wheels, built-in control" author="powertrain-fmu contributors" version="0.1.0" generationTool="powertrain-fmu 0.1.0" license="MIT" variableNamingConvention="structured" numberOfEventIndicators="0">
+<fmiModelDescription fmiVersion="2.0" modelName="vehicle6x4" guid="{a493d4da-9651-7a3d-76a0-3721ba839c69}" description="33 t 6x4 truck: engine, clutch, 7F+R gearbox, inter-axle and two axle differentials, six braked wheels, built-in control" author="powertrain-fmu contributors" version="0.1.0" generationTool="powertrain-fmu 0.1.0" license="MIT" variableNamingConvention="structured" numberOfEventIndicators="0">
   <CoSimulation modelIdentifier="vehicle6x4" needsExecutionTool="false" canHandleVariableCommunicationStepSize="true" canInterpolateInputs="false" maxOutputDerivativeOrder="0" canRunAsynchronuously="false" canBeInstantiatedOnlyOncePerProcess="false" canNotUseMemoryManagementFunctions="true" canGetAndSetFMUstate="false" canSerializeFMUstate="false" providesDirectionalDerivative="false"/>
   <UnitDefinitions>
     <Unit name="1">
@@ -171,7 +171,7 @@
       <Real unit="1" min="1" max="32" start="7"/>
     </ScalarVariable>
     <ScalarVariable name="control.standstill_speed" valueReference="30" description="Vehicle speed below which the vehicle counts as stopped (then the brakes hold)" causality="parameter" variability="fixed" initial="exact">
-      <Real unit="m/s" displayUnit="km/h" min="0" max="10" start="0.05"/>
+      <Real unit="m/s" displayUnit="km/h" min="0" max="10" start="0.005"/>
     </ScalarVariable>
     <ScalarVariable name="control.stop_release_speed" valueReference="31" description="Speed below which the brake demand eases off towards stop_brake_level for a stop without a jerk (0: no easing)" causality="parameter" variability="fixed" initial="exact">
       <Real unit="m/s" displayUnit="km/h" min="0" max="100" start="2"/>

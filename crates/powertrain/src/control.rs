@@ -106,7 +106,7 @@ impl Default for ControlParams {
             brake_ramp_time: 0.5,
             brake_level: 0.6,
             n_gears: 7,
-            standstill_speed: 0.05,
+            standstill_speed: 0.005,
             stop_release_speed: 2.0,
             stop_brake_level: 0.01,
         }
@@ -128,7 +128,7 @@ pub const PARAMS: &[ParamSpec] = &[
     ParamSpec { name: "brake_ramp_time", unit: "s", display_unit: None, default: 0.5, min: 0.0, max: 100.0, description: "Time over which the brake rises to its level" },
     ParamSpec { name: "brake_level", unit: "1", display_unit: Some("%"), default: 0.6, min: 0.0, max: 1.0, description: "Brake demand (fraction of the maximum clamp force) when stopping and holding" },
     ParamSpec { name: "n_gears", unit: "1", display_unit: None, default: 7.0, min: 1.0, max: 32.0, description: "Number of forward gears used (an integer): shifts go 1, 2, ..., n_gears" },
-    ParamSpec { name: "standstill_speed", unit: "m/s", display_unit: Some("km/h"), default: 0.05, min: 0.0, max: 10.0, description: "Vehicle speed below which the vehicle counts as stopped (then the brakes hold)" },
+    ParamSpec { name: "standstill_speed", unit: "m/s", display_unit: Some("km/h"), default: 0.005, min: 0.0, max: 10.0, description: "Vehicle speed below which the vehicle counts as stopped (then the brakes hold)" },
     ParamSpec { name: "stop_release_speed", unit: "m/s", display_unit: Some("km/h"), default: 2.0, min: 0.0, max: 100.0, description: "Speed below which the brake demand eases off towards stop_brake_level for a stop without a jerk (0: no easing)" },
     ParamSpec { name: "stop_brake_level", unit: "1", display_unit: Some("%"), default: 0.01, min: 0.0, max: 1.0, description: "Brake demand at the moment of standstill when easing off" },
 ];
