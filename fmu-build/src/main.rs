@@ -15,6 +15,10 @@ usage:
       build libfmus.so (cargo build --release -p fmus) and write DIR/<model>.fmu for every
       shipped model (default DIR: target/fmu, where FMUs of models no longer shipped are
       removed); --no-build packages the library already built
+  fmu-build --from FILE.toml [--out DIR] [--no-build]
+      package the assembly described in FILE.toml (blocks, parameters, connections; see
+      vehicles/*.toml) as DIR/<name>.fmu (default DIR: target/fmu); a bad description is
+      reported with its file, line and item, and nothing is written
   fmu-build golden --write [--dir DIR]
       write DIR/<model>.xml for every shipped model (default DIR: modelDescription/)
   fmu-build golden --check [--dir DIR]
@@ -23,6 +27,7 @@ usage:
 
 enum Cmd {
     All { out: Option<PathBuf>, build: bool },
+    From { file: PathBuf, out: Option<PathBuf>, build: bool },
     Golden { write: bool, dir: Option<PathBuf> },
     Help,
 }
@@ -36,15 +41,19 @@ fn parse(args: &[String]) -> Result<Cmd, String> {
     let mut rest = rest.iter();
     match command {
         "all" => {
-            let (mut out, mut build) = (None, true);
+            let (mut out, mut build, mut from) = (None, true, None);
             while let Some(arg) = rest.next() {
                 match arg.as_str() {
                     "--out" => out = Some(value("--out", &mut rest)?),
                     "--no-build" => build = false,
+                    "--from" => from = Some(value("--from", &mut rest)?),
                     other => return Err(format!("`all`: unknown argument '{other}'")),
                 }
             }
-            Ok(Cmd::All { out, build })
+            Ok(match from {
+                Some(file) => Cmd::From { file, out, build },
+                None => Cmd::All { out, build },
+            })
         }
         "golden" => {
             let (mut mode, mut dir) = (None, None);
@@ -105,6 +114,18 @@ fn all(out: Option<PathBuf>, build: bool) -> Result<(), String> {
     Ok(())
 }
 
+/// Packages one user description. The description is checked (and the assembly built once)
+/// before the library is built or anything is written.
+fn from(file: &std::path::Path, out: Option<PathBuf>, build: bool) -> Result<(), String> {
+    let info = fmus::described_model(file)?;
+    let root = workspace::root()?;
+    let library = if build { workspace::build_library(&root)? } else { workspace::existing_library(&root)? };
+    let out = out.unwrap_or_else(|| workspace::target_dir(&root).join("fmu"));
+    let w = package::write_fmu(&info, &library, &out).map_err(|e| format!("{}: {e}", info.model_name))?;
+    println!("wrote {} ({} entries, {} bytes, guid {})", w.path.display(), w.entries, w.bytes, info.guid);
+    Ok(())
+}
+
 fn golden(write: bool, dir: Option<PathBuf>) -> Result<bool, String> {
     let dir = match dir {
         Some(dir) => dir,
@@ -149,6 +170,7 @@ fn main() -> ExitCode {
     };
     let result = match cmd {
         Cmd::All { out, build } => all(out, build).map(|()| true),
+        Cmd::From { file, out, build } => from(&file, out, build).map(|()| true),
         Cmd::Golden { write, dir } => golden(write, dir),
         Cmd::Help => {
             println!("{USAGE}");
@@ -178,9 +200,10 @@ mod tests {
         assert!(matches!(parse(&args("")), Ok(Cmd::All { out: None, build: true })));
         assert!(matches!(parse(&args("--out x")), Ok(Cmd::All { out: Some(_), build: true })));
         assert!(matches!(parse(&args("all --no-build --out x")), Ok(Cmd::All { out: Some(_), build: false })));
+        assert!(matches!(parse(&args("--from t.toml --out x")), Ok(Cmd::From { out: Some(_), build: true, .. })));
         assert!(matches!(parse(&args("golden --write")), Ok(Cmd::Golden { write: true, dir: None })));
         assert!(matches!(parse(&args("golden --check --dir d")), Ok(Cmd::Golden { write: false, dir: Some(_) })));
-        for bad in ["golden", "golden --write --check", "all --out", "all --bogus", "frobnicate"] {
+        for bad in ["golden", "golden --write --check", "all --out", "all --bogus", "--from", "frobnicate"] {
             assert!(parse(&args(bad)).is_err(), "{bad}");
         }
     }

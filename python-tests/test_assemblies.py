@@ -1,0 +1,91 @@
+"""Assembled FMUs as an importer runs them: the 6x6 truck's scenario in fmpy, the external
+control inputs, and a user description packaged with `fmu-build --from` (the Modelica
+CoupledClutches example against Dymola's reference result)."""
+
+import csv
+import math
+import os
+import pathlib
+import subprocess
+
+import numpy as np
+import pytest
+from fmpy import simulate_fmu
+
+from conftest import REPO, named_fmu
+
+SHARED = REPO.parent / "shared"
+REFERENCE = SHARED / "reference" / "modelica-reference-results" / "CoupledClutches" / "CoupledClutches.csv"
+RPM = math.pi / 30
+
+
+@pytest.fixture(scope="module")
+def truck_run():
+    return simulate_fmu(str(named_fmu("vehicle6x6")), fmi_type="CoSimulation", output_interval=0.01)
+
+
+def test_vehicle6x6_runs_the_paper_scenario_in_fmpy(truck_run):
+    r = truck_run
+    assert r["time"][-1] == pytest.approx(100.0)
+    gears = [g for i, g in enumerate(r["gearbox.gear"]) if g != 0 and (i == 0 or g != r["gearbox.gear"][i - 1])]
+    assert [g for i, g in enumerate(gears) if i == 0 or g != gears[i - 1]] == list(range(1, 8))
+    after_launch = r["time"] > 2.5
+    rpm = r["engine.speed"][after_launch] / RPM
+    assert rpm.min() > 0.95 * 650 and rpm.max() < 1.05 * 2100
+    assert r["vehicle.speed"].max() * 3.6 > 75
+    assert abs(r["vehicle.speed"][-1]) < 0.01
+    assert np.all(np.diff(r["vehicle.distance"]) >= -1e-9)
+    work = r["energy.engine_work"][-1]
+    assert abs(r["energy.balance"][-1]) < 0.005 * work
+
+
+def test_external_control_drives_the_truck_from_inputs(tmp_path):
+    """An ECU's commands through the inputs: first gear, clutch closed at full throttle, for 10 s."""
+    inputs = np.array(
+        [(0.0, 1.0, 1.0, 0.0, 1), (10.0, 1.0, 1.0, 0.0, 1)],
+        dtype=[("time", float), ("throttle", float), ("clutch", float), ("brake", float), ("gear", np.int32)],
+    )
+    r = simulate_fmu(
+        str(named_fmu("vehicle6x6")),
+        fmi_type="CoSimulation",
+        stop_time=10.0,
+        output_interval=0.01,
+        start_values={"external_control": True},
+        input=inputs,
+    )
+    assert set(r["gearbox.gear"][50:]) == {1}
+    assert r["control.phase"][-1] == 0  # the built-in controller is bypassed, not advanced
+    assert r["vehicle.speed"][-1] > 1.0
+    # First gear at full throttle holds the engine at its governed speed range.
+    assert r["engine.speed"][-1] / RPM > 1500
+
+
+def read_reference():
+    with open(REFERENCE) as f:
+        rows = list(csv.reader(f))
+    head, data = rows[0], np.array([[float(x) for x in r] for r in rows[1:]])
+    col = {name: i for i, name in enumerate(head)}
+    w1 = data[:, col["J1.w"]]
+    w2 = w1 + data[:, col["clutch1.w_rel"]]
+    w3 = w2 + data[:, col["clutch2.w_rel"]]
+    w4 = w3 + data[:, col["clutch3.w_rel"]]
+    return data[:, 0], [w1, w2, w3, w4]
+
+
+@pytest.mark.skipif(not REFERENCE.is_file(), reason="needs ../shared/reference beside the repository")
+def test_user_description_packaged_with_fmu_build_from_matches_dymola(tmp_path):
+    cargo = os.environ.get("CARGO", "cargo")
+    subprocess.run(
+        [cargo, "run", "-q", "--release", "-p", "fmu-build", "--", "--from", str(REPO / "validation" / "CoupledClutches.toml"),
+         "--out", str(tmp_path)],
+        check=True, cwd=REPO,
+    )
+    fmu = tmp_path / "CoupledClutches.fmu"
+    from fmpy.validation import validate_fmu
+    assert validate_fmu(str(fmu)) == []
+    r = simulate_fmu(str(fmu), fmi_type="CoSimulation", output_interval=5e-4)
+    t_ref, w_ref = read_reference()
+    for k in range(4):
+        ours = np.interp(t_ref, r["time"], r[f"J{k + 1}.w"])
+        span = w_ref[k].max() - w_ref[k].min()
+        assert np.abs(ours - w_ref[k]).max() < 0.005 * span, f"J{k + 1}"
