@@ -4,6 +4,7 @@
 //! model whose GUID the importer passes.
 
 pub mod assembly;
+mod blocks;
 mod iface;
 mod inertia;
 mod shaft;
@@ -14,6 +15,17 @@ use std::sync::Arc;
 
 static INERTIA: StaticModel = StaticModel::new(inertia::info, inertia::make);
 static SHAFT: StaticModel = StaticModel::new(shaft::info, shaft::make);
+static ENGINE: StaticModel = StaticModel::new(blocks::engine::info, blocks::engine::make);
+static DYNAMOMETER: StaticModel = StaticModel::new(blocks::dynamometer::info, blocks::dynamometer::make);
+static CLUTCH: StaticModel = StaticModel::new(blocks::clutch::info, blocks::clutch::make);
+static GEARBOX_7R: StaticModel = StaticModel::new(blocks::gearbox::info_7r, blocks::gearbox::make);
+static GEARBOX_5R: StaticModel = StaticModel::new(blocks::gearbox::info_5r, blocks::gearbox::make);
+static GEARBOX_1: StaticModel = StaticModel::new(blocks::gearbox::info_1, blocks::gearbox::make);
+static DIFFERENTIAL: StaticModel = StaticModel::new(blocks::differential::info, blocks::differential::make);
+static BRAKE: StaticModel = StaticModel::new(blocks::brake::info, blocks::brake::make);
+static TIRE: StaticModel = StaticModel::new(blocks::tire::info, blocks::tire::make);
+static LONGITUDINAL: StaticModel = StaticModel::new(blocks::longitudinal::info, blocks::longitudinal::make);
+static CONTROL: StaticModel = StaticModel::new(blocks::control::info, blocks::control::make);
 
 const TIRE_315: (&str, &str) = ("315_80R22.5_pac2002.tir", include_str!("../../../vehicles/315_80R22.5_pac2002.tir"));
 
@@ -34,6 +46,17 @@ pub static REGISTRY: Registry = &[
     // blocks
     &INERTIA,
     &SHAFT,
+    &ENGINE,
+    &DYNAMOMETER,
+    &CLUTCH,
+    &GEARBOX_7R,
+    &GEARBOX_5R,
+    &GEARBOX_1,
+    &DIFFERENTIAL,
+    &BRAKE,
+    &TIRE,
+    &LONGITUDINAL,
+    &CONTROL,
     // vehicle presets
     &VEHICLE6X6,
     &VEHICLE4X2,

@@ -1,0 +1,149 @@
+//! The Control block (paper §4: start, shift up through the gears, stop and hold) as an FMU.
+
+use crate::iface;
+use fmi2::{Log, Model, ModelInfo, Values};
+use powertrain::control::{self, Commands, ControlParams, Controller};
+use powertrain::params::{substeps, ParamSpec};
+use std::sync::Arc;
+
+/// The update period of the state machine (same name as the solver step of the other blocks).
+pub const UPDATE_PARAMS: &[ParamSpec] = &[ParamSpec {
+    name: "internal_step",
+    unit: "s",
+    display_unit: Some("ms"),
+    default: 1e-3,
+    min: 1e-7,
+    max: 1.0,
+    description: "Update period: a communication step is cut into equal substeps no longer than this and the controller is updated at the end of each",
+}];
+
+pub const EQUATIONS: &str = "\
+phase        throttle          clutch engagement               gear   brake                     ends
+Stand        0                 0                               1      0                         t ≥ t_start
+Launch       u_launch          ramp((t − t_s)/T_launch)        1      0                         t ≥ t_s + T_launch
+Drive        u_drive           1                               g      0                         ω_e ≥ ω_up (g < n) → ShiftOpen
+                                                                                                top gear and (ω_e ≥ ω_brake or v ≥ v_brake) → Brake
+ShiftOpen    0                 1 − ramp((t − t_s)/T_open)      g      0                         t ≥ t_s + T_open
+ShiftChange  0                 0                               0      0                         t ≥ t_s + T_change, then g ← g + 1
+ShiftClose   0                 ramp((t − t_s)/T_close)         g      0                         t ≥ t_s + T_close → Drive
+Brake        0                 1 − ramp((t − t_s)/T_bopen)     n      min(b·ramp((t − t_s)/T_ramp),  |v| ≤ v_stand → Hold
+                                                                       b_s + (b − b_s)·|v|/v_rel)
+Hold         0                 0                               n      b_s + (b − b_s)·ramp((t − t_h)/T_ramp)  never (held)
+
+t_s start of the phase, t_h start of Hold, ramp(x) = clamp(x, 0, 1); phase codes 0 Stand .. 7 Hold
+v_rel = stop_release_speed, b_s = stop_brake_level: below v_rel the brake eases off towards b_s";
+
+pub fn info() -> Result<ModelInfo, String> {
+    let mut b = iface::builder(
+        "Control",
+        "Driver of the start-shift-stop run: throttle, clutch, gear and brake commands (Kučera & Píštěk §4)",
+        &iface::doc(
+            "Control block (§4)",
+            EQUATIONS,
+            "The paper's algorithm as a state machine: stand still with the clutch open in the \
+             lowest gear; after <code>start_delay</code> engage the clutch and move off; shift up \
+             each time the engine reaches <code>upshift_speed</code> (clutch open, throttle 0, \
+             neutral, next gear, clutch close, throttle up) until the top gear \
+             <code>n_gears</code>; in the top gear at <code>brake_engine_speed</code> or \
+             <code>brake_vehicle_speed</code> open the clutch, brake until the vehicle stops (easing \
+             off below <code>stop_release_speed</code> so the wound-up tires do not spring the \
+             vehicle back) and hold. Time is counted from the start of the simulation. A communication step is cut \
+             into equal substeps no longer than <code>internal_step</code>; the controller is \
+             updated at the end of each with the inputs held, so phase changes are seen within \
+             one substep and the ramps follow the ideal timeline. The outputs are the commands \
+             for the time from the last update on: they depend on the inputs of the previous \
+             communication step, not directly on the current ones (no direct feedthrough); at \
+             initialization the controller is updated once at t = 0 with the initial inputs.",
+        ),
+    );
+    iface::params(&mut b, control::PARAMS);
+    iface::params(&mut b, UPDATE_PARAMS);
+    for s in control::INPUTS {
+        iface::input(&mut b, s, 0.0);
+    }
+    for s in control::OUTPUTS {
+        match s.name {
+            "gear" | "phase" => {
+                b.integer(s.name, s.description).output().depends_on(&[]);
+            }
+            _ => iface::output(&mut b, s, &[]),
+        }
+    }
+    b.default_experiment(0.0, 10.0, Some(1e-2));
+    b.build()
+}
+
+#[derive(Clone)]
+struct ControlFmu {
+    info: Arc<ModelInfo>,
+    step: u32,
+    w_engine: u32,
+    v_vehicle: u32,
+    out: [u32; 5],
+    ctrl: Option<Controller>,
+    /// Communication time of the first step (the controller counts time from it).
+    start: Option<f64>,
+}
+
+pub fn make(info: &Arc<ModelInfo>) -> Result<Box<dyn Model>, String> {
+    for p in control::PARAMS {
+        info.vr(p.name)?;
+    }
+    let [step, w_engine, v_vehicle] = iface::vrs(info, ["internal_step", "w_engine", "v_vehicle"])?;
+    let out = iface::vrs(info, ["throttle", "clutch", "gear", "brake", "phase"])?;
+    Ok(Box::new(ControlFmu { info: info.clone(), step, w_engine, v_vehicle, out, ctrl: None, start: None }))
+}
+
+impl ControlFmu {
+    fn build(&self, v: &Values) -> Result<Controller, String> {
+        let info = &self.info;
+        let p = ControlParams::from_params(|name| info.vr(name).map(|r| v.real(r)).unwrap_or(f64::NAN))?;
+        UPDATE_PARAMS[0].check(v.real(self.step))?;
+        let mut c = Controller::new(p);
+        c.update(0.0, v.real(self.w_engine), v.real(self.v_vehicle));
+        Ok(c)
+    }
+
+    fn write(&self, v: &mut Values, c: &Commands) {
+        let o = &self.out;
+        v.set_real(o[0], c.throttle);
+        v.set_real(o[1], c.clutch);
+        v.set_integer(o[2], c.gear);
+        v.set_real(o[3], c.brake);
+        v.set_integer(o[4], c.phase.code());
+    }
+}
+
+impl Model for ControlFmu {
+    fn enter_initialization(&mut self, v: &mut Values, _log: &mut dyn Log) -> Result<(), String> {
+        if let Ok(c) = self.build(v) {
+            self.write(v, &c.commands(0.0));
+        }
+        Ok(())
+    }
+    fn exit_initialization(&mut self, v: &mut Values, _log: &mut dyn Log) -> Result<(), String> {
+        let c = self.build(v)?;
+        self.write(v, &c.commands(0.0));
+        self.ctrl = Some(c);
+        self.start = None;
+        Ok(())
+    }
+    fn do_step(&mut self, v: &mut Values, time: f64, h: f64, _log: &mut dyn Log) -> Result<(), String> {
+        let n = substeps(h, v.real(self.step));
+        let (w, speed) = (v.real(self.w_engine), v.real(self.v_vehicle));
+        let t0 = *self.start.get_or_insert(time);
+        let c = self.ctrl.as_mut().ok_or("the model is not initialized")?;
+        let base = time - t0;
+        let hs = h / n as f64;
+        let mut cmd = c.commands(base);
+        for k in 1..=n {
+            let t = if k == n { base + h } else { base + k as f64 * hs };
+            cmd = c.update(t, w, speed);
+        }
+        self.write(v, &cmd);
+        Ok(())
+    }
+    fn box_clone(&self) -> Box<dyn Model> {
+        Box::new(self.clone())
+    }
+}

@@ -1,0 +1,174 @@
+//! The Dynamometer block (a virtual engine test bed, paper §2.3) as an FMU: the Engine block
+//! held at a speed set-point by a PI-controlled load torque, or loaded with a given torque,
+//! with the cycle-mean torque and power measured over windows of working cycles.
+
+use super::{spec_vrs, METHOD};
+use crate::iface;
+use fmi2::{Log, Model, ModelInfo, Values};
+use powertrain::dynamometer::{self, DynoMode, DynoParams, Dynamometer};
+use powertrain::engine::{self, Engine, EngineMap, RPM};
+use powertrain::params::{spec, substeps, ParamSpec, SOLVER_PARAMS};
+use std::sync::Arc;
+
+/// The dynamometer parameters an FMU uses (tolerance and max_time only steer the Rust API's
+/// run-to-steady loops).
+fn dyno_params() -> impl Iterator<Item = &'static ParamSpec> {
+    dynamometer::PARAMS.iter().filter(|p| !matches!(p.name, "tolerance" | "max_time"))
+}
+
+pub const EQUATIONS: &str = "\
+J_e·dω/dt = T(ω, u) − T_load                      (the Engine block, see its equations)
+speed mode (mode = 0):
+  e = ω − ω_set,   T_load = K_p·e + I,   dI/dt = K_i·e,   |T_load|, |I| ≤ max_torque
+  K_p = 2·ζ·ω_c·J_e,   K_i = ω_c²·J_e          (ω_c bandwidth, ζ damping_ratio)
+load mode (mode = 1):  T_load = T_set
+P = T_load·ω
+window of N working cycles (N·4π/ω):  w_mean = Δφ/Δt,  P_mean = ∫T_load·ω dt/Δt,  T_mean = P_mean/w_mean";
+
+pub fn info() -> Result<ModelInfo, String> {
+    let mut b = iface::builder(
+        "Dynamometer",
+        "Engine test bed: holds the Engine block at a speed set-point (PI load torque) or loads it, and measures torque and power",
+        &iface::doc(
+            "Dynamometer",
+            EQUATIONS,
+            "The Engine block (all its parameters) on a dynamometer. In speed mode a PI \
+             controller sets the absorbed torque so the engine holds <code>w_set</code>; the \
+             integrator starts (and restarts whenever <code>w_set</code> changes) at the engine's \
+             own torque at the set point and throttle, so the transient is short. In load mode \
+             the absorbed torque is <code>T_set</code> and the engine finds its own speed. The \
+             load torque is computed from the speed at the start of each internal step and held \
+             over it. Sign convention: T_load &gt; 0 absorbs power (the engine drives the \
+             dynamometer), P = T_load·ω. <code>T_mean</code>, <code>P_mean</code>, \
+             <code>w_mean</code> are the means of the last completed window of \
+             <code>window_cycles</code> working cycles (until the first window completes: the \
+             instantaneous values). All outputs are states (no direct feedthrough). A \
+             communication step is cut into equal internal steps no longer than \
+             <code>internal_step</code>.",
+        ),
+    );
+    iface::params(&mut b, engine::PARAMS);
+    iface::params(&mut b, engine::TABLE_PARAMS);
+    for p in dyno_params() {
+        iface::param(&mut b, p);
+    }
+    iface::params(&mut b, SOLVER_PARAMS);
+    b.integer("mode", "0: hold the speed set-point w_set; 1: apply the load torque T_set").parameter().start(0.0).range(0.0, 1.0);
+    for s in dynamometer::INPUTS {
+        let start = match s.name {
+            "u" => 1.0,
+            "w_set" => 1100.0 * RPM,
+            _ => 0.0,
+        };
+        iface::input(&mut b, s, start);
+    }
+    for s in dynamometer::OUTPUTS {
+        iface::output(&mut b, s, &[]);
+    }
+    b.real("P", "Power absorbed now, T_load·w").output().unit("W").display_unit("kW").depends_on(&[]);
+    b.default_experiment(0.0, 2.0, Some(1e-3));
+    b.build()
+}
+
+#[derive(Clone)]
+struct DynoFmu {
+    info: Arc<ModelInfo>,
+    engine: [u32; 4],
+    mode: u32,
+    inputs: [u32; 3],
+    out: [u32; 6],
+    dyno: Option<Dynamometer<Engine>>,
+}
+
+pub fn make(info: &Arc<ModelInfo>) -> Result<Box<dyn Model>, String> {
+    spec_vrs(info, engine::PARAMS)?;
+    spec_vrs(info, engine::TABLE_PARAMS)?;
+    for p in dyno_params() {
+        info.vr(p.name)?;
+    }
+    Ok(Box::new(DynoFmu {
+        info: info.clone(),
+        engine: iface::vrs(info, ["J", "w_start", "phi_start", "internal_step"])?,
+        mode: info.vr("mode")?,
+        inputs: iface::vrs(info, ["u", "w_set", "T_set"])?,
+        out: iface::vrs(info, ["w", "T_load", "T_mean", "P_mean", "w_mean", "P"])?,
+        dyno: None,
+    }))
+}
+
+impl DynoFmu {
+    fn demanded(&self, v: &Values) -> DynoMode {
+        if v.integer(self.mode) == 1 {
+            DynoMode::Load(v.real(self.inputs[2]))
+        } else {
+            DynoMode::Speed(v.real(self.inputs[1]))
+        }
+    }
+
+    fn build(&self, v: &Values) -> Result<Dynamometer<Engine>, String> {
+        let info = &self.info;
+        let get = |name: &str| info.vr(name).map(|r| v.real(r)).unwrap_or(f64::NAN);
+        let map = EngineMap::from_params(get)?;
+        let [j, w0, phi0, step] = self.engine.map(|r| v.real(r));
+        spec(SOLVER_PARAMS, "internal_step").check(step)?;
+        let engine = Engine::new(map, j, w0, phi0, step, METHOD)?;
+        let p = DynoParams {
+            bandwidth: get("bandwidth"),
+            damping_ratio: get("damping_ratio"),
+            window_cycles: get("window_cycles"),
+            max_torque: get("max_torque"),
+            ..DynoParams::default()
+        };
+        let mut d = Dynamometer::new(engine, p)?;
+        d.set_mode(self.demanded(v), v.real(self.inputs[0]));
+        Ok(d)
+    }
+
+    fn write_outputs(&self, v: &mut Values) {
+        let Some(d) = &self.dyno else { return };
+        let w = d.engine().speed();
+        let t = d.load_torque();
+        let m = d.last_measurement();
+        let o = &self.out;
+        v.set_real(o[0], w);
+        v.set_real(o[1], t);
+        v.set_real(o[2], m.map_or(t, |m| m.torque));
+        v.set_real(o[3], m.map_or(t * w, |m| m.power));
+        v.set_real(o[4], m.map_or(w, |m| m.speed));
+        v.set_real(o[5], t * w);
+    }
+}
+
+impl Model for DynoFmu {
+    fn enter_initialization(&mut self, v: &mut Values, _log: &mut dyn Log) -> Result<(), String> {
+        self.dyno = self.build(v).ok();
+        self.write_outputs(v);
+        Ok(())
+    }
+    fn exit_initialization(&mut self, v: &mut Values, _log: &mut dyn Log) -> Result<(), String> {
+        self.dyno = Some(self.build(v)?);
+        self.write_outputs(v);
+        Ok(())
+    }
+    fn do_step(&mut self, v: &mut Values, _time: f64, h: f64, _log: &mut dyn Log) -> Result<(), String> {
+        let n = substeps(h, v.real(self.engine[3]));
+        let u = v.real(self.inputs[0]);
+        let mode = self.demanded(v);
+        let d = self.dyno.as_mut().ok_or("the model is not initialized")?;
+        d.engine_mut().set_step_size(h / n as f64);
+        if mode != d.mode() {
+            d.set_mode(mode, u);
+        }
+        for _ in 0..n {
+            d.step(u)?;
+        }
+        self.write_outputs(v);
+        Ok(())
+    }
+    fn update_outputs(&mut self, v: &mut Values) {
+        self.write_outputs(v);
+    }
+    fn box_clone(&self) -> Box<dyn Model> {
+        Box::new(self.clone())
+    }
+}

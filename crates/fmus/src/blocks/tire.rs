@@ -1,0 +1,205 @@
+//! The Tire block (PAC2002 Magic Formula, pure longitudinal, transient slip; paper §2.8) as an
+//! FMU: the wheel inertia with the tire against a vehicle speed input, a drive torque and a
+//! brake.
+
+use super::{advance, METHOD, SOLVER_NOTE};
+use crate::iface;
+use fmi2::{Log, Model, ModelInfo, Values};
+use powertrain::coupling::Coupling;
+use powertrain::network::{ElemState, Element, ElementId};
+use powertrain::params::{spec, ParamSpec, SOLVER_PARAMS};
+use powertrain::tire::{MfLongitudinal, TireElement, TirFile};
+use powertrain::{Network, NetworkBuilder, Ports};
+use std::sync::Arc;
+
+/// The tire property file this FMU carries in its resources.
+pub const SHIPPED_TIR: &str = "315_80R22.5_pac2002.tir";
+const SHIPPED_TIR_TEXT: &str = include_str!("../../../../vehicles/315_80R22.5_pac2002.tir");
+
+pub const WHEEL_PARAMS: &[ParamSpec] = &[
+    ParamSpec { name: "J", unit: "kg.m2", display_unit: None, default: 14.0, min: 1e-6, max: 1e4, description: "Inertia of wheel, tire and brake disc" },
+    ParamSpec { name: "r_e", unit: "m", display_unit: Some("mm"), default: 0.52, min: 0.05, max: 3.0, description: "Effective rolling radius" },
+    ParamSpec { name: "w_start", unit: "rad/s", display_unit: Some("rpm"), default: 0.0, min: -1e5, max: 1e5, description: "Initial wheel speed" },
+    ParamSpec { name: "phi_start", unit: "rad", display_unit: Some("deg"), default: 0.0, min: -1e9, max: 1e9, description: "Initial wheel angle" },
+];
+
+pub const EQUATIONS: &str = "\
+J·dΩ/dt = T_drive − T_b − r_e·F_x,      dφ/dt = Ω
+T_b: brake torque of magnitude T_brake against the rotation, holding at standstill
+du/dt = (Ω·r_e − V_x) − |V_x|·u/σκ     ⇔   σκ·dκ'/dt + |V_x|·κ' = Ω·r_e − V_x,   κ' = u/σκ
+F_x   = F_x0(κ', F_z) + k_Vlow·(Ω·r_e − V_x)
+F_x0  = D·sin(C·atan(B·κx − E·(B·κx − atan(B·κx)))) + S_V,   κx = κ' + S_H     (PAC2002)
+  Fz0' = LFZO·FNOMIN,  dfz = (F_z − Fz0')/Fz0'
+  C = PCX1·LCX,  D = (PDX1 + PDX2·dfz)·LMUX·F_z
+  E = (PEX1 + PEX2·dfz + PEX3·dfz²)·(1 − PEX4·sgn(κx))·LEX
+  K = F_z·(PKX1 + PKX2·dfz)·exp(PKX3·dfz)·LKX,   B = K/(C·D)
+  S_H = (PHX1 + PHX2·dfz)·LHX,  S_V = F_z·(PVX1 + PVX2·dfz)·LVX·LMUX
+σκ = F_z·(PTX1 + PTX2·dfz)·exp(−PTX3·dfz)·(R0/Fz0')·LSGKP
+below VXLOW: k_Vlow = ½·PTX4·K·(1 + cos(π·|V_x|/VXLOW)), S_H and S_V faded by ½·(1 − cos(π·|V_x|/VXLOW))";
+
+pub fn info() -> Result<ModelInfo, String> {
+    let mut b = iface::builder(
+        "Tire",
+        "Wheel with a PAC2002 Magic Formula tire (pure longitudinal, transient slip) against a vehicle speed input, with drive and brake torques (Kučera & Píštěk §2.8)",
+        &iface::doc(
+            "Tire (Pacejka Magic Formula, PAC2002, with transient slip)",
+            EQUATIONS,
+            &format!(
+                "A mass block: the wheel inertia J takes the drive torque <code>T_drive</code> \
+                 (positive forward), the brake torque <code>T_brake</code> (a magnitude ≥ 0, \
+                 applied against the rotation by a friction coupling to the ground, so it holds a \
+                 stopped wheel and never drives it backwards) and the tire force; it gives the \
+                 wheel speed and angle. The vehicle speed <code>vx</code> and the vertical load \
+                 <code>Fz</code> are inputs. Sign convention: F_x is positive forward (driving) on \
+                 the vehicle and acts with −r_e·F_x on the wheel; κ' > 0 when driving. The \
+                 relaxation equation is Pacejka's (Tyre and Vehicle Dynamics, §7.2, §8) written \
+                 with −V_sx = Ω·r_e − V_x, so it holds in forward and reverse motion and at \
+                 standstill, where the tire acts as a spring to the ground. The coefficients are \
+                 read from the .tir file named by <code>tir_file</code>; this FMU carries \
+                 <code>{SHIPPED_TIR}</code> (a 315/80 R22.5 truck tire) in its resources, and any \
+                 other name is refused at initialization. <code>Fx</code> (direct feedthrough \
+                 from Fz and vx) and <code>slip</code> (the transient slip κ', direct \
+                 feedthrough from Fz) are evaluated at the current inputs; <code>w</code>, \
+                 <code>phi</code> are states. {SOLVER_NOTE}"
+            ),
+        ),
+    );
+    iface::params(&mut b, WHEEL_PARAMS);
+    iface::params(&mut b, SOLVER_PARAMS);
+    b.string("tir_file", "Tire property file (.tir, PAC2002) in the FMU's resources").parameter().start_str(SHIPPED_TIR);
+    b.real("T_drive", "Torque driving the wheel, positive forward").input().unit("N.m").start(0.0);
+    b.real("T_brake", "Brake torque magnitude (>= 0), acting against the rotation").input().unit("N.m").start(0.0).min(0.0);
+    b.real("Fz", "Vertical load on the tire").input().unit("N").display_unit("kN").start(35000.0);
+    b.real("vx", "Vehicle (wheel centre) speed, positive forward").input().unit("m/s").display_unit("km/h").start(0.0);
+    b.real("w", "Wheel speed").output().unit("rad/s").display_unit("rpm").depends_on(&[]);
+    b.real("phi", "Wheel angle").output().unit("rad").display_unit("deg").depends_on(&[]);
+    b.real("Fx", "Longitudinal tire force on the vehicle, positive forward, at the current inputs").output().unit("N").display_unit("kN").depends_on(&["Fz", "vx"]);
+    b.real("slip", "Transient longitudinal slip kappa' = u/sigma_kappa, positive when driving").output().unit("1").depends_on(&["Fz"]);
+    b.resource(SHIPPED_TIR, SHIPPED_TIR_TEXT.as_bytes().to_vec());
+    b.default_experiment(0.0, 1.0, Some(1e-3));
+    b.build()
+}
+
+/// The coefficients of the tire file called `name` (only the shipped one is available).
+fn coefficients(name: &str) -> Result<MfLongitudinal, String> {
+    if name != SHIPPED_TIR {
+        return Err(format!(
+            "parameter 'tir_file' = '{name}': no such tire file in this FMU's resources (it carries '{SHIPPED_TIR}')"
+        ));
+    }
+    let tir = TirFile::parse(SHIPPED_TIR_TEXT, name).map_err(|e| format!("parameter 'tir_file': {e}"))?;
+    MfLongitudinal::from_tir(&tir).map_err(|e| format!("parameter 'tir_file': {e}"))
+}
+
+#[derive(Clone)]
+struct Sim {
+    net: Network,
+    wheel: usize,
+    tire: ElementId,
+    drive: ElementId,
+    brake: ElementId,
+}
+
+impl Sim {
+    fn tire_mut(&mut self) -> &mut TireElement {
+        TireElement::from_element_mut(self.net.element_mut(self.tire)).expect("the tire element is a Tire")
+    }
+    fn tire(&self) -> &TireElement {
+        TireElement::from_element(self.net.element(self.tire)).expect("the tire element is a Tire")
+    }
+    fn set_inputs(&mut self, fz: f64, vx: f64) {
+        let t = self.tire_mut();
+        t.fz = fz;
+        t.vx_input = Some(vx);
+    }
+}
+
+#[derive(Clone)]
+struct TireFmu {
+    wheel: [u32; 4],
+    step: u32,
+    tir_file: u32,
+    inputs: [u32; 4],
+    out: [u32; 4],
+    sim: Option<Sim>,
+}
+
+pub fn make(info: &Arc<ModelInfo>) -> Result<Box<dyn Model>, String> {
+    let [step, tir_file] = iface::vrs(info, ["internal_step", "tir_file"])?;
+    Ok(Box::new(TireFmu {
+        wheel: iface::vrs(info, ["J", "r_e", "w_start", "phi_start"])?,
+        step,
+        tir_file,
+        inputs: iface::vrs(info, ["T_drive", "T_brake", "Fz", "vx"])?,
+        out: iface::vrs(info, ["w", "phi", "Fx", "slip"])?,
+        sim: None,
+    }))
+}
+
+impl TireFmu {
+    fn build(&self, v: &Values) -> Result<Sim, String> {
+        let [j, r_e, w0, phi0] = [0, 1, 2, 3].map(|i| WHEEL_PARAMS[i].check(v.real(self.wheel[i])));
+        let step = spec(SOLVER_PARAMS, "internal_step").check(v.real(self.step))?;
+        let mf = coefficients(v.string(self.tir_file))?;
+        let [_, t_brake, fz, vx] = self.inputs.map(|r| v.real(r));
+        let mut b = NetworkBuilder::new();
+        let wheel = b.body("wheel", j?, w0?, phi0?);
+        let tire = b.element("tire", Element::Tire(TireElement::standalone(wheel, r_e?, mf, vx).with_load(fz)), 0.0);
+        let drive = b.torque("T_drive", Ports::one(wheel, 1.0));
+        let brake = b.coupling("brake", Coupling::friction(Ports::one(wheel, 1.0)));
+        let mut net = b.build(step, METHOD)?;
+        if let Some(c) = net.coupling_mut(brake) {
+            c.set_capacity(t_brake, t_brake);
+        }
+        net.settle_modes();
+        Ok(Sim { net, wheel, tire, drive, brake })
+    }
+
+    fn write_outputs(&mut self, v: &mut Values) {
+        let [_, _, fz, vx] = self.inputs.map(|r| v.real(r));
+        let Some(s) = &mut self.sim else { return };
+        // The force and slip at the current load and vehicle speed (they are set again before
+        // each step, so this changes nothing the solver sees).
+        s.set_inputs(fz, vx);
+        let (w, phi, u) = (s.net.speed(s.wheel), s.net.angle(s.wheel), s.net.element_state(s.tire));
+        let state = ElemState { w: &[w], phi: &[phi], x: u, time: s.net.time() };
+        let t = s.tire();
+        let (fx, slip) = (t.longitudinal_force(&state), t.slip(u));
+        v.set_real(self.out[0], w);
+        v.set_real(self.out[1], phi);
+        v.set_real(self.out[2], fx);
+        v.set_real(self.out[3], slip);
+    }
+}
+
+impl Model for TireFmu {
+    fn enter_initialization(&mut self, v: &mut Values, _log: &mut dyn Log) -> Result<(), String> {
+        self.sim = self.build(v).ok();
+        self.write_outputs(v);
+        Ok(())
+    }
+    fn exit_initialization(&mut self, v: &mut Values, _log: &mut dyn Log) -> Result<(), String> {
+        self.sim = Some(self.build(v)?);
+        self.write_outputs(v);
+        Ok(())
+    }
+    fn do_step(&mut self, v: &mut Values, _time: f64, h: f64, _log: &mut dyn Log) -> Result<(), String> {
+        let [t_drive, t_brake, fz, vx] = self.inputs.map(|r| v.real(r));
+        let internal = v.real(self.step);
+        let s = self.sim.as_mut().ok_or("the model is not initialized")?;
+        s.set_inputs(fz, vx);
+        s.net.set_torque(s.drive, t_drive);
+        if let Some(c) = s.net.coupling_mut(s.brake) {
+            c.set_capacity(t_brake, t_brake);
+        }
+        advance(&mut s.net, h, internal)?;
+        self.write_outputs(v);
+        Ok(())
+    }
+    fn update_outputs(&mut self, v: &mut Values) {
+        self.write_outputs(v);
+    }
+    fn box_clone(&self) -> Box<dyn Model> {
+        Box::new(self.clone())
+    }
+}
