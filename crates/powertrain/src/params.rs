@@ -22,9 +22,11 @@ impl ParamSpec {
             return Err(format!("parameter '{}' = {} is not a finite number", self.name, value));
         }
         if value < self.min || value > self.max {
+            // Dimensionless values ("1") are written without a unit.
+            let unit = if self.unit == "1" { String::new() } else { format!(" {}", self.unit) };
             return Err(format!(
-                "parameter '{}' = {} {} is outside the allowed range [{}, {}] {}",
-                self.name, value, self.unit, self.min, self.max, self.unit
+                "parameter '{}' = {}{unit} is outside the allowed range [{}, {}]{unit}",
+                self.name, value, self.min, self.max
             ));
         }
         Ok(value)
