@@ -13,6 +13,7 @@ use powertrain::assembly::{Assembly, Description, Interface, Overrides, ValueTyp
 use std::collections::HashMap;
 use std::path::Path;
 use std::sync::{Arc, OnceLock};
+use powertrain::state::{decode, encode};
 
 /// The resource that holds the description inside an FMU.
 pub const DESCRIPTION_RESOURCE: &str = "model.toml";
@@ -139,6 +140,7 @@ pub fn info(src: &Source) -> Result<ModelInfo, String> {
     for (n, t) in &src.files {
         b.resource(n, t.as_bytes().to_vec());
     }
+    iface::fmu_state(&mut b);
     b.build()
 }
 
@@ -146,9 +148,13 @@ fn escape(s: &str) -> String {
     s.replace('&', "&amp;").replace('<', "&lt;").replace('>', "&gt;")
 }
 
+/// A preset compiled into the library: its description file name, text, and the (name, text)
+/// of every file it names.
+type Preset = (&'static str, &'static str, &'static [(&'static str, &'static str)]);
+
 /// A model type for descriptions: a preset compiled in, or whatever `resources/model.toml` holds.
 pub struct DescribedModel {
-    preset: Option<(&'static str, &'static str, &'static [(&'static str, &'static str)])>,
+    preset: Option<Preset>,
     cache: OnceLock<Result<(Arc<ModelInfo>, Arc<Source>), String>>,
 }
 
@@ -261,6 +267,17 @@ impl AssemblyFmu {
         })
     }
 
+    /// The assembly with the parameter and solver values in `v`.
+    fn build(&self, v: &Values) -> Result<Assembly, String> {
+        let mut desc = self.src.desc.clone();
+        desc.solver.internal_step = v.real(self.internal_step);
+        desc.solver.method = if v.integer(self.method) == 2 { "rk4".into() } else { "implicit".into() };
+        desc.solver.order = v.integer(self.order).clamp(1, powertrain::network::MAX_ORDER as i32) as usize;
+        let ov = ValuesOverrides { values: v, params: &self.params, strings: &self.strings };
+        let src = self.src.clone();
+        Assembly::with_files(&desc, &ov, &|n| src.read(n))
+    }
+
     fn write_outputs(&mut self, v: &mut Values) {
         let Some(a) = &self.asm else { return };
         a.outputs(&mut self.out);
@@ -292,14 +309,7 @@ impl AssemblyFmu {
 
 impl Model for AssemblyFmu {
     fn exit_initialization(&mut self, v: &mut Values, _log: &mut dyn Log) -> Result<(), String> {
-        let mut desc = self.src.desc.clone();
-        desc.solver.internal_step = v.real(self.internal_step);
-        desc.solver.method = if v.integer(self.method) == 2 { "rk4".into() } else { "implicit".into() };
-        desc.solver.order = v.integer(self.order).clamp(1, powertrain::network::MAX_ORDER as i32) as usize;
-        let ov = ValuesOverrides { values: v, params: &self.params, strings: &self.strings };
-        let src = self.src.clone();
-        let asm = Assembly::with_files(&desc, &ov, &|n| src.read(n))?;
-        self.asm = Some(asm);
+        self.asm = Some(self.build(v)?);
         self.read_inputs(v);
         self.write_outputs(v);
         Ok(())
@@ -314,6 +324,28 @@ impl Model for AssemblyFmu {
         Ok(())
     }
 
+    fn serialize(&self, out: &mut Vec<u8>) -> Result<(), String> {
+        let state = match &self.asm {
+            Some(a) => {
+                let mut bytes = Vec::new();
+                a.save_state(&mut bytes)?;
+                Some(bytes)
+            }
+            None => None,
+        };
+        encode(b"ASMF", &state, out)
+    }
+    fn deserialize(&mut self, v: &Values, bytes: &[u8]) -> Result<(), String> {
+        self.asm = match decode::<Option<Vec<u8>>>(b"ASMF", bytes)? {
+            Some(state) => {
+                let mut a = self.build(v)?;
+                a.restore_state(&state)?;
+                Some(a)
+            }
+            None => None,
+        };
+        Ok(())
+    }
     fn box_clone(&self) -> Box<dyn Model> {
         Box::new(self.clone())
     }

@@ -20,7 +20,7 @@ use std::collections::BTreeMap;
 use std::path::{Path, PathBuf};
 
 /// Commands of the control block, or the vehicle's external inputs.
-#[derive(Clone, Copy, Debug, PartialEq)]
+#[derive(Clone, Copy, Debug, PartialEq, serde::Serialize, serde::Deserialize)]
 pub struct Commands {
     pub throttle: f64,
     pub clutch: f64,
@@ -68,7 +68,7 @@ enum Category {
 }
 
 #[derive(Clone, Debug)]
-enum BlockRt {
+pub(super) enum BlockRt {
     Inertia { body: BodyId },
     Shaft { spring: ElementId },
     Torque { element: ElementId },
@@ -216,7 +216,7 @@ fn check_blocks(desc: &Description) -> Result<Vec<Checked<'_>>, String> {
 }
 
 /// A port reference "block.port" resolved.
-fn resolve<'a>(desc: &Description, checked: &'a [Checked], name: &str, span: &std::ops::Range<usize>) -> Result<(usize, usize), String> {
+fn resolve(desc: &Description, checked: &[Checked], name: &str, span: &std::ops::Range<usize>) -> Result<(usize, usize), String> {
     let (b, p) = name
         .split_once('.')
         .ok_or_else(|| desc.error_at(span.clone(), &format!("'{name}' is not of the form \"block.port\"")))?;
@@ -344,20 +344,20 @@ pub const ENERGY_OUTPUTS: &[(&str, &str)] = &[
 #[derive(Clone, Debug)]
 pub struct Assembly {
     pub name: String,
-    net: Network,
-    blocks: Vec<BlockRt>,
+    pub(super) net: Network,
+    pub(super) blocks: Vec<BlockRt>,
     signals: Vec<SignalRt>,
-    inputs: Vec<f64>,
-    control: Option<Controller>,
+    pub(super) inputs: Vec<f64>,
+    pub(super) control: Option<Controller>,
     /// External commands (used when there is no control block or `external_control` is set).
     pub external: Commands,
     pub external_control: bool,
-    commands: Commands,
+    pub(super) commands: Commands,
     engine: Option<usize>,
     gearbox: Option<usize>,
     vehicle: Option<usize>,
     wheels_per_axle: [usize; 3],
-    acceleration: f64,
+    pub(super) acceleration: f64,
     categories: Vec<Option<Category>>,
     stored0: Vec<f64>,
     kinetic0: f64,
@@ -761,13 +761,13 @@ impl Assembly {
     /// Advances by one internal step.
     pub fn step(&mut self) -> Result<(), String> {
         let t = self.net.time();
-        self.commands = if self.control.is_some() && !self.external_control {
-            let w_engine = self.engine_speed();
-            let v = self.vehicle_speed();
-            let c = self.control.as_mut().unwrap().update(t, w_engine, v);
-            Commands { throttle: c.throttle, clutch: c.clutch, gear: c.gear, range: 0, brake: c.brake, lock: 0.0, slope: self.external.slope }
-        } else {
-            self.external
+        let (w_engine, v) = (self.engine_speed(), self.vehicle_speed());
+        self.commands = match self.control.as_mut() {
+            Some(control) if !self.external_control => {
+                let c = control.update(t, w_engine, v);
+                Commands { throttle: c.throttle, clutch: c.clutch, gear: c.gear, range: 0, brake: c.brake, lock: 0.0, slope: self.external.slope }
+            }
+            _ => self.external,
         };
         self.apply_signals(t);
         self.update_loads();

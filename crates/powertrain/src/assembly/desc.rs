@@ -123,8 +123,11 @@ struct Raw {
     #[serde(default)]
     experiment: Option<ExperimentDesc>,
     #[serde(default)]
-    blocks: BTreeMap<String, Spanned<BTreeMap<Spanned<String>, Spanned<toml::Value>>>>,
+    blocks: BTreeMap<String, Spanned<RawBlock>>,
 }
+
+/// A block's table: its keys and values with their spans.
+type RawBlock = BTreeMap<Spanned<String>, Spanned<toml::Value>>;
 
 /// 1-based line of byte offset `pos` in `text`.
 pub fn line_of(text: &str, pos: usize) -> usize {

@@ -8,6 +8,7 @@ pub mod build;
 pub mod desc;
 pub mod kinds;
 pub mod signal;
+pub mod state;
 
 pub use build::{Assembly, Commands, Interface, NoOverrides, Overrides, OutputDef, ValueType};
 pub use desc::Description;
