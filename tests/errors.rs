@@ -277,16 +277,10 @@ fn do_step_refuses_bad_steps_and_times() {
 fn capabilities_that_are_off_report_errors() {
     let i = Instance::initialized("Inertia", None, &[]);
     let api = i.api;
-    let mut state: fmi2FMUstate = null_mut();
     let mut x = 0.0;
     let mut s = Status::Ok;
+    // (FMU states are on for every model: see fmu_state.rs.)
     unsafe {
-        assert_eq!((api.fmi2GetFMUstate)(i.c, &mut state), Status::Error);
-        assert!(last_error().contains("does not support FMU states"));
-        assert!(state.is_null());
-        let mut size = 0;
-        assert_eq!((api.fmi2SerializedFMUstateSize)(i.c, state, &mut size), Status::Error);
-        assert_eq!((api.fmi2DeSerializeFMUstate)(i.c, [0 as c_char; 4].as_ptr(), 4, &mut state), Status::Error);
         assert_eq!((api.fmi2GetDirectionalDerivative)(i.c, &0, 1, &0, 1, &1.0, &mut x), Status::Error);
         assert!(last_error().contains("directional derivatives"));
         assert_eq!((api.fmi2SetRealInputDerivatives)(i.c, &i.vr("T_1"), 1, &1, &1.0), Status::Error);

@@ -351,3 +351,142 @@ impl Instance {
         t
     }
 }
+
+// ----------------------------------------------------------------------------------------
+// Driving every shipped model (FMU-state, isolation and fuzz tests).
+
+/// The models the project ships as FMUs, by name, in registry order.
+pub fn shipped() -> Vec<String> {
+    fmus::shipped_models().expect("the shipped interfaces build").iter().map(|i| i.model_name.clone()).collect()
+}
+
+/// An input value: Real inputs through `fmi2SetReal`, Integer ones through `fmi2SetInteger`.
+#[derive(Clone, Copy, Debug, PartialEq)]
+pub enum In {
+    R(f64),
+    I(i32),
+}
+
+/// Input values at time `t` that make `model` move (torques, throttles, gear changes); the
+/// vehicles run their built-in control, which needs none.
+pub fn drive(model: &str, t: f64) -> Vec<(&'static str, In)> {
+    use In::*;
+    let s = |w: f64| (w * t).sin();
+    match model {
+        "Inertia" => vec![("T_1", R(1.0 + 3.0 * s(5.0))), ("T_2", R(0.5))],
+        "Shaft" => vec![("phi_1", R(0.01 * s(3.0))), ("w_1", R(1.0)), ("phi_2", R(0.002)), ("w_2", R(0.5 * (t).cos()))],
+        "Brake" => vec![("T_drive", R(200.0)), ("demand", R(0.3 + 0.3 * s(2.0)))],
+        "Clutch" => vec![("T_in", R(300.0)), ("T_out", R(100.0)), ("engagement", R((t / 0.5).min(1.0)))],
+        "Control" => vec![("w_engine", R(100.0 + 50.0 * t)), ("v_vehicle", R(2.0 * t))],
+        "Differential" => {
+            vec![("T_in", R(500.0)), ("T_l", R(100.0)), ("T_r", R(120.0)), ("lock", R(if t >= 0.3 { 0.5 } else { 0.0 }))]
+        }
+        "Dynamometer" => vec![("u", R(0.8))],
+        "Engine" => vec![("u", R(0.5 + 0.3 * s(1.0))), ("T_out", R(500.0))],
+        "Gearbox7R" | "Gearbox5R" => vec![
+            ("T_in", R(200.0)),
+            ("T_out", R(50.0)),
+            ("gear", I(if t < 0.3 { 1 } else if t < 0.6 { 2 } else { -1 })),
+        ],
+        "Gearbox1" => vec![("T_in", R(200.0)), ("T_out", R(50.0)), ("gear", I(if t < 0.3 { 1 } else { 0 }))],
+        "LongitudinalDynamics" => vec![("Fx_total", R(20000.0)), ("slope", R(0.02))],
+        "Tire" => vec![("T_drive", R(2000.0)), ("T_brake", R(0.0)), ("Fz", R(35000.0)), ("vx", R(1.0 + t))],
+        _ => vec![],
+    }
+}
+
+/// The communication step the tests use for `model` (its default experiment's).
+pub fn step_size(model_name: &str) -> f64 {
+    model(model_name).default_experiment.as_ref().and_then(|d| d.step_size).unwrap_or(1e-3)
+}
+
+impl Instance {
+    /// Sets the inputs `drive(model, t)`, asserting fmi2OK.
+    pub fn drive(&self, t: f64) {
+        for (name, x) in drive(&self.info.model_name, t) {
+            let vr = self.vr(name);
+            let status = match x {
+                In::R(x) => unsafe { (self.api.fmi2SetReal)(self.c, &vr, 1, &x) },
+                In::I(n) => unsafe { (self.api.fmi2SetInteger)(self.c, &vr, 1, &n) },
+            };
+            assert_eq!(status, Status::Ok, "{} = {x:?}: {}", name, last_error());
+        }
+    }
+
+    /// The values of every Integer variable, in value-reference order.
+    pub fn all_integers(&self) -> Vec<i32> {
+        let vrs: Vec<u32> = self
+            .info
+            .variables
+            .iter()
+            .filter(|v| v.kind.var_type() == fmi2::meta::VarType::Integer)
+            .map(|v| v.value_reference)
+            .collect();
+        let mut out = vec![0; vrs.len()];
+        let status = unsafe { (self.api.fmi2GetInteger)(self.c, vrs.as_ptr(), vrs.len(), out.as_mut_ptr()) };
+        assert_eq!(status, Status::Ok, "{}", last_error());
+        out
+    }
+
+    /// Every Real (as bits) and Integer value: what "bit-identical" compares.
+    pub fn snapshot_bits(&self) -> Vec<u64> {
+        let mut v: Vec<u64> = self.all_reals().iter().map(|x| x.to_bits()).collect();
+        v.extend(self.all_integers().iter().map(|&n| n as u32 as u64));
+        v
+    }
+
+    /// Drives and steps `n` communication steps of `h` from `t0`, returning a hash of every
+    /// value after each step (FNV-1a over the bits).
+    pub fn run(&self, t0: f64, h: f64, n: usize) -> Vec<u64> {
+        let mut hashes = Vec::with_capacity(n);
+        for k in 0..n {
+            let t = t0 + k as f64 * h;
+            self.drive(t);
+            assert_eq!(self.step(t, h), Status::Ok, "{} at t = {t}: {}", self.info.model_name, last_error());
+            hashes.push(hash_bits(&self.snapshot_bits()));
+        }
+        hashes
+    }
+
+    /// `fmi2GetFMUstate` into a new state, asserting fmi2OK.
+    pub fn get_state(&self) -> fmi2FMUstate {
+        let mut s: fmi2FMUstate = std::ptr::null_mut();
+        assert_eq!(unsafe { (self.api.fmi2GetFMUstate)(self.c, &mut s) }, Status::Ok, "{}", last_error());
+        assert!(!s.is_null());
+        s
+    }
+    pub fn set_state(&self, s: fmi2FMUstate) -> Status {
+        unsafe { (self.api.fmi2SetFMUstate)(self.c, s) }
+    }
+    pub fn free_state(&self, mut s: fmi2FMUstate) {
+        assert_eq!(unsafe { (self.api.fmi2FreeFMUstate)(self.c, &mut s) }, Status::Ok, "{}", last_error());
+        assert!(s.is_null());
+    }
+    /// The serialized bytes of `s`, asserting fmi2OK.
+    pub fn serialize(&self, s: fmi2FMUstate) -> Vec<u8> {
+        let mut size = 0usize;
+        assert_eq!(unsafe { (self.api.fmi2SerializedFMUstateSize)(self.c, s, &mut size) }, Status::Ok, "{}", last_error());
+        let mut bytes = vec![0u8; size];
+        let st = unsafe { (self.api.fmi2SerializeFMUstate)(self.c, s, bytes.as_mut_ptr() as *mut c_char, size) };
+        assert_eq!(st, Status::Ok, "{}", last_error());
+        bytes
+    }
+    /// A state from bytes, or the logged error.
+    pub fn deserialize(&self, bytes: &[u8]) -> Result<fmi2FMUstate, String> {
+        let mut s: fmi2FMUstate = std::ptr::null_mut();
+        match unsafe { (self.api.fmi2DeSerializeFMUstate)(self.c, bytes.as_ptr() as *const c_char, bytes.len(), &mut s) } {
+            Status::Ok => Ok(s),
+            other => Err(format!("{other:?}: {}", last_error())),
+        }
+    }
+}
+
+/// FNV-1a 64 over the little-endian bytes of `bits`.
+pub fn hash_bits(bits: &[u64]) -> u64 {
+    let mut h: u64 = 0xcbf2_9ce4_8422_2325;
+    for b in bits.iter().flat_map(|x| x.to_le_bytes()) {
+        h ^= b as u64;
+        h = h.wrapping_mul(0x0100_0000_01b3);
+    }
+    h
+}

@@ -155,8 +155,11 @@ pub trait Model: Send {
     fn serialize(&self, _out: &mut Vec<u8>) -> Result<(), String> {
         Err("this model cannot serialize its state".to_string())
     }
-    /// Restore the model state from bytes written by `serialize`.
-    fn deserialize(&mut self, _bytes: &[u8]) -> Result<(), String> {
+    /// Restore the model state from bytes written by `serialize`. `values` are the values of
+    /// the same FMU state, already restored (parameters included), so a model may rebuild its
+    /// internal objects from them as `exit_initialization` does and then overwrite the dynamic
+    /// state from `bytes`. On `Err` the runtime discards `self`.
+    fn deserialize(&mut self, _values: &Values, _bytes: &[u8]) -> Result<(), String> {
         Err("this model cannot deserialize a state".to_string())
     }
 }

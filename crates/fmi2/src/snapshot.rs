@@ -24,7 +24,8 @@
 //!
 //! Reading checks, in this order: length, magic, version, declared length (truncation),
 //! checksum (corruption), GUID (other model), then every field (types must match the
-//! interface); any failure is an error message and nothing is changed.
+//! interface), and last the model's own bytes (`Model::deserialize`, given the restored values);
+//! any failure is an error message and nothing is changed.
 
 use crate::clock::Clock;
 use crate::meta::{ModelInfo, VarType};
@@ -237,7 +238,7 @@ impl Snapshot {
         if r.pos != body.len() {
             return Err(format!("{} unexpected bytes after the model state", body.len() - r.pos));
         }
-        model.deserialize(model_bytes).map_err(|e| format!("the model state cannot be restored: {e}"))?;
+        model.deserialize(&values, model_bytes).map_err(|e| format!("the model state cannot be restored: {e}"))?;
         Ok(Snapshot::new(info, model, values, clock, state, dirty))
     }
 }

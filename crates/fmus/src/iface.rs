@@ -15,6 +15,14 @@ pub fn builder(name: &str, description: &str, documentation: &str) -> ModelBuild
     b
 }
 
+/// FMU states: every model the project ships can get, set and serialize its state
+/// (`Model::serialize`/`deserialize`, framed by `powertrain::state`).
+pub fn fmu_state(b: &mut ModelBuilder) {
+    let c = b.capabilities();
+    c.can_get_and_set_fmu_state = true;
+    c.can_serialize_fmu_state = true;
+}
+
 pub fn param(b: &mut ModelBuilder, p: &ParamSpec) {
     let mut v = b.real(p.name, p.description).parameter().unit(p.unit).start(p.default).range(p.min, p.max);
     if let Some(d) = p.display_unit {

@@ -6,6 +6,7 @@ use powertrain::inertia::{self, Inertia};
 use powertrain::params::{substeps, SOLVER_PARAMS};
 use powertrain::Method;
 use std::sync::Arc;
+use powertrain::state::{decode, encode, NetworkState};
 
 pub fn info() -> Result<ModelInfo, String> {
     let mut b = iface::builder(
@@ -31,6 +32,7 @@ pub fn info() -> Result<ModelInfo, String> {
         iface::output(&mut b, s, deps);
     }
     b.default_experiment(0.0, 1.0, Some(1e-3));
+    iface::fmu_state(&mut b);
     b.build()
 }
 
@@ -56,6 +58,16 @@ pub fn make(info: &Arc<ModelInfo>) -> Result<Box<dyn Model>, String> {
 }
 
 impl InertiaFmu {
+    fn build(&self, v: &Values) -> Result<Inertia, String> {
+        Inertia::new(
+            v.real(self.vr[J]),
+            v.real(self.vr[W_START]),
+            v.real(self.vr[PHI_START]),
+            v.real(self.vr[STEP]),
+            Method::Implicit { order: 2 },
+        )
+    }
+
     fn write_outputs(&self, v: &mut Values) {
         let j = v.real(self.vr[J]);
         let (w, phi) = match &self.model {
@@ -74,14 +86,7 @@ impl Model for InertiaFmu {
         Ok(())
     }
     fn exit_initialization(&mut self, v: &mut Values, _log: &mut dyn Log) -> Result<(), String> {
-        let m = Inertia::new(
-            v.real(self.vr[J]),
-            v.real(self.vr[W_START]),
-            v.real(self.vr[PHI_START]),
-            v.real(self.vr[STEP]),
-            Method::Implicit { order: 2 },
-        )?;
-        self.model = Some(m);
+        self.model = Some(self.build(v)?);
         self.write_outputs(v);
         Ok(())
     }
@@ -96,6 +101,21 @@ impl Model for InertiaFmu {
     }
     fn update_outputs(&mut self, v: &mut Values) {
         self.write_outputs(v);
+    }
+    fn serialize(&self, out: &mut Vec<u8>) -> Result<(), String> {
+        let state: Option<NetworkState> = self.model.as_ref().map(|m| m.network().state());
+        encode(b"INRT", &state, out)
+    }
+    fn deserialize(&mut self, v: &Values, bytes: &[u8]) -> Result<(), String> {
+        self.model = match decode::<Option<NetworkState>>(b"INRT", bytes)? {
+            Some(state) => {
+                let mut m = self.build(v)?;
+                m.network_mut().set_state(state)?;
+                Some(m)
+            }
+            None => None,
+        };
+        Ok(())
     }
     fn box_clone(&self) -> Box<dyn Model> {
         Box::new(self.clone())

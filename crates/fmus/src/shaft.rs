@@ -4,6 +4,7 @@ use crate::iface;
 use fmi2::{Log, Model, ModelInfo, Values};
 use powertrain::shaft::{self, Shaft};
 use std::sync::Arc;
+use powertrain::state::{decode, encode};
 
 pub fn info() -> Result<ModelInfo, String> {
     let mut b = iface::builder(
@@ -28,6 +29,7 @@ pub fn info() -> Result<ModelInfo, String> {
         iface::output(&mut b, s, &all);
     }
     b.default_experiment(0.0, 1.0, Some(1e-3));
+    iface::fmu_state(&mut b);
     b.build()
 }
 
@@ -67,6 +69,13 @@ impl Model for ShaftFmu {
     }
     fn update_outputs(&mut self, v: &mut Values) {
         self.write_outputs(v);
+    }
+    /// The shaft has no state of its own: its bytes are an empty framed payload.
+    fn serialize(&self, out: &mut Vec<u8>) -> Result<(), String> {
+        encode(b"SHFT", &(), out)
+    }
+    fn deserialize(&mut self, _v: &Values, bytes: &[u8]) -> Result<(), String> {
+        decode::<()>(b"SHFT", bytes)
     }
     fn box_clone(&self) -> Box<dyn Model> {
         Box::new(self.clone())

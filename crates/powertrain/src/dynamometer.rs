@@ -179,7 +179,7 @@ impl DynoParams {
 }
 
 /// Hold a speed (PI control of the load torque) or apply a load torque.
-#[derive(Clone, Copy, Debug, PartialEq)]
+#[derive(Clone, Copy, Debug, PartialEq, serde::Serialize, serde::Deserialize)]
 pub enum DynoMode {
     /// Speed set-point (rad/s).
     Speed(f64),
@@ -188,7 +188,7 @@ pub enum DynoMode {
 }
 
 /// Means over one measurement window.
-#[derive(Clone, Copy, Debug, PartialEq, Default)]
+#[derive(Clone, Copy, Debug, PartialEq, Default, serde::Serialize, serde::Deserialize)]
 pub struct Measurement {
     /// Mean flange speed (rad/s).
     pub speed: f64,
@@ -203,20 +203,20 @@ pub struct Measurement {
 /// A dynamometer holding an engine.
 #[derive(Clone, Debug)]
 pub struct Dynamometer<E: DynoEngine> {
-    engine: E,
+    pub(crate) engine: E,
     params: DynoParams,
-    mode: DynoMode,
+    pub(crate) mode: DynoMode,
     kp: f64,
     ki: f64,
-    integral: f64,
-    load: f64,
-    time: f64,
+    pub(crate) integral: f64,
+    pub(crate) load: f64,
+    pub(crate) time: f64,
     // Window accumulators.
-    win_steps: usize,
-    win_target: usize,
-    acc_w: f64,
-    acc_p: f64,
-    last: Option<Measurement>,
+    pub(crate) win_steps: usize,
+    pub(crate) win_target: usize,
+    pub(crate) acc_w: f64,
+    pub(crate) acc_p: f64,
+    pub(crate) last: Option<Measurement>,
 }
 
 impl<E: DynoEngine> Dynamometer<E> {

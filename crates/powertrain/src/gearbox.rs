@@ -142,8 +142,8 @@ pub struct GearboxHandle {
     pub input: BodyId,
     pub output: BodyId,
     pub mesh: ElementId,
-    gear: i32,
-    range: i32,
+    pub(crate) gear: i32,
+    pub(crate) range: i32,
 }
 
 impl GearboxHandle {
@@ -195,6 +195,13 @@ impl GearboxHandle {
                 None => c.set_engaged(false),
             }
         }
+    }
+
+    /// Sets the engaged gear and range without touching the network: for restoring a saved
+    /// state, whose network already has the mesh of that selection.
+    pub fn restore_selection(&mut self, gear: i32, range: i32) {
+        self.gear = gear;
+        self.range = range;
     }
 
     /// The engaged total ratio (None in neutral).

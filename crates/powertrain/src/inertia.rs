@@ -84,6 +84,10 @@ impl Inertia {
     pub fn network(&self) -> &Network {
         &self.net
     }
+    /// The network (to restore a saved state into it).
+    pub fn network_mut(&mut self) -> &mut Network {
+        &mut self.net
+    }
 
     /// Advances by `substeps` internal steps with the torques held.
     pub fn advance(&mut self, t_1: f64, t_2: f64, substeps: usize) -> Result<(), String> {

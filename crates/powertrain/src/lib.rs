@@ -25,6 +25,7 @@ pub mod params;
 pub mod piston;
 pub mod shaft;
 pub mod sparse;
+pub mod state;
 pub mod tire;
 
 pub use network::{Method, Network, NetworkBuilder, Ports};

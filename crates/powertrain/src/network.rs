@@ -391,18 +391,18 @@ pub struct Network {
     bodies: Vec<Body>,
     inertia: Vec<f64>,
     element_names: Vec<String>,
-    elements: Vec<Element>,
-    step: f64,
+    pub(crate) elements: Vec<Element>,
+    pub(crate) step: f64,
     method: Method,
-    time: f64,
+    pub(crate) time: f64,
     /// State: [ω of every body, φ of every body, x of every element].
-    y: Vec<f64>,
+    pub(crate) y: Vec<f64>,
     /// Work each element has done on the bodies since the start (J).
-    work: Vec<f64>,
+    pub(crate) work: Vec<f64>,
     /// Energy each coupling dissipated in lock-up impacts (J, ≥ 0).
-    impulse_loss: Vec<f64>,
+    pub(crate) impulse_loss: Vec<f64>,
     /// Power each element delivers to the bodies at the current state (W).
-    power: Vec<f64>,
+    pub(crate) power: Vec<f64>,
     ws: Workspace,
 }
 

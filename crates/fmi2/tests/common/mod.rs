@@ -116,7 +116,7 @@ impl Model for Integrator {
         Ok(())
     }
 
-    fn deserialize(&mut self, bytes: &[u8]) -> Result<(), String> {
+    fn deserialize(&mut self, _values: &Values, bytes: &[u8]) -> Result<(), String> {
         if bytes.len() != 12 {
             return Err(format!("expected 12 bytes, got {}", bytes.len()));
         }

@@ -9,6 +9,7 @@ use powertrain::network::ElementId;
 use powertrain::params::{spec, ParamSpec, SignalSpec, SOLVER_PARAMS};
 use powertrain::{Network, NetworkBuilder, Ports};
 use std::sync::Arc;
+use powertrain::state::{decode, encode, NetworkState};
 
 pub const WHEEL_PARAMS: &[ParamSpec] = &[
     ParamSpec { name: "J", unit: "kg.m2", display_unit: None, default: 14.0, min: 1e-6, max: 1e4, description: "Inertia of the braked wheel (wheel, tire and brake disc)" },
@@ -64,6 +65,7 @@ pub fn info() -> Result<ModelInfo, String> {
         iface::output(&mut b, s, deps);
     }
     b.default_experiment(0.0, 1.0, Some(1e-3));
+    iface::fmu_state(&mut b);
     b.build()
 }
 
@@ -148,6 +150,21 @@ impl Model for BrakeFmu {
     }
     fn update_outputs(&mut self, v: &mut Values) {
         self.write_outputs(v);
+    }
+    fn serialize(&self, out: &mut Vec<u8>) -> Result<(), String> {
+        let state: Option<NetworkState> = self.sim.as_ref().map(|s| s.net.state());
+        encode(b"BRKE", &state, out)
+    }
+    fn deserialize(&mut self, v: &Values, bytes: &[u8]) -> Result<(), String> {
+        self.sim = match decode::<Option<NetworkState>>(b"BRKE", bytes)? {
+            Some(state) => {
+                let mut s = self.build(v)?;
+                s.net.set_state(state)?;
+                Some(s)
+            }
+            None => None,
+        };
+        Ok(())
     }
     fn box_clone(&self) -> Box<dyn Model> {
         Box::new(self.clone())

@@ -8,6 +8,7 @@ use powertrain::params::{spec, ParamSpec, SignalSpec, SOLVER_PARAMS};
 use powertrain::network::ElementId;
 use powertrain::{Network, NetworkBuilder, Ports};
 use std::sync::Arc;
+use powertrain::state::{decode, encode, NetworkState};
 
 pub const START_PARAMS: &[ParamSpec] = &[
     ParamSpec { name: "w_1_start", unit: "rad/s", display_unit: Some("rpm"), default: 0.0, min: -1e5, max: 1e5, description: "Initial speed of side 1 (driving side)" },
@@ -73,6 +74,7 @@ pub fn info() -> Result<ModelInfo, String> {
     }
     b.boolean("stuck", "true while the two sides are locked together (Karnopp stick)").output().depends_on(&[]);
     b.default_experiment(0.0, 1.0, Some(1e-3));
+    iface::fmu_state(&mut b);
     b.build()
 }
 
@@ -175,6 +177,21 @@ impl Model for ClutchFmu {
     }
     fn update_outputs(&mut self, v: &mut Values) {
         self.write_outputs(v);
+    }
+    fn serialize(&self, out: &mut Vec<u8>) -> Result<(), String> {
+        let state: Option<NetworkState> = self.sim.as_ref().map(|s| s.net.state());
+        encode(b"CLTC", &state, out)
+    }
+    fn deserialize(&mut self, v: &Values, bytes: &[u8]) -> Result<(), String> {
+        self.sim = match decode::<Option<NetworkState>>(b"CLTC", bytes)? {
+            Some(state) => {
+                let mut s = self.build(v)?;
+                s.net.set_state(state)?;
+                Some(s)
+            }
+            None => None,
+        };
+        Ok(())
     }
     fn box_clone(&self) -> Box<dyn Model> {
         Box::new(self.clone())

@@ -5,6 +5,7 @@ use fmi2::{Log, Model, ModelInfo, Values};
 use powertrain::control::{self, Commands, ControlParams, Controller};
 use powertrain::params::{substeps, ParamSpec};
 use std::sync::Arc;
+use powertrain::state::{decode, encode};
 
 /// The update period of the state machine (same name as the solver step of the other blocks).
 pub const UPDATE_PARAMS: &[ParamSpec] = &[ParamSpec {
@@ -70,6 +71,7 @@ pub fn info() -> Result<ModelInfo, String> {
         }
     }
     b.default_experiment(0.0, 10.0, Some(1e-2));
+    iface::fmu_state(&mut b);
     b.build()
 }
 
@@ -141,6 +143,15 @@ impl Model for ControlFmu {
             cmd = c.update(t, w, speed);
         }
         self.write(v, &cmd);
+        Ok(())
+    }
+    fn serialize(&self, out: &mut Vec<u8>) -> Result<(), String> {
+        encode(b"CTRL", &(&self.ctrl, self.start), out)
+    }
+    fn deserialize(&mut self, _v: &Values, bytes: &[u8]) -> Result<(), String> {
+        let (ctrl, start): (Option<Controller>, Option<f64>) = decode(b"CTRL", bytes)?;
+        self.ctrl = ctrl;
+        self.start = start;
         Ok(())
     }
     fn box_clone(&self) -> Box<dyn Model> {

@@ -9,6 +9,7 @@ use powertrain::network::ElementId;
 use powertrain::params::{spec, ParamSpec, SignalSpec, SOLVER_PARAMS};
 use powertrain::{Network, NetworkBuilder, Ports};
 use std::sync::Arc;
+use powertrain::state::{decode, encode, NetworkState};
 
 pub const START_PARAMS: &[ParamSpec] = &[ParamSpec {
     name: "w_start",
@@ -76,6 +77,7 @@ pub fn info() -> Result<ModelInfo, String> {
         iface::output(&mut b, s, &[]);
     }
     b.default_experiment(0.0, 1.0, Some(1e-3));
+    iface::fmu_state(&mut b);
     b.build()
 }
 
@@ -169,6 +171,21 @@ impl Model for DifferentialFmu {
     }
     fn update_outputs(&mut self, v: &mut Values) {
         self.write_outputs(v);
+    }
+    fn serialize(&self, out: &mut Vec<u8>) -> Result<(), String> {
+        let state: Option<NetworkState> = self.sim.as_ref().map(|s| s.net.state());
+        encode(b"DIFF", &state, out)
+    }
+    fn deserialize(&mut self, v: &Values, bytes: &[u8]) -> Result<(), String> {
+        self.sim = match decode::<Option<NetworkState>>(b"DIFF", bytes)? {
+            Some(state) => {
+                let mut s = self.build(v)?;
+                s.net.set_state(state)?;
+                Some(s)
+            }
+            None => None,
+        };
+        Ok(())
     }
     fn box_clone(&self) -> Box<dyn Model> {
         Box::new(self.clone())

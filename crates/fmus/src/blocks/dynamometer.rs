@@ -9,6 +9,7 @@ use powertrain::dynamometer::{self, DynoMode, DynoParams, Dynamometer};
 use powertrain::engine::{self, Engine, EngineMap, RPM};
 use powertrain::params::{spec, substeps, ParamSpec, SOLVER_PARAMS};
 use std::sync::Arc;
+use powertrain::state::{decode, encode};
 
 /// The dynamometer parameters an FMU uses (tolerance and max_time only steer the Rust API's
 /// run-to-steady loops).
@@ -67,6 +68,7 @@ pub fn info() -> Result<ModelInfo, String> {
     }
     b.real("P", "Power absorbed now, T_load·w").output().unit("W").display_unit("kW").depends_on(&[]);
     b.default_experiment(0.0, 2.0, Some(1e-3));
+    iface::fmu_state(&mut b);
     b.build()
 }
 
@@ -167,6 +169,28 @@ impl Model for DynoFmu {
     }
     fn update_outputs(&mut self, v: &mut Values) {
         self.write_outputs(v);
+    }
+    fn serialize(&self, out: &mut Vec<u8>) -> Result<(), String> {
+        let state = match &self.dyno {
+            Some(d) => {
+                let mut bytes = Vec::new();
+                d.save_state(&mut bytes)?;
+                Some(bytes)
+            }
+            None => None,
+        };
+        encode(b"DYNF", &state, out)
+    }
+    fn deserialize(&mut self, v: &Values, bytes: &[u8]) -> Result<(), String> {
+        self.dyno = match decode::<Option<Vec<u8>>>(b"DYNF", bytes)? {
+            Some(state) => {
+                let mut d = self.build(v)?;
+                d.restore_state(&state)?;
+                Some(d)
+            }
+            None => None,
+        };
+        Ok(())
     }
     fn box_clone(&self) -> Box<dyn Model> {
         Box::new(self.clone())

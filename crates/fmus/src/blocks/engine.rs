@@ -6,6 +6,7 @@ use fmi2::{Log, Model, ModelInfo, Values};
 use powertrain::engine::{self, Engine, EngineMap};
 use powertrain::params::{spec, substeps, SOLVER_PARAMS};
 use std::sync::Arc;
+use powertrain::state::{decode, encode, NetworkState};
 
 pub const EQUATIONS: &str = "\
 J_e·dω/dt = T(ω, u) − T_out,        dφ/dt = ω                                  (eq. 2)
@@ -54,6 +55,7 @@ pub fn info() -> Result<ModelInfo, String> {
         iface::output(&mut b, s, deps);
     }
     b.default_experiment(0.0, 2.0, Some(1e-3));
+    iface::fmu_state(&mut b);
     b.build()
 }
 
@@ -125,6 +127,21 @@ impl Model for EngineFmu {
     }
     fn update_outputs(&mut self, v: &mut Values) {
         self.write_outputs(v);
+    }
+    fn serialize(&self, out: &mut Vec<u8>) -> Result<(), String> {
+        let state: Option<NetworkState> = self.model.as_ref().map(|m| m.network().state());
+        encode(b"ENGN", &state, out)
+    }
+    fn deserialize(&mut self, v: &Values, bytes: &[u8]) -> Result<(), String> {
+        self.model = match decode::<Option<NetworkState>>(b"ENGN", bytes)? {
+            Some(state) => {
+                let mut m = self.build(v)?;
+                m.network_mut().set_state(state)?;
+                Some(m)
+            }
+            None => None,
+        };
+        Ok(())
     }
     fn box_clone(&self) -> Box<dyn Model> {
         Box::new(self.clone())

@@ -10,6 +10,7 @@ use powertrain::network::ElementId;
 use powertrain::params::{spec, ParamSpec, SignalSpec, SOLVER_PARAMS};
 use powertrain::{Network, NetworkBuilder, Ports};
 use std::sync::Arc;
+use powertrain::state::{decode, encode, NetworkState};
 
 pub const START_PARAMS: &[ParamSpec] = &[
     ParamSpec { name: "w_out_start", unit: "rad/s", display_unit: Some("rpm"), default: 0.0, min: -1e5, max: 1e5, description: "Initial speed of the output shaft" },
@@ -97,6 +98,7 @@ fn build_info(name: &str, kind: GearboxKind) -> Result<ModelInfo, String> {
     b.integer("gear_engaged", "Engaged gear: -1 reverse, 0 neutral, 1..n forward").output().depends_on(&[]);
     b.real("ratio_engaged", "Engaged total ratio w_in/w_out (negative in reverse, 0 in neutral)").output().unit("1").depends_on(&[]);
     b.default_experiment(0.0, 1.0, Some(1e-3));
+    iface::fmu_state(&mut b);
     b.build()
 }
 
@@ -218,6 +220,23 @@ impl Model for GearboxFmu {
     }
     fn update_outputs(&mut self, v: &mut Values) {
         self.write_outputs(v);
+    }
+    fn serialize(&self, out: &mut Vec<u8>) -> Result<(), String> {
+        let state: Option<(NetworkState, i32, i32)> =
+            self.sim.as_ref().map(|s| (s.net.state(), s.gearbox.gear(), s.gearbox.range()));
+        encode(b"GBOX", &state, out)
+    }
+    fn deserialize(&mut self, v: &Values, bytes: &[u8]) -> Result<(), String> {
+        self.sim = match decode::<Option<(NetworkState, i32, i32)>>(b"GBOX", bytes)? {
+            Some((state, gear, range)) => {
+                let mut s = self.build(v)?;
+                s.net.set_state(state)?;
+                s.gearbox.restore_selection(gear, range);
+                Some(s)
+            }
+            None => None,
+        };
+        Ok(())
     }
     fn box_clone(&self) -> Box<dyn Model> {
         Box::new(self.clone())

@@ -10,6 +10,7 @@ use powertrain::network::{Element, ElementId};
 use powertrain::params::{spec, SOLVER_PARAMS};
 use powertrain::{Network, NetworkBuilder, Ports};
 use std::sync::Arc;
+use powertrain::state::{decode, encode, NetworkState};
 
 pub const EQUATIONS: &str = "\
 m·a_x = ΣF_x − F_roll − F_air − m·g·sin α                                        (5)
@@ -57,6 +58,7 @@ pub fn info() -> Result<ModelInfo, String> {
             .depends_on(&direct);
     }
     b.default_experiment(0.0, 10.0, Some(1e-2));
+    iface::fmu_state(&mut b);
     b.build()
 }
 
@@ -169,6 +171,21 @@ impl Model for LongitudinalFmu {
     }
     fn update_outputs(&mut self, v: &mut Values) {
         self.write_outputs(v);
+    }
+    fn serialize(&self, out: &mut Vec<u8>) -> Result<(), String> {
+        let state: Option<NetworkState> = self.sim.as_ref().map(|s| s.net.state());
+        encode(b"LONG", &state, out)
+    }
+    fn deserialize(&mut self, v: &Values, bytes: &[u8]) -> Result<(), String> {
+        self.sim = match decode::<Option<NetworkState>>(b"LONG", bytes)? {
+            Some(state) => {
+                let mut s = self.build(v)?;
+                s.net.set_state(state)?;
+                Some(s)
+            }
+            None => None,
+        };
+        Ok(())
     }
     fn box_clone(&self) -> Box<dyn Model> {
         Box::new(self.clone())

@@ -11,6 +11,7 @@ use powertrain::params::{spec, ParamSpec, SOLVER_PARAMS};
 use powertrain::tire::{MfLongitudinal, TireElement, TirFile};
 use powertrain::{Network, NetworkBuilder, Ports};
 use std::sync::Arc;
+use powertrain::state::{decode, encode, NetworkState};
 
 /// The tire property file this FMU carries in its resources.
 pub const SHIPPED_TIR: &str = "315_80R22.5_pac2002.tir";
@@ -77,6 +78,7 @@ pub fn info() -> Result<ModelInfo, String> {
     b.real("slip", "Transient longitudinal slip kappa' = u/sigma_kappa, positive when driving").output().unit("1").depends_on(&["Fz"]);
     b.resource(SHIPPED_TIR, SHIPPED_TIR_TEXT.as_bytes().to_vec());
     b.default_experiment(0.0, 1.0, Some(1e-3));
+    iface::fmu_state(&mut b);
     b.build()
 }
 
@@ -198,6 +200,21 @@ impl Model for TireFmu {
     }
     fn update_outputs(&mut self, v: &mut Values) {
         self.write_outputs(v);
+    }
+    fn serialize(&self, out: &mut Vec<u8>) -> Result<(), String> {
+        let state: Option<NetworkState> = self.sim.as_ref().map(|s| s.net.state());
+        encode(b"TIRE", &state, out)
+    }
+    fn deserialize(&mut self, v: &Values, bytes: &[u8]) -> Result<(), String> {
+        self.sim = match decode::<Option<NetworkState>>(b"TIRE", bytes)? {
+            Some(state) => {
+                let mut s = self.build(v)?;
+                s.net.set_state(state)?;
+                Some(s)
+            }
+            None => None,
+        };
+        Ok(())
     }
     fn box_clone(&self) -> Box<dyn Model> {
         Box::new(self.clone())

@@ -1,0 +1,211 @@
+//! Saved simulation states: what evolves in a [`Network`] (and in the few objects that hold
+//! more than a network), as bytes that restore it bit for bit.
+//!
+//! A saved state is restored into an object *built from the same parameters* (an FMU rebuilds
+//! it from its parameter values, as at initialization): the structure — bodies, inertias,
+//! element kinds and the bodies they act on, solver method, preallocated buffers — comes from
+//! the build; the bytes carry everything that changes while it runs: time, internal step, the
+//! state vector y, the energy accumulators and every element (coupling modes and capacities,
+//! engaged gear gains, throttles, tire loads, …). The solver workspace is not saved: every
+//! buffer in it is overwritten before it is read in each step, so a restored network continues
+//! exactly as the original.
+//!
+//! ## Byte format
+//! Every payload is framed by [`encode`]: a 4-byte tag naming what it is, a `u16` format
+//! version ([`VERSION`]), a `u32` payload length (all little-endian) and the payload in
+//! postcard (serde's compact binary format; f64 as its 8 IEEE-754 bytes). [`decode`] refuses
+//! another tag or version, a length that does not match (truncation) and bytes postcard cannot
+//! read or leaves over; restoring then checks the decoded state against the built object
+//! (vector lengths, element kinds and port bodies), so damaged bytes give an error, never a
+//! panic later in a step.
+
+use crate::dynamometer::{DynoMode, Dynamometer, Measurement};
+use crate::engine::Engine;
+use crate::network::{Element, Network};
+use serde::de::DeserializeOwned;
+use serde::{Deserialize, Serialize};
+
+/// Format version of every payload written here; bump it when a saved struct changes.
+pub const VERSION: u16 = 1;
+const FRAME: usize = 4 + 2 + 4;
+
+/// Writes `value` framed with `tag`, [`VERSION`] and its length.
+pub fn encode<T: Serialize>(tag: &[u8; 4], value: &T, out: &mut Vec<u8>) -> Result<(), String> {
+    let payload = postcard::to_stdvec(value).map_err(|e| format!("cannot encode the {} state: {e}", show_tag(tag)))?;
+    let len = u32::try_from(payload.len()).map_err(|_| format!("the {} state is too large", show_tag(tag)))?;
+    out.extend_from_slice(tag);
+    out.extend_from_slice(&VERSION.to_le_bytes());
+    out.extend_from_slice(&len.to_le_bytes());
+    out.extend_from_slice(&payload);
+    Ok(())
+}
+
+/// Reads a value written by [`encode`] with the same `tag`; `bytes` must be exactly one frame.
+pub fn decode<T: DeserializeOwned>(tag: &[u8; 4], bytes: &[u8]) -> Result<T, String> {
+    let what = show_tag(tag);
+    if bytes.len() < FRAME {
+        return Err(format!("the {what} state is truncated ({} bytes)", bytes.len()));
+    }
+    if &bytes[..4] != tag {
+        return Err(format!("the bytes are not a {what} state (tag {:?})", show_tag(&bytes[..4].try_into().unwrap())));
+    }
+    let version = u16::from_le_bytes([bytes[4], bytes[5]]);
+    if version != VERSION {
+        return Err(format!("the {what} state has format version {version}; this library reads version {VERSION}"));
+    }
+    let len = u32::from_le_bytes(bytes[6..10].try_into().unwrap()) as usize;
+    let payload = &bytes[FRAME..];
+    if payload.len() != len {
+        return Err(format!("the {what} state declares {len} bytes but {} follow (truncated or damaged)", payload.len()));
+    }
+    let (value, rest) = postcard::take_from_bytes::<T>(payload).map_err(|e| format!("the {what} state is damaged: {e}"))?;
+    if !rest.is_empty() {
+        return Err(format!("the {what} state is damaged: {} bytes left over", rest.len()));
+    }
+    Ok(value)
+}
+
+fn show_tag(tag: &[u8; 4]) -> String {
+    tag.iter().map(|&b| if b.is_ascii_graphic() { b as char } else { '?' }).collect()
+}
+
+/// What evolves in a network (see the module documentation).
+#[derive(Clone, Debug, Serialize, Deserialize)]
+pub struct NetworkState {
+    time: f64,
+    step: f64,
+    y: Vec<f64>,
+    work: Vec<f64>,
+    impulse_loss: Vec<f64>,
+    power: Vec<f64>,
+    elements: Vec<Element>,
+}
+
+fn kind(e: &Element) -> &'static str {
+    match e {
+        Element::Spring(_) => "spring",
+        Element::Torque(_) => "torque",
+        Element::Coupling(_) => "coupling",
+        Element::Engine(_) => "engine",
+        Element::Cylinder(_) => "cylinder",
+        Element::Tire(_) => "tire",
+        Element::Road(_) => "road",
+    }
+}
+
+impl Network {
+    /// The dynamic state (to embed in a larger saved state).
+    pub fn state(&self) -> NetworkState {
+        NetworkState {
+            time: self.time,
+            step: self.step,
+            y: self.y.clone(),
+            work: self.work.clone(),
+            impulse_loss: self.impulse_loss.clone(),
+            power: self.power.clone(),
+            elements: self.elements.clone(),
+        }
+    }
+
+    /// Restores a state taken from a network of the same structure; checks it first and changes
+    /// nothing on error.
+    pub fn set_state(&mut self, s: NetworkState) -> Result<(), String> {
+        let (nb, ne) = (self.n_bodies(), self.n_elements());
+        let expect = |what: &str, got: usize, want: usize| {
+            if got == want {
+                Ok(())
+            } else {
+                Err(format!("the saved network has {got} {what}, this one {want}: it is of another model"))
+            }
+        };
+        expect("state variables", s.y.len(), 2 * nb + ne)?;
+        expect("elements", s.elements.len(), ne)?;
+        expect("work accumulators", s.work.len(), ne)?;
+        expect("impact-loss accumulators", s.impulse_loss.len(), ne)?;
+        expect("power values", s.power.len(), ne)?;
+        if !(s.step > 0.0 && s.step.is_finite()) || !s.time.is_finite() {
+            return Err(format!("the saved network has an invalid time {} or internal step {}", s.time, s.step));
+        }
+        for (e, (saved, built)) in s.elements.iter().zip(&self.elements).enumerate() {
+            let (ps, pb) = (saved.physics().ports(), built.physics().ports());
+            if kind(saved) != kind(built) || ps.n != pb.n || ps.body[..ps.n.min(3)] != pb.body[..pb.n.min(3)] {
+                return Err(format!(
+                    "element {e} ('{}') of the saved network is a {} on other bodies than this network's {}: it is of another model",
+                    self.element_name(e),
+                    kind(saved),
+                    kind(built)
+                ));
+            }
+        }
+        self.time = s.time;
+        self.step = s.step;
+        self.y = s.y;
+        self.work = s.work;
+        self.impulse_loss = s.impulse_loss;
+        self.power = s.power;
+        self.elements = s.elements;
+        Ok(())
+    }
+
+    /// The dynamic state as one framed payload (tag `NETW`).
+    pub fn save_state(&self, out: &mut Vec<u8>) -> Result<(), String> {
+        encode(b"NETW", &self.state(), out)
+    }
+
+    /// Restores a payload written by [`Network::save_state`] of a network of the same structure.
+    pub fn restore_state(&mut self, bytes: &[u8]) -> Result<(), String> {
+        self.set_state(decode(b"NETW", bytes)?)
+    }
+}
+
+#[derive(Serialize, Deserialize)]
+struct DynoState {
+    net: NetworkState,
+    mode: DynoMode,
+    integral: f64,
+    load: f64,
+    time: f64,
+    win_steps: usize,
+    win_target: usize,
+    acc_w: f64,
+    acc_p: f64,
+    last: Option<Measurement>,
+}
+
+impl Dynamometer<Engine> {
+    /// The engine's network and the test bed's controller and window state (tag `DYNO`).
+    pub fn save_state(&self, out: &mut Vec<u8>) -> Result<(), String> {
+        let s = DynoState {
+            net: self.engine.network().state(),
+            mode: self.mode,
+            integral: self.integral,
+            load: self.load,
+            time: self.time,
+            win_steps: self.win_steps,
+            win_target: self.win_target,
+            acc_w: self.acc_w,
+            acc_p: self.acc_p,
+            last: self.last,
+        };
+        encode(b"DYNO", &s, out)
+    }
+
+    /// Restores a payload written by `save_state` of a dynamometer with the same engine.
+    pub fn restore_state(&mut self, bytes: &[u8]) -> Result<(), String> {
+        let s: DynoState = decode(b"DYNO", bytes)?;
+        if s.win_target == 0 {
+            return Err("the saved dynamometer state has an empty measurement window".to_string());
+        }
+        self.engine.network_mut().set_state(s.net)?;
+        self.mode = s.mode;
+        self.integral = s.integral;
+        self.load = s.load;
+        self.time = s.time;
+        self.win_steps = s.win_steps;
+        self.win_target = s.win_target;
+        self.acc_w = s.acc_w;
+        self.acc_p = s.acc_p;
+        self.last = s.last;
+        Ok(())
+    }
+}
