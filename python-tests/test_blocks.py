@@ -359,3 +359,25 @@ def test_dynamometer_measures_the_full_load_torque_at_1100_rpm():
     assert result["w_mean"][-1] == pytest.approx(1100 * RPM, rel=1e-4)
     assert result["T_mean"][-1] == pytest.approx(2100.0, rel=1e-3)
     assert result["P_mean"][-1] == pytest.approx(2100.0 * 1100 * RPM, rel=1e-3)
+
+
+def test_piston_engine_cycle_mean_follows_the_engine_curve_and_fires_four_times_a_revolution():
+    """V8 at full throttle against the Engine curve's torque at 1200 rpm (2090 N·m): the speed
+    stays near 1200 rpm, the cycle-mean cylinder torque equals the curve within 2 %, and the ripple's
+    strongest frequency is the firing frequency, 4 per revolution (80 Hz)."""
+    rpm = 1200.0
+    w0 = rpm * math.pi / 30
+    t_curve = 2100.0 + (2080.0 - 2100.0) * (rpm - 1100.0) / 200.0
+    h = 1e-4
+    r = fmpy.simulate_fmu(str(named_fmu("PistonEngine")), fmi_type="CoSimulation", stop_time=1.0, output_interval=h,
+                     start_values={"u": 1.0, "T_out": t_curve, "w_start": w0})
+    w = r["w"]
+    assert abs(w[-1] - w0) < 0.05 * w0  # 0.5 % of torque excess moves 3.5 kg·m² by 3 rad/s in 1 s
+    # Whole cycles (720°) at the end of the run.
+    n_cycle = int(round((4 * math.pi / w0) / h))
+    tail = r["T_cyl"][-5 * n_cycle:]
+    assert abs(tail.mean() - t_curve) < 0.02 * t_curve, tail.mean()
+    spectrum = np.abs(np.fft.rfft(tail - tail.mean()))
+    freqs = np.fft.rfftfreq(len(tail), h)
+    f_peak = freqs[spectrum.argmax()]
+    assert abs(f_peak - 4 * rpm / 60) < 2.0, f_peak

@@ -16,6 +16,7 @@ use std::sync::Arc;
 static INERTIA: StaticModel = StaticModel::new(inertia::info, inertia::make);
 static SHAFT: StaticModel = StaticModel::new(shaft::info, shaft::make);
 static ENGINE: StaticModel = StaticModel::new(blocks::engine::info, blocks::engine::make);
+static PISTON_ENGINE: StaticModel = StaticModel::new(blocks::piston::info, blocks::piston::make);
 static DYNAMOMETER: StaticModel = StaticModel::new(blocks::dynamometer::info, blocks::dynamometer::make);
 static CLUTCH: StaticModel = StaticModel::new(blocks::clutch::info, blocks::clutch::make);
 static GEARBOX_7R: StaticModel = StaticModel::new(blocks::gearbox::info_7r, blocks::gearbox::make);
@@ -47,6 +48,7 @@ pub static REGISTRY: Registry = &[
     &INERTIA,
     &SHAFT,
     &ENGINE,
+    &PISTON_ENGINE,
     &DYNAMOMETER,
     &CLUTCH,
     &GEARBOX_7R,

@@ -901,6 +901,10 @@ impl PistonEngine {
     pub fn set_step_size(&mut self, h: f64) {
         self.net.set_step_size(h);
     }
+    /// The network, for saving and restoring its state (FMU state).
+    pub fn network_mut(&mut self) -> &mut Network {
+        &mut self.net
+    }
     /// Sets every body to speed `w` (the twists are kept; the fuel speeds follow within τ_f,
     /// the network offers no setter for an element's own state).
     pub fn set_all_speeds(&mut self, w: f64) {

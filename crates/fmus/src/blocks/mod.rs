@@ -20,6 +20,7 @@ pub mod dynamometer;
 pub mod engine;
 pub mod gearbox;
 pub mod longitudinal;
+pub mod piston;
 pub mod tire;
 
 use fmi2::{ModelInfo, Values};

@@ -1,0 +1,163 @@
+//! The Piston engine block (paper §2.3, article (6)) as an FMU: a V8 diesel built from cylinder
+//! torques, crank-shaft stiffness, a torsional damper and a flywheel.
+
+use super::METHOD;
+use crate::iface;
+use fmi2::{Log, Model, ModelInfo, Values};
+use powertrain::engine::{self, EngineMap};
+use powertrain::params::{spec, substeps, ParamSpec};
+use powertrain::piston::{self, PistonConfig, PistonEngine};
+use powertrain::state::{decode, encode, NetworkState};
+use std::sync::Arc;
+
+pub const EQUATIONS: &str = "\
+cylinder c:  T_c = T_map(θ_c, load) (720° cycle; θ_c = φ_throw − φ_TDC,c by firing order)
+             T_map from a single-zone gas model: p(θ) polytropic compression/expansion with a
+             Wiebe heat release, T = (p − p_cc)·A·dx/dθ − m_osc·ẍ·dx/dθ (slider crank)
+             load from the throttle u and the Engine map so that the cycle mean equals the
+             Engine block's T(ω, u) (idle and maximum-speed governors included)
+throw i:     J_throw·dω_i/dt = T_c,i + T_section,i−1 − T_section,i                 (eq. 2)
+sections:    T = c·(φ_i − φ_i+1) + k·(ω_i − ω_i+1)                              (eq. 1)
+damper:      ring J_damper on c_damper, k_damper at the front throw
+flywheel:    J_fly·dω/dt = T_last section − T_out";
+
+/// The Engine map parameters the piston engine takes (the speed-dependent fuel and governors).
+fn map_params() -> Vec<ParamSpec> {
+    engine::PARAMS
+        .iter()
+        .filter(|p| !matches!(p.name, "J" | "w_start" | "phi_start"))
+        .chain(engine::TABLE_PARAMS.iter())
+        .copied()
+        .collect()
+}
+
+pub fn info() -> Result<ModelInfo, String> {
+    let mut b = iface::builder(
+        "PistonEngine",
+        "V8 diesel from per-cylinder 720° torque, crank stiffness, torsional damper and flywheel (Kučera & Píštěk §2.3)",
+        &iface::doc(
+            "Piston engine",
+            EQUATIONS,
+            "A mass block: it takes the load torque <code>T_out</code> at the flywheel and gives the \
+             flywheel speed and angle. The default V8 (firing order 1-2-7-3-4-5-6-8, 90° V, \
+             crossplane crank) reproduces the Engine block's curves as its cycle mean; the torque \
+             ripple has the firing frequency (4 per revolution). Keep the internal step below \
+             about 1° of crank angle at the highest speed (default 50 µs). Outputs are states at \
+             the end of the step (no direct feedthrough).",
+        ),
+    );
+    iface::params(&mut b, piston::PARAMS);
+    iface::params(&mut b, &map_params());
+    for s in piston::INPUTS {
+        iface::input(&mut b, s, 0.0);
+    }
+    for s in piston::OUTPUTS {
+        iface::output(&mut b, s, &[]);
+    }
+    b.default_experiment(0.0, 1.0, Some(1e-3));
+    iface::fmu_state(&mut b);
+    b.build()
+}
+
+#[derive(Clone)]
+struct PistonFmu {
+    info: Arc<ModelInfo>,
+    /// u, T_out; w, phi, T, T_cyl, P.
+    io: [u32; 7],
+    model: Option<PistonEngine>,
+}
+
+pub fn make(info: &Arc<ModelInfo>) -> Result<Box<dyn Model>, String> {
+    for p in piston::PARAMS.iter().chain(map_params().iter()) {
+        info.vr(p.name)?;
+    }
+    let io = iface::vrs(info, ["u", "T_out", "w", "phi", "T", "T_cyl", "P"])?;
+    Ok(Box::new(PistonFmu { info: info.clone(), io, model: None }))
+}
+
+impl PistonFmu {
+    fn value(&self, v: &Values, specs: &[ParamSpec], name: &str) -> Result<f64, String> {
+        spec(specs, name).check(v.real(self.info.vr(name)?))
+    }
+
+    fn build(&self, v: &Values) -> Result<PistonEngine, String> {
+        let info = &self.info;
+        let p = |n: &str| self.value(v, piston::PARAMS, n);
+        let mut cfg = PistonConfig::default_v8();
+        cfg.engine = EngineMap::from_params(|name| info.vr(name).map(|r| v.real(r)).unwrap_or(f64::NAN))?;
+        cfg.geometry.bore = p("bore")?;
+        cfg.geometry.stroke = p("stroke")?;
+        cfg.geometry.rod = p("rod")?;
+        cfg.geometry.compression_ratio = p("compression_ratio")?;
+        cfg.gas.p_intake = p("p_intake")?;
+        cfg.gas.p_crankcase = p("p_crankcase")?;
+        cfg.gas.n_poly = p("n_poly")?;
+        cfg.gas.soc = p("soc")?;
+        cfg.gas.duration = p("burn_duration")?;
+        cfg.gas.wiebe_a = p("wiebe_a")?;
+        cfg.gas.wiebe_m = p("wiebe_m")?;
+        cfg.m_osc = p("m_osc")?;
+        cfg.fuel_filter_time = p("fuel_filter_time")?;
+        cfg.j_throw = p("J_throw")?;
+        cfg.j_damper = p("J_damper")?;
+        cfg.j_flywheel = p("J_flywheel")?;
+        cfg.c_crank = p("c_crank")?;
+        cfg.k_crank = p("k_crank")?;
+        cfg.c_flywheel = p("c_flywheel")?;
+        cfg.k_flywheel = p("k_flywheel")?;
+        cfg.c_damper = p("c_damper")?;
+        cfg.k_damper = p("k_damper")?;
+        PistonEngine::new(&cfg, p("w_start")?, p("internal_step")?, METHOD)
+    }
+
+    fn write_outputs(&self, v: &mut Values) {
+        let Some(m) = &self.model else { return };
+        let [_, _, w, phi, t, t_cyl, pw] = self.io;
+        v.set_real(w, m.speed());
+        v.set_real(phi, m.angle());
+        v.set_real(t, m.crank_torque());
+        v.set_real(t_cyl, m.cylinder_torque_sum());
+        v.set_real(pw, m.power());
+    }
+}
+
+impl Model for PistonFmu {
+    fn enter_initialization(&mut self, v: &mut Values, _log: &mut dyn Log) -> Result<(), String> {
+        self.model = self.build(v).ok();
+        self.write_outputs(v);
+        Ok(())
+    }
+    fn exit_initialization(&mut self, v: &mut Values, _log: &mut dyn Log) -> Result<(), String> {
+        self.model = Some(self.build(v)?);
+        self.write_outputs(v);
+        Ok(())
+    }
+    fn do_step(&mut self, v: &mut Values, _time: f64, h: f64, _log: &mut dyn Log) -> Result<(), String> {
+        let internal = v.real(self.info.vr("internal_step")?);
+        let n = substeps(h, internal);
+        let (u, load) = (v.real(self.io[0]), v.real(self.io[1]));
+        let m = self.model.as_mut().ok_or("the model is not initialized")?;
+        m.set_step_size(h / n as f64);
+        m.advance(u, load, n)?;
+        self.write_outputs(v);
+        Ok(())
+    }
+    fn serialize(&self, out: &mut Vec<u8>) -> Result<(), String> {
+        let state: Option<NetworkState> = self.model.as_ref().map(|m| m.network().state());
+        encode(b"PSTN", &state, out)
+    }
+    fn deserialize(&mut self, v: &Values, bytes: &[u8]) -> Result<(), String> {
+        self.model = match decode::<Option<NetworkState>>(b"PSTN", bytes)? {
+            Some(state) => {
+                let mut m = self.build(v)?;
+                m.network_mut().set_state(state)?;
+                Some(m)
+            }
+            None => None,
+        };
+        Ok(())
+    }
+    fn box_clone(&self) -> Box<dyn Model> {
+        Box::new(self.clone())
+    }
+}
