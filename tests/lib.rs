@@ -383,6 +383,7 @@ pub fn drive(model: &str, t: f64) -> Vec<(&'static str, In)> {
         }
         "Dynamometer" => vec![("u", R(0.8))],
         "Engine" => vec![("u", R(0.5 + 0.3 * s(1.0))), ("T_out", R(500.0))],
+        "PistonEngine" => vec![("u", R(0.6)), ("T_out", R(300.0))],
         "Gearbox7R" | "Gearbox5R" => vec![
             ("T_in", R(200.0)),
             ("T_out", R(50.0)),
