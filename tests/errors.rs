@@ -354,3 +354,98 @@ fn shaft_refuses_bad_values_too() {
     assert_eq!(i.get("T"), torque, "the torque still follows the last good inputs");
     assert_eq!(i.step(0.0, 1e-3), Status::Ok);
 }
+
+/// A step the physics cannot take (a finite but absurd torque makes the state non-finite, or
+/// the implicit system singular): fmi2Error naming the model and the time, every value as
+/// before, and the instance steps on from its last good state exactly like one that never
+/// saw the absurd input.
+#[test]
+fn a_step_the_physics_cannot_take_is_refused_and_undone() {
+    for (name, input) in [("Inertia", "T_1"), ("Clutch", "T_in"), ("Gearbox7R", "T_in"), ("Tire", "T_drive"), ("Engine", "T_out")] {
+        let h = step_size(name);
+        let shadow = Instance::initialized(name, None, &[]);
+        let hit = Instance::initialized(name, None, &[]);
+        let mut t = 0.0;
+        for _ in 0..20 {
+            for i in [&shadow, &hit] {
+                i.drive(t);
+                assert_eq!(i.step(t, h), Status::Ok);
+            }
+            t += h;
+        }
+        let before = hit.snapshot_bits();
+        let mut failed = false;
+        for _ in 0..3000 {
+            assert_eq!(hit.set(input, f64::MAX), Status::Ok);
+            match hit.step(t, h) {
+                Status::Ok => {
+                    // Not yet non-finite: keep the shadow in step with the same input.
+                    assert_eq!(shadow.set(input, f64::MAX), Status::Ok);
+                    assert_eq!(shadow.step(t, h), Status::Ok);
+                    t += h;
+                }
+                Status::Error => {
+                    failed = true;
+                    break;
+                }
+                other => panic!("{name}: {other:?}"),
+            }
+        }
+        assert!(failed, "{name}: the absurd torque makes the step fail");
+        let e = last_error();
+        assert!(e.starts_with(&format!("fmi2DoStep: model {name} failed in the step from ")), "{e}");
+        assert!(e.contains("the instance stays at time "), "{e}");
+        assert!((hit.time() - t).abs() < 1e-9, "{name}: at the last good time");
+        if t == 20.0 * h {
+            assert_eq!(hit.snapshot_bits()[..], before[..], "{name}: every value as before");
+        }
+        // Ordinary inputs again: it steps on from its last good state exactly like the shadow,
+        // which never saw the failed step. (When earlier steps with the absurd torque
+        // succeeded, that last good state may itself be beyond recovery: then both fail alike.)
+        let first_failed = (t - 20.0 * h).abs() < 1e-12;
+        for _ in 0..20 {
+            let mut statuses = Vec::new();
+            for i in [&shadow, &hit] {
+                i.drive(t);
+                statuses.push(i.step(t, h));
+            }
+            take_messages();
+            assert_eq!(statuses[0], statuses[1], "{name} at t = {t}");
+            if first_failed {
+                assert_eq!(statuses[1], Status::Ok, "{name}: it steps on from the state before the failed step");
+            }
+            if statuses[1] == Status::Ok {
+                t += h;
+            }
+            assert_eq!(hit.snapshot_bits(), shadow.snapshot_bits(), "{name} at t = {t}");
+        }
+    }
+}
+
+/// A communication step that would take more than powertrain::params::MAX_SUBSTEPS internal
+/// steps is refused before anything changes (found by the fuzzer: a step of 1e300 s ran for
+/// hours, and a refused one had already applied a pending gear change).
+#[test]
+fn a_step_with_too_many_internal_steps_is_refused_before_anything_changes() {
+    for name in ["Inertia", "Gearbox7R", "vehicle6x6", "Dynamometer", "Control"] {
+        let h = step_size(name);
+        let shadow = Instance::initialized(name, None, &[]);
+        let hit = Instance::initialized(name, None, &[]);
+        for i in [&shadow, &hit] {
+            i.drive(0.3);
+        }
+        for huge in [1e300, f64::MAX, 1e30] {
+            assert_eq!(hit.step(0.0, huge), Status::Error, "{name}");
+            let e = last_error();
+            assert!(e.contains("internal steps of at most") && e.contains("more than the limit of 1e7"), "{name}: {e}");
+            assert_eq!(hit.snapshot_bits(), shadow.snapshot_bits(), "{name}: nothing changed");
+        }
+        for k in 0..10 {
+            let t = k as f64 * h;
+            for i in [&shadow, &hit] {
+                assert_eq!(i.step(t, h), Status::Ok);
+            }
+        }
+        assert_eq!(hit.snapshot_bits(), shadow.snapshot_bits(), "{name}");
+    }
+}

@@ -316,8 +316,10 @@ impl Model for AssemblyFmu {
     }
 
     fn do_step(&mut self, v: &mut Values, _time: f64, h: f64, _log: &mut dyn Log) -> Result<(), String> {
-        self.read_inputs(v);
         let internal = v.real(self.internal_step);
+        // Refuse a step with too many substeps before changing anything.
+        powertrain::params::checked_substeps(h, internal)?;
+        self.read_inputs(v);
         let a = self.asm.as_mut().ok_or("the model is not initialized")?;
         a.advance(h, internal)?;
         self.write_outputs(v);

@@ -3,7 +3,7 @@
 use crate::iface;
 use fmi2::{Log, Model, ModelInfo, Values};
 use powertrain::inertia::{self, Inertia};
-use powertrain::params::{substeps, SOLVER_PARAMS};
+use powertrain::params::{checked_substeps, SOLVER_PARAMS};
 use powertrain::Method;
 use std::sync::Arc;
 use powertrain::state::{decode, encode, NetworkState};
@@ -91,7 +91,7 @@ impl Model for InertiaFmu {
         Ok(())
     }
     fn do_step(&mut self, v: &mut Values, _time: f64, h: f64, _log: &mut dyn Log) -> Result<(), String> {
-        let n = substeps(h, v.real(self.vr[STEP]));
+        let n = checked_substeps(h, v.real(self.vr[STEP]))?;
         let (t1, t2) = (v.real(self.vr[T_1]), v.real(self.vr[T_2]));
         let m = self.model.as_mut().ok_or("the model is not initialized")?;
         m.set_step_size(h / n as f64);

@@ -657,10 +657,8 @@ impl Engine {
     pub fn advance(&mut self, throttle: f64, load_torque: f64, substeps: usize) -> Result<(), String> {
         self.set_throttle(throttle);
         self.net.set_torque(self.load, load_torque);
-        for _ in 0..substeps {
-            self.net.step()?;
-        }
-        Ok(())
+        // A failed step leaves the network as before it (state.rs).
+        self.net.steps_or_undo(substeps)
     }
 }
 

@@ -93,10 +93,8 @@ impl Inertia {
     pub fn advance(&mut self, t_1: f64, t_2: f64, substeps: usize) -> Result<(), String> {
         self.net.set_torque(self.drive, t_1);
         self.net.set_torque(self.load, t_2);
-        for _ in 0..substeps {
-            self.net.step()?;
-        }
-        Ok(())
+        // A failed step leaves the network as before it (state.rs).
+        self.net.steps_or_undo(substeps)
     }
 
     /// Sets the internal step (a communication step is cut into equal substeps of this size).

@@ -357,6 +357,7 @@ impl NetworkBuilder {
                 k4: vec![0.0; ns],
                 power_start: vec![0.0; ne],
             },
+            undo: Default::default(),
         };
         net.settle_modes();
         Ok(net)
@@ -404,6 +405,9 @@ pub struct Network {
     /// Power each element delivers to the bodies at the current state (W).
     pub(crate) power: Vec<f64>,
     ws: Workspace,
+    /// The dynamic state saved by `save_undo`, to undo a failed communication step (state.rs).
+    #[serde(skip)]
+    pub(crate) undo: crate::state::Checkpoint,
 }
 
 impl Network {

@@ -58,6 +58,23 @@ pub const SOLVER_PARAMS: &[ParamSpec] = &[ParamSpec {
     description: "Internal integration step; a communication step is cut into equal substeps no longer than this",
 }];
 
+/// The most internal steps one communication step may take (see [`checked_substeps`]).
+pub const MAX_SUBSTEPS: usize = 10_000_000;
+
+/// [`substeps`], refusing a communication step that would take more than [`MAX_SUBSTEPS`]
+/// internal steps (a step of 1e300 s would otherwise run for hours; found by the ABI fuzzer).
+pub fn checked_substeps(h: f64, internal_step: f64) -> Result<usize, String> {
+    let n = (h / internal_step * (1.0 - 1e-12)).ceil();
+    if h.is_finite() && h > 0.0 && !(n <= MAX_SUBSTEPS as f64) {
+        return Err(format!(
+            "a communication step of {h} s needs {n:e} internal steps of at most {internal_step} s, \
+             more than the limit of {:e} (use smaller communication steps)",
+            MAX_SUBSTEPS as f64
+        ));
+    }
+    Ok(substeps(h, internal_step))
+}
+
 /// How many equal substeps of at most `internal_step` make a communication step `h`.
 pub fn substeps(h: f64, internal_step: f64) -> usize {
     let n = (h / internal_step * (1.0 - 1e-12)).ceil();

@@ -209,3 +209,151 @@ impl Dynamometer<Engine> {
         Ok(())
     }
 }
+
+// ---------------------------------------------------------------------------------------------
+// Undoing a failed communication step.
+
+/// A copy of a network's dynamic state kept inside the network, to undo a communication step
+/// whose internal steps failed (a non-finite state, a singular system): the FMU contract is
+/// that a failed step leaves the model as before the call. Filled on the first
+/// [`Network::save_undo`] and copied in place afterwards, so saving and undoing do not
+/// allocate in a running simulation. Element data that never changes while a network runs
+/// (engine maps, tire coefficients, cylinder models) is not copied.
+#[derive(Clone, Debug, Default)]
+pub struct Checkpoint {
+    saved: bool,
+    time: f64,
+    step: f64,
+    y: Vec<f64>,
+    work: Vec<f64>,
+    impulse_loss: Vec<f64>,
+    power: Vec<f64>,
+    elements: Vec<Element>,
+}
+
+/// Copies the dynamic fields of `src` into `dst` (same variant) without allocating.
+fn copy_element(dst: &mut Element, src: &Element) {
+    match (dst, src) {
+        (Element::Spring(d), Element::Spring(s)) => *d = s.clone(),
+        (Element::Torque(d), Element::Torque(s)) => *d = s.clone(),
+        (Element::Coupling(d), Element::Coupling(s)) => *d = s.clone(),
+        (Element::Road(d), Element::Road(s)) => *d = s.clone(),
+        (Element::Engine(d), Element::Engine(s)) => {
+            d.ports = s.ports;
+            d.throttle = s.throttle;
+        }
+        (Element::Cylinder(d), Element::Cylinder(s)) => {
+            d.ports = s.ports;
+            d.phase = s.phase;
+            d.throttle = s.throttle;
+        }
+        (Element::Tire(d), Element::Tire(s)) => {
+            d.ports = s.ports;
+            d.fz = s.fz;
+            d.vx_input = s.vx_input;
+            d.low_speed_damping = s.low_speed_damping;
+            d.v_low = s.v_low;
+        }
+        (d, s) => *d = s.clone(),
+    }
+}
+
+impl Network {
+    /// Saves the dynamic state for [`Network::undo`] (call at the start of a communication step).
+    pub fn save_undo(&mut self) {
+        let u = &mut self.undo;
+        if !u.saved || u.elements.len() != self.elements.len() || u.y.len() != self.y.len() {
+            u.y = self.y.clone();
+            u.work = self.work.clone();
+            u.impulse_loss = self.impulse_loss.clone();
+            u.power = self.power.clone();
+            u.elements = self.elements.clone();
+            u.saved = true;
+        } else {
+            u.y.copy_from_slice(&self.y);
+            u.work.copy_from_slice(&self.work);
+            u.impulse_loss.copy_from_slice(&self.impulse_loss);
+            u.power.copy_from_slice(&self.power);
+            for (d, s) in u.elements.iter_mut().zip(&self.elements) {
+                copy_element(d, s);
+            }
+        }
+        u.time = self.time;
+        u.step = self.step;
+    }
+
+    /// Restores the state saved by the last [`Network::save_undo`] (nothing if none was saved).
+    pub fn undo(&mut self) {
+        let u = &self.undo;
+        if !u.saved || u.elements.len() != self.elements.len() || u.y.len() != self.y.len() {
+            return;
+        }
+        self.y.copy_from_slice(&u.y);
+        self.work.copy_from_slice(&u.work);
+        self.impulse_loss.copy_from_slice(&u.impulse_loss);
+        self.power.copy_from_slice(&u.power);
+        for (d, s) in self.elements.iter_mut().zip(&u.elements) {
+            copy_element(d, s);
+        }
+        self.time = u.time;
+        self.step = u.step;
+    }
+
+    /// Runs `substeps` internal steps; if one fails, the network is put back as before the
+    /// first and the error returned.
+    pub fn steps_or_undo(&mut self, substeps: usize) -> Result<(), String> {
+        self.save_undo();
+        for _ in 0..substeps {
+            if let Err(e) = self.step() {
+                self.undo();
+                return Err(e);
+            }
+        }
+        Ok(())
+    }
+}
+
+/// The dynamometer's own state for undoing a failed communication step (see [`Checkpoint`]).
+#[derive(Clone, Copy, Debug)]
+pub struct DynoUndo {
+    mode: DynoMode,
+    integral: f64,
+    load: f64,
+    time: f64,
+    win_steps: usize,
+    win_target: usize,
+    acc_w: f64,
+    acc_p: f64,
+    last: Option<Measurement>,
+}
+
+impl Dynamometer<Engine> {
+    /// Saves the state (the engine's network inside it) for [`Dynamometer::undo_to`].
+    pub fn save_undo(&mut self) -> DynoUndo {
+        self.engine.network_mut().save_undo();
+        DynoUndo {
+            mode: self.mode,
+            integral: self.integral,
+            load: self.load,
+            time: self.time,
+            win_steps: self.win_steps,
+            win_target: self.win_target,
+            acc_w: self.acc_w,
+            acc_p: self.acc_p,
+            last: self.last,
+        }
+    }
+    /// Puts the dynamometer back as it was at `save_undo`.
+    pub fn undo_to(&mut self, u: DynoUndo) {
+        self.engine.network_mut().undo();
+        self.mode = u.mode;
+        self.integral = u.integral;
+        self.load = u.load;
+        self.time = u.time;
+        self.win_steps = u.win_steps;
+        self.win_target = u.win_target;
+        self.acc_w = u.acc_w;
+        self.acc_p = u.acc_p;
+        self.last = u.last;
+    }
+}

@@ -141,6 +141,8 @@ impl Model for BrakeFmu {
     }
     fn do_step(&mut self, v: &mut Values, _time: f64, h: f64, _log: &mut dyn Log) -> Result<(), String> {
         let (t_drive, demand, internal) = (v.real(self.t_drive), v.real(self.demand), v.real(self.step));
+        // Refuse a step with too many substeps before changing anything.
+        powertrain::params::checked_substeps(h, internal)?;
         let s = self.sim.as_mut().ok_or("the model is not initialized")?;
         s.net.set_torque(s.drive, t_drive);
         s.brake.set_demand(&mut s.net, demand);

@@ -167,6 +167,8 @@ impl Model for ClutchFmu {
     fn do_step(&mut self, v: &mut Values, _time: f64, h: f64, _log: &mut dyn Log) -> Result<(), String> {
         let (t_in, t_out, e) = (v.real(self.t_in), v.real(self.t_out), v.real(self.engagement));
         let internal = v.real(self.step);
+        // Refuse a step with too many substeps before changing anything.
+        powertrain::params::checked_substeps(h, internal)?;
         let s = self.sim.as_mut().ok_or("the model is not initialized")?;
         s.net.set_torque(s.drive, t_in);
         s.net.set_torque(s.load, t_out);

@@ -3,7 +3,7 @@
 use crate::iface;
 use fmi2::{Log, Model, ModelInfo, Values};
 use powertrain::control::{self, Commands, ControlParams, Controller};
-use powertrain::params::{substeps, ParamSpec};
+use powertrain::params::{checked_substeps, ParamSpec};
 use std::sync::Arc;
 use powertrain::state::{decode, encode};
 
@@ -131,7 +131,7 @@ impl Model for ControlFmu {
         Ok(())
     }
     fn do_step(&mut self, v: &mut Values, time: f64, h: f64, _log: &mut dyn Log) -> Result<(), String> {
-        let n = substeps(h, v.real(self.step));
+        let n = checked_substeps(h, v.real(self.step))?;
         let (w, speed) = (v.real(self.w_engine), v.real(self.v_vehicle));
         let t0 = *self.start.get_or_insert(time);
         let c = self.ctrl.as_mut().ok_or("the model is not initialized")?;

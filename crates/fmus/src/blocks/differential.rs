@@ -160,6 +160,8 @@ impl Model for DifferentialFmu {
     fn do_step(&mut self, v: &mut Values, _time: f64, h: f64, _log: &mut dyn Log) -> Result<(), String> {
         let [t_in, t_l, t_r, lock] = self.inputs.map(|r| v.real(r));
         let internal = v.real(self.step);
+        // Refuse a step with too many substeps before changing anything.
+        powertrain::params::checked_substeps(h, internal)?;
         let s = self.sim.as_mut().ok_or("the model is not initialized")?;
         s.net.set_torque(s.drive, t_in);
         s.net.set_torque(s.load_l, t_l);

@@ -7,7 +7,7 @@ use crate::iface;
 use fmi2::{Log, Model, ModelInfo, Values};
 use powertrain::dynamometer::{self, DynoMode, DynoParams, Dynamometer};
 use powertrain::engine::{self, Engine, EngineMap, RPM};
-use powertrain::params::{spec, substeps, ParamSpec, SOLVER_PARAMS};
+use powertrain::params::{spec, checked_substeps, ParamSpec, SOLVER_PARAMS};
 use std::sync::Arc;
 use powertrain::state::{decode, encode};
 
@@ -153,7 +153,7 @@ impl Model for DynoFmu {
         Ok(())
     }
     fn do_step(&mut self, v: &mut Values, _time: f64, h: f64, _log: &mut dyn Log) -> Result<(), String> {
-        let n = substeps(h, v.real(self.engine[3]));
+        let n = checked_substeps(h, v.real(self.engine[3]))?;
         let u = v.real(self.inputs[0]);
         let mode = self.demanded(v);
         let d = self.dyno.as_mut().ok_or("the model is not initialized")?;
@@ -161,8 +161,13 @@ impl Model for DynoFmu {
         if mode != d.mode() {
             d.set_mode(mode, u);
         }
+        // A failed step leaves the dynamometer as before it (the Model::do_step contract).
+        let undo = d.save_undo();
         for _ in 0..n {
-            d.step(u)?;
+            if let Err(e) = d.step(u) {
+                d.undo_to(undo);
+                return Err(e);
+            }
         }
         self.write_outputs(v);
         Ok(())

@@ -4,7 +4,7 @@ use super::{spec_vrs, METHOD, SOLVER_NOTE};
 use crate::iface;
 use fmi2::{Log, Model, ModelInfo, Values};
 use powertrain::engine::{self, Engine, EngineMap};
-use powertrain::params::{spec, substeps, SOLVER_PARAMS};
+use powertrain::params::{spec, checked_substeps, SOLVER_PARAMS};
 use std::sync::Arc;
 use powertrain::state::{decode, encode, NetworkState};
 
@@ -117,7 +117,7 @@ impl Model for EngineFmu {
         Ok(())
     }
     fn do_step(&mut self, v: &mut Values, _time: f64, h: f64, _log: &mut dyn Log) -> Result<(), String> {
-        let n = substeps(h, v.real(self.step));
+        let n = checked_substeps(h, v.real(self.step))?;
         let (u, load) = (v.real(self.u), v.real(self.t_out));
         let m = self.model.as_mut().ok_or("the model is not initialized")?;
         m.set_step_size(h / n as f64);

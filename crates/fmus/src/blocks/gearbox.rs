@@ -210,6 +210,8 @@ impl Model for GearboxFmu {
         let (t_in, t_out) = (v.real(self.t_in), v.real(self.t_out));
         let (gear, range) = self.selection(v);
         let internal = v.real(self.step);
+        // Refuse a step with too many substeps before changing anything.
+        powertrain::params::checked_substeps(h, internal)?;
         let s = self.sim.as_mut().ok_or("the model is not initialized")?;
         s.net.set_torque(s.drive, t_in);
         s.net.set_torque(s.load, t_out);

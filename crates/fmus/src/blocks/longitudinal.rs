@@ -163,6 +163,8 @@ impl Model for LongitudinalFmu {
     }
     fn do_step(&mut self, v: &mut Values, _time: f64, h: f64, _log: &mut dyn Log) -> Result<(), String> {
         let (fx, alpha, internal) = (v.real(self.fx), v.real(self.slope), v.real(self.step));
+        // Refuse a step with too many substeps before changing anything.
+        powertrain::params::checked_substeps(h, internal)?;
         let s = self.sim.as_mut().ok_or("the model is not initialized")?;
         s.set_inputs(fx, alpha);
         advance(&mut s.net, h, internal)?;

@@ -25,7 +25,7 @@ pub mod tire;
 
 use fmi2::{ModelInfo, Values};
 use powertrain::coupling::{Mode, LOCK_RATE};
-use powertrain::params::{substeps, ParamSpec};
+use powertrain::params::{checked_substeps, ParamSpec};
 use powertrain::{Method, Network};
 
 /// The solver every block FMU uses (as the Inertia FMU does).
@@ -49,12 +49,10 @@ pub(crate) fn reals(v: &Values, vrs: &[u32]) -> Vec<f64> {
 
 /// Advances `net` by a communication step `h` in equal substeps no longer than `internal_step`.
 pub(crate) fn advance(net: &mut Network, h: f64, internal_step: f64) -> Result<(), String> {
-    let n = substeps(h, internal_step);
+    let n = checked_substeps(h, internal_step)?;
     net.set_step_size(h / n as f64);
-    for _ in 0..n {
-        net.step()?;
-    }
-    Ok(())
+    // A failed step leaves the network as before it (the Model::do_step contract).
+    net.steps_or_undo(n)
 }
 
 /// The torque T a Karnopp friction coupling (coupling.rs) carries at a communication point,

@@ -5,7 +5,7 @@ use super::METHOD;
 use crate::iface;
 use fmi2::{Log, Model, ModelInfo, Values};
 use powertrain::engine::{self, EngineMap};
-use powertrain::params::{spec, substeps, ParamSpec};
+use powertrain::params::{spec, checked_substeps, ParamSpec};
 use powertrain::piston::{self, PistonConfig, PistonEngine};
 use powertrain::state::{decode, encode, NetworkState};
 use std::sync::Arc;
@@ -134,7 +134,7 @@ impl Model for PistonFmu {
     }
     fn do_step(&mut self, v: &mut Values, _time: f64, h: f64, _log: &mut dyn Log) -> Result<(), String> {
         let internal = v.real(self.info.vr("internal_step")?);
-        let n = substeps(h, internal);
+        let n = checked_substeps(h, internal)?;
         let (u, load) = (v.real(self.io[0]), v.real(self.io[1]));
         let m = self.model.as_mut().ok_or("the model is not initialized")?;
         m.set_step_size(h / n as f64);

@@ -188,6 +188,8 @@ impl Model for TireFmu {
     fn do_step(&mut self, v: &mut Values, _time: f64, h: f64, _log: &mut dyn Log) -> Result<(), String> {
         let [t_drive, t_brake, fz, vx] = self.inputs.map(|r| v.real(r));
         let internal = v.real(self.step);
+        // Refuse a step with too many substeps before changing anything.
+        powertrain::params::checked_substeps(h, internal)?;
         let s = self.sim.as_mut().ok_or("the model is not initialized")?;
         s.set_inputs(fz, vx);
         s.net.set_torque(s.drive, t_drive);

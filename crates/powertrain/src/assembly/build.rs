@@ -358,6 +358,9 @@ pub struct Assembly {
     vehicle: Option<usize>,
     wheels_per_axle: [usize; 3],
     pub(super) acceleration: f64,
+    /// (gear, range) of each block that is a gearbox, saved by `advance` (preallocated, one
+    /// slot per block).
+    undo_gears: Vec<(i32, i32)>,
     categories: Vec<Option<Category>>,
     stored0: Vec<f64>,
     kinetic0: f64,
@@ -658,11 +661,13 @@ impl Assembly {
             vehicle,
             wheels_per_axle,
             acceleration: 0.0,
+            undo_gears: Vec::new(),
             categories,
             stored0,
             kinetic0: 0.0,
             interface,
         };
+        a.undo_gears = vec![(0, 0); a.blocks.len()];
         a.apply_signals(0.0);
         a.net.settle_modes();
         a.reset_energy_baseline();
@@ -780,10 +785,36 @@ impl Assembly {
 
     /// Advances by `h` in equal internal steps no longer than the internal step setting.
     pub fn advance(&mut self, h: f64, internal_step: f64) -> Result<(), String> {
-        let n = crate::params::substeps(h, internal_step);
+        let n = crate::params::checked_substeps(h, internal_step)?;
         self.net.set_step_size(h / n as f64);
+        // A failed step leaves the assembly as before it (the FMU contract): the network, the
+        // controller, the gear selections and the last step's commands and acceleration.
+        self.net.save_undo();
+        let control = self.control.clone();
+        let (commands, acceleration) = (self.commands, self.acceleration);
+        for (k, b) in self.blocks.iter().enumerate() {
+            if let BlockRt::Gearbox(g) = b {
+                if let Some(slot) = self.undo_gears.get_mut(k) {
+                    *slot = (g.gear, g.range);
+                }
+            }
+        }
         for _ in 0..n {
-            self.step()?;
+            if let Err(e) = self.step() {
+                self.net.undo();
+                self.control = control;
+                self.commands = commands;
+                self.acceleration = acceleration;
+                for (k, b) in self.blocks.iter_mut().enumerate() {
+                    if let BlockRt::Gearbox(g) = b {
+                        if let Some(&(gear, range)) = self.undo_gears.get(k) {
+                            g.gear = gear;
+                            g.range = range;
+                        }
+                    }
+                }
+                return Err(e);
+            }
         }
         Ok(())
     }
