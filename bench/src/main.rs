@@ -151,7 +151,8 @@ fn rtf(runs: usize, step: Option<f64>, order: Option<usize>, only: Option<&str>)
             }
         }
         let wall = median(walls);
-        let steps = (sim / h).round();
+        let n_comm = (sim / desc.experiment.step_size).round();
+        let steps = n_comm * powertrain::params::substeps(desc.experiment.step_size, h) as f64;
         println!(
             "{:<12} {:>8.1} {:>9.3} {:>6} {:>9.4} {:>10.0} {:>9.3} {:>8.3} {:>8.3} {:>8.3} {:>8.3}",
             desc.name,
@@ -423,6 +424,7 @@ fn main() {
             let path = root().join("vehicles").join(format!("{}.toml", args[1]));
             describe(&load_description(&path), &root().join("vehicles"));
         }
+        Some("dump") => dump(Path::new(&args[1]), args.get(2).map(|s| s.parse().unwrap()), args.get(3).map(String::as_str)),
         Some("load-once") => load_once(Path::new(&args[1]), &args[2]),
         Some("profile") => profile(&args[1], args.get(2).map(|s| s.parse().unwrap()).unwrap_or(100.0)),
         Some("all") => {
@@ -477,5 +479,28 @@ pub fn describe(desc: &Description, dir: &Path) {
             powertrain::network::Element::Road(_) => "road",
         };
         eprintln!("  {:<28} {kind}", n.element_name(e));
+    }
+}
+
+/// Every output at every communication point of a description's default experiment, at full
+/// precision (to check that an optimisation leaves results bit for bit).
+fn dump(file: &Path, internal_step: Option<f64>, method: Option<&str>) {
+    let text = std::fs::read_to_string(file).unwrap();
+    let mut desc = Description::parse(&text, &file.to_string_lossy()).unwrap();
+    if let Some(h) = internal_step {
+        desc.solver.internal_step = h;
+    }
+    if let Some(m) = method {
+        desc.solver.method = m.to_string();
+    }
+    let mut a = Assembly::new(&desc, &NoOverrides, file.parent().unwrap()).unwrap();
+    let mut out = vec![0.0; a.interface().outputs.len()];
+    let comm = desc.experiment.step_size;
+    let n = (desc.experiment.stop_time / comm).round() as usize;
+    let h = desc.solver.internal_step;
+    for _ in 0..n {
+        a.advance(comm, h).unwrap();
+        a.outputs(&mut out);
+        println!("{}", out.iter().map(|x| format!("{x:e}")).collect::<Vec<_>>().join(" "));
     }
 }

@@ -215,12 +215,15 @@ impl Coupling {
 }
 
 impl ElementPhysics for Coupling {
+    #[inline]
     fn ports(&self) -> &Ports {
         &self.ports
     }
+    #[inline]
     fn has_state(&self) -> bool {
         true
     }
+    #[inline]
     fn eval(&self, s: &ElemState, out: &mut ElemEval) {
         let v = self.ports.rate(s.w);
         let t = self.torque(v, s.x);
@@ -229,6 +232,7 @@ impl ElementPhysics for Coupling {
         }
         out.dx = if self.mode == Mode::Stuck { v } else { 0.0 };
     }
+    #[inline]
     fn jacobian(&self, _s: &ElemState, jac: &mut ElemJac) {
         if self.mode != Mode::Stuck {
             return;

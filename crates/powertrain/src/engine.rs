@@ -369,9 +369,11 @@ impl EngineElement {
 }
 
 impl ElementPhysics for EngineElement {
+    #[inline]
     fn ports(&self) -> &Ports {
         &self.ports
     }
+    #[inline]
     fn eval(&self, s: &ElemState, out: &mut ElemEval) {
         let w = self.ports.rate(s.w);
         let t = self.map.torque(w, self.throttle);
@@ -379,6 +381,7 @@ impl ElementPhysics for EngineElement {
             out.torque[k] = self.ports.gain[k] * t;
         }
     }
+    #[inline]
     fn jacobian(&self, s: &ElemState, jac: &mut ElemJac) {
         let w = self.ports.rate(s.w);
         let d = self.map.dtorque_dw(w, self.throttle);

@@ -134,13 +134,16 @@ pub struct RoadLoad {
 }
 
 impl ElementPhysics for RoadLoad {
+    #[inline]
     fn ports(&self) -> &Ports {
         &self.ports
     }
+    #[inline]
     fn eval(&self, s: &ElemState, out: &mut ElemEval) {
         let v = s.w[self.ports.body[0]];
         out.torque[0] = -self.drag * v * v.abs() - self.force;
     }
+    #[inline]
     fn jacobian(&self, s: &ElemState, jac: &mut ElemJac) {
         let v = s.w[self.ports.body[0]];
         jac.ww[0][0] = -2.0 * self.drag * v.abs();

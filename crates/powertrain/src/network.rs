@@ -110,6 +110,16 @@ pub trait ElementPhysics {
     fn eval(&self, s: &ElemState, out: &mut ElemEval);
     /// Partial derivatives; the default is none (an explicit source).
     fn jacobian(&self, _s: &ElemState, _jac: &mut ElemJac) {}
+    /// `eval` and `jacobian` at one state (the solver's start of a step); an element may share
+    /// the work between them. Must give exactly what the two give.
+    fn eval_jacobian(&self, s: &ElemState, out: &mut ElemEval, jac: &mut ElemJac) {
+        self.eval(s, out);
+        self.jacobian(s, jac);
+    }
+    /// Called by the solver at the start of every step, after the element's inputs were set
+    /// (loads, throttles) and before any evaluation in that step: an element may compute here
+    /// what depends on its inputs alone. Evaluations must give the same values without it.
+    fn prepare(&mut self) {}
     /// Energy stored in the element at state x (J).
     fn stored_energy(&self, _x: f64) -> f64 {
         0.0
@@ -135,12 +145,15 @@ impl Spring {
 }
 
 impl ElementPhysics for Spring {
+    #[inline]
     fn ports(&self) -> &Ports {
         &self.ports
     }
+    #[inline]
     fn has_state(&self) -> bool {
         true
     }
+    #[inline]
     fn eval(&self, s: &ElemState, out: &mut ElemEval) {
         let v = self.ports.rate(s.w);
         let t = self.torque(s.x, v);
@@ -149,6 +162,7 @@ impl ElementPhysics for Spring {
         }
         out.dx = v;
     }
+    #[inline]
     fn jacobian(&self, _s: &ElemState, jac: &mut ElemJac) {
         let p = &self.ports;
         for k in 0..p.n {
@@ -174,9 +188,11 @@ pub struct Torque {
 }
 
 impl ElementPhysics for Torque {
+    #[inline]
     fn ports(&self) -> &Ports {
         &self.ports
     }
+    #[inline]
     fn eval(&self, _s: &ElemState, out: &mut ElemEval) {
         for k in 0..self.ports.n {
             out.torque[k] = self.ports.gain[k] * self.value;
@@ -213,6 +229,27 @@ macro_rules! dispatch {
 impl Element {
     pub fn physics(&self) -> &dyn ElementPhysics {
         dispatch!(self, e => e as &dyn ElementPhysics)
+    }
+    // Statically dispatched forms of the `ElementPhysics` methods, for the solver's loops.
+    #[inline]
+    fn ports(&self) -> &Ports {
+        dispatch!(self, e => e.ports())
+    }
+    #[inline]
+    fn has_state(&self) -> bool {
+        dispatch!(self, e => e.has_state())
+    }
+    #[inline]
+    fn eval(&self, s: &ElemState, out: &mut ElemEval) {
+        dispatch!(self, e => e.eval(s, out))
+    }
+    #[inline]
+    fn eval_jacobian(&self, s: &ElemState, out: &mut ElemEval, jac: &mut ElemJac) {
+        dispatch!(self, e => e.eval_jacobian(s, out, jac))
+    }
+    #[inline]
+    fn prepare(&mut self) {
+        dispatch!(self, e => e.prepare())
     }
 }
 
@@ -350,6 +387,7 @@ impl NetworkBuilder {
                 y0: vec![0.0; ns],
                 yk: vec![0.0; ns],
                 f: vec![0.0; ns],
+                f0: vec![0.0; ns],
                 rhs: vec![0.0; nb],
                 k1: vec![0.0; ns],
                 k2: vec![0.0; ns],
@@ -378,6 +416,9 @@ struct Workspace {
     y0: Vec<f64>,
     yk: Vec<f64>,
     f: Vec<f64>,
+    /// f at the start of the step (implicit method): every extrapolation column's first
+    /// substep starts there.
+    f0: Vec<f64>,
     rhs: Vec<f64>,
     k1: Vec<f64>,
     k2: Vec<f64>,
@@ -565,57 +606,82 @@ impl Network {
     }
 
 
-    /// Evaluates f(y) into `f` and each element's power into `power` (no allocation).
-    fn derivatives(
+    /// Evaluates f(y) into `f` and each element's power into `power` (no allocation); with
+    /// `jac`, also every element's Jacobian (from the same evaluation).
+    #[inline(always)]
+    fn evaluate(
         elements: &[Element],
         inertia: &[f64],
         time: f64,
         y: &[f64],
         f: &mut [f64],
         power: &mut [f64],
+        mut jac: Option<&mut [ElemJac]>,
     ) {
         let nb = inertia.len();
         let (w, rest) = y.split_at(nb);
         let (phi, x) = rest.split_at(nb);
-        f[..nb].iter_mut().for_each(|v| *v = 0.0);
+        let (fw, rest) = f.split_at_mut(nb);
+        let (fphi, fx) = rest.split_at_mut(nb);
+        fw.iter_mut().for_each(|v| *v = 0.0);
         for (e, el) in elements.iter().enumerate() {
             let s = ElemState { w, phi, x: x[e], time };
             let mut out = ElemEval::default();
-            let ph = el.physics();
-            ph.eval(&s, &mut out);
-            let p = ph.ports();
+            match jac.as_deref_mut() {
+                Some(jac) => {
+                    let mut j = ElemJac::default();
+                    el.eval_jacobian(&s, &mut out, &mut j);
+                    jac[e] = j;
+                }
+                None => el.eval(&s, &mut out),
+            }
+            let p = el.ports();
             let mut pw = 0.0;
             for k in 0..p.n {
-                f[p.body[k]] += out.torque[k];
+                fw[p.body[k]] += out.torque[k];
                 pw += out.torque[k] * w[p.body[k]];
             }
             power[e] = pw;
-            f[2 * nb + e] = if ph.has_state() { out.dx } else { 0.0 };
+            fx[e] = if el.has_state() { out.dx } else { 0.0 };
         }
         for b in 0..nb {
-            f[b] /= inertia[b];
-            f[nb + b] = w[b];
+            fw[b] /= inertia[b];
+            fphi[b] = w[b];
         }
+    }
+
+    /// Evaluates f(y) into `f` and each element's power into `power` (no allocation).
+    fn derivatives(elements: &[Element], inertia: &[f64], time: f64, y: &[f64], f: &mut [f64], power: &mut [f64]) {
+        Self::evaluate(elements, inertia, time, y, f, power, None)
     }
 
     /// Advances the network by one internal step.
     pub fn step(&mut self) -> Result<(), String> {
         self.settle_modes();
+        for el in &mut self.elements {
+            el.prepare();
+        }
         let h = self.step;
         let ns = self.y.len();
         let nb = self.bodies.len();
-        {
-            let ws = &mut self.ws;
-            Self::derivatives(&self.elements, &self.inertia, self.time, &self.y, &mut ws.f, &mut ws.power_start);
-        }
+        // The state at the start: f (the first substep of every extrapolation column, RK4's k1),
+        // the power for the work trapezoid and, for the implicit method, the Jacobians.
         match self.method {
-            Method::Implicit { order } => self.implicit_step(h, order)?,
-            Method::Rk4 => self.rk4_step(h),
+            Method::Implicit { order } => {
+                let ws = &mut self.ws;
+                Self::evaluate(&self.elements, &self.inertia, self.time, &self.y, &mut ws.f0, &mut ws.power_start, Some(&mut ws.jac));
+                self.implicit_step(h, order)?
+            }
+            Method::Rk4 => {
+                let ws = &mut self.ws;
+                Self::derivatives(&self.elements, &self.inertia, self.time, &self.y, &mut ws.k1, &mut ws.power_start);
+                self.rk4_step(h)
+            }
         }
         // Work over the step (trapezoid) with the modes the step used.
         {
             let ws = &mut self.ws;
-            Self::derivatives(&self.elements, &self.inertia, self.time + h, &self.y, &mut ws.k1, &mut self.power);
+            Self::derivatives(&self.elements, &self.inertia, self.time + h, &self.y, &mut ws.f, &mut self.power);
             for e in 0..self.elements.len() {
                 self.work[e] += 0.5 * h * (ws.power_start[e] + self.power[e]);
             }
@@ -640,89 +706,83 @@ impl Network {
         Ok(())
     }
 
+    /// The extrapolated linearly implicit Euler step from `y` with `ws.f0` = f(y) and `ws.jac`
+    /// the Jacobians at y.
     fn implicit_step(&mut self, h: f64, order: usize) -> Result<(), String> {
         let nb = self.bodies.len();
-        let ws = &mut self.ws;
-        ws.y0.copy_from_slice(&self.y);
-        // Element Jacobians at the start of the step.
-        {
-            let (w, rest) = ws.y0.split_at(nb);
-            let (phi, x) = rest.split_at(nb);
-            for (e, el) in self.elements.iter().enumerate() {
-                let mut j = ElemJac::default();
-                el.physics().jacobian(&ElemState { w, phi, x: x[e], time: self.time }, &mut j);
-                ws.jac[e] = j;
-            }
-        }
+        let Workspace { lus, stamp, diag, jac, table, y0, yk, f, f0, rhs, k2, .. } = &mut self.ws;
+        y0.copy_from_slice(&self.y);
         for j in 0..order {
             let n_sub = (j + 1) as f64;
             let hs = h / n_sub;
-            let lu = &mut ws.lus[j];
+            let lu = &mut lus[j];
             lu.clear();
             for b in 0..nb {
-                lu.add_at(ws.diag[b], self.inertia[b]);
+                lu.add_at(diag[b], self.inertia[b]);
             }
             for (e, el) in self.elements.iter().enumerate() {
-                let ph = el.physics();
-                let p = ph.ports();
-                let jac = &ws.jac[e];
-                let wgt = if ph.has_state() { 1.0 / (1.0 - hs * jac.xx) } else { 0.0 };
+                let p = el.ports();
+                let jac = &jac[e];
+                let wgt = if el.has_state() { 1.0 / (1.0 - hs * jac.xx) } else { 0.0 };
                 for k in 0..p.n {
                     for l in 0..p.n {
                         let a = jac.ww[k][l] + hs * jac.wx[k] * wgt * jac.xw[l];
                         if a != 0.0 {
-                            lu.add_at(ws.stamp[e][k][l], -hs * a);
+                            lu.add_at(stamp[e][k][l], -hs * a);
                         }
                     }
                 }
             }
             lu.factor()?;
-            // n_sub linearly implicit Euler substeps from y0.
-            ws.yk.copy_from_slice(&ws.y0);
-            for _ in 0..(j + 1) {
-                Self::derivatives(&self.elements, &self.inertia, self.time, &ws.yk, &mut ws.f, &mut ws.k2);
+            // n_sub linearly implicit Euler substeps from y0; the first one from f0 = f(y0).
+            yk.copy_from_slice(y0);
+            for i in 0..(j + 1) {
+                let fk: &[f64] = if i == 0 {
+                    f0
+                } else {
+                    Self::derivatives(&self.elements, &self.inertia, self.time, yk, f, k2);
+                    f
+                };
                 for b in 0..nb {
-                    ws.rhs[b] = hs * ws.f[b] * self.inertia[b];
+                    rhs[b] = hs * fk[b] * self.inertia[b];
                 }
                 for (e, el) in self.elements.iter().enumerate() {
-                    let ph = el.physics();
-                    if !ph.has_state() {
+                    if !el.has_state() {
                         continue;
                     }
-                    let jac = &ws.jac[e];
+                    let jac = &jac[e];
                     let wgt = 1.0 / (1.0 - hs * jac.xx);
-                    let dx = ws.f[2 * nb + e];
-                    let p = ph.ports();
+                    let dx = fk[2 * nb + e];
+                    let p = el.ports();
                     for k in 0..p.n {
-                        ws.rhs[p.body[k]] += hs * hs * jac.wx[k] * wgt * dx;
+                        rhs[p.body[k]] += hs * hs * jac.wx[k] * wgt * dx;
                     }
                 }
-                ws.lus[j].solve(&mut ws.rhs);
+                lus[j].solve(rhs);
                 for (e, el) in self.elements.iter().enumerate() {
-                    let ph = el.physics();
-                    if !ph.has_state() {
+                    if !el.has_state() {
                         continue;
                     }
-                    let jac = &ws.jac[e];
+                    let jac = &jac[e];
                     let wgt = 1.0 / (1.0 - hs * jac.xx);
-                    let p = ph.ports();
-                    let mut coupled = ws.f[2 * nb + e];
+                    let p = el.ports();
+                    let mut coupled = fk[2 * nb + e];
                     for k in 0..p.n {
-                        coupled += jac.xw[k] * ws.rhs[p.body[k]];
+                        coupled += jac.xw[k] * rhs[p.body[k]];
                     }
-                    ws.yk[2 * nb + e] += hs * wgt * coupled;
+                    yk[2 * nb + e] += hs * wgt * coupled;
                 }
                 for b in 0..nb {
-                    let dw = ws.rhs[b];
-                    ws.yk[nb + b] += hs * (ws.yk[b] + dw);
-                    ws.yk[b] += dw;
+                    let dw = rhs[b];
+                    yk[nb + b] += hs * (yk[b] + dw);
+                    yk[b] += dw;
                 }
             }
-            ws.table[j].copy_from_slice(&ws.yk);
+            table[j].copy_from_slice(yk);
             // Aitken–Neville: the error of implicit Euler is a series in h, n_j = j + 1.
             for k in (0..j).rev() {
                 let ratio = (j + 1) as f64 / (k + 1) as f64;
-                let (lo, hi) = ws.table.split_at_mut(k + 1);
+                let (lo, hi) = table.split_at_mut(k + 1);
                 let (tk, tk1) = (&mut lo[k], &hi[0]);
                 for i in 0..tk.len() {
                     tk[i] = tk1[i] + (tk1[i] - tk[i]) / (ratio - 1.0);
@@ -730,7 +790,7 @@ impl Network {
             }
             // table[0] now holds the value extrapolated from all j + 1 substep counts.
         }
-        self.y.copy_from_slice(&ws.table[0]);
+        self.y.copy_from_slice(&table[0]);
         Ok(())
     }
 
@@ -739,7 +799,7 @@ impl Network {
         let t = self.time;
         let ws = &mut self.ws;
         ws.y0.copy_from_slice(&self.y);
-        Self::derivatives(&self.elements, &self.inertia, t, &ws.y0, &mut ws.k1, &mut ws.f);
+        // k1 = f(y0) was evaluated at the start of the step.
         for i in 0..ns {
             ws.yk[i] = ws.y0[i] + 0.5 * h * ws.k1[i];
         }

@@ -26,6 +26,14 @@ pub struct SparseLu {
     /// Matrix values; after `factor` they hold L (unit lower, below the diagonal) and U.
     vals: Vec<f64>,
     work: Vec<f64>,
+    /// The elimination as a list, computed once from the pattern: for each row i
+    /// (`lower_ptr[i]..lower_ptr[i + 1]`), each entry (i, k) left of the diagonal in column
+    /// order as (its slot, the slot of pivot k); for each of those
+    /// (`update_ptr[m]..update_ptr[m + 1]`) the updates (slot of U(k, j), slot of (i, j)).
+    lower_ptr: Vec<u32>,
+    lower: Vec<(u32, u32)>,
+    update_ptr: Vec<u32>,
+    update: Vec<(u32, u32)>,
 }
 
 impl SparseLu {
@@ -88,7 +96,33 @@ impl SparseLu {
             row_ptr.push(cols.len());
         }
         let nnz = cols.len();
-        SparseLu { n, perm, row_ptr, cols, diag, vals: vec![0.0; nnz], work: vec![0.0; n] }
+        assert!(nnz < u32::MAX as usize, "matrix too large");
+        let (mut lower_ptr, mut lower, mut update_ptr, mut update) = (vec![0u32], Vec::new(), vec![0u32], Vec::new());
+        for i in 0..n {
+            let slot_in_row = |j: usize| row_ptr[i] + cols[row_ptr[i]..row_ptr[i + 1]].binary_search(&j).expect("symbolic fill");
+            for p in row_ptr[i]..diag[i] {
+                let k = cols[p];
+                lower.push((p as u32, diag[k] as u32));
+                for q in diag[k] + 1..row_ptr[k + 1] {
+                    update.push((q as u32, slot_in_row(cols[q]) as u32));
+                }
+                update_ptr.push(update.len() as u32);
+            }
+            lower_ptr.push(lower.len() as u32);
+        }
+        SparseLu {
+            n,
+            perm,
+            row_ptr,
+            cols,
+            diag,
+            vals: vec![0.0; nnz],
+            work: vec![0.0; n],
+            lower_ptr,
+            lower,
+            update_ptr,
+            update,
+        }
     }
 
     pub fn dim(&self) -> usize {
@@ -119,28 +153,23 @@ impl SparseLu {
         &mut self.vals
     }
 
-    /// In-place LU (row-wise, IKJ order) of the values currently stored.
+    /// In-place LU (row-wise, IKJ order) of the values currently stored, following the
+    /// elimination list made from the pattern (no search, no scatter into a work row).
     pub fn factor(&mut self) -> Result<(), String> {
-        let n = self.n;
-        for i in 0..n {
-            let (start, end) = (self.row_ptr[i], self.row_ptr[i + 1]);
-            for p in start..end {
-                self.work[self.cols[p]] = self.vals[p];
-            }
-            for p in start..self.diag[i] {
-                let k = self.cols[p];
-                let l = self.work[k] / self.vals[self.diag[k]];
-                self.work[k] = l;
-                for q in self.diag[k] + 1..self.row_ptr[k + 1] {
-                    self.work[self.cols[q]] -= l * self.vals[q];
+        let vals = &mut self.vals[..];
+        let mut m = 0;
+        for i in 0..self.n {
+            let (l0, l1) = (self.lower_ptr[i] as usize, self.lower_ptr[i + 1] as usize);
+            for &(p, dk) in &self.lower[l0..l1] {
+                let l = vals[p as usize] / vals[dk as usize];
+                vals[p as usize] = l;
+                let (u0, u1) = (self.update_ptr[m] as usize, self.update_ptr[m + 1] as usize);
+                for &(q, t) in &self.update[u0..u1] {
+                    vals[t as usize] -= l * vals[q as usize];
                 }
+                m += 1;
             }
-            for p in start..end {
-                let c = self.cols[p];
-                self.vals[p] = self.work[c];
-                self.work[c] = 0.0;
-            }
-            let pivot = self.vals[self.diag[i]];
+            let pivot = vals[self.diag[i]];
             if !(pivot > 0.0) || !pivot.is_finite() {
                 return Err(format!(
                     "the linear system of the implicit step is singular or indefinite (pivot {pivot:e} at unknown {i}): \
@@ -154,25 +183,27 @@ impl SparseLu {
     /// Solves A·x = b after `factor`; `b` (original numbering) is overwritten with x.
     pub fn solve(&mut self, b: &mut [f64]) {
         let n = self.n;
+        let (vals, cols, work) = (&self.vals[..], &self.cols[..], &mut self.work[..]);
         for (old, &new) in self.perm.iter().enumerate() {
-            self.work[new] = b[old];
+            work[new] = b[old];
         }
         for i in 0..n {
-            let mut s = self.work[i];
+            let mut s = work[i];
             for p in self.row_ptr[i]..self.diag[i] {
-                s -= self.vals[p] * self.work[self.cols[p]];
+                s -= vals[p] * work[cols[p]];
             }
-            self.work[i] = s;
+            work[i] = s;
         }
         for i in (0..n).rev() {
-            let mut s = self.work[i];
-            for p in self.diag[i] + 1..self.row_ptr[i + 1] {
-                s -= self.vals[p] * self.work[self.cols[p]];
+            let d = self.diag[i];
+            let mut s = work[i];
+            for p in d + 1..self.row_ptr[i + 1] {
+                s -= vals[p] * work[cols[p]];
             }
-            self.work[i] = s / self.vals[self.diag[i]];
+            work[i] = s / vals[d];
         }
         for (old, &new) in self.perm.iter().enumerate() {
-            b[old] = self.work[new];
+            b[old] = work[new];
         }
     }
 }

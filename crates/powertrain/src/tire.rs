@@ -493,6 +493,19 @@ pub struct MfLongitudinal {
     pub freff: Option<f64>,
 }
 
+/// The load-dependent coefficients of the formula at one F_z: SHx, Cx, Dx, the load part of
+/// Ex, Bx, SVx and the slip stiffness Kx.
+#[derive(Clone, Copy, Debug, Default, PartialEq)]
+struct MfLoad {
+    shx: f64,
+    cx: f64,
+    dx: f64,
+    ex0: f64,
+    bx: f64,
+    svx: f64,
+    kxs: f64,
+}
+
 /// One evaluation of the formula: the force, ∂F/∂κ, and ∂F/∂s for the shift factor s.
 #[derive(Clone, Copy, Debug)]
 struct MfPoint {
@@ -619,26 +632,56 @@ impl MfLongitudinal {
         (fz - self.fz0()) / self.fz0()
     }
 
-    /// The formula with both shifts SHx, SVx multiplied by `shift` (1: PAC2002).
-    fn point(&self, kappa: f64, fz: f64, shift: f64) -> MfPoint {
+    /// The coefficients of the formula that depend on the load only (one evaluation per load).
+    #[inline]
+    fn at_load(&self, fz: f64) -> MfLoad {
         let dfz = self.dfz(fz);
         let shx = (self.phx1 + self.phx2 * dfz) * self.lhx;
-        let kx = kappa + shift * shx;
         let cx = self.pcx1 * self.lcx;
         let mux = (self.pdx1 + self.pdx2 * dfz) * (1.0 - self.pdx3 * GAMMA * GAMMA) * self.lmux;
         let dx = mux * fz;
-        let ex =
-            ((self.pex1 + self.pex2 * dfz + self.pex3 * dfz * dfz) * (1.0 - self.pex4 * sgn(kx)) * self.lex).min(1.0);
+        let ex0 = self.pex1 + self.pex2 * dfz + self.pex3 * dfz * dfz;
         let kxs = fz * (self.pkx1 + self.pkx2 * dfz) * (self.pkx3 * dfz).exp() * self.lkx;
         let bx = kxs / (cx * dx + EPS_X);
         let svx = fz * (self.pvx1 + self.pvx2 * dfz) * self.lvx * self.lmux;
-        let x = bx * kx;
+        MfLoad { shx, cx, dx, ex0, bx, svx, kxs }
+    }
+
+    /// Ex at the shifted slip κx (piecewise constant in κx through sgn(κx)).
+    #[inline]
+    fn ex(&self, l: &MfLoad, kx: f64) -> f64 {
+        (l.ex0 * (1.0 - self.pex4 * sgn(kx)) * self.lex).min(1.0)
+    }
+
+    /// The force alone at slip κ, with both shifts multiplied by `shift`.
+    #[inline]
+    fn force_at(&self, l: &MfLoad, kappa: f64, shift: f64) -> f64 {
+        let kx = kappa + shift * l.shx;
+        let ex = self.ex(l, kx);
+        let x = l.bx * kx;
         let y = x - ex * (x - x.atan());
-        let th = cx * y.atan();
-        let f = dx * th.sin() + shift * svx;
-        let dy = bx * (1.0 - ex * x * x / (1.0 + x * x));
-        let dfdk = dx * th.cos() * cx / (1.0 + y * y) * dy;
-        MfPoint { f, dfdk, dfds: dfdk * shx + svx }
+        let th = l.cx * y.atan();
+        l.dx * th.sin() + shift * l.svx
+    }
+
+    /// The force and its derivatives at slip κ, with both shifts multiplied by `shift`.
+    #[inline]
+    fn point_at(&self, l: &MfLoad, kappa: f64, shift: f64) -> MfPoint {
+        let kx = kappa + shift * l.shx;
+        let ex = self.ex(l, kx);
+        let x = l.bx * kx;
+        let y = x - ex * (x - x.atan());
+        let th = l.cx * y.atan();
+        let (sn, cs) = th.sin_cos();
+        let f = l.dx * sn + shift * l.svx;
+        let dy = l.bx * (1.0 - ex * x * x / (1.0 + x * x));
+        let dfdk = l.dx * cs * l.cx / (1.0 + y * y) * dy;
+        MfPoint { f, dfdk, dfds: dfdk * l.shx + l.svx }
+    }
+
+    /// The formula with both shifts SHx, SVx multiplied by `shift` (1: PAC2002).
+    fn point(&self, kappa: f64, fz: f64, shift: f64) -> MfPoint {
+        self.point_at(&self.at_load(fz), kappa, shift)
     }
 
     /// Steady-state longitudinal force Fx0(κ, Fz) (N): exactly the PAC2002 formula (γ = 0).
@@ -665,9 +708,13 @@ impl MfLongitudinal {
 
     /// The slip κ0 at which Fx0(κ0, Fz) = 0 (≈ −SHx − SVx/Kx), by Newton's method from −SHx.
     pub fn zero_force_slip(&self, fz: f64) -> f64 {
-        let mut k = -(self.phx1 + self.phx2 * self.dfz(fz)) * self.lhx;
+        self.zero_force_slip_at(&self.at_load(fz))
+    }
+
+    fn zero_force_slip_at(&self, l: &MfLoad) -> f64 {
+        let mut k = -l.shx;
         for _ in 0..20 {
-            let p = self.point(k, fz, 1.0);
+            let p = self.point_at(l, k, 1.0);
             if p.dfdk.is_nan() || p.dfdk <= 0.0 {
                 break;
             }
@@ -725,15 +772,39 @@ pub struct TireElement {
     pub low_speed_damping: f64,
     /// Speed below which the damping acts and the shifts fade (m/s). Default: VXLOW.
     pub v_low: f64,
+    /// What depends on the load alone, for the load it was computed at (see [`LoadCache`]).
+    #[serde(skip)]
+    cache: LoadCache,
+}
+
+/// The element's values that depend on the load F_z alone (two exponentials and a dozen
+/// products), kept for the load they were computed at: the load is set once per step and the
+/// element is evaluated several times in it. Filled by [`ElementPhysics::prepare`] at the start
+/// of each step; an evaluation at any other load computes them afresh, so a value is the same
+/// whether it comes from here or not. Not part of the state (never saved, equal to any other).
+#[derive(Clone, Debug, Default)]
+struct LoadCache(Option<(u64, AtLoad)>);
+
+impl PartialEq for LoadCache {
+    fn eq(&self, _: &LoadCache) -> bool {
+        true
+    }
+}
+
+#[derive(Clone, Copy, Debug)]
+struct AtLoad {
+    lifted: bool,
+    sigma: f64,
+    mf: MfLoad,
 }
 
 /// The element's operating point at the current inputs and vehicle speed.
 #[derive(Clone, Copy, Debug)]
 struct Op {
-    /// Load used for the force, clamped to [0, FZMAX].
-    fz: f64,
     lifted: bool,
     sigma: f64,
+    /// The formula's coefficients at that load.
+    l: MfLoad,
     /// Shift factor s(V_x) and ds/dV_x.
     s: f64,
     ds: f64,
@@ -754,6 +825,7 @@ impl TireElement {
             v_low: mf.vxlow,
             mf: Box::new(mf),
             vx_input: None,
+            cache: LoadCache::default(),
         }
     }
 
@@ -766,6 +838,7 @@ impl TireElement {
             v_low: mf.vxlow,
             mf: Box::new(mf),
             vx_input: Some(vx),
+            cache: LoadCache::default(),
         }
     }
 
@@ -829,21 +902,35 @@ impl TireElement {
         }
     }
 
-    fn op(&self, vx: f64) -> Op {
+    fn compute_load(&self) -> AtLoad {
         let lifted = self.fz.is_nan() || self.fz <= 0.0;
         let fz = if lifted { 0.0 } else { self.fz.min(self.mf.fzmax) };
         let sigma = if lifted { SIGMA_MIN } else { self.mf.relaxation_length(fz).max(SIGMA_MIN) };
+        AtLoad { lifted, sigma, mf: self.mf.at_load(fz) }
+    }
+
+    #[inline]
+    fn at_load(&self) -> AtLoad {
+        match &self.cache.0 {
+            Some((key, a)) if *key == self.fz.to_bits() => *a,
+            _ => self.compute_load(),
+        }
+    }
+
+    #[inline]
+    fn op(&self, vx: f64) -> Op {
+        let AtLoad { lifted, sigma, mf: l } = self.at_load();
         let (mut s, mut ds, mut k, mut dk) = (1.0, 0.0, 0.0, 0.0);
         if self.v_low > 0.0 && vx.abs() < self.v_low {
             let a = std::f64::consts::PI / self.v_low;
             let (sn, cs) = (a * vx.abs()).sin_cos();
-            let k0 = self.low_speed_damping * self.mf.slip_stiffness(fz);
+            let k0 = self.low_speed_damping * l.kxs;
             s = 0.5 * (1.0 - cs);
             ds = 0.5 * a * sn * sgn(vx);
             k = 0.5 * k0 * (1.0 + cs);
             dk = -0.5 * k0 * a * sn * sgn(vx);
         }
-        Op { fz, lifted, sigma, s, ds, k, dk }
+        Op { lifted, sigma, l, s, ds, k, dk }
     }
 
     /// Relaxation length σκ (m) the element uses at the current load (floored at SIGMA_MIN).
@@ -869,7 +956,7 @@ impl TireElement {
             return 0.0;
         }
         let v = self.slip_speed(s.w);
-        self.mf.point(s.x / op.sigma, op.fz, op.s).f + op.k * v
+        self.mf.force_at(&op.l, s.x / op.sigma, op.s) + op.k * v
     }
 
     /// Deflection rate du/dt before the deflection limit, and whether the limit holds it.
@@ -891,46 +978,71 @@ impl TireElement {
         let v = self.slip_speed(s.w);
         let f = self.longitudinal_force(s);
         let (ud, _) = self.udot(&op, s.x, v, vx);
-        let f1 = if op.lifted { 0.0 } else { self.mf.point(s.x / op.sigma, op.fz, 1.0).f };
+        let f1 = if op.lifted { 0.0 } else { self.mf.force_at(&op.l, s.x / op.sigma, 1.0) };
         f * v - f1 * ud
     }
 }
 
 impl ElementPhysics for TireElement {
+    #[inline]
     fn ports(&self) -> &Ports {
         &self.ports
     }
 
+    #[inline]
     fn has_state(&self) -> bool {
         true
     }
 
+    #[inline]
+    fn prepare(&mut self) {
+        let a = self.compute_load();
+        self.cache = LoadCache(Some((self.fz.to_bits(), a)));
+    }
+
+    #[inline]
     fn eval(&self, s: &ElemState, out: &mut ElemEval) {
         let (vx, _) = self.vx(s.w);
         let op = self.op(vx);
         let v = self.slip_speed(s.w);
-        let f = if op.lifted { 0.0 } else { self.mf.point(s.x / op.sigma, op.fz, op.s).f + op.k * v };
+        let f = if op.lifted { 0.0 } else { self.mf.force_at(&op.l, s.x / op.sigma, op.s) + op.k * v };
         for k in 0..self.ports.n {
             out.torque[k] = -self.ports.gain[k] * f;
         }
         out.dx = self.udot(&op, s.x, v, vx).0;
     }
 
+    #[inline]
     fn jacobian(&self, s: &ElemState, jac: &mut ElemJac) {
+        let mut out = ElemEval::default();
+        self.eval_jacobian(s, &mut out, jac);
+    }
+
+    /// The value and the Jacobian from one evaluation of the formula.
+    #[inline]
+    fn eval_jacobian(&self, s: &ElemState, out: &mut ElemEval, jac: &mut ElemJac) {
         let p = &self.ports;
         let (vx, dvx) = self.vx(s.w);
         let op = self.op(vx);
         let u = s.x;
+        let v = self.slip_speed(s.w);
+        let (ud, held) = self.udot(&op, u, v, vx);
+        out.dx = ud;
         if op.lifted {
+            for k in 0..p.n {
+                out.torque[k] = 0.0;
+            }
             jac.xx = -1.0 / LIFT_TIME;
             return;
         }
-        let v = self.slip_speed(s.w);
-        let pt = self.mf.point(u / op.sigma, op.fz, op.s);
+        let pt = self.mf.point_at(&op.l, u / op.sigma, op.s);
+        let f = pt.f + op.k * v;
+        for k in 0..p.n {
+            out.torque[k] = -p.gain[k] * f;
+        }
         // F = Fs(u/σ, s(V_x)) + k(V_x)·v
         let f_u = pt.dfdk / op.sigma;
         let f_vx = pt.dfds * op.ds + op.dk * v;
-        let (_, held) = self.udot(&op, u, v, vx);
         for k in 0..p.n {
             for l in 0..p.n {
                 let f_wl = op.k * p.gain[l] + f_vx * dvx[l];
@@ -967,7 +1079,7 @@ impl ElementPhysics for TireElement {
             0.478_628_670_499_366_5,
             0.236_926_885_056_189_1,
         ];
-        let k0 = self.mf.zero_force_slip(op.fz);
+        let k0 = self.mf.zero_force_slip_at(&op.l);
         let span = x / op.sigma - k0;
         let panels = ((span.abs() / 0.02).ceil() as usize).clamp(1, 5000);
         let hw = span / panels as f64;
@@ -975,7 +1087,7 @@ impl ElementPhysics for TireElement {
         for i in 0..panels {
             let mid = k0 + (i as f64 + 0.5) * hw;
             for j in 0..5 {
-                sum += WG[j] * self.mf.point(mid + 0.5 * hw * XG[j], op.fz, 1.0).f;
+                sum += WG[j] * self.mf.force_at(&op.l, mid + 0.5 * hw * XG[j], 1.0);
             }
         }
         op.sigma * sum * 0.5 * hw

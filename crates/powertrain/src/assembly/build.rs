@@ -854,9 +854,12 @@ impl Assembly {
         for e in 0..self.net.n_elements() {
             let Some(cat) = self.categories.get(e).copied().flatten() else { continue };
             let i = cat as usize;
-            work[i] += self.net.work(e);
-            lost[i] += self.net.dissipated(e, self.stored0[e]);
-            stored += self.net.stored_energy(e) - self.stored0[e];
+            // As `Network::dissipated`, with the stored energy (a quadrature for a tire)
+            // evaluated once.
+            let (w, now) = (self.net.work(e), self.net.stored_energy(e));
+            work[i] += w;
+            lost[i] += -w - (now - self.stored0[e]);
+            stored += now - self.stored0[e];
         }
         use Category as C;
         let engine = work[C::Engine as usize];
