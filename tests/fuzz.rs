@@ -129,6 +129,8 @@ struct Fuzz<'a> {
     /// Serialized bytes of hit's states (valid), with the expectation of restoring them.
     blobs: Vec<(Vec<u8>, Expect)>,
     h0: f64,
+    /// An absurd (finite) input was set: a last good state may then be beyond recovery.
+    extreme: bool,
     log: Vec<String>,
     totals: &'a mut Totals,
 }
@@ -137,7 +139,8 @@ const JUNK: [u64; 64] = [0x5a5a_5a5a_5a5a_5a5a; 64];
 
 impl Fuzz<'_> {
     fn fail(&self, what: String) -> Failure {
-        let tail: Vec<&String> = self.log.iter().rev().take(12).collect::<Vec<_>>().into_iter().rev().collect();
+        let keep = env_u64("FUZZ_LOG_CALLS", 12) as usize;
+        let tail: Vec<&String> = self.log.iter().rev().take(keep).collect::<Vec<_>>().into_iter().rev().collect();
         format!("{} (seed {:#x}): {what}\n  last calls:\n    {}", self.name, self.rng.0, tail.iter().map(|s| s.as_str()).collect::<Vec<_>>().join("\n    "))
     }
 
@@ -394,6 +397,7 @@ impl Fuzz<'_> {
                 // Extreme but finite: a valid value the physics may not survive (the step
                 // then fails, and the instance must stay at its last good state).
                 3 | 4 if min.is_none() && max.is_none() && v.causality == Causality::Input => {
+                    self.extreme = true;
                     *self.rng.pick(&[1e300, -f64::MAX, f64::MAX, 1e12])
                 }
                 _ => self.valid_real(&v),
@@ -627,8 +631,14 @@ impl Fuzz<'_> {
             }
             _ => (null_mut(), None),
         };
+        // Sometimes the shadow's copy: a state of another instance of the same model is valid.
+        let cross = k.is_some() && self.rng.chance(0.25);
+        let ptr = match k {
+            Some(k) if cross => self.states[k].shadow,
+            _ => ptr,
+        };
         let got = self.hit.set_state(ptr);
-        self.check("fmi2SetFMUstate", got, k.is_some())?;
+        self.check(if cross { "fmi2SetFMUstate(the shadow's state)" } else { "fmi2SetFMUstate" }, got, k.is_some())?;
         match k {
             Some(k) => {
                 assert_eq!(self.shadow.set_state(self.states[k].shadow), Status::Ok);
@@ -812,10 +822,15 @@ impl Fuzz<'_> {
                 i.drive(t);
             }
             let (a, b) = (self.hit.step(t, self.h0), self.shadow.step(t, self.h0));
-            if a != b || !matches!(a, Status::Ok | Status::Warning) {
+            // After absurd inputs both may fail alike (their last good state is itself beyond
+            // recovery); otherwise the step must succeed.
+            if a != b || (!self.extreme && !matches!(a, Status::Ok | Status::Warning)) {
                 return Err(self.fail(format!("the final step returned {a:?} (shadow {b:?}): {}", last_error())));
             }
-            self.expect.time = t + self.h0;
+            if matches!(a, Status::Ok | Status::Warning) {
+                self.expect.time = t + self.h0;
+            }
+            take_messages();
             self.compare()?;
         }
         Ok(())
@@ -850,7 +865,7 @@ fn env_u64(name: &str, default: u64) -> u64 {
 
 #[test]
 fn random_call_sequences_keep_every_invariant() {
-    let sequences = env_u64("FUZZ_SEQUENCES", 2000);
+    let sequences = env_u64("FUZZ_SEQUENCES", 5000);
     let seed0 = env_u64("FUZZ_SEED", 0x5eed_f00d);
     let calls = env_u64("FUZZ_CALLS", 60) as usize;
     let mut totals = Totals::default();
@@ -871,6 +886,7 @@ fn random_call_sequences_keep_every_invariant() {
         take_messages();
         let mut f = Fuzz {
             h0: step_size(name),
+            extreme: false,
             rng,
             name,
             hit: Instance::new(name),
