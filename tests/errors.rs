@@ -295,14 +295,27 @@ fn capabilities_that_are_off_report_errors() {
     assert_eq!(i.step(0.0, 1.0), Status::Ok);
 }
 
+/// Every class of bad input (fmi.md: call sequence, arguments, steps, FMU states, logging) in
+/// turn on one instance while a clean twin gets only the valid calls: each returns fmi2Error
+/// with its own message, and after each the instance steps on bit-identically to the twin.
 #[test]
 fn an_instance_keeps_stepping_correctly_after_every_kind_of_error() {
     let params = [("J", 2.0), ("w_start", 0.5)];
     let clean = Instance::initialized("Inertia", Some(2.0), &params);
     let hit = Instance::initialized("Inertia", Some(2.0), &params);
+    let shaft = Instance::initialized("Shaft", None, &[]);
+    let foreign = shaft.get_state();
+    let good = {
+        let s = hit.get_state();
+        let b = hit.serialize(s);
+        hit.free_state(s);
+        b
+    };
     let api = hit.api;
     let h = 1e-3;
     let vr_t1 = hit.vr("T_1");
+    let vr_w = hit.vr("w");
+    const CASES: usize = 22;
     for k in 0..1000 {
         let t = k as f64 * h;
         let torque = (k as f64 * 0.01).sin() * 3.0;
@@ -310,24 +323,41 @@ fn an_instance_keeps_stepping_correctly_after_every_kind_of_error() {
             assert_eq!(i.set("T_1", torque), Status::Ok);
         }
         let mut x = 0.0;
-        let status = unsafe {
-            match k % 12 {
-                0 => hit.set("T_1", f64::NAN),
-                1 => hit.set("T_2", f64::NEG_INFINITY),
-                2 => hit.set("J", 5.0),
-                3 => (api.fmi2SetReal)(hit.c, &9999, 1, &1.0),
-                4 => hit.step(t, -h),
-                5 => hit.step(t + 0.5, h),
-                6 => hit.step(t, 5.0),
-                7 => (api.fmi2GetReal)(hit.c, null(), 1, &mut x),
-                8 => (api.fmi2SetReal)(hit.c, &vr_t1, 1, null()),
-                9 => hit.enter(),
-                10 => (api.fmi2CancelStep)(hit.c),
-                _ => (api.fmi2SetRealInputDerivatives)(hit.c, &vr_t1, 1, &1, &1.0),
+        let mut n = 0;
+        let mut st: fmi2FMUstate = null_mut();
+        let mut corrupt = good.clone();
+        corrupt[good.len() / 2] ^= 4;
+        let unknown = c"noSuchCategory";
+        let (status, needle) = unsafe {
+            match k % CASES {
+                0 => (hit.set("T_1", f64::NAN), "NaN is not a finite number"),
+                1 => (hit.set("T_2", f64::NEG_INFINITY), "-inf is not a finite number"),
+                2 => (hit.set("J", 5.0), "cannot be set in state stepComplete"),
+                3 => ((api.fmi2SetReal)(hit.c, &9999, 1, &1.0), "unknown value reference 9999"),
+                4 => (hit.step(t, -h), "must be a finite number > 0"),
+                5 => (hit.step(t + 0.5, h), "is not the end of the last step"),
+                6 => (hit.step(t, 5.0), "after the stop time 2"),
+                7 => ((api.fmi2GetReal)(hit.c, null(), 1, &mut x), "vr is NULL (with 1 elements)"),
+                8 => ((api.fmi2SetReal)(hit.c, &vr_t1, 1, null()), "value is NULL (with 1 elements)"),
+                9 => (hit.enter(), "fmi2EnterInitializationMode is not allowed in state stepComplete"),
+                10 => ((api.fmi2CancelStep)(hit.c), "fmi2CancelStep is not allowed in state stepComplete"),
+                11 => ((api.fmi2SetRealInputDerivatives)(hit.c, &vr_t1, 1, &1, &1.0), "canInterpolateInputs"),
+                12 => ((api.fmi2SetInteger)(hit.c, &vr_t1, 1, &1), "not an Integer variable"),
+                13 => ((api.fmi2GetBoolean)(hit.c, &vr_w, 1, &mut n), "not a Boolean variable"),
+                14 => (hit.set("w", 1.0), "variable 'w'"),
+                15 => (hit.set_state(foreign), "the FMU state belongs to model Shaft"),
+                16 => ((api.fmi2DeSerializeFMUstate)(hit.c, corrupt.as_ptr() as *const c_char, corrupt.len(), &mut st), "checksum mismatch"),
+                17 => ((api.fmi2DeSerializeFMUstate)(hit.c, good.as_ptr() as *const c_char, good.len() - 9, &mut st), "truncated"),
+                18 => ((api.fmi2SetDebugLogging)(hit.c, 1, 1, &unknown.as_ptr()), "unknown log category 'noSuchCategory'"),
+                19 => ((api.fmi2GetRealStatus)(hit.c, fmi2PendingStatus, &mut x), "fmi2PendingStatus"),
+                20 => (hit.step(t, f64::NAN), "communicationStepSize NaN"),
+                _ => ((api.fmi2SetFMUstate)(hit.c, null_mut()), "the FMU state is NULL"),
             }
         };
-        assert_eq!(status, Status::Error, "bad call {} at step {k}", k % 12);
-        assert!(!last_error().is_empty());
+        assert_eq!(status, Status::Error, "bad call {} at step {k}", k % CASES);
+        let e = last_error();
+        assert!(e.contains(needle), "bad call {}: '{needle}' not in: {e}", k % CASES);
+        assert!(st.is_null(), "no state was made");
         for i in [&clean, &hit] {
             assert_eq!(i.step(t, h), Status::Ok, "step {k}: {}", last_error());
         }
@@ -336,6 +366,7 @@ fn an_instance_keeps_stepping_correctly_after_every_kind_of_error() {
     }
     assert_eq!(hit.time(), 1.0);
     assert_eq!(clean.time(), 1.0);
+    shaft.free_state(foreign);
 }
 
 #[test]
