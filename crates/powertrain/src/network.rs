@@ -388,6 +388,7 @@ impl NetworkBuilder {
                 yk: vec![0.0; ns],
                 f: vec![0.0; ns],
                 f0: vec![0.0; ns],
+                wgt: vec![0.0; k * ne],
                 rhs: vec![0.0; nb],
                 k1: vec![0.0; ns],
                 k2: vec![0.0; ns],
@@ -419,6 +420,8 @@ struct Workspace {
     /// f at the start of the step (implicit method): every extrapolation column's first
     /// substep starts there.
     f0: Vec<f64>,
+    /// 1/(1 − hs·J_xx) of every element (0 without a state), column after column.
+    wgt: Vec<f64>,
     rhs: Vec<f64>,
     k1: Vec<f64>,
     k2: Vec<f64>,
@@ -629,9 +632,9 @@ impl Network {
             let mut out = ElemEval::default();
             match jac.as_deref_mut() {
                 Some(jac) => {
-                    let mut j = ElemJac::default();
-                    el.eval_jacobian(&s, &mut out, &mut j);
-                    jac[e] = j;
+                    let j = &mut jac[e];
+                    *j = ElemJac::default();
+                    el.eval_jacobian(&s, &mut out, j);
                 }
                 None => el.eval(&s, &mut out),
             }
@@ -710,20 +713,30 @@ impl Network {
     /// the Jacobians at y.
     fn implicit_step(&mut self, h: f64, order: usize) -> Result<(), String> {
         let nb = self.bodies.len();
-        let Workspace { lus, stamp, diag, jac, table, y0, yk, f, f0, rhs, k2, .. } = &mut self.ws;
+        let Workspace { lus, stamp, diag, jac, table, y0, yk, f, f0, rhs, k2, wgt, .. } = &mut self.ws;
         y0.copy_from_slice(&self.y);
-        for j in 0..order {
-            let n_sub = (j + 1) as f64;
-            let hs = h / n_sub;
-            let lu = &mut lus[j];
+        // W_e = 1/(1 − hs·J_xx) of every element with a state, for every column.
+        let ne = self.elements.len();
+        for (j, w) in wgt.chunks_exact_mut(ne).take(order).enumerate() {
+            let hs = h / (j + 1) as f64;
+            for (e, el) in self.elements.iter().enumerate() {
+                w[e] = if el.has_state() { 1.0 / (1.0 - hs * jac[e].xx) } else { 0.0 };
+            }
+        }
+        // The body matrix of every column (substep hs = h/(j + 1)), stamped in one pass over
+        // the elements.
+        for lu in &mut lus[..order] {
             lu.clear();
             for b in 0..nb {
                 lu.add_at(diag[b], self.inertia[b]);
             }
-            for (e, el) in self.elements.iter().enumerate() {
-                let p = el.ports();
-                let jac = &jac[e];
-                let wgt = if el.has_state() { 1.0 / (1.0 - hs * jac.xx) } else { 0.0 };
+        }
+        for (e, el) in self.elements.iter().enumerate() {
+            let p = el.ports();
+            let jac = &jac[e];
+            for (j, lu) in lus[..order].iter_mut().enumerate() {
+                let hs = h / (j + 1) as f64;
+                let wgt = wgt[j * ne + e];
                 for k in 0..p.n {
                     for l in 0..p.n {
                         let a = jac.ww[k][l] + hs * jac.wx[k] * wgt * jac.xw[l];
@@ -733,7 +746,11 @@ impl Network {
                     }
                 }
             }
-            lu.factor()?;
+        }
+        for j in 0..order {
+            let n_sub = (j + 1) as f64;
+            let hs = h / n_sub;
+            lus[j].factor()?;
             // n_sub linearly implicit Euler substeps from y0; the first one from f0 = f(y0).
             yk.copy_from_slice(y0);
             for i in 0..(j + 1) {
@@ -751,7 +768,7 @@ impl Network {
                         continue;
                     }
                     let jac = &jac[e];
-                    let wgt = 1.0 / (1.0 - hs * jac.xx);
+                    let wgt = wgt[j * ne + e];
                     let dx = fk[2 * nb + e];
                     let p = el.ports();
                     for k in 0..p.n {
@@ -764,7 +781,7 @@ impl Network {
                         continue;
                     }
                     let jac = &jac[e];
-                    let wgt = 1.0 / (1.0 - hs * jac.xx);
+                    let wgt = wgt[j * ne + e];
                     let p = el.ports();
                     let mut coupled = fk[2 * nb + e];
                     for k in 0..p.n {

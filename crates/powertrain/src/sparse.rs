@@ -31,7 +31,10 @@ pub struct SparseLu {
     /// order as (its slot, the slot of pivot k); for each of those
     /// (`update_ptr[m]..update_ptr[m + 1]`) the updates (slot of U(k, j), slot of (i, j)).
     lower_ptr: Vec<u32>,
+    /// (slot of (i, k), k)
     lower: Vec<(u32, u32)>,
+    /// 1/pivot of every row after `factor`.
+    inv_pivot: Vec<f64>,
     update_ptr: Vec<u32>,
     update: Vec<(u32, u32)>,
 }
@@ -102,7 +105,7 @@ impl SparseLu {
             let slot_in_row = |j: usize| row_ptr[i] + cols[row_ptr[i]..row_ptr[i + 1]].binary_search(&j).expect("symbolic fill");
             for p in row_ptr[i]..diag[i] {
                 let k = cols[p];
-                lower.push((p as u32, diag[k] as u32));
+                lower.push((p as u32, k as u32));
                 for q in diag[k] + 1..row_ptr[k + 1] {
                     update.push((q as u32, slot_in_row(cols[q]) as u32));
                 }
@@ -120,6 +123,7 @@ impl SparseLu {
             work: vec![0.0; n],
             lower_ptr,
             lower,
+            inv_pivot: vec![0.0; n],
             update_ptr,
             update,
         }
@@ -157,11 +161,12 @@ impl SparseLu {
     /// elimination list made from the pattern (no search, no scatter into a work row).
     pub fn factor(&mut self) -> Result<(), String> {
         let vals = &mut self.vals[..];
+        let inv = &mut self.inv_pivot[..];
         let mut m = 0;
         for i in 0..self.n {
             let (l0, l1) = (self.lower_ptr[i] as usize, self.lower_ptr[i + 1] as usize);
-            for &(p, dk) in &self.lower[l0..l1] {
-                let l = vals[p as usize] / vals[dk as usize];
+            for &(p, k) in &self.lower[l0..l1] {
+                let l = vals[p as usize] * inv[k as usize];
                 vals[p as usize] = l;
                 let (u0, u1) = (self.update_ptr[m] as usize, self.update_ptr[m + 1] as usize);
                 for &(q, t) in &self.update[u0..u1] {
@@ -176,6 +181,7 @@ impl SparseLu {
                      a body without inertia, or couplings that remove every degree of freedom"
                 ));
             }
+            inv[i] = 1.0 / pivot;
         }
         Ok(())
     }
@@ -200,7 +206,7 @@ impl SparseLu {
             for p in d + 1..self.row_ptr[i + 1] {
                 s -= vals[p] * work[cols[p]];
             }
-            work[i] = s / vals[d];
+            work[i] = s * self.inv_pivot[i];
         }
         for (old, &new) in self.perm.iter().enumerate() {
             b[old] = work[new];
