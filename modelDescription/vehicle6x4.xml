@@ -1,5 +1,5 @@
 <?xml version="1.0" encoding="UTF-8"?>
-<fmiModelDescription fmiVersion="2.0" modelName="vehicle6x4" guid="{e0189871-0d82-7329-0886-41023b9e6ac3}" description="33 t 6x4 truck: engine, clutch, 7F+R gearbox, inter-axle and two axle differentials, six braked wheels, built-in control" author="powertrain-fmu contributors" version="0.1.0" generationTool="powertrain-fmu 0.1.0" license="MIT" variableNamingConvention="structured" numberOfEventIndicators="0">
+<fmiModelDescription fmiVersion="2.0" modelName="vehicle6x4" guid="{7b5550f3-b421-ed60-9010-5ed90d5627bd}" description="33 t 6x4 truck: engine, clutch, 7F+R gearbox, inter-axle and two axle differentials, six braked wheels, built-in control" author="powertrain-fmu contributors" version="0.1.0" generationTool="powertrain-fmu 0.1.0" license="MIT" variableNamingConvention="structured" numberOfEventIndicators="0">
   <CoSimulation modelIdentifier="vehicle6x4" needsExecutionTool="false" canHandleVariableCommunicationStepSize="true" canInterpolateInputs="false" maxOutputDerivativeOrder="0" canRunAsynchronuously="false" canBeInstantiatedOnlyOncePerProcess="false" canNotUseMemoryManagementFunctions="true" canGetAndSetFMUstate="true" canSerializeFMUstate="true" providesDirectionalDerivative="false"/>
   <UnitDefinitions>
     <Unit name="1">
@@ -612,7 +612,7 @@
       <String start="315_80R22.5_pac2002.tir"/>
     </ScalarVariable>
     <ScalarVariable name="solver.internal_step" valueReference="177" description="Internal step of the fixed-step solver; a communication step is cut into equal substeps no longer than this" causality="parameter" variability="fixed" initial="exact">
-      <Real unit="s" displayUnit="ms" min="1e-6" max="0.1" start="0.001"/>
+      <Real unit="s" displayUnit="ms" min="1e-6" max="0.1" start="0.005"/>
     </ScalarVariable>
     <ScalarVariable name="solver.method" valueReference="178" description="Solver: 1 = extrapolated linearly implicit Euler (ode14x-like), 2 = classic RK4 (non-stiff models only)" causality="parameter" variability="fixed" initial="exact">
       <Integer min="1" max="2" start="1"/>

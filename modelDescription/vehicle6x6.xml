@@ -1,5 +1,5 @@
 <?xml version="1.0" encoding="UTF-8"?>
-<fmiModelDescription fmiVersion="2.0" modelName="vehicle6x6" guid="{ff83105f-3873-1917-dc73-3c6019a4dc47}" description="41 t 6x6 truck: engine, clutch, 7F+R gearbox, five differentials, six braked wheels, Magic Formula tires, built-in start/shift/brake control" author="powertrain-fmu contributors" version="0.1.0" generationTool="powertrain-fmu 0.1.0" license="MIT" variableNamingConvention="structured" numberOfEventIndicators="0">
+<fmiModelDescription fmiVersion="2.0" modelName="vehicle6x6" guid="{4f30303e-ef48-505e-0d39-d84a1dda2794}" description="41 t 6x6 truck: engine, clutch, 7F+R gearbox, five differentials, six braked wheels, Magic Formula tires, built-in start/shift/brake control" author="powertrain-fmu contributors" version="0.1.0" generationTool="powertrain-fmu 0.1.0" license="MIT" variableNamingConvention="structured" numberOfEventIndicators="0">
   <CoSimulation modelIdentifier="vehicle6x6" needsExecutionTool="false" canHandleVariableCommunicationStepSize="true" canInterpolateInputs="false" maxOutputDerivativeOrder="0" canRunAsynchronuously="false" canBeInstantiatedOnlyOncePerProcess="false" canNotUseMemoryManagementFunctions="true" canGetAndSetFMUstate="true" canSerializeFMUstate="true" providesDirectionalDerivative="false"/>
   <UnitDefinitions>
     <Unit name="1">
@@ -690,7 +690,7 @@
       <String start="315_80R22.5_pac2002.tir"/>
     </ScalarVariable>
     <ScalarVariable name="solver.internal_step" valueReference="203" description="Internal step of the fixed-step solver; a communication step is cut into equal substeps no longer than this" causality="parameter" variability="fixed" initial="exact">
-      <Real unit="s" displayUnit="ms" min="1e-6" max="0.1" start="0.001"/>
+      <Real unit="s" displayUnit="ms" min="1e-6" max="0.1" start="0.005"/>
     </ScalarVariable>
     <ScalarVariable name="solver.method" valueReference="204" description="Solver: 1 = extrapolated linearly implicit Euler (ode14x-like), 2 = classic RK4 (non-stiff models only)" causality="parameter" variability="fixed" initial="exact">
       <Integer min="1" max="2" start="1"/>

@@ -568,7 +568,7 @@ impl Network {
             }
         }
         if let Some(e) = locked {
-            self.lock_impact(e);
+            self.lock_impact(e, 0.0);
         }
     }
 
@@ -577,9 +577,17 @@ impl Network {
     /// each rigid cluster, conserving its momentum. Computed by cyclic projections onto one
     /// stuck coupling at a time, which converge to the projection onto all of them; the energy
     /// the impact dissipates is booked to `booked_to` (the coupling that locked).
-    fn lock_impact(&mut self, booked_to: ElementId) {
+    ///
+    /// `within`: the length of the step the impact ends (0 for an impact at a step's start).
+    /// A slip that reversed within a step locks at its end, but the step has already moved the
+    /// positions with the overshooting speeds; they are moved as the step's position update
+    /// φ += h·ω would have with the speeds after the impact (φ += h·Δω), so that, e.g., a
+    /// vehicle braked to a stop does not roll back by the overshoot. Positions only: the
+    /// elements' own states (twists, deflections) and so the energies are not touched.
+    fn lock_impact(&mut self, booked_to: ElementId, within: f64) {
         let nb = self.bodies.len();
         let before = self.kinetic_energy();
+        self.ws.rhs[..nb].copy_from_slice(&self.y[..nb]);
         let scale = self.y[..nb].iter().fold(1.0_f64, |m, w| m.max(w.abs()));
         for _sweep in 0..200 {
             let mut worst: f64 = 0.0;
@@ -606,6 +614,11 @@ impl Network {
             }
         }
         self.impulse_loss[booked_to] += (before - self.kinetic_energy()).max(0.0);
+        if within > 0.0 {
+            for b in 0..nb {
+                self.y[nb + b] += within * (self.y[b] - self.ws.rhs[b]);
+            }
+        }
     }
 
 
@@ -704,7 +717,7 @@ impl Network {
             }
         }
         if let Some(e) = locked {
-            self.lock_impact(e);
+            self.lock_impact(e, h);
         }
         Ok(())
     }

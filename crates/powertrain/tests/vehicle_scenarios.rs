@@ -167,7 +167,8 @@ fn the_energy_audit_closes_to_half_a_percent_of_engine_work() {
 
 #[test]
 fn halving_the_internal_step_changes_the_traces_by_less_than_one_percent() {
-    let fine = run("vehicle6x6", Some(0.5e-3));
+    let (desc, _) = description("vehicle6x6");
+    let fine = run("vehicle6x6", Some(0.5 * desc.solver.internal_step));
     let tr = truck();
     for (name, scale) in [("vehicle.speed", 1.0), ("engine.speed", 1.0)] {
         let (a, b) = (tr.col(name), fine.col(name));
