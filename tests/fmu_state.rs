@@ -248,7 +248,7 @@ fn damaged_foreign_and_other_version_bytes_are_refused_and_nothing_is_lost() {
     let other = Instance::initialized("Shaft", None, &[]);
     let foreign = other.serialize_now();
     for name in ["Inertia", "vehicle6x6", "Gearbox7R", "Control", "Dynamometer", "Tire"] {
-        let (h, _, _) = steps(&name);
+        let (h, _, _) = steps(name);
         let shadow = Instance::initialized(name, None, &[]);
         let hit = Instance::initialized(name, None, &[]);
         shadow.run(0.0, h, 20);

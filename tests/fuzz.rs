@@ -644,7 +644,7 @@ impl Fuzz<'_> {
                 assert_eq!(self.shadow.set_state(self.states[k].shadow), Status::Ok);
                 self.expect = self.states[k].expect;
             }
-            None if ptr != null_mut() && ptr != JUNK.as_ptr() as fmi2FMUstate => self.other.free_state(ptr),
+            None if !ptr.is_null() && ptr != JUNK.as_ptr() as fmi2FMUstate => self.other.free_state(ptr),
             None => {}
         }
         Ok(())

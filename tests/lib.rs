@@ -456,14 +456,20 @@ impl Instance {
         assert!(!s.is_null());
         s
     }
+    // The state pointer goes to the library, which checks it (NULL, magic number, model).
+    #[allow(clippy::not_unsafe_ptr_arg_deref)]
     pub fn set_state(&self, s: fmi2FMUstate) -> Status {
         unsafe { (self.api.fmi2SetFMUstate)(self.c, s) }
     }
+    // The state pointer goes to the library, which checks it (NULL, magic number, model).
+    #[allow(clippy::not_unsafe_ptr_arg_deref)]
     pub fn free_state(&self, mut s: fmi2FMUstate) {
         assert_eq!(unsafe { (self.api.fmi2FreeFMUstate)(self.c, &mut s) }, Status::Ok, "{}", last_error());
         assert!(s.is_null());
     }
     /// The serialized bytes of `s`, asserting fmi2OK.
+    // The state pointer goes to the library, which checks it (NULL, magic number, model).
+    #[allow(clippy::not_unsafe_ptr_arg_deref)]
     pub fn serialize(&self, s: fmi2FMUstate) -> Vec<u8> {
         let mut size = 0usize;
         assert_eq!(unsafe { (self.api.fmi2SerializedFMUstateSize)(self.c, s, &mut size) }, Status::Ok, "{}", last_error());

@@ -65,7 +65,7 @@ pub const MAX_SUBSTEPS: usize = 10_000_000;
 /// internal steps (a step of 1e300 s would otherwise run for hours; found by the ABI fuzzer).
 pub fn checked_substeps(h: f64, internal_step: f64) -> Result<usize, String> {
     let n = (h / internal_step * (1.0 - 1e-12)).ceil();
-    if h.is_finite() && h > 0.0 && !(n <= MAX_SUBSTEPS as f64) {
+    if h.is_finite() && h > 0.0 && (n.is_nan() || n > MAX_SUBSTEPS as f64) {
         return Err(format!(
             "a communication step of {h} s needs {n:e} internal steps of at most {internal_step} s, \
              more than the limit of {:e} (use smaller communication steps)",

@@ -123,7 +123,7 @@ impl Network {
         expect("work accumulators", s.work.len(), ne)?;
         expect("impact-loss accumulators", s.impulse_loss.len(), ne)?;
         expect("power values", s.power.len(), ne)?;
-        if !(s.step > 0.0 && s.step.is_finite()) || !s.time.is_finite() {
+        if s.step.is_nan() || s.step <= 0.0 || s.step.is_infinite() || !s.time.is_finite() {
             return Err(format!("the saved network has an invalid time {} or internal step {}", s.time, s.step));
         }
         for (e, (saved, built)) in s.elements.iter().zip(&self.elements).enumerate() {
