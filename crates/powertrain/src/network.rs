@@ -366,6 +366,7 @@ impl NetworkBuilder {
             names.push(name);
             elements.push(e);
         }
+        let with_state: Vec<usize> = (0..ne).filter(|&e| elements[e].has_state()).collect();
         let mut net = Network {
             bodies: self.bodies,
             inertia,
@@ -389,6 +390,7 @@ impl NetworkBuilder {
                 f: vec![0.0; ns],
                 f0: vec![0.0; ns],
                 wgt: vec![0.0; k * ne],
+                with_state,
                 rhs: vec![0.0; nb],
                 k1: vec![0.0; ns],
                 k2: vec![0.0; ns],
@@ -422,6 +424,8 @@ struct Workspace {
     f0: Vec<f64>,
     /// 1/(1 − hs·J_xx) of every element (0 without a state), column after column.
     wgt: Vec<f64>,
+    /// The elements with a state of their own (the kinds never change).
+    with_state: Vec<usize>,
     rhs: Vec<f64>,
     k1: Vec<f64>,
     k2: Vec<f64>,
@@ -726,14 +730,15 @@ impl Network {
     /// the Jacobians at y.
     fn implicit_step(&mut self, h: f64, order: usize) -> Result<(), String> {
         let nb = self.bodies.len();
-        let Workspace { lus, stamp, diag, jac, table, y0, yk, f, f0, rhs, k2, wgt, .. } = &mut self.ws;
+        let Workspace { lus, stamp, diag, jac, table, y0, yk, f, f0, rhs, k2, wgt, with_state, .. } = &mut self.ws;
         y0.copy_from_slice(&self.y);
         // W_e = 1/(1 − hs·J_xx) of every element with a state, for every column.
         let ne = self.elements.len();
         for (j, w) in wgt.chunks_exact_mut(ne).take(order).enumerate() {
             let hs = h / (j + 1) as f64;
-            for (e, el) in self.elements.iter().enumerate() {
-                w[e] = if el.has_state() { 1.0 / (1.0 - hs * jac[e].xx) } else { 0.0 };
+            w.iter_mut().for_each(|x| *x = 0.0);
+            for &e in with_state.iter() {
+                w[e] = 1.0 / (1.0 - hs * jac[e].xx);
             }
         }
         // The body matrix of every column (substep hs = h/(j + 1)), stamped in one pass over
@@ -760,10 +765,17 @@ impl Network {
                 }
             }
         }
+        // Factor the columns' matrices, two at a time.
+        for pair in lus[..order].chunks_mut(2) {
+            match pair {
+                [a, b] => SparseLu::factor_pair(a, b)?,
+                [a] => a.factor()?,
+                _ => {}
+            }
+        }
         for j in 0..order {
             let n_sub = (j + 1) as f64;
             let hs = h / n_sub;
-            lus[j].factor()?;
             // n_sub linearly implicit Euler substeps from y0; the first one from f0 = f(y0).
             yk.copy_from_slice(y0);
             for i in 0..(j + 1) {
@@ -776,26 +788,20 @@ impl Network {
                 for b in 0..nb {
                     rhs[b] = hs * fk[b] * self.inertia[b];
                 }
-                for (e, el) in self.elements.iter().enumerate() {
-                    if !el.has_state() {
-                        continue;
-                    }
+                for &e in with_state.iter() {
                     let jac = &jac[e];
                     let wgt = wgt[j * ne + e];
                     let dx = fk[2 * nb + e];
-                    let p = el.ports();
+                    let p = self.elements[e].ports();
                     for k in 0..p.n {
                         rhs[p.body[k]] += hs * hs * jac.wx[k] * wgt * dx;
                     }
                 }
                 lus[j].solve(rhs);
-                for (e, el) in self.elements.iter().enumerate() {
-                    if !el.has_state() {
-                        continue;
-                    }
+                for &e in with_state.iter() {
                     let jac = &jac[e];
                     let wgt = wgt[j * ne + e];
-                    let p = el.ports();
+                    let p = self.elements[e].ports();
                     let mut coupled = fk[2 * nb + e];
                     for k in 0..p.n {
                         coupled += jac.xw[k] * rhs[p.body[k]];

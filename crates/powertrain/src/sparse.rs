@@ -186,30 +186,72 @@ impl SparseLu {
         Ok(())
     }
 
+    /// `factor` of two matrices with the same pattern (built by cloning one `SparseLu`), in
+    /// one pass over the elimination list: the same operations on each, so the same results,
+    /// with the index loads shared and the two independent chains of arithmetic interleaved.
+    pub fn factor_pair(a: &mut SparseLu, b: &mut SparseLu) -> Result<(), String> {
+        if a.vals.len() != b.vals.len() || a.n != b.n || a.update.len() != b.update.len() {
+            a.factor()?;
+            return b.factor();
+        }
+        let (va, vb) = (&mut a.vals[..], &mut b.vals[..]);
+        let (ia, ib) = (&mut a.inv_pivot[..], &mut b.inv_pivot[..]);
+        let mut m = 0;
+        for i in 0..a.n {
+            let (l0, l1) = (a.lower_ptr[i] as usize, a.lower_ptr[i + 1] as usize);
+            for &(p, k) in &a.lower[l0..l1] {
+                let (p, k) = (p as usize, k as usize);
+                let la = va[p] * ia[k];
+                let lb = vb[p] * ib[k];
+                va[p] = la;
+                vb[p] = lb;
+                let (u0, u1) = (a.update_ptr[m] as usize, a.update_ptr[m + 1] as usize);
+                for &(q, t) in &a.update[u0..u1] {
+                    let (q, t) = (q as usize, t as usize);
+                    va[t] -= la * va[q];
+                    vb[t] -= lb * vb[q];
+                }
+                m += 1;
+            }
+            let d = a.diag[i];
+            for (pivot, inv) in [(va[d], &mut ia[i]), (vb[d], &mut ib[i])] {
+                if !(pivot > 0.0) || !pivot.is_finite() {
+                    return Err(format!(
+                        "the linear system of the implicit step is singular or indefinite (pivot {pivot:e} at unknown {i}): \
+                         a body without inertia, or couplings that remove every degree of freedom"
+                    ));
+                }
+                *inv = 1.0 / pivot;
+            }
+        }
+        Ok(())
+    }
+
     /// Solves A·x = b after `factor`; `b` (original numbering) is overwritten with x.
     pub fn solve(&mut self, b: &mut [f64]) {
         let n = self.n;
-        let (vals, cols, work) = (&self.vals[..], &self.cols[..], &mut self.work[..]);
-        for (old, &new) in self.perm.iter().enumerate() {
-            work[new] = b[old];
+        let (vals, cols, work) = (&self.vals[..], &self.cols[..], &mut self.work[..n]);
+        for (&new, &x) in self.perm.iter().zip(b.iter()) {
+            work[new] = x;
         }
         for i in 0..n {
+            let (r0, d) = (self.row_ptr[i], self.diag[i]);
             let mut s = work[i];
-            for p in self.row_ptr[i]..self.diag[i] {
-                s -= vals[p] * work[cols[p]];
+            for (&c, &v) in cols[r0..d].iter().zip(&vals[r0..d]) {
+                s -= v * work[c];
             }
             work[i] = s;
         }
         for i in (0..n).rev() {
-            let d = self.diag[i];
+            let (d, r1) = (self.diag[i], self.row_ptr[i + 1]);
             let mut s = work[i];
-            for p in d + 1..self.row_ptr[i + 1] {
-                s -= vals[p] * work[cols[p]];
+            for (&c, &v) in cols[d + 1..r1].iter().zip(&vals[d + 1..r1]) {
+                s -= v * work[c];
             }
             work[i] = s * self.inv_pivot[i];
         }
-        for (old, &new) in self.perm.iter().enumerate() {
-            b[old] = work[new];
+        for (&new, x) in self.perm.iter().zip(b.iter_mut()) {
+            *x = work[new];
         }
     }
 }
