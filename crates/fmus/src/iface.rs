@@ -2,6 +2,8 @@
 //! block's interface has one source.
 
 use fmi2::meta::ModelBuilder;
+use powertrain::state::{decode, encode, NetworkState};
+use powertrain::Network;
 use fmi2::ModelInfo;
 use powertrain::params::{ParamSpec, SignalSpec};
 
@@ -68,4 +70,28 @@ pub fn doc(title: &str, equations: &str, notes: &str) -> String {
         "<h2>{title}</h2>\n<pre class=\"equations\">\n{}\n</pre>\n<p>{notes}</p>\n",
         equations.replace('&', "&amp;").replace('<', "&lt;").replace('>', "&gt;")
     )
+}
+
+/// The FMU-state bytes of a model whose evolving state is one network (`None` before it is
+/// initialized), under a four-byte model tag.
+pub fn save_network(tag: &[u8; 4], net: Option<&Network>, out: &mut Vec<u8>) -> Result<(), String> {
+    encode(tag, &net.map(|n| n.state()), out)
+}
+
+/// Restores bytes written by [`save_network`]: the model is rebuilt from its parameters by
+/// `build` (the runtime has restored them) and its network takes the saved state.
+pub fn restore_network<M>(
+    tag: &[u8; 4],
+    bytes: &[u8],
+    build: impl FnOnce() -> Result<M, String>,
+    network: impl FnOnce(&mut M) -> &mut Network,
+) -> Result<Option<M>, String> {
+    match decode::<Option<NetworkState>>(tag, bytes)? {
+        Some(state) => {
+            let mut model = build()?;
+            network(&mut model).set_state(state)?;
+            Ok(Some(model))
+        }
+        None => Ok(None),
+    }
 }

@@ -6,7 +6,6 @@ use powertrain::inertia::{self, Inertia};
 use powertrain::params::{checked_substeps, SOLVER_PARAMS};
 use powertrain::Method;
 use std::sync::Arc;
-use powertrain::state::{decode, encode, NetworkState};
 
 pub fn info() -> Result<ModelInfo, String> {
     let mut b = iface::builder(
@@ -103,18 +102,10 @@ impl Model for InertiaFmu {
         self.write_outputs(v);
     }
     fn serialize(&self, out: &mut Vec<u8>) -> Result<(), String> {
-        let state: Option<NetworkState> = self.model.as_ref().map(|m| m.network().state());
-        encode(b"INRT", &state, out)
+        iface::save_network(b"INRT", self.model.as_ref().map(|m| m.network()), out)
     }
     fn deserialize(&mut self, v: &Values, bytes: &[u8]) -> Result<(), String> {
-        self.model = match decode::<Option<NetworkState>>(b"INRT", bytes)? {
-            Some(state) => {
-                let mut m = self.build(v)?;
-                m.network_mut().set_state(state)?;
-                Some(m)
-            }
-            None => None,
-        };
+        self.model = iface::restore_network(b"INRT", bytes, || self.build(v), |m| m.network_mut())?;
         Ok(())
     }
     fn box_clone(&self) -> Box<dyn Model> {

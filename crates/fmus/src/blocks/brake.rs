@@ -9,7 +9,6 @@ use powertrain::network::ElementId;
 use powertrain::params::{spec, ParamSpec, SignalSpec, SOLVER_PARAMS};
 use powertrain::{Network, NetworkBuilder, Ports};
 use std::sync::Arc;
-use powertrain::state::{decode, encode, NetworkState};
 
 pub const WHEEL_PARAMS: &[ParamSpec] = &[
     ParamSpec { name: "J", unit: "kg.m2", display_unit: None, default: 14.0, min: 1e-6, max: 1e4, description: "Inertia of the braked wheel (wheel, tire and brake disc)" },
@@ -154,18 +153,10 @@ impl Model for BrakeFmu {
         self.write_outputs(v);
     }
     fn serialize(&self, out: &mut Vec<u8>) -> Result<(), String> {
-        let state: Option<NetworkState> = self.sim.as_ref().map(|s| s.net.state());
-        encode(b"BRKE", &state, out)
+        iface::save_network(b"BRKE", self.sim.as_ref().map(|m| &m.net), out)
     }
     fn deserialize(&mut self, v: &Values, bytes: &[u8]) -> Result<(), String> {
-        self.sim = match decode::<Option<NetworkState>>(b"BRKE", bytes)? {
-            Some(state) => {
-                let mut s = self.build(v)?;
-                s.net.set_state(state)?;
-                Some(s)
-            }
-            None => None,
-        };
+        self.sim = iface::restore_network(b"BRKE", bytes, || self.build(v), |m| &mut m.net)?;
         Ok(())
     }
     fn box_clone(&self) -> Box<dyn Model> {

@@ -8,7 +8,6 @@ use powertrain::params::{spec, ParamSpec, SignalSpec, SOLVER_PARAMS};
 use powertrain::network::ElementId;
 use powertrain::{Network, NetworkBuilder, Ports};
 use std::sync::Arc;
-use powertrain::state::{decode, encode, NetworkState};
 
 pub const START_PARAMS: &[ParamSpec] = &[
     ParamSpec { name: "w_1_start", unit: "rad/s", display_unit: Some("rpm"), default: 0.0, min: -1e5, max: 1e5, description: "Initial speed of side 1 (driving side)" },
@@ -181,18 +180,10 @@ impl Model for ClutchFmu {
         self.write_outputs(v);
     }
     fn serialize(&self, out: &mut Vec<u8>) -> Result<(), String> {
-        let state: Option<NetworkState> = self.sim.as_ref().map(|s| s.net.state());
-        encode(b"CLTC", &state, out)
+        iface::save_network(b"CLTC", self.sim.as_ref().map(|m| &m.net), out)
     }
     fn deserialize(&mut self, v: &Values, bytes: &[u8]) -> Result<(), String> {
-        self.sim = match decode::<Option<NetworkState>>(b"CLTC", bytes)? {
-            Some(state) => {
-                let mut s = self.build(v)?;
-                s.net.set_state(state)?;
-                Some(s)
-            }
-            None => None,
-        };
+        self.sim = iface::restore_network(b"CLTC", bytes, || self.build(v), |m| &mut m.net)?;
         Ok(())
     }
     fn box_clone(&self) -> Box<dyn Model> {

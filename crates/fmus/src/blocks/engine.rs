@@ -6,7 +6,6 @@ use fmi2::{Log, Model, ModelInfo, Values};
 use powertrain::engine::{self, Engine, EngineMap};
 use powertrain::params::{spec, checked_substeps, SOLVER_PARAMS};
 use std::sync::Arc;
-use powertrain::state::{decode, encode, NetworkState};
 
 pub const EQUATIONS: &str = "\
 J_e·dω/dt = T(ω, u) − T_out,        dφ/dt = ω                                  (eq. 2)
@@ -129,18 +128,10 @@ impl Model for EngineFmu {
         self.write_outputs(v);
     }
     fn serialize(&self, out: &mut Vec<u8>) -> Result<(), String> {
-        let state: Option<NetworkState> = self.model.as_ref().map(|m| m.network().state());
-        encode(b"ENGN", &state, out)
+        iface::save_network(b"ENGN", self.model.as_ref().map(|m| m.network()), out)
     }
     fn deserialize(&mut self, v: &Values, bytes: &[u8]) -> Result<(), String> {
-        self.model = match decode::<Option<NetworkState>>(b"ENGN", bytes)? {
-            Some(state) => {
-                let mut m = self.build(v)?;
-                m.network_mut().set_state(state)?;
-                Some(m)
-            }
-            None => None,
-        };
+        self.model = iface::restore_network(b"ENGN", bytes, || self.build(v), |m| m.network_mut())?;
         Ok(())
     }
     fn box_clone(&self) -> Box<dyn Model> {

@@ -10,7 +10,6 @@ use powertrain::network::{Element, ElementId};
 use powertrain::params::{spec, SOLVER_PARAMS};
 use powertrain::{Network, NetworkBuilder, Ports};
 use std::sync::Arc;
-use powertrain::state::{decode, encode, NetworkState};
 
 pub const EQUATIONS: &str = "\
 m·a_x = ΣF_x − F_roll − F_air − m·g·sin α                                        (5)
@@ -175,18 +174,10 @@ impl Model for LongitudinalFmu {
         self.write_outputs(v);
     }
     fn serialize(&self, out: &mut Vec<u8>) -> Result<(), String> {
-        let state: Option<NetworkState> = self.sim.as_ref().map(|s| s.net.state());
-        encode(b"LONG", &state, out)
+        iface::save_network(b"LONG", self.sim.as_ref().map(|m| &m.net), out)
     }
     fn deserialize(&mut self, v: &Values, bytes: &[u8]) -> Result<(), String> {
-        self.sim = match decode::<Option<NetworkState>>(b"LONG", bytes)? {
-            Some(state) => {
-                let mut s = self.build(v)?;
-                s.net.set_state(state)?;
-                Some(s)
-            }
-            None => None,
-        };
+        self.sim = iface::restore_network(b"LONG", bytes, || self.build(v), |m| &mut m.net)?;
         Ok(())
     }
     fn box_clone(&self) -> Box<dyn Model> {

@@ -7,7 +7,6 @@ use fmi2::{Log, Model, ModelInfo, Values};
 use powertrain::engine::{self, EngineMap};
 use powertrain::params::{spec, checked_substeps, ParamSpec};
 use powertrain::piston::{self, PistonConfig, PistonEngine};
-use powertrain::state::{decode, encode, NetworkState};
 use std::sync::Arc;
 
 pub const EQUATIONS: &str = "\
@@ -143,18 +142,10 @@ impl Model for PistonFmu {
         Ok(())
     }
     fn serialize(&self, out: &mut Vec<u8>) -> Result<(), String> {
-        let state: Option<NetworkState> = self.model.as_ref().map(|m| m.network().state());
-        encode(b"PSTN", &state, out)
+        iface::save_network(b"PSTN", self.model.as_ref().map(|m| m.network()), out)
     }
     fn deserialize(&mut self, v: &Values, bytes: &[u8]) -> Result<(), String> {
-        self.model = match decode::<Option<NetworkState>>(b"PSTN", bytes)? {
-            Some(state) => {
-                let mut m = self.build(v)?;
-                m.network_mut().set_state(state)?;
-                Some(m)
-            }
-            None => None,
-        };
+        self.model = iface::restore_network(b"PSTN", bytes, || self.build(v), |m| m.network_mut())?;
         Ok(())
     }
     fn box_clone(&self) -> Box<dyn Model> {

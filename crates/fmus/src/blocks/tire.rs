@@ -11,7 +11,6 @@ use powertrain::params::{spec, ParamSpec, SOLVER_PARAMS};
 use powertrain::tire::{MfLongitudinal, TireElement, TirFile};
 use powertrain::{Network, NetworkBuilder, Ports};
 use std::sync::Arc;
-use powertrain::state::{decode, encode, NetworkState};
 
 /// The tire property file this FMU carries in its resources.
 pub const SHIPPED_TIR: &str = "315_80R22.5_pac2002.tir";
@@ -204,18 +203,10 @@ impl Model for TireFmu {
         self.write_outputs(v);
     }
     fn serialize(&self, out: &mut Vec<u8>) -> Result<(), String> {
-        let state: Option<NetworkState> = self.sim.as_ref().map(|s| s.net.state());
-        encode(b"TIRE", &state, out)
+        iface::save_network(b"TIRE", self.sim.as_ref().map(|m| &m.net), out)
     }
     fn deserialize(&mut self, v: &Values, bytes: &[u8]) -> Result<(), String> {
-        self.sim = match decode::<Option<NetworkState>>(b"TIRE", bytes)? {
-            Some(state) => {
-                let mut s = self.build(v)?;
-                s.net.set_state(state)?;
-                Some(s)
-            }
-            None => None,
-        };
+        self.sim = iface::restore_network(b"TIRE", bytes, || self.build(v), |m| &mut m.net)?;
         Ok(())
     }
     fn box_clone(&self) -> Box<dyn Model> {
