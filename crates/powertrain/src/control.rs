@@ -328,6 +328,22 @@ impl Controller {
         self.phase_start = start;
     }
 
+    /// The time at which the current phase ends by schedule (a ramp's end, a shift's next
+    /// stage), if it ends by time rather than by a condition: a solver can end a step there,
+    /// so that the commands change at that instant rather than at the next update.
+    pub fn next_event(&self) -> Option<f64> {
+        let p = &self.params;
+        let s = self.phase_start;
+        match self.phase {
+            Phase::Stand => Some(p.start_delay),
+            Phase::Launch => Some(s + p.launch_time),
+            Phase::ShiftOpen => Some(s + p.shift_open_time),
+            Phase::ShiftChange => Some(s + p.shift_change_time),
+            Phase::ShiftClose => Some(s + p.shift_close_time),
+            Phase::Drive | Phase::Brake | Phase::Hold => None,
+        }
+    }
+
     /// Advances the state machine to time `t` (s) with the measured engine speed (rad/s) and
     /// vehicle speed (m/s), and gives the commands for the time from `t` on.
     pub fn update(&mut self, t: f64, engine_speed: f64, vehicle_speed: f64) -> Commands {

@@ -127,6 +127,11 @@ impl Coupling {
         }
     }
 
+    /// The torque a stuck coupling holds at port rate `rate` and anchor twist `x`.
+    pub(crate) fn holding_torque(&self, rate: f64, x: f64) -> f64 {
+        self.stiffness * x + self.damping * rate
+    }
+
     fn side_factor(&self, k: usize) -> f64 {
         if k >= self.output_from {
             self.flow
@@ -136,16 +141,20 @@ impl Coupling {
     }
 
     /// Mode decision at the start of a step. Returns true when the coupling locks now (the
-    /// caller applies the lock impact and resets the anchor).
+    /// caller applies the lock impact and resets the anchor). A coupling that stays stuck while
+    /// the step changes (and with it the anchor stiffness ∝ 1/h²) keeps the torque it holds:
+    /// its anchor twist `x` is scaled by old/new stiffness.
     pub(crate) fn update_mode_at_step_start(
         &mut self,
         w: &[f64],
         rate: f64,
-        x: f64,
+        x_state: &mut f64,
         inertia: &[f64],
         h: f64,
         method: Method,
     ) -> bool {
+        let x = *x_state;
+        let old_stiffness = self.stiffness;
         let inv = self.ports.inverse_inertia(inertia);
         let j_eff = if inv > 0.0 { 1.0 / inv } else { 0.0 };
         let kappa = match method {
@@ -186,6 +195,10 @@ impl Coupling {
         }
         self.stiffness = wn * wn * j_eff;
         self.damping = 2.0 * wn * j_eff;
+        if self.mode == Mode::Stuck && !locked_now && old_stiffness > 0.0 && self.stiffness > 0.0 && self.stiffness != old_stiffness {
+            *x_state = x * (old_stiffness / self.stiffness);
+        }
+        let x = *x_state;
         // Power-flow direction for the efficiency, from the torque the coupling carries now:
         // the input side gives power when T·Σ_{k<out} g_k·ω_k > 0 (driving).
         self.flow = 1.0;

@@ -405,6 +405,9 @@ impl NetworkBuilder {
     }
 }
 
+/// Substeps of a step within which a coupling changes mode (see [`Network::step`]).
+pub const EVENT_SUBSTEPS: usize = 4;
+
 /// The largest extrapolation order offered.
 pub const MAX_ORDER: usize = 6;
 
@@ -564,9 +567,9 @@ impl Network {
         let mut locked: Option<ElementId> = None;
         for e in 0..self.elements.len() {
             let Element::Coupling(c) = &mut self.elements[e] else { continue };
-            let rate = c.ports.rate(&self.y[..nb]);
-            let x = self.y[2 * nb + e];
-            if c.update_mode_at_step_start(&self.y[..nb], rate, x, &self.inertia, self.step, self.method) {
+            let (w, rest) = self.y.split_at_mut(nb);
+            let rate = c.ports.rate(w);
+            if c.update_mode_at_step_start(w, rate, &mut rest[nb + e], &self.inertia, self.step, self.method) {
                 self.y[2 * nb + e] = 0.0;
                 locked.get_or_insert(e);
             }
@@ -676,7 +679,17 @@ impl Network {
     }
 
     /// Advances the network by one internal step.
+    ///
+    /// When a coupling changes mode within the step (a slip reverses, a stuck coupling's
+    /// holding torque exceeds its capacity), the step is done again from its start as
+    /// [`EVENT_SUBSTEPS`] equal substeps, so that the lock or breakaway happens within h/4 of
+    /// its instant instead of at the end of the step: the stick/slip events during a clutch
+    /// engagement otherwise dominate the error of larger steps.
     pub fn step(&mut self) -> Result<(), String> {
+        self.step_refined(EVENT_SUBSTEPS)
+    }
+
+    fn step_refined(&mut self, refine: usize) -> Result<(), String> {
         self.settle_modes();
         for el in &mut self.elements {
             el.prepare();
@@ -697,6 +710,20 @@ impl Network {
                 Self::derivatives(&self.elements, &self.inertia, self.time, &self.y, &mut ws.k1, &mut ws.power_start);
                 self.rk4_step(h)
             }
+        }
+        if refine > 1 && self.y.iter().all(|v| v.is_finite()) && self.event_within() {
+            self.y.copy_from_slice(&self.ws.y0);
+            let big = self.step;
+            self.step = big / refine as f64;
+            let mut r = Ok(());
+            for _ in 0..refine {
+                r = self.step_refined(0);
+                if r.is_err() {
+                    break;
+                }
+            }
+            self.step = big;
+            return r;
         }
         // Work over the step (trapezoid) with the modes the step used.
         {
@@ -724,6 +751,22 @@ impl Network {
             self.lock_impact(e, h);
         }
         Ok(())
+    }
+
+    /// Whether a coupling changes mode within the step just computed (in `y`, from `ws.y0`): a
+    /// slip that reverses, or a stuck coupling whose holding torque exceeds its capacity.
+    fn event_within(&self) -> bool {
+        let nb = self.bodies.len();
+        self.elements.iter().enumerate().any(|(e, el)| {
+            let Element::Coupling(c) = el else { return false };
+            let rate = c.ports.rate(&self.y[..nb]);
+            match c.mode {
+                Mode::SlipForward => rate <= 0.0 && c.static_limit > 0.0,
+                Mode::SlipBackward => rate >= 0.0 && c.static_limit > 0.0,
+                Mode::Stuck => c.holding_torque(rate, self.y[2 * nb + e]).abs() > c.static_limit,
+                Mode::Free => false,
+            }
+        })
     }
 
     /// The extrapolated linearly implicit Euler step from `y` with `ws.f0` = f(y) and `ws.jac`

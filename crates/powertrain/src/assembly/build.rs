@@ -764,7 +764,28 @@ impl Assembly {
     }
 
     /// Advances by one internal step.
+    ///
+    /// When the control block schedules a change of its commands inside the step (the end of
+    /// a clutch ramp, the next stage of a shift), the step is made of two, ending at that
+    /// instant, so that the commands change when they are due rather than up to one step later.
     pub fn step(&mut self) -> Result<(), String> {
+        let (t, h) = (self.net.time(), self.net.step_size());
+        let event = match &self.control {
+            Some(c) if !self.external_control => c.next_event(),
+            _ => None,
+        };
+        if let Some(te) = event.filter(|&te| te > t + 1e-6 * h && te < t + h - 1e-6 * h) {
+            self.net.set_step_size(te - t);
+            let first = self.step_once();
+            self.net.set_step_size(t + h - te);
+            let second = first.and_then(|_| self.step_once());
+            self.net.set_step_size(h);
+            return second;
+        }
+        self.step_once()
+    }
+
+    fn step_once(&mut self) -> Result<(), String> {
         let t = self.net.time();
         let (w_engine, v) = (self.engine_speed(), self.vehicle_speed());
         self.commands = match self.control.as_mut() {
