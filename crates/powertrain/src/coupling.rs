@@ -18,6 +18,8 @@
 //! energy lost booked to this coupling); a stuck coupling whose holding torque exceeds `T_s`
 //! breaks away into slip in the direction of that torque. Because `T_k ≤ T_s` there is no chatter:
 //! after breakaway the slip torque is below what was needed, so the rate grows away from zero.
+//! The network redoes a step within which a coupling changes mode as substeps (see
+//! `Network::step`), so a transition is placed within a quarter of the step.
 //!
 //! Torque applied to port body k: `τ_k = −g_k·e_k·T`, with `e_k = 1` on the input side and, on
 //! the output side (ports from `output_from` on), `η` when power flows from input to output and

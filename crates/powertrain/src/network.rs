@@ -32,7 +32,8 @@
 //! explicit Runge–Kutta method for non-stiff assemblies.
 //!
 //! Friction couplings (clutch, brake, differential lock, gear mesh) switch between slip and stick
-//! at internal-step boundaries (see `coupling.rs`); their mode is frozen within a step.
+//! at internal-step boundaries (see `coupling.rs`); their mode is frozen within a step, and a step
+//! within which a mode changes is redone as [`EVENT_SUBSTEPS`] substeps.
 
 use crate::coupling::{Coupling, Mode};
 use crate::engine::EngineElement;
