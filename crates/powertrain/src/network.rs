@@ -649,6 +649,18 @@ impl Network {
         let (fphi, fx) = rest.split_at_mut(nb);
         fw.iter_mut().for_each(|v| *v = 0.0);
         for (e, el) in elements.iter().enumerate() {
+            // A free coupling (open clutch, released brake, unlocked differential) applies
+            // nothing and has no Jacobian: its evaluation would add zeros.
+            if let Element::Coupling(c) = el {
+                if c.mode == Mode::Free {
+                    if let Some(jac) = jac.as_deref_mut() {
+                        jac[e] = ElemJac::default();
+                    }
+                    power[e] = 0.0;
+                    fx[e] = 0.0;
+                    continue;
+                }
+            }
             let s = ElemState { w, phi, x: x[e], time };
             let mut out = ElemEval::default();
             match jac.as_deref_mut() {
