@@ -7,7 +7,10 @@
 //! bench scaling [--runs N]                          (c) time per step of chains of N inertia–shaft pairs
 //! bench fmu [--runs N]                              in-process cost of fmi2DoStep + fmi2GetReal at 1 ms
 //! bench load --lib PATH [--runs N]                  (d) dlopen + instantiate + initialize, fresh process each
-//! bench profile PRESET SECONDS                      runs a preset in-process (for perf / callgrind)
+//! bench profile PRESET [SECONDS] [STEP]              runs a preset in-process (for perf / callgrind)
+//! bench dump FILE [STEP] [METHOD]                   every output at every communication point, full precision
+//! bench trace PRESET STEP T0 T1                     engine speed, clutch and control phase every 5 ms
+//! bench describe PRESET                             the bodies and elements of a preset's network
 //! ```
 //!
 //! Every figure is the median over `--runs` repetitions (default 5). Nothing here is a test:
@@ -142,6 +145,7 @@ fn rtf(runs: usize, step: Option<f64>, order: Option<usize>, only: Option<&str>)
         let (_, vf, wf) = run_preset(&desc, dir, h / 10.0);
         let (v_max, v_rms) = difference(&v, &vf);
         let (w_max, w_rms) = difference(&w, &wf);
+        // BENCH_WHERE=1: where the largest engine speed differences are.
         if std::env::var_os("BENCH_WHERE").is_some() {
             let mut d: Vec<(f64, usize)> = w.iter().zip(&wf).map(|(a, b)| (a - b).abs()).zip(0..).collect();
             d.sort_by(|a, b| b.0.partial_cmp(&a.0).unwrap());
@@ -381,9 +385,12 @@ fn load(lib: &Path, runs: usize) -> String {
 
 // ------------------------------------------------------------------------------------------
 
-fn profile(preset: &str, seconds: f64) {
+fn profile(preset: &str, seconds: f64, step: Option<f64>) {
     let path = root().join("vehicles").join(format!("{preset}.toml"));
-    let desc = load_description(&path);
+    let mut desc = load_description(&path);
+    if let Some(h) = step {
+        desc.solver.internal_step = h;
+    }
     let mut a = Assembly::new(&desc, &NoOverrides, path.parent().unwrap()).unwrap();
     let h = desc.solver.internal_step;
     let n = (seconds / h).round() as usize;
@@ -426,7 +433,7 @@ fn main() {
         }
         Some("dump") => dump(Path::new(&args[1]), args.get(2).map(|s| s.parse().unwrap()), args.get(3).map(String::as_str)),
         Some("load-once") => load_once(Path::new(&args[1]), &args[2]),
-        Some("profile") => profile(&args[1], args.get(2).map(|s| s.parse().unwrap()).unwrap_or(100.0)),
+        Some("profile") => profile(&args[1], args.get(2).map(|s| s.parse().unwrap()).unwrap_or(100.0), args.get(3).map(|s| s.parse().unwrap())),
         Some("all") => {
             let mut j = Json::default();
             j.raw("presets", list(rtf(runs, None, None, None)));
@@ -441,15 +448,17 @@ fn main() {
             }
         }
         _ => {
-            eprintln!("usage: bench all|rtf|scaling|fmu|load|profile [--runs N] [--lib PATH] [--json FILE]");
+            eprintln!("usage: bench all|rtf|scaling|fmu|load|profile|dump|trace|describe [--runs N] [--lib PATH] [--json FILE] (see bench/src/main.rs)");
             std::process::exit(2);
         }
     }
 }
 
-#[allow(dead_code)]
-pub fn trace_window(desc: &Description, dir: &Path, _h: f64, t0: f64, t1: f64) {
-    let mut a = Assembly::new(desc, &NoOverrides, dir).unwrap();
+/// `bench trace`: the engine speed, clutch slip and state, control phase and gear every 5 ms.
+pub fn trace_window(desc: &Description, dir: &Path, h: f64, t0: f64, t1: f64) {
+    let mut desc = desc.clone();
+    desc.solver.internal_step = h;
+    let mut a = Assembly::new(&desc, &NoOverrides, dir).unwrap();
     let names: Vec<String> = a.interface().outputs.iter().map(|o| o.name.clone()).collect();
     let idx = |n: &str| names.iter().position(|x| x == n).unwrap();
     let (ic, ip, ist) = (idx("clutch.slip"), idx("control.phase"), idx("clutch.stuck"));
@@ -463,7 +472,7 @@ pub fn trace_window(desc: &Description, dir: &Path, _h: f64, t0: f64, t1: f64) {
     }
 }
 
-#[allow(dead_code)]
+/// `bench describe`: the bodies and elements of a preset's network.
 pub fn describe(desc: &Description, dir: &Path) {
     let a = Assembly::new(desc, &NoOverrides, dir).unwrap();
     let n = a.network();

@@ -1,0 +1,260 @@
+"""The fmpy half of scripts/bench, and the report.
+
+Measures, with fmpy's FMU2Slave, (b) a master loop at a 1 ms communication step over the same
+number of steps for vehicle6x6.fmu and Inertia.fmu: each step is one doStep and one getReal of
+a few outputs (Inertia: w, phi; vehicle6x6: vehicle.speed, engine.speed, clutch.slip), timed
+from the first doStep to the last getReal, after instantiate/setup/initialize; and (d) the
+load time: extract the archive, load the library (FMU2Slave), instantiate, setupExperiment,
+enter and exit initialization mode, each run from a fresh extraction directory. Every figure
+is the median over --runs runs (the two models' loops alternate).
+
+Then reads the Rust half's JSON (bench all --json), prints the whole table and writes
+BENCHMARKS.md with the machine it ran on.
+
+    python scripts/bench_fmpy.py --fmus DIR --rust rust.json --out BENCHMARKS.md [--runs N]
+"""
+
+import argparse
+import datetime
+import json
+import os
+import platform
+import shutil
+import statistics
+import subprocess
+import tempfile
+import time
+
+import fmpy
+from fmpy import extract, read_model_description
+from fmpy.fmi2 import FMU2Slave
+
+OUTPUTS = {"Inertia": ["w", "phi"], "vehicle6x6": ["vehicle.speed", "engine.speed", "clutch.slip"]}
+H = 1e-3
+
+
+def slave(path, unzipdir, md):
+    s = FMU2Slave(guid=md.guid, unzipDirectory=unzipdir, modelIdentifier=md.coSimulation.modelIdentifier, instanceName="bench")
+    s.instantiate()
+    s.setupExperiment(startTime=0.0)
+    s.enterInitializationMode()
+    s.exitInitializationMode()
+    return s
+
+
+def master_loop(path, md, unzipdir, steps):
+    """Seconds per step of doStep(1 ms) + getReal(outputs)."""
+    vr = {v.name: v.valueReference for v in md.modelVariables}
+    refs = [vr[n] for n in OUTPUTS[md.modelName]]
+    s = slave(path, unzipdir, md)
+    t = 0.0
+    start = time.perf_counter()
+    for _ in range(steps):
+        s.doStep(currentCommunicationPoint=t, communicationStepSize=H)
+        t += H
+        values = s.getReal(refs)
+    wall = time.perf_counter() - start
+    assert all(v == v for v in values)
+    s.terminate()
+    s.freeInstance()
+    return wall / steps
+
+
+def load_once(path):
+    """(extract, load library, instantiate, setup + initialize) in seconds."""
+    md = read_model_description(path)
+    t0 = time.perf_counter()
+    d = extract(path, unzipdir=tempfile.mkdtemp(prefix="bench_load_"))
+    t1 = time.perf_counter()
+    s = FMU2Slave(guid=md.guid, unzipDirectory=d, modelIdentifier=md.coSimulation.modelIdentifier, instanceName="load")
+    t2 = time.perf_counter()
+    s.instantiate()
+    t3 = time.perf_counter()
+    s.setupExperiment(startTime=0.0)
+    s.enterInitializationMode()
+    s.exitInitializationMode()
+    t4 = time.perf_counter()
+    s.terminate()
+    s.freeInstance()
+    try:
+        s.freeLibrary()
+    except Exception:
+        pass
+    shutil.rmtree(d, ignore_errors=True)
+    return (t1 - t0, t2 - t1, t3 - t2, t4 - t3)
+
+
+def machine(load_before):
+    cpu = "unknown"
+    with open("/proc/cpuinfo") as f:
+        for line in f:
+            if line.startswith("model name"):
+                cpu = line.split(":", 1)[1].strip()
+                break
+    rustc = subprocess.run(["rustc", "--version"], capture_output=True, text=True).stdout.strip()
+    with open("/proc/loadavg") as f:
+        load_after = " ".join(f.read().split()[:3])
+    return {
+        "cpu": cpu,
+        "cores": os.cpu_count(),
+        "rustc": rustc,
+        "python": platform.python_version(),
+        "fmpy": fmpy.__version__,
+        "os": f"{platform.system()} {platform.release()}",
+        "date": datetime.datetime.now(datetime.timezone.utc).strftime("%Y-%m-%d %H:%M UTC"),
+        "load_before": load_before,
+        "load_after": load_after,
+    }
+
+
+def yes(ok):
+    return "**met**" if ok else "**not met**"
+
+
+def main():
+    ap = argparse.ArgumentParser()
+    ap.add_argument("--fmus", required=True)
+    ap.add_argument("--rust", required=True)
+    ap.add_argument("--out", required=True)
+    ap.add_argument("--runs", type=int, default=5)
+    ap.add_argument("--steps", type=int, default=20000)
+    ap.add_argument("--history", help="markdown appended verbatim (before/after figures)")
+    ap.add_argument("--alloc", help="output of the allocation test (cargo test ... -- --nocapture)")
+    ap.add_argument("--load-before", default="?")
+    a = ap.parse_args()
+
+    with open(a.rust) as f:
+        rust = json.load(f)
+    paths = {m: os.path.join(a.fmus, f"{m}.fmu") for m in OUTPUTS}
+    mds = {m: read_model_description(p) for m, p in paths.items()}
+    dirs = {m: extract(p) for m, p in paths.items()}
+
+    # (b) master loops, alternating the models.
+    per = {m: [] for m in OUTPUTS}
+    for _ in range(a.runs):
+        for m in OUTPUTS:
+            per[m].append(master_loop(paths[m], mds[m], dirs[m], a.steps))
+    fm = {m: statistics.median(v) * 1e6 for m, v in per.items()}
+    ratio = fm["vehicle6x6"] / fm["Inertia"]
+    inproc = rust["fmu_in_process_us"]
+    share = {m: inproc[m] / fm[m] for m in OUTPUTS}
+    libsize = {}
+    for m, d in dirs.items():
+        so = os.path.join(d, "binaries", "linux64", f"{mds[m].coSimulation.modelIdentifier}.so")
+        libsize[m] = os.path.getsize(so) / 1e6 if os.path.exists(so) else float("nan")
+        shutil.rmtree(d, ignore_errors=True)
+
+    # (d) load times.
+    loads = {}
+    for m, p in paths.items():
+        runs = [load_once(p) for _ in range(a.runs)]
+        loads[m] = [statistics.median(x) * 1e3 for x in zip(*runs)] + [statistics.median([sum(r) for r in runs]) * 1e3]
+
+    mach = machine(a.load_before)
+    L = []
+    L.append("# Benchmarks\n")
+    L.append("Written by `scripts/bench` (the Rust half is `bench/`, the fmpy half `scripts/bench_fmpy.py`). "
+             f"Every figure is the median of {a.runs} runs. Wall-clock times on a machine shared with other builds: "
+             "on this 2-core machine single runs of the same benchmark were seen to vary by up to ±30 % when other "
+             "processes ran, so compare figures taken at a similar load average.\n")
+    L.append("## Machine\n")
+    L.append("| | |\n|---|---|")
+    for k, label in [("cpu", "CPU"), ("cores", "cores"), ("os", "OS"), ("rustc", "rustc"), ("python", "Python"),
+                     ("fmpy", "fmpy"), ("date", "date"), ("load_before", "load average before (1, 5, 15 min)"),
+                     ("load_after", "load average after")]:
+        L.append(f"| {label} | {mach[k]} |")
+    L.append("")
+
+    p6 = next(p for p in rust["presets"] if p["preset"] == "vehicle6x6")
+    sc = rust["scaling"]
+    L.append("## Targets\n")
+    L.append("| target | measured | |")
+    L.append("|---|---|---|")
+    L.append(f"| vehicle6x6 in-process ≥ 1000× real time at default settings | {p6['rtf']:.0f}× "
+             f"({p6['internal_step'] * 1e3:g} ms, order {p6['order']:.0f}) | {yes(p6['rtf'] >= 1000)} |")
+    rms_ok = p6["v_rms"] <= 0.01 and p6["w_rms"] <= 0.01
+    max_ok = p6["v_max"] <= 0.01 and p6["w_max"] <= 0.01
+    L.append(f"| ... with ≤ 1 % difference against a 10× finer internal step, RMS | vehicle speed {100 * p6['v_rms']:.3f} %, "
+             f"engine speed {100 * p6['w_rms']:.3f} % of their range | {yes(rms_ok)} |")
+    L.append(f"| ... the same, largest difference | vehicle speed {100 * p6['v_max']:.3f} %, engine speed "
+             f"{100 * p6['w_max']:.3f} % of their range | {yes(max_ok)} |")
+    L.append(f"| fmpy at 1 ms: vehicle6x6 ≤ 1.3× Inertia's wall time | {ratio:.2f}× | {yes(ratio <= 1.3)} |")
+    L.append(f"| scaling exponent ≤ 1.2 (chains of N inertia–shaft pairs) | {sc['exponent']:.3f} | {yes(sc['exponent'] <= 1.2)} |")
+    if a.alloc:
+        counts = []
+        with open(a.alloc) as f:
+            for line in f:
+                parts = line.split()
+                if len(parts) >= 4 and parts[2] == "allocations" and parts[3] == "in":
+                    counts.append((parts[0], int(parts[1]), int(parts[4])))
+        total = sum(c[1] for c in counts)
+        steps = sum(c[2] for c in counts)
+        L.append(f"| zero heap allocations per step (test `crates/fmus/tests/alloc_free_steps.rs`) | {total} allocations in "
+                 f"{steps} steps over {len(counts)} shipped models | {yes(total == 0 and len(counts) > 0)} |")
+    L.append("")
+
+    L.append("## (a) Vehicle presets in-process\n")
+    L.append("Each preset's default experiment (its `[experiment]`: stop time, communication step) at its default "
+             "`[solver]` settings: `Assembly::advance` per communication step and the vehicle and engine speed read at "
+             "each, timed without building the assembly. Accuracy: one run at a 10× finer internal step, compared at "
+             "every communication point; differences relative to the fine run's range (max − min).\n")
+    L.append("| preset | simulated [s] | internal step [ms] | order | wall [s] | real-time factor | µs per internal step "
+             "| vehicle speed max / RMS diff | engine speed max / RMS diff |")
+    L.append("|---|---|---|---|---|---|---|---|---|")
+    for p in rust["presets"]:
+        L.append(f"| {p['preset']} | {p['sim_time']:g} | {p['internal_step'] * 1e3:g} | {p['order']:.0f} | {p['wall']:.4f} | "
+                 f"{p['rtf']:.0f}× | {p['us_per_step']:.2f} | {100 * p['v_max']:.3f} % / {100 * p['v_rms']:.3f} % | "
+                 f"{100 * p['w_max']:.3f} % / {100 * p['w_rms']:.3f} % |")
+    L.append("")
+
+    L.append("## (b) fmpy at a 1 ms communication step\n")
+    L.append(f"fmpy {fmpy.__version__} `FMU2Slave` master loop of {a.steps} steps from t = 0 (20 s for the truck: launch and "
+             "the first shifts): each step one `doStep(1 ms)` and one `getReal` of the outputs listed, timed from the first "
+             "doStep to the last getReal (after instantiate and initialize). FMU share: the in-process cost of the same "
+             "calls (`fmus::fmi2DoStep` + `fmi2GetReal` called directly, `bench fmu`) over the fmpy wall time per step; "
+             "the rest is fmpy's and ctypes' Python overhead.\n")
+    L.append("| model | outputs read | fmpy wall per step [µs] | in-process per step [µs] | FMU share |")
+    L.append("|---|---|---|---|---|")
+    for m in OUTPUTS:
+        L.append(f"| {m} | {', '.join(OUTPUTS[m])} | {fm[m]:.2f} | {inproc[m]:.2f} | {100 * share[m]:.0f} % |")
+    L.append(f"\nvehicle6x6 / Inertia wall time: **{ratio:.2f}×**.\n")
+
+    L.append("## (c) Scaling with drivetrain size\n")
+    L.append("Chains of N inertia–shaft pairs closed by one more inertia and driven by a sine torque, generated as "
+             "description text and read with `Description::parse`; implicit order 2 at 1 ms; wall time per "
+             "`Assembly::step` after 10 warm-up steps. Build: `Assembly::new` (symbolic analysis, minimum-degree order).\n")
+    L.append("| N | bodies | µs per step | µs per step and body | build [ms] |")
+    L.append("|---|---|---|---|---|")
+    for r in sc["rows"]:
+        L.append(f"| {r['n']:.0f} | {r['bodies']:.0f} | {r['us_per_step']:.2f} | {r['us_per_step'] / r['bodies']:.3f} | {r['build_ms']:.2f} |")
+    L.append(f"\nFitted exponent (least squares of log time per step against log N): **{sc['exponent']:.3f}**.\n")
+
+    L.append("## (d) Load, instantiate and initialize\n")
+    L.append("fmpy: extract the archive into a fresh directory, load the library (`FMU2Slave`, dlopen of the "
+             f"{libsize['vehicle6x6']:.1f} MB `libfmus.so` every FMU carries, release build with line tables), "
+             "`instantiate`, then `setupExperiment` + enter/exit initialization (the assembly is built at exit). "
+             "Warm file cache.\n")
+    L.append("| model | extract [ms] | load library [ms] | instantiate [ms] | setup + initialize [ms] | total [ms] |")
+    L.append("|---|---|---|---|---|---|")
+    for m, v in loads.items():
+        L.append(f"| {m} | {v[0]:.2f} | {v[1]:.2f} | {v[2]:.2f} | {v[3]:.2f} | {v[4]:.2f} |")
+    if "load" in rust:
+        L.append("\nThrough the C ABI from Rust (libloading), each run in a fresh process (the first instantiate of a "
+                 "preset in a process also parses its description and builds its interface):\n")
+        L.append("| model | dlopen + symbols [ms] | instantiate [ms] | setup + initialize [ms] | total [ms] |")
+        L.append("|---|---|---|---|---|")
+        for r in rust["load"]:
+            L.append(f"| {r['model']} | {r['dlopen_ms']:.3f} | {r['instantiate_ms']:.3f} | {r['init_ms']:.3f} | {r['total_ms']:.3f} |")
+    L.append("")
+    if a.history:
+        with open(a.history) as f:
+            L.append(f.read().rstrip() + "\n")
+
+    text = "\n".join(L)
+    with open(a.out, "w") as f:
+        f.write(text)
+    print(text)
+
+
+if __name__ == "__main__":
+    main()
