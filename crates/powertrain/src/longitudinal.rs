@@ -149,3 +149,55 @@ impl ElementPhysics for RoadLoad {
         jac.ww[0][0] = -2.0 * self.drag * v.abs();
     }
 }
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+
+    fn two_axle(x_cg: f64) -> VehicleParams {
+        VehicleParams { axles: 2, x_axle: [0.0, 4.0, 0.0], x_cg, h_cg: 1.2, mass: 10000.0, ..VehicleParams::defaults() }
+    }
+
+    #[test]
+    fn static_axle_loads_sum_to_the_weight_and_follow_the_centre_of_gravity() {
+        for x_cg in [0.0, 1.0, 2.0, 3.5, 4.0] {
+            let p = two_axle(x_cg);
+            let w = p.mass * p.g;
+            let l = p.axle_loads(0.0, 0.0);
+            assert!((l[0] + l[1] - w).abs() < 1e-9 * w);
+            assert!((l[1] - w * x_cg / 4.0).abs() < 1e-9 * w, "rear share at x_cg = {x_cg}");
+        }
+        let truck = VehicleParams::defaults(); // 3 axles: front and a balanced bogie at 4.425 m
+        let l = truck.axle_loads(0.0, 0.0);
+        let w = truck.mass * truck.g;
+        assert!((l.iter().sum::<f64>() - w).abs() < 1e-9 * w);
+        assert!((l[0] - w * (4.425 - 2.9) / 4.425).abs() < 1e-9 * w);
+        assert_eq!(l[1], l[2]);
+    }
+
+    #[test]
+    fn load_transfer_follows_m_a_h_over_the_wheelbase_and_the_slope() {
+        let p = two_axle(2.0);
+        let (m, g, h, l) = (p.mass, p.g, p.h_cg, 4.0);
+        let base = p.axle_loads(0.0, 0.0);
+        let a = 1.5;
+        let acc = p.axle_loads(a, 0.0);
+        assert!((acc[1] - base[1] - m * a * h / l).abs() < 1e-9 * m * g, "rear gains m·a·h/L");
+        assert!((acc[0] - base[0] + m * a * h / l).abs() < 1e-9 * m * g, "front loses it");
+        // Uphill: the normal force is m·g·cos α, and the grade moves m·g·sin α·h/L to the rear.
+        let alpha: f64 = 0.1;
+        let up = p.axle_loads(0.0, alpha);
+        assert!((up[0] + up[1] - m * g * alpha.cos()).abs() < 1e-9 * m * g);
+        let rear = (m * g * alpha.cos() * 2.0 + m * g * alpha.sin() * h) / l;
+        assert!((up[1] - rear).abs() < 1e-9 * m * g);
+        assert!((p.rolling_force(alpha) - p.f_roll * m * g * alpha.cos()).abs() < 1e-9);
+    }
+
+    #[test]
+    fn inconsistent_geometry_is_refused_by_name() {
+        let mut v: Vec<f64> = PARAMS.iter().map(|p| p.default).collect();
+        v[3] = 3.0; // x_axle_3 ahead of x_axle_2 = 3.70
+        let e = VehicleParams::from_values(&v).unwrap_err();
+        assert!(e.contains("'x_axle_3'") && e.contains("'x_axle_2'"), "{e}");
+    }
+}
