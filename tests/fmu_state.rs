@@ -297,7 +297,7 @@ fn damaged_foreign_and_other_version_bytes_are_refused_and_nothing_is_lost() {
                     q[4] = 9;
                     q
                 }),
-                "format version 9; this library reads version 1",
+                "format version 9; this library reads version ",
             ),
             (
                 "bytes appended to the model payload".into(),

@@ -6,6 +6,7 @@
 //!                                                   (a) real-time factor and accuracy of each preset
 //! bench scaling [--runs N]                          (c) time per step of chains of N inertia–shaft pairs
 //! bench fmu [--runs N]                              in-process cost of fmi2DoStep + fmi2GetReal at 1 ms
+//!                                                   (over BENCH_FMU_STEPS steps, default 20000)
 //! bench load --lib PATH [--runs N]                  (d) dlopen + instantiate + initialize, fresh process each
 //! bench profile PRESET [SECONDS] [STEP]              runs a preset in-process (for perf / callgrind)
 //! bench dump FILE [STEP] [METHOD]                   every output at every communication point, full precision
@@ -298,7 +299,7 @@ fn fmu_step_cost(name: &str, steps: usize) -> f64 {
 }
 
 fn fmu(runs: usize) -> String {
-    let steps = 20_000;
+    let steps: usize = std::env::var("BENCH_FMU_STEPS").ok().and_then(|s| s.parse().ok()).unwrap_or(20_000);
     println!("In-process FMU (fmus::fmi2DoStep at 1 ms + fmi2GetReal of the outputs the fmpy master reads),");
     println!("    {steps} steps from t = 0, median of {runs} runs");
     let mut res = Json::default();

@@ -134,7 +134,8 @@ pub trait Log {
 }
 
 /// A running model. Errors are messages for the importer's logger; the runtime turns them into
-/// `fmi2Error` and keeps the instance at its last good state (values and model are restored).
+/// `fmi2Error` and keeps the instance at its last good state (each method says what it must
+/// leave unchanged on `Err`).
 pub trait Model: Send {
     /// `fmi2EnterInitializationMode`: parameters (and inputs) are set; outputs may be read.
     fn enter_initialization(&mut self, _values: &mut Values, _log: &mut dyn Log) -> Result<(), String> {
@@ -144,8 +145,9 @@ pub trait Model: Send {
     /// internal state and compute every output.
     fn exit_initialization(&mut self, values: &mut Values, log: &mut dyn Log) -> Result<(), String>;
     /// Advance from `time` by `step` (> 0). Must not allocate. On `Err` the model's own state
-    /// must be as before the call (compute into locals, commit at the end): the runtime
-    /// restores `values` from its copy but cannot copy the model without allocating.
+    /// and `values` must be as before the call: compute into locals, commit at the end, and
+    /// write outputs into `values` only once the step has succeeded (the runtime keeps no copy
+    /// of either, so that a step costs no per-variable copying).
     fn do_step(&mut self, values: &mut Values, time: f64, step: f64, log: &mut dyn Log) -> Result<(), String>;
     /// Recompute outputs with direct feedthrough after inputs changed (called before a get).
     fn update_outputs(&mut self, _values: &mut Values) {}

@@ -23,9 +23,9 @@
 //!   `fmi2Error`, and here it always can. Every `fmi2Set*` call is atomic: all values are
 //!   checked before any is written.
 //! - A model failure (`Model::do_step`, `enter_initialization` or `exit_initialization`
-//!   returning `Err`) also returns `fmi2Error`: the values are restored from a copy taken
-//!   before the call (the copy buffer is preallocated, so `fmi2DoStep` does not allocate), the
-//!   model itself leaves its state unchanged by contract, and the instance stays in its state
+//!   returning `Err`) also returns `fmi2Error`: the model leaves its state and, in `do_step`,
+//!   the values unchanged by contract (for the initialization calls the values are restored
+//!   from a preallocated copy taken before the call), and the instance stays in its state
 //!   (`stepComplete` at the last good communication point, or initialization mode).
 //!   `fmi2Discard` is not used: it means "computed only up to some point", which is never the
 //!   case, and it would move the instance to `stepFailed`, from which it cannot step again.
@@ -77,8 +77,8 @@ pub struct Instance {
     info: Arc<ModelInfo>,
     model: Box<dyn Model>,
     values: Values,
-    /// Copy of `values` taken before each model call, to restore on failure. Same shape as
-    /// `values`, so `copy_from` does not allocate.
+    /// Copy of `values` taken before the initialization calls, to restore on failure. Same
+    /// shape as `values`, so `copy_from` does not allocate.
     backup: Values,
     state: State,
     clock: Clock,
@@ -1038,9 +1038,9 @@ pub unsafe fn do_step(
         let h = communication_step_size;
         let planned = inst.clock.plan(current_communication_point, h)?;
         inst.log.trace(|| format!("fmi2DoStep: from {} by {h}", planned.start));
-        inst.backup.copy_from(&inst.values);
+        // No copy of the values: a model's do_step writes them only once it has succeeded
+        // (the `Model::do_step` contract), which keeps a step free of per-variable copies.
         if let Err(e) = inst.model.do_step(&mut inst.values, planned.start, h, &mut inst.log) {
-            inst.values.copy_from(&inst.backup);
             return Err(format!(
                 "model {} failed in the step from {} by {h}: {e}; the instance stays at time {}",
                 inst.info.model_name, planned.start, planned.start

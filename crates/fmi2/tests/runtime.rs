@@ -272,7 +272,7 @@ fn a_failing_step_is_rolled_back() {
     assert_eq!(f.step(0.25, 0.25), Status::Error);
     let e = f.last_error();
     assert!(e.contains("model Integrator failed in the step from 0.25 by 0.25: deliberate failure at 0.5"), "{e}");
-    assert_eq!(f.real(vr::X), 0.5, "the model wrote -999 before failing; the value is restored");
+    assert_eq!(f.real(vr::X), 0.5, "the output stays at the last good step");
     assert_eq!(f.time(), 0.25);
     assert_eq!(f.state(), State::StepComplete);
     assert_eq!(f.set_real(vr::FAIL_AT, 1e300), Status::Ok);

@@ -344,9 +344,56 @@ impl Controller {
         }
     }
 
+    /// The time from now until the current phase's condition is met (an upshift, the start of
+    /// the braking, the standstill), predicted linearly from the engine speed and the vehicle
+    /// speed (rad/s, m/s) and their rates (rad/s², m/s²); `None` when the phase does not end by
+    /// a condition or no crossing is predicted within `horizon` (s), `Some(0.0)` when the
+    /// condition holds already. A solver ends its step at this instant and then calls
+    /// [`Controller::update_located`], so that the decision does not wait for the next step.
+    pub fn predict_condition(&self, engine_speed: f64, vehicle_speed: f64, engine_rate: f64, vehicle_rate: f64, horizon: f64) -> Option<f64> {
+        let p = &self.params;
+        // Time until g + ġ·dt reaches 0 for the event function g (met when g ≥ 0).
+        let crossing = |g: f64, rate: f64| -> Option<f64> {
+            if g >= 0.0 {
+                Some(0.0)
+            } else if rate > 0.0 && g + rate * horizon >= 0.0 {
+                Some(-g / rate)
+            } else {
+                None
+            }
+        };
+        let earliest = |a: Option<f64>, b: Option<f64>| match (a, b) {
+            (Some(x), Some(y)) => Some(x.min(y)),
+            (x, y) => x.or(y),
+        };
+        match self.phase {
+            Phase::Drive if self.gear < p.n_gears => crossing(engine_speed - p.upshift_speed, engine_rate),
+            Phase::Drive => earliest(
+                crossing(engine_speed - p.brake_engine_speed, engine_rate),
+                crossing(vehicle_speed - p.brake_vehicle_speed, vehicle_rate),
+            ),
+            Phase::Brake => {
+                let s = vehicle_speed.signum();
+                crossing(p.standstill_speed - vehicle_speed.abs(), -s * vehicle_rate)
+            }
+            _ => None,
+        }
+    }
+
     /// Advances the state machine to time `t` (s) with the measured engine speed (rad/s) and
     /// vehicle speed (m/s), and gives the commands for the time from `t` on.
     pub fn update(&mut self, t: f64, engine_speed: f64, vehicle_speed: f64) -> Commands {
+        self.advance(t, engine_speed, vehicle_speed, false)
+    }
+
+    /// As [`Controller::update`] at the instant a solver located for the current phase's
+    /// condition ([`Controller::predict_condition`]): the condition counts as met, though the
+    /// speeds may miss its threshold by the location's rounding.
+    pub fn update_located(&mut self, t: f64, engine_speed: f64, vehicle_speed: f64) -> Commands {
+        self.advance(t, engine_speed, vehicle_speed, true)
+    }
+
+    fn advance(&mut self, t: f64, engine_speed: f64, vehicle_speed: f64, mut located: bool) -> Commands {
         self.vehicle_speed = vehicle_speed;
         let p = self.params;
         let due = |start: f64, dur: f64| t + TIME_EPS >= start + dur;
@@ -368,12 +415,13 @@ impl Controller {
                     }
                 }
                 Phase::Drive => {
+                    let met = std::mem::take(&mut located);
                     if self.gear < p.n_gears {
-                        if engine_speed >= p.upshift_speed {
+                        if met || engine_speed >= p.upshift_speed {
                             self.enter(Phase::ShiftOpen, t);
                             continue;
                         }
-                    } else if engine_speed >= p.brake_engine_speed || vehicle_speed >= p.brake_vehicle_speed {
+                    } else if met || engine_speed >= p.brake_engine_speed || vehicle_speed >= p.brake_vehicle_speed {
                         self.enter(Phase::Brake, t);
                         self.brake_start = t;
                         continue;
@@ -400,7 +448,7 @@ impl Controller {
                     }
                 }
                 Phase::Brake => {
-                    if vehicle_speed.abs() <= p.standstill_speed {
+                    if std::mem::take(&mut located) || vehicle_speed.abs() <= p.standstill_speed {
                         self.enter(Phase::Hold, t);
                         continue;
                     }
@@ -450,6 +498,41 @@ mod tests {
         let from = ControlParams::from_params(|n| crate::params::spec(PARAMS, n).default).unwrap();
         assert_eq!(d, from);
         d.validate().unwrap();
+    }
+
+    #[test]
+    fn conditions_are_predicted_and_taken_at_the_located_instant() {
+        let p = ControlParams::default();
+        let mut c = Controller::new(p);
+        assert_eq!(c.predict_condition(0.0, 0.0, 1e3, 1.0, 10.0), None, "standing still ends by time only");
+        c.update(p.start_delay + p.launch_time, 100.0, 1.0);
+        assert_eq!(c.phase(), Phase::Drive);
+        // 8.5 rad/s below the upshift speed, rising at 100 rad/s²: 85 ms ahead.
+        let w = p.upshift_speed - 8.5;
+        let dt = c.predict_condition(w, 1.0, 100.0, 0.5, 0.1).unwrap();
+        assert!((dt - 0.085).abs() < 1e-12, "{dt}");
+        assert_eq!(c.predict_condition(w, 1.0, 100.0, 0.5, 0.08), None, "beyond the horizon");
+        assert_eq!(c.predict_condition(w, 1.0, -100.0, 0.5, 1.0), None, "falling");
+        assert_eq!(c.predict_condition(p.upshift_speed, 1.0, 0.0, 0.0, 0.1), Some(0.0), "met already");
+        // update() waits for the threshold; update_located() takes the condition as met.
+        let mut d = c.clone();
+        d.update(3.0, p.upshift_speed - 1e-4, 1.0);
+        assert_eq!(d.phase(), Phase::Drive);
+        d.update_located(3.0, p.upshift_speed - 1e-4, 1.0);
+        assert_eq!((d.phase(), d.phase_start()), (Phase::ShiftOpen, 3.0));
+        // In the top gear the first of the two braking conditions counts.
+        let mut top = Controller::new(ControlParams { n_gears: 1, ..p });
+        top.update(p.start_delay + p.launch_time, 100.0, 1.0);
+        let v = p.brake_vehicle_speed - 1.0;
+        let dt = top.predict_condition(p.brake_engine_speed - 10.0, v, 50.0, 2.0, 1.0).unwrap();
+        assert!((dt - 0.2).abs() < 1e-12, "the engine speed first: {dt}");
+        let dt = top.predict_condition(p.brake_engine_speed - 10.0, v, 5.0, 2.0, 1.0).unwrap();
+        assert!((dt - 0.5).abs() < 1e-12, "the vehicle speed first: {dt}");
+        // Braking: the standstill is predicted from the deceleration.
+        top.update(10.0, p.brake_engine_speed, v);
+        assert_eq!(top.phase(), Phase::Brake);
+        let dt = top.predict_condition(0.0, 0.105, 0.0, -1.0, 1.0).unwrap();
+        assert!((dt - 0.1).abs() < 1e-12, "{dt}");
     }
 
     #[test]

@@ -494,6 +494,11 @@ impl Network {
     pub fn speed(&self, b: BodyId) -> f64 {
         self.y[b]
     }
+    /// The rate of body `b`'s speed (rad/s² or m/s²) at the end of the last step, with the
+    /// modes and inputs of that step (before a lock-up at its end); 0 before the first step.
+    pub fn end_rate(&self, b: BodyId) -> f64 {
+        self.ws.f.get(b).copied().unwrap_or(0.0)
+    }
     #[inline]
     pub fn angle(&self, b: BodyId) -> f64 {
         self.y[self.bodies.len() + b]

@@ -26,7 +26,7 @@ use serde::de::DeserializeOwned;
 use serde::{Deserialize, Serialize};
 
 /// Format version of every payload written here; bump it when a saved struct changes.
-pub const VERSION: u16 = 1;
+pub const VERSION: u16 = 2;
 const FRAME: usize = 4 + 2 + 4;
 
 /// Writes `value` framed with `tag`, [`VERSION`] and its length.
@@ -70,7 +70,7 @@ fn show_tag(tag: &[u8; 4]) -> String {
 }
 
 /// What evolves in a network (see the module documentation).
-#[derive(Clone, Debug, Serialize, Deserialize)]
+#[derive(Clone, Debug, Default, Serialize, Deserialize)]
 pub struct NetworkState {
     time: f64,
     step: f64,
@@ -110,6 +110,19 @@ impl Network {
     /// Restores a state taken from a network of the same structure; checks it first and changes
     /// nothing on error.
     pub fn set_state(&mut self, s: NetworkState) -> Result<(), String> {
+        self.check_state(&s)?;
+        self.time = s.time;
+        self.step = s.step;
+        self.y = s.y;
+        self.work = s.work;
+        self.impulse_loss = s.impulse_loss;
+        self.power = s.power;
+        self.elements = s.elements;
+        Ok(())
+    }
+
+    /// Checks that `s` is a state of a network of this one's structure.
+    pub fn check_state(&self, s: &NetworkState) -> Result<(), String> {
         let (nb, ne) = (self.n_bodies(), self.n_elements());
         let expect = |what: &str, got: usize, want: usize| {
             if got == want {
@@ -137,13 +150,6 @@ impl Network {
                 ));
             }
         }
-        self.time = s.time;
-        self.step = s.step;
-        self.y = s.y;
-        self.work = s.work;
-        self.impulse_loss = s.impulse_loss;
-        self.power = s.power;
-        self.elements = s.elements;
         Ok(())
     }
 
@@ -221,13 +227,7 @@ impl Dynamometer<Engine> {
 #[derive(Clone, Debug, Default)]
 pub struct Checkpoint {
     saved: bool,
-    time: f64,
-    step: f64,
-    y: Vec<f64>,
-    work: Vec<f64>,
-    impulse_loss: Vec<f64>,
-    power: Vec<f64>,
-    elements: Vec<Element>,
+    state: NetworkState,
 }
 
 /// Copies the dynamic fields of `src` into `dst` (same variant) without allocating.
@@ -257,45 +257,78 @@ fn copy_element(dst: &mut Element, src: &Element) {
     }
 }
 
+impl Checkpoint {
+    /// A checkpoint holding `s` (check it with [`Network::check_state`] first).
+    pub fn from_state(s: NetworkState) -> Checkpoint {
+        Checkpoint { saved: true, state: s }
+    }
+
+    /// The network time of the saved state (s).
+    pub fn time(&self) -> f64 {
+        self.state.time
+    }
+
+    /// The saved state in the form of an FMU state (`None` if nothing was saved).
+    pub fn state(&self) -> Option<NetworkState> {
+        self.saved.then(|| self.state.clone())
+    }
+}
+
 impl Network {
+    fn fits(&self, cp: &Checkpoint) -> bool {
+        cp.saved && cp.state.elements.len() == self.elements.len() && cp.state.y.len() == self.y.len()
+    }
+
+    /// Saves the dynamic state into `cp` (allocates only the first time, or for a network of
+    /// another size).
+    pub fn save_to(&self, cp: &mut Checkpoint) {
+        if !self.fits(cp) {
+            cp.state = self.state();
+            cp.saved = true;
+            return;
+        }
+        let s = &mut cp.state;
+        s.y.copy_from_slice(&self.y);
+        s.work.copy_from_slice(&self.work);
+        s.impulse_loss.copy_from_slice(&self.impulse_loss);
+        s.power.copy_from_slice(&self.power);
+        for (d, e) in s.elements.iter_mut().zip(&self.elements) {
+            copy_element(d, e);
+        }
+        s.time = self.time;
+        s.step = self.step;
+    }
+
+    /// Restores the state saved in `cp` by [`Network::save_to`] (nothing if `cp` holds none or
+    /// is of a network of another size).
+    pub fn restore_from(&mut self, cp: &Checkpoint) {
+        if !self.fits(cp) {
+            return;
+        }
+        let s = &cp.state;
+        self.y.copy_from_slice(&s.y);
+        self.work.copy_from_slice(&s.work);
+        self.impulse_loss.copy_from_slice(&s.impulse_loss);
+        self.power.copy_from_slice(&s.power);
+        for (d, e) in self.elements.iter_mut().zip(&s.elements) {
+            copy_element(d, e);
+        }
+        self.time = s.time;
+        self.step = s.step;
+    }
+
     /// Saves the dynamic state for [`Network::undo`] (call at the start of a communication step).
     pub fn save_undo(&mut self) {
-        let u = &mut self.undo;
-        if !u.saved || u.elements.len() != self.elements.len() || u.y.len() != self.y.len() {
-            u.y = self.y.clone();
-            u.work = self.work.clone();
-            u.impulse_loss = self.impulse_loss.clone();
-            u.power = self.power.clone();
-            u.elements = self.elements.clone();
-            u.saved = true;
-        } else {
-            u.y.copy_from_slice(&self.y);
-            u.work.copy_from_slice(&self.work);
-            u.impulse_loss.copy_from_slice(&self.impulse_loss);
-            u.power.copy_from_slice(&self.power);
-            for (d, s) in u.elements.iter_mut().zip(&self.elements) {
-                copy_element(d, s);
-            }
-        }
-        u.time = self.time;
-        u.step = self.step;
+        let mut u = std::mem::take(&mut self.undo);
+        self.save_to(&mut u);
+        self.undo = u;
     }
 
     /// Restores the state saved by the last [`Network::save_undo`] (nothing if none was saved).
     pub fn undo(&mut self) {
-        let u = &self.undo;
-        if !u.saved || u.elements.len() != self.elements.len() || u.y.len() != self.y.len() {
-            return;
-        }
-        self.y.copy_from_slice(&u.y);
-        self.work.copy_from_slice(&u.work);
-        self.impulse_loss.copy_from_slice(&u.impulse_loss);
-        self.power.copy_from_slice(&u.power);
-        for (d, s) in self.elements.iter_mut().zip(&u.elements) {
-            copy_element(d, s);
-        }
-        self.time = u.time;
-        self.step = u.step;
+        let u = std::mem::take(&mut self.undo);
+        self.restore_from(&u);
+        self.undo = u;
     }
 
     /// Runs `substeps` internal steps; if one fails, the network is put back as before the

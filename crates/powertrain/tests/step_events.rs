@@ -1,6 +1,7 @@
 //! Events inside a fixed step: a coupling that locks within a step is located to a quarter of
 //! it (the step is redone as substeps), the control block's scheduled command changes end a
-//! step at their instant, and a step-size change keeps the torque a stuck coupling holds.
+//! step at their instant, its upshift condition is located inside the step, its ramps act with
+//! their mean over each step, and a step-size change keeps the torque a stuck coupling holds.
 
 use powertrain::assembly::{Assembly, Description, NoOverrides};
 use powertrain::control::{ControlParams, Controller, Phase};
@@ -113,9 +114,10 @@ fn truck(text_edit: impl Fn(&str) -> String, h: f64, stop: f64) -> (Vec<f64>, Ve
 fn shift_times_off_the_step_grid_are_met_at_their_instant() {
     // Launch and shift durations that are no multiples of the 5 ms step: each change of the
     // commands ends a step at its instant. Over the launch and the first shifts (40 s) the 5 ms
-    // run follows a 0.5 ms run within 2.9 % of the engine speed's range at the worst moment of
-    // a shift and 0.33 % RMS; with the commands changing only at the next step it was 3.9 % and
-    // 0.47 % (7.6 % and 0.59 % without the lock substeps as well).
+    // run follows a 0.5 ms run within 1.4 % of the engine speed's range at the worst moment of
+    // a shift and 0.18 % RMS. With the upshifts decided at step ends and the ramps held at
+    // each step's start value it was 2.9 % and 0.33 %; with the commands changing only at the
+    // next step as well 3.9 % and 0.47 % (7.6 % and 0.59 % without the lock substeps).
     let edit = |t: &str| t.replace("n_gears = 7", "n_gears = 7\nlaunch_time = 1.5031\nshift_open_time = 0.3017\nshift_close_time = 0.5023");
     let (w, _) = truck(edit, 0.005, 40.0);
     let (wf, _) = truck(edit, 0.0005, 40.0);
@@ -123,6 +125,75 @@ fn shift_times_off_the_step_grid_are_met_at_their_instant() {
     let worst = w.iter().zip(&wf).map(|(a, b)| (a - b).abs()).fold(0.0, f64::max) / range;
     let rms = (w.iter().zip(&wf).map(|(a, b)| (a - b).powi(2)).sum::<f64>() / w.len() as f64).sqrt() / range;
     eprintln!("engine speed: largest difference {:.2} %, rms {:.3} % of the range", 100.0 * worst, 100.0 * rms);
-    assert!(worst < 0.033, "largest difference {} of the range", worst);
-    assert!(rms < 0.004, "rms difference {} of the range", rms);
+    assert!(worst < 0.02, "largest difference {} of the range", worst);
+    assert!(rms < 0.0025, "rms difference {} of the range", rms);
+}
+
+/// The 6x6 truck at internal step h over its first `stop` seconds, stepped one internal step
+/// at a time: (time, engine speed, control phase, phase start) after every step.
+fn truck_steps(h: f64, stop: f64) -> Vec<(f64, f64, Phase, f64)> {
+    let path = PathBuf::from(env!("CARGO_MANIFEST_DIR")).join("../../vehicles/vehicle6x6.toml");
+    let mut desc = Description::parse(&std::fs::read_to_string(&path).unwrap(), "vehicle6x6.toml").unwrap();
+    desc.solver.internal_step = h;
+    let mut a = Assembly::new(&desc, &NoOverrides, path.parent().unwrap()).unwrap();
+    let mut out = vec![];
+    while a.time() < stop - 1e-9 {
+        a.step().unwrap();
+        let c = a.controller().unwrap();
+        out.push((a.time(), a.engine_speed(), c.phase(), c.phase_start()));
+    }
+    out
+}
+
+#[test]
+fn an_upshift_is_decided_where_the_engine_speed_reaches_the_upshift_speed() {
+    // The engine speed crosses the upshift speed inside a 5 ms step; the step ends there and the
+    // shift starts at that instant, not at the next step end. The instant is checked against
+    // the crossing of the linear interpolant of the run's own engine speed at the step ends
+    // around it (which is within (h²/8)·|ω̈|/ω̇ of the true crossing: microseconds here).
+    let h = 0.005;
+    let upshift = ControlParams::default().upshift_speed;
+    let run = truck_steps(h, 12.0);
+    let mut checked = 0;
+    for k in 1..run.len() {
+        let (prev, now) = (run[k - 1], run[k]);
+        if prev.2 == Phase::Drive && now.2 == Phase::ShiftOpen {
+            let start = now.3;
+            // The speed at the step end before the shift and the one after the crossing (the
+            // clutch opens from the shift instant on, so take the extrapolation of the last two
+            // step ends in Drive).
+            let (t0, w0) = (prev.0, prev.1);
+            let (tm, wm) = (run[k - 2].0, run[k - 2].1);
+            let rate = (w0 - wm) / (t0 - tm);
+            let crossing = t0 + (upshift - w0) / rate;
+            eprintln!("upshift at {start:.6} s, the speed's crossing at {crossing:.6} s (step end {:.3} s)", now.0);
+            assert!(start > t0 && start < now.0, "the shift starts inside the step: {start} in ({t0}, {})", now.0);
+            assert!((start - crossing).abs() < 2e-4, "shift at {start} s, crossing at {crossing} s");
+            checked += 1;
+        }
+    }
+    assert!(checked >= 3, "{checked} upshifts in the first 12 s");
+}
+
+#[test]
+fn a_command_ramp_acts_with_its_mean_over_each_step() {
+    // The clutch closes along a 1.5 s ramp at the launch, slipping all the way: the torque it
+    // passes is proportional to the engagement. Held over each step at its midpoint value (the
+    // step's mean), the 5 ms run follows a 0.05 ms run within 0.005 rad/s of the engine speed
+    // during the launch; held at the value of each step's start the ramp lags by half a step,
+    // and the engine ran 0.57 rad/s fast at the end of the launch.
+    let coarse = truck_steps(0.005, 2.3);
+    let fine = truck_steps(0.00005, 2.3);
+    let mut worst: f64 = 0.0;
+    for &(t, w, phase, _) in &coarse {
+        if phase != Phase::Launch || t < 1.01 {
+            continue;
+        }
+        let k = ((t / 0.00005).round() as usize).saturating_sub(1);
+        let (tf, wf, _, _) = fine[k];
+        assert!((tf - t).abs() < 1e-9, "{tf} {t}");
+        worst = worst.max((w - wf).abs());
+    }
+    eprintln!("launch: largest engine speed difference 5 ms vs 0.05 ms {worst:.5} rad/s");
+    assert!(worst < 0.005, "largest difference {worst} rad/s");
 }

@@ -81,8 +81,7 @@ impl Model for Integrator {
         if end > values.real(vr::PANIC_AT) {
             panic!("deliberate panic at {end}");
         }
-        // Write an output first, then fail: the runtime must restore it.
-        values.set_real(vr::X, -999.0);
+        // Fail before writing anything (the Model::do_step contract).
         if end > values.real(vr::FAIL_AT) {
             return Err(format!("deliberate failure at {end}"));
         }

@@ -38,6 +38,12 @@ impl Default for Commands {
 }
 
 impl Commands {
+    /// The control block's commands (it drives neither the range nor the differential locks),
+    /// with the external slope.
+    fn from_control(c: crate::control::Commands, slope: f64) -> Commands {
+        Commands { throttle: c.throttle, clutch: c.clutch, gear: c.gear, range: 0, brake: c.brake, lock: 0.0, slope }
+    }
+
     fn get(&self, c: Command) -> f64 {
         match c {
             Command::Throttle => self.throttle,
@@ -340,6 +346,14 @@ pub const ENERGY_OUTPUTS: &[(&str, &str)] = &[
     ("balance", "Residual of the energy audit (engine + external work minus everything above)"),
 ];
 
+/// Pieces a step may be cut into at most (scheduled changes of the control block's commands
+/// and the iterations locating its conditions).
+const MAX_PIECES: usize = 8;
+
+/// A predicted crossing of a control condition closer than this fraction of the step counts as
+/// reached (see [`Assembly::step`]).
+pub const LOCATE_TOLERANCE: f64 = 0.01;
+
 /// An assembled drivetrain, ready to step.
 #[derive(Clone, Debug)]
 pub struct Assembly {
@@ -358,9 +372,11 @@ pub struct Assembly {
     vehicle: Option<usize>,
     wheels_per_axle: [usize; 3],
     pub(super) acceleration: f64,
-    /// (gear, range) of each block that is a gearbox, saved by `advance` (preallocated, one
-    /// slot per block).
-    undo_gears: Vec<(i32, i32)>,
+    /// Rates of the engine speed (rad/s²) and the vehicle speed (m/s²) at the end of the last
+    /// step, for locating the control block's conditions.
+    pub(super) rates: [f64; 2],
+    /// The communication time and the step computed ahead of it (comm.rs).
+    pub(super) comm: super::comm::Comm,
     categories: Vec<Option<Category>>,
     stored0: Vec<f64>,
     kinetic0: f64,
@@ -661,13 +677,14 @@ impl Assembly {
             vehicle,
             wheels_per_axle,
             acceleration: 0.0,
-            undo_gears: Vec::new(),
+            rates: [0.0; 2],
+            comm: super::comm::Comm::default(),
             categories,
             stored0,
             kinetic0: 0.0,
             interface,
         };
-        a.undo_gears = vec![(0, 0); a.blocks.len()];
+        a.comm = super::comm::Comm::new(a.interface.outputs.len());
         a.apply_signals(0.0);
         a.net.settle_modes();
         a.reset_energy_baseline();
@@ -765,91 +782,149 @@ impl Assembly {
 
     /// Advances by one internal step.
     ///
-    /// When the control block schedules a change of its commands inside the step (the end of
-    /// a clutch ramp, the next stage of a shift), the step is made of two, ending at that
-    /// instant, so that the commands change when they are due rather than up to one step later.
+    /// The control block's decisions are not left to the step boundaries: when it schedules a
+    /// change of its commands inside the step (the end of a clutch ramp, the next stage of a
+    /// shift), or when the condition that ends its phase (an upshift speed, the start of the
+    /// braking, the standstill) is predicted to be met inside the step, the step ends at that
+    /// instant and the rest follows as another piece. A predicted condition is located by the
+    /// secant through the speeds' rates of the last piece; once the next crossing is closer
+    /// than [`LOCATE_TOLERANCE`] of the step, the decision is taken there
+    /// ([`Controller::update_located`]). So the shift instants do not move with the step size
+    /// (by up to one step otherwise).
     pub fn step(&mut self) -> Result<(), String> {
-        let (t, h) = (self.net.time(), self.net.step_size());
-        let event = match &self.control {
-            Some(c) if !self.external_control => c.next_event(),
-            _ => None,
-        };
-        if let Some(te) = event.filter(|&te| te > t + 1e-6 * h && te < t + h - 1e-6 * h) {
-            self.net.set_step_size(te - t);
-            let first = self.step_once();
-            self.net.set_step_size(t + h - te);
-            let second = first.and_then(|_| self.step_once());
-            self.net.set_step_size(h);
-            return second;
+        let h = self.net.step_size();
+        let t_end = self.net.time() + h;
+        let min_piece = 1e-6 * h;
+        let mut result = Ok(());
+        for _ in 0..MAX_PIECES {
+            let t = self.net.time();
+            let rest = t_end - t;
+            if rest <= min_piece {
+                break;
+            }
+            let mut piece = self.update_commands(t, rest, h);
+            piece = self.signal_break(t, piece, min_piece);
+            let piece = if rest - piece <= min_piece { rest } else { piece };
+            self.net.set_step_size(piece);
+            result = self.step_piece(t);
+            if result.is_err() {
+                break;
+            }
         }
-        self.step_once()
+        // A step cut into more than MAX_PIECES pieces (not seen: each cut is a distinct event or a
+        // secant iteration) ends with one more piece, so that the step always reaches its end.
+        if result.is_ok() && t_end - self.net.time() > min_piece {
+            let t = self.net.time();
+            self.net.set_step_size(t_end - t);
+            self.commands_at(t, false);
+            result = self.step_piece(t);
+        }
+        self.net.set_step_size(h);
+        result
     }
 
-    fn step_once(&mut self) -> Result<(), String> {
-        let t = self.net.time();
+    /// Updates the commands at `t` and gives the length of the next piece, no longer than
+    /// `rest`: up to the control block's next scheduled change or its predicted condition.
+    fn update_commands(&mut self, t: f64, rest: f64, h: f64) -> f64 {
+        self.commands_at(t, false);
+        let active = !self.external_control && self.control.is_some();
+        if !active {
+            return rest;
+        }
+        let (w, v) = (self.engine_speed(), self.vehicle_speed());
+        let [dw, dv] = self.rates;
+        let control = self.control.as_ref().expect("active control");
+        let mut piece = rest;
+        if let Some(te) = control.next_event() {
+            if te > t + 1e-6 * h && te < t + rest {
+                piece = te - t;
+            }
+        }
+        match control.predict_condition(w, v, dw, dv, piece) {
+            Some(dt) if dt <= LOCATE_TOLERANCE * h => {
+                // The condition is met now (within the location's tolerance).
+                self.commands_at(t, true);
+                piece = rest;
+                if let Some(te) = self.control.as_ref().and_then(|c| c.next_event()) {
+                    if te > t + 1e-6 * h && te < t + rest {
+                        piece = te - t;
+                    }
+                }
+            }
+            Some(dt) if dt < piece => piece = dt,
+            _ => {}
+        }
+        piece
+    }
+
+    /// Sets the commands for the time from `t` on: the control block's (updated to `t`, with
+    /// its condition taken as met when `located`) or the external ones.
+    fn commands_at(&mut self, t: f64, located: bool) {
         let (w_engine, v) = (self.engine_speed(), self.vehicle_speed());
         self.commands = match self.control.as_mut() {
             Some(control) if !self.external_control => {
-                let c = control.update(t, w_engine, v);
-                Commands { throttle: c.throttle, clutch: c.clutch, gear: c.gear, range: 0, brake: c.brake, lock: 0.0, slope: self.external.slope }
+                let c = if located { control.update_located(t, w_engine, v) } else { control.update(t, w_engine, v) };
+                Commands::from_control(c, self.external.slope)
             }
             _ => self.external,
         };
-        self.apply_signals(t);
+    }
+
+    /// The piece from `t` shortened to end at the first switching time of a step signal inside
+    /// it, if any.
+    fn signal_break(&self, t: f64, piece: f64, min_piece: f64) -> f64 {
+        self.signals.iter().fold(piece, |p, s| match s.source {
+            Source::Step { time, .. } if time > t + min_piece && time < t + p => time - t,
+            _ => p,
+        })
+    }
+
+    /// One network step of the current step size from `t`. The commands and signals are held
+    /// over the step at their values at its midpoint: the mean of a ramp (the clutch and brake
+    /// ramps of the control block) over the step, so that the torque it transmits over the step
+    /// is exact and a ramp does not lag by half a step; a piece never straddles a scheduled
+    /// change or a step signal's switching time.
+    fn step_piece(&mut self, t: f64) -> Result<(), String> {
+        let mid = t + 0.5 * self.net.step_size();
+        if let Some(control) = self.control.as_ref().filter(|_| !self.external_control) {
+            self.commands = Commands::from_control(control.commands(mid), self.external.slope);
+        }
+        self.apply_signals(mid);
         self.update_loads();
         let v0 = self.vehicle_speed();
         self.net.step()?;
         let h = self.net.step_size();
         self.acceleration = (self.vehicle_speed() - v0) / h;
+        self.rates = [self.engine.map_or(0.0, |_| self.net.end_rate(self.engine_body())), self.vehicle.map_or(0.0, |_| self.net.end_rate(self.vehicle_body()))];
         Ok(())
     }
 
-    /// Advances by `h` in equal internal steps no longer than the internal step setting.
-    pub fn advance(&mut self, h: f64, internal_step: f64) -> Result<(), String> {
-        let n = crate::params::checked_substeps(h, internal_step)?;
-        self.net.set_step_size(h / n as f64);
-        // A failed step leaves the assembly as before it (the FMU contract): the network, the
-        // controller, the gear selections and the last step's commands and acceleration.
-        self.net.save_undo();
-        let control = self.control.clone();
-        let (commands, acceleration) = (self.commands, self.acceleration);
-        for (k, b) in self.blocks.iter().enumerate() {
-            if let BlockRt::Gearbox(g) = b {
-                if let Some(slot) = self.undo_gears.get_mut(k) {
-                    *slot = (g.gear, g.range);
-                }
-            }
-        }
-        for _ in 0..n {
-            if let Err(e) = self.step() {
-                self.net.undo();
-                self.control = control;
-                self.commands = commands;
-                self.acceleration = acceleration;
-                for (k, b) in self.blocks.iter_mut().enumerate() {
-                    if let BlockRt::Gearbox(g) = b {
-                        if let Some(&(gear, range)) = self.undo_gears.get(k) {
-                            g.gear = gear;
-                            g.range = range;
-                        }
-                    }
-                }
-                return Err(e);
-            }
-        }
-        Ok(())
-    }
-
-    pub fn engine_speed(&self) -> f64 {
+    /// The engine's body (the first body without an engine block).
+    fn engine_body(&self) -> BodyId {
         match self.engine.map(|i| &self.blocks[i]) {
-            Some(BlockRt::Engine { body, .. }) => self.net.speed(*body),
-            _ => 0.0,
+            Some(BlockRt::Engine { body, .. }) => *body,
+            _ => 0,
+        }
+    }
+    /// The vehicle's body (the first body without a vehicle block).
+    fn vehicle_body(&self) -> BodyId {
+        match self.vehicle.map(|i| &self.blocks[i]) {
+            Some(BlockRt::Vehicle { body, .. }) => *body,
+            _ => 0,
+        }
+    }
+    pub fn engine_speed(&self) -> f64 {
+        if self.engine.is_some() {
+            self.net.speed(self.engine_body())
+        } else {
+            0.0
         }
     }
     pub fn vehicle_speed(&self) -> f64 {
-        match self.vehicle.map(|i| &self.blocks[i]) {
-            Some(BlockRt::Vehicle { body, .. }) => self.net.speed(*body),
-            _ => 0.0,
+        if self.vehicle.is_some() {
+            self.net.speed(self.vehicle_body())
+        } else {
+            0.0
         }
     }
     pub fn distance(&self) -> f64 {
@@ -863,6 +938,10 @@ impl Assembly {
             Some(BlockRt::Gearbox(h)) => h.gear(),
             _ => 0,
         }
+    }
+    /// The control block's state machine, if the assembly has one.
+    pub fn controller(&self) -> Option<&Controller> {
+        self.control.as_ref()
     }
     pub fn control_phase(&self) -> i32 {
         self.control.as_ref().map(|c| c.phase().code()).unwrap_or(0)
@@ -892,8 +971,9 @@ impl Assembly {
         [engine, external, kinetic, losses[0], losses[1], losses[2], losses[3], losses[4], losses[5], losses[6], grade, stored, balance]
     }
 
-    /// Writes every output, in `interface().outputs` order, into `out` (no allocation).
-    pub fn outputs(&self, out: &mut [f64]) {
+    /// Writes every output of the solver's present state, in `interface().outputs` order, into
+    /// `out` (no allocation); [`Assembly::outputs`] gives those at the communication time.
+    pub(super) fn live_outputs(&self, out: &mut [f64]) {
         let mut k = 0;
         let mut put = |x: f64| {
             if k < out.len() {

@@ -3,14 +3,18 @@
 //! Restored into an assembly built from the same description and parameters (see
 //! [`crate::state`]): the bytes carry everything that evolves while it runs — the network's
 //! state, the control block's state machine, the gear and range of every gearbox, the vehicle
-//! acceleration (it sets the axle loads of the next step), the commands of the last step, the
-//! own inputs, the external commands and `external_control`. The signals (constants, sines,
+//! acceleration (it sets the axle loads of the next step), the rates of the engine and vehicle
+//! speeds (they locate the control block's conditions), the commands of the last step, the
+//! own inputs, the external commands and `external_control`, and, while the solver runs ahead
+//! of the communication time (comm.rs), the anchor of that step with its inputs, the
+//! communication time and the outputs at both ends. The signals (constants, sines,
 //! steps) are functions of time and the energy-audit references are fixed at the build, so
 //! neither is saved.
 
 use super::build::{Assembly, BlockRt, Commands};
 use crate::control::Controller;
-use crate::state::{decode, encode, NetworkState};
+use super::comm::Snapshot;
+use crate::state::{decode, encode, Checkpoint, NetworkState};
 use serde::{Deserialize, Serialize};
 
 const TAG: &[u8; 4] = b"ASMB";
@@ -22,10 +26,32 @@ struct AssemblyState {
     /// (gear, range) of every gearbox block, in block order.
     gearboxes: Vec<(i32, i32)>,
     acceleration: f64,
+    rates: [f64; 2],
     commands: Commands,
     inputs: Vec<f64>,
     external: Commands,
     external_control: bool,
+    /// The step computed ahead of the communication time (comm.rs), if the solver is ahead.
+    ahead: Option<Box<AheadState>>,
+}
+
+/// The anchor of a step computed ahead, the inputs it was computed with, the communication
+/// time and the outputs at both ends.
+#[derive(Serialize, Deserialize)]
+struct AheadState {
+    time: f64,
+    anchor: NetworkState,
+    control: Option<Controller>,
+    commands: Commands,
+    acceleration: f64,
+    rates: [f64; 2],
+    /// (gear, range) of every block.
+    gears: Vec<(i32, i32)>,
+    inputs: Vec<f64>,
+    external: Commands,
+    external_control: bool,
+    out_anchor: Vec<f64>,
+    out_solver: Vec<f64>,
 }
 
 impl Assembly {
@@ -44,10 +70,12 @@ impl Assembly {
             control: self.control.clone(),
             gearboxes,
             acceleration: self.acceleration,
+            rates: self.rates,
             commands: self.commands,
             inputs: self.inputs.clone(),
             external: self.external,
             external_control: self.external_control,
+            ahead: self.ahead_state().map(Box::new),
         };
         encode(TAG, &s, out)
     }
@@ -66,6 +94,10 @@ impl Assembly {
         if s.inputs.len() != self.inputs.len() {
             return Err(format!("the saved assembly has {} inputs, this one {}", s.inputs.len(), self.inputs.len()));
         }
+        let ahead = match s.ahead {
+            Some(a) => Some(self.check_ahead(*a)?),
+            None => None,
+        };
         self.net.set_state(s.net)?;
         let mut saved = s.gearboxes.into_iter();
         for b in &mut self.blocks {
@@ -78,10 +110,77 @@ impl Assembly {
         }
         self.control = s.control;
         self.acceleration = s.acceleration;
+        self.rates = s.rates;
         self.commands = s.commands;
         self.inputs = s.inputs;
         self.external = s.external;
         self.external_control = s.external_control;
+        match ahead {
+            Some((time, anchor, out_anchor, out_solver)) => {
+                let c = &mut self.comm;
+                c.slot = 0;
+                c.slots[0] = anchor;
+                c.out_anchor = out_anchor;
+                c.out_solver = out_solver;
+                c.out_solver_valid = true;
+                c.time = time;
+                c.ahead = true;
+            }
+            None => {
+                self.comm.ahead = false;
+                self.comm.out_solver_valid = false;
+            }
+        }
         Ok(())
+    }
+
+    fn ahead_state(&self) -> Option<AheadState> {
+        let c = &self.comm;
+        if !c.ahead {
+            return None;
+        }
+        let a = &c.slots[c.slot];
+        Some(AheadState {
+            time: c.time,
+            anchor: a.net.state()?,
+            control: a.control.clone(),
+            commands: a.commands,
+            acceleration: a.acceleration,
+            rates: a.rates,
+            gears: a.gears.clone(),
+            inputs: a.inputs.clone(),
+            external: a.external,
+            external_control: a.external_control,
+            out_anchor: c.out_anchor.clone(),
+            out_solver: c.out_solver.clone(),
+        })
+    }
+
+    /// Checks a saved step computed ahead against this assembly; gives the communication time,
+    /// the anchor and the outputs at both ends.
+    fn check_ahead(&self, a: AheadState) -> Result<(f64, Snapshot, Vec<f64>, Vec<f64>), String> {
+        self.net.check_state(&a.anchor)?;
+        let n_out = self.interface().outputs.len();
+        if a.gears.len() != self.blocks.len() || a.inputs.len() != self.inputs.len() || a.out_anchor.len() != n_out || a.out_solver.len() != n_out {
+            return Err("the saved step computed ahead is of another model".to_string());
+        }
+        if a.control.is_some() != self.control.is_some() {
+            return Err("the saved assembly and this one differ in having a control block".to_string());
+        }
+        if !a.time.is_finite() {
+            return Err(format!("the saved communication time {} is not finite", a.time));
+        }
+        let snap = Snapshot {
+            net: Checkpoint::from_state(a.anchor),
+            control: a.control,
+            commands: a.commands,
+            acceleration: a.acceleration,
+            rates: a.rates,
+            gears: a.gears,
+            inputs: a.inputs,
+            external: a.external,
+            external_control: a.external_control,
+        };
+        Ok((a.time, snap, a.out_anchor, a.out_solver))
     }
 }

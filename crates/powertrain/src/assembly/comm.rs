@@ -1,0 +1,265 @@
+//! Communication points inside an internal step.
+//!
+//! An importer may communicate more often than the assembly's internal step (a 1 ms master
+//! with the presets' 5 ms step, a real-time rig's frame). Stepping the drivetrain at every
+//! communication point would make it take steps nobody asked for: five times the work at 1 ms,
+//! for accuracy the internal step was chosen not to need. Instead the solver keeps its own step
+//! and runs ahead of the importer:
+//!
+//! ```text
+//!   anchor t_a ─────────── one internal step h ───────────▶ solver t_a + h
+//!        │  communication points t_a < t_c ≤ t_a + h: outputs y(t_c) = y_a + θ·(y_b − y_a),
+//!        │  θ = (t_c − t_a)/h (Integer outputs: y_a until θ = 1)
+//! ```
+//!
+//! - A communication step that ends inside the next internal step makes the solver take that
+//!   whole step at once, from the anchor (the state at the last step end, kept in a
+//!   preallocated copy), with the inputs of that moment; the outputs of the communication
+//!   points inside it are interpolated linearly between the outputs at its two ends.
+//! - The inputs are piecewise constant (FMI co-simulation): if the importer sets other inputs
+//!   (or `external_control`) at a communication point inside a step computed ahead, that step
+//!   is dropped and the solver goes from the anchor to the communication point with the old
+//!   inputs in one step of t_c − t_a, exactly as if the point had been a step end, and goes on
+//!   from there with the new inputs. So an input takes effect exactly when it is set, and a run
+//!   with inputs changing at every point costs what it cost without running ahead (plus the
+//!   dropped step when the inputs start to change).
+//! - A communication step at least as long as the internal step is made of equal steps no
+//!   longer than it, ending exactly at the communication point (no interpolation).
+//!
+//! So at communication points that are internal step ends the outputs are those of a run
+//! communicating at the internal step, bit for bit; between them they are the interpolant,
+//! within h²/8·|ÿ| of the solution (0.002 rad/s for an engine speed changing at 600 rad/s² over
+//! 5 ms). A failed step leaves everything as before the call.
+
+use super::build::{Assembly, BlockRt, Commands, ValueType};
+use crate::control::Controller;
+use crate::state::Checkpoint;
+
+/// The evolving state of an assembly, copied in place (no allocation once sized).
+#[derive(Clone, Debug, Default)]
+pub(crate) struct Snapshot {
+    pub(crate) net: Checkpoint,
+    pub(crate) control: Option<Controller>,
+    pub(crate) commands: Commands,
+    pub(crate) acceleration: f64,
+    pub(crate) rates: [f64; 2],
+    /// (gear, range) of every block (the non-gearboxes' slots unused).
+    pub(crate) gears: Vec<(i32, i32)>,
+    /// The inputs the state was stepped with.
+    pub(crate) inputs: Vec<f64>,
+    pub(crate) external: Commands,
+    pub(crate) external_control: bool,
+}
+
+/// The communication time and what the solver computed ahead of it (see the module).
+#[derive(Clone, Debug, Default)]
+pub(crate) struct Comm {
+    /// The communication time (s): the solver's time, or earlier when `ahead`.
+    pub(crate) time: f64,
+    /// Whether the solver is one internal step ahead of the communication time.
+    pub(crate) ahead: bool,
+    /// Which of `slots` holds the anchor while `ahead`.
+    pub(crate) slot: usize,
+    pub(crate) slots: [Snapshot; 2],
+    /// The state before the communication step in progress, to undo it if it fails.
+    undo: Snapshot,
+    /// Outputs at the anchor and at the solver's time (valid while `ahead`).
+    pub(crate) out_anchor: Vec<f64>,
+    pub(crate) out_solver: Vec<f64>,
+    /// Whether `out_solver` holds the outputs of the solver's present state.
+    pub(crate) out_solver_valid: bool,
+    scratch: Vec<f64>,
+}
+
+impl Comm {
+    pub(crate) fn new(n_outputs: usize) -> Comm {
+        Comm { out_anchor: vec![0.0; n_outputs], out_solver: vec![0.0; n_outputs], scratch: vec![0.0; n_outputs], ..Comm::default() }
+    }
+}
+
+impl Assembly {
+    pub(crate) fn save_snapshot(&self, s: &mut Snapshot) {
+        self.net.save_to(&mut s.net);
+        s.control.clone_from(&self.control);
+        s.commands = self.commands;
+        s.acceleration = self.acceleration;
+        s.rates = self.rates;
+        s.gears.resize(self.blocks.len(), (0, 0));
+        for (slot, b) in s.gears.iter_mut().zip(&self.blocks) {
+            if let BlockRt::Gearbox(g) = b {
+                *slot = (g.gear, g.range);
+            }
+        }
+        s.inputs.clone_from(&self.inputs);
+        s.external = self.external;
+        s.external_control = self.external_control;
+    }
+
+    /// Restores the evolving state saved by `save_snapshot` (not the inputs).
+    pub(crate) fn restore_snapshot(&mut self, s: &Snapshot) {
+        self.net.restore_from(&s.net);
+        self.control.clone_from(&s.control);
+        self.commands = s.commands;
+        self.acceleration = s.acceleration;
+        self.rates = s.rates;
+        for (b, &(gear, range)) in self.blocks.iter_mut().zip(&s.gears) {
+            if let BlockRt::Gearbox(g) = b {
+                g.gear = gear;
+                g.range = range;
+            }
+        }
+    }
+
+    /// Whether the inputs differ from those the step computed ahead was made with.
+    fn inputs_changed(&self) -> bool {
+        let s = &self.comm.slots[self.comm.slot];
+        s.inputs != self.inputs || s.external != self.external || s.external_control != self.external_control
+    }
+
+    /// Advances the communication time by `h` with an internal step no longer than
+    /// `internal_step` (see the module documentation). A failed step leaves the assembly as
+    /// before the call: the network, the controller, the gear selections, the last step's
+    /// commands and rates, and what was computed ahead.
+    pub fn advance(&mut self, h: f64, internal_step: f64) -> Result<(), String> {
+        crate::params::checked_substeps(h, internal_step)?;
+        if !self.comm.ahead {
+            self.comm.time = self.net.time();
+        }
+        let target = self.comm.time + h;
+        let eps = 1e-9 * internal_step;
+        // Only a new interpolation point: nothing to compute.
+        if self.comm.ahead && target <= self.net.time() + eps && !self.inputs_changed() {
+            self.comm.time = if target >= self.net.time() - eps { self.net.time() } else { target };
+            return Ok(());
+        }
+        let mut undo = std::mem::take(&mut self.comm.undo);
+        self.save_snapshot(&mut undo);
+        let (ahead, slot, time) = (self.comm.ahead, self.comm.slot, self.comm.time);
+        let step = self.net.step_size();
+        let result = self.advance_to(target, internal_step);
+        self.net.set_step_size(step);
+        if result.is_err() {
+            self.restore_snapshot(&undo);
+            (self.comm.ahead, self.comm.slot, self.comm.time) = (ahead, slot, time);
+            // A failing call writes only `scratch` and the slot the step computed ahead does not
+            // use: the outputs of that step are still in `out_solver`.
+            self.comm.out_solver_valid = ahead;
+        }
+        self.comm.undo = undo;
+        result
+    }
+
+    fn advance_to(&mut self, target: f64, internal_step: f64) -> Result<(), String> {
+        let eps = 1e-9 * internal_step;
+        if self.comm.ahead {
+            self.comm.ahead = false;
+            if self.comm.time < self.net.time() - eps && self.inputs_changed() {
+                // Drop the step computed ahead: from the anchor to the communication point with
+                // the inputs it was computed with, then on with the new ones.
+                let slot = self.comm.slot;
+                let anchor = std::mem::take(&mut self.comm.slots[slot]);
+                self.restore_snapshot(&anchor);
+                self.comm.slots[slot] = anchor;
+                self.comm.out_solver_valid = false;
+                let piece = self.comm.time - self.net.time();
+                if piece > eps {
+                    self.swap_inputs(slot);
+                    self.net.set_step_size(piece);
+                    let r = self.step();
+                    self.swap_inputs(slot);
+                    r?;
+                }
+            }
+            // Otherwise the step computed ahead is taken as it is: the solver's state stays.
+        }
+        let rest = target - self.net.time();
+        if rest >= internal_step - eps {
+            let n = crate::params::checked_substeps(rest, internal_step)?;
+            self.net.set_step_size(rest / n as f64);
+            self.comm.out_solver_valid = false;
+            for _ in 0..n {
+                self.step()?;
+            }
+            self.comm.time = self.net.time();
+        } else if rest > eps {
+            // Run one internal step ahead of the communication point.
+            let slot = 1 - self.comm.slot;
+            let mut anchor = std::mem::take(&mut self.comm.slots[slot]);
+            self.save_snapshot(&mut anchor);
+            self.comm.slots[slot] = anchor;
+            let anchor_outputs_ready = self.comm.out_solver_valid;
+            if !anchor_outputs_ready {
+                let mut scratch = std::mem::take(&mut self.comm.scratch);
+                self.live_outputs(&mut scratch);
+                self.comm.scratch = scratch;
+            }
+            self.net.set_step_size(internal_step);
+            self.step()?;
+            let c = &mut self.comm;
+            if anchor_outputs_ready {
+                std::mem::swap(&mut c.out_anchor, &mut c.out_solver);
+            } else {
+                std::mem::swap(&mut c.out_anchor, &mut c.scratch);
+            }
+            let mut out = std::mem::take(&mut self.comm.out_solver);
+            self.live_outputs(&mut out);
+            let c = &mut self.comm;
+            c.out_solver = out;
+            c.out_solver_valid = true;
+            c.ahead = true;
+            c.slot = slot;
+            c.time = target;
+        } else {
+            self.comm.time = self.net.time();
+        }
+        Ok(())
+    }
+
+    /// Swaps the inputs with those saved in `slots[slot]` (no allocation: the vectors trade
+    /// places).
+    fn swap_inputs(&mut self, slot: usize) {
+        let s = &mut self.comm.slots[slot];
+        std::mem::swap(&mut self.inputs, &mut s.inputs);
+        std::mem::swap(&mut self.external, &mut s.external);
+        std::mem::swap(&mut self.external_control, &mut s.external_control);
+    }
+
+    /// The communication time (s): the solver's time, or earlier while it runs ahead.
+    pub fn communication_time(&self) -> f64 {
+        if self.comm.ahead {
+            self.comm.time
+        } else {
+            self.net.time()
+        }
+    }
+
+    /// Writes every output at the communication time, in `interface().outputs` order, into
+    /// `out` (no allocation): the solver's state's, or while it runs ahead the interpolant
+    /// between the anchor and the solver's time.
+    pub fn outputs(&self, out: &mut [f64]) {
+        let c = &self.comm;
+        if !c.ahead {
+            self.live_outputs(out);
+            return;
+        }
+        let (ta, tb) = (c.slots[c.slot].net_time(), self.net.time());
+        let theta = if tb > ta { ((c.time - ta) / (tb - ta)).clamp(0.0, 1.0) } else { 1.0 };
+        for (k, x) in out.iter_mut().enumerate() {
+            let (a, b) = (c.out_anchor.get(k).copied().unwrap_or(0.0), c.out_solver.get(k).copied().unwrap_or(0.0));
+            let discrete = self.interface().outputs.get(k).is_some_and(|o| o.ty == ValueType::Integer);
+            *x = if theta >= 1.0 {
+                b
+            } else if discrete {
+                a
+            } else {
+                a + theta * (b - a)
+            };
+        }
+    }
+}
+
+impl Snapshot {
+    fn net_time(&self) -> f64 {
+        self.net.time()
+    }
+}
