@@ -284,7 +284,7 @@ fn fmu_step_cost(name: &str, steps: usize) -> f64 {
     unsafe {
         let (c, vrs) = instantiate(name);
         let mut out = vec![0.0; vrs.len()];
-        let h = 1e-3;
+        let h: f64 = std::env::var("BENCH_FMU_H").ok().and_then(|s| s.parse().ok()).unwrap_or(1e-3);
         let start = Instant::now();
         for i in 0..steps {
             let s = fmus::fmi2DoStep(c, i as f64 * h, h, fmi2True);

@@ -151,6 +151,10 @@ pub trait Model: Send {
     fn do_step(&mut self, values: &mut Values, time: f64, step: f64, log: &mut dyn Log) -> Result<(), String>;
     /// Recompute outputs with direct feedthrough after inputs changed (called before a get).
     fn update_outputs(&mut self, _values: &mut Values) {}
+    /// Called before `fmi2Get*` reads the values of `vrs` (already checked, after
+    /// `update_outputs`), outside the instantiated state: a model that computes its outputs
+    /// only when they are read writes those of `vrs` here. Must not allocate.
+    fn prepare_get(&mut self, _values: &mut Values, _vrs: &[u32]) {}
     /// A copy of the whole model state (FMU state and rollback).
     fn box_clone(&self) -> Box<dyn Model>;
     /// The model state as bytes (FMU state serialization), without the runtime's header.

@@ -293,12 +293,17 @@ impl Instance {
         self.log.last_error()
     }
 
-    /// Recomputes direct-feedthrough outputs if inputs changed since the model last did.
-    fn refresh_outputs(&mut self) {
-        if self.dirty && self.state != State::Instantiated {
+    /// Recomputes direct-feedthrough outputs if inputs changed since the model last did, and
+    /// lets the model write the values of `vr` it computes on demand.
+    fn refresh_outputs(&mut self, vr: &[fmi2ValueReference]) {
+        if self.state == State::Instantiated {
+            return;
+        }
+        if self.dirty {
             self.model.update_outputs(&mut self.values);
             self.dirty = false;
         }
+        self.model.prepare_get(&mut self.values, vr);
     }
 
     /// Checks every `(vr, value)` pair with `check` before `write` writes any: a call either
@@ -336,7 +341,7 @@ impl Instance {
         for r in vr {
             variable(&self.info, *r, ty)?;
         }
-        self.refresh_outputs();
+        self.refresh_outputs(vr);
         for (r, o) in vr.iter().zip(out.iter_mut()) {
             *o = read(&self.values, *r);
         }
@@ -761,7 +766,7 @@ pub unsafe fn get_string(
         for r in vr {
             variable(&inst.info, *r, VarType::String)?;
         }
-        inst.refresh_outputs();
+        inst.refresh_outputs(vr);
         inst.strings.clear();
         for r in vr {
             inst.strings.push(c_string(inst.values.string(*r)));

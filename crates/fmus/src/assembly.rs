@@ -210,6 +210,8 @@ struct AssemblyFmu {
     commands: Option<[u32; 7]>,
     inputs: Vec<u32>,
     outputs: Vec<(u32, ValueType)>,
+    /// Value reference → index into `outputs` (outputs are computed when they are read).
+    output_of: Arc<Vec<Option<u32>>>,
     out: Vec<f64>,
     asm: Option<Assembly>,
 }
@@ -251,7 +253,12 @@ impl AssemblyFmu {
         };
         let inputs = itf.inputs.iter().map(|i| info.vr(&i.name)).collect::<Result<_, _>>()?;
         let outputs: Vec<(u32, ValueType)> = itf.outputs.iter().map(|o| Ok((info.vr(&o.name)?, o.ty))).collect::<Result<_, String>>()?;
+        let mut output_of = vec![None; outputs.iter().map(|&(vr, _)| vr as usize + 1).max().unwrap_or(0)];
+        for (k, &(vr, _)) in outputs.iter().enumerate() {
+            output_of[vr as usize] = Some(k as u32);
+        }
         Ok(AssemblyFmu {
+            output_of: Arc::new(output_of),
             out: vec![0.0; outputs.len()],
             src,
             params: Arc::new(params),
@@ -321,9 +328,21 @@ impl Model for AssemblyFmu {
         powertrain::params::checked_substeps(h, internal)?;
         self.read_inputs(v);
         let a = self.asm.as_mut().ok_or("the model is not initialized")?;
-        a.advance(h, internal)?;
-        self.write_outputs(v);
-        Ok(())
+        // The outputs are written when they are read (prepare_get): a master that reads three
+        // of a hundred does not pay for the others.
+        a.advance(h, internal)
+    }
+
+    fn prepare_get(&mut self, v: &mut Values, vrs: &[u32]) {
+        let Some(a) = self.asm.as_mut() else { return };
+        for &vr in vrs {
+            let Some(&Some(k)) = self.output_of.get(vr as usize) else { continue };
+            let x = a.output(k as usize);
+            match self.outputs[k as usize].1 {
+                ValueType::Real => v.set_real(vr, x),
+                ValueType::Integer => v.set_integer(vr, x.round() as i32),
+            }
+        }
     }
 
     fn serialize(&self, out: &mut Vec<u8>) -> Result<(), String> {

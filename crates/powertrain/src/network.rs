@@ -406,6 +406,33 @@ impl NetworkBuilder {
     }
 }
 
+/// Work, stored and kinetic energy of a network state: the network's present one or one saved
+/// in a checkpoint ([`Network::energy_view`], [`Network::checkpoint_energy_view`]).
+#[derive(Clone, Copy)]
+pub struct EnergyView<'a> {
+    elements: &'a [Element],
+    y: &'a [f64],
+    work: &'a [f64],
+    impulse_loss: &'a [f64],
+    inertia: &'a [f64],
+}
+
+impl EnergyView<'_> {
+    /// Work element `e` has delivered to the bodies since the start (J); negative for losses.
+    pub fn work(&self, e: ElementId) -> f64 {
+        self.work[e] - self.impulse_loss[e]
+    }
+    /// Energy stored in element `e` (J).
+    pub fn stored_energy(&self, e: ElementId) -> f64 {
+        let nb = self.inertia.len();
+        self.elements[e].physics().stored_energy(self.y[2 * nb + e])
+    }
+    /// Σ ½·J·ω² over all bodies (J).
+    pub fn kinetic_energy(&self) -> f64 {
+        self.inertia.iter().zip(self.y).map(|(j, w)| 0.5 * j * w * w).sum()
+    }
+}
+
 /// Substeps of a step within which a coupling changes mode (see [`Network::step`]).
 pub const EVENT_SUBSTEPS: usize = 4;
 
@@ -549,15 +576,26 @@ impl Network {
 
     /// Work element `e` has delivered to the bodies since the start (J); negative for losses.
     pub fn work(&self, e: ElementId) -> f64 {
-        self.work[e] - self.impulse_loss[e]
+        self.energy_view().work(e)
     }
     /// Energy stored in element `e` now (J).
     pub fn stored_energy(&self, e: ElementId) -> f64 {
-        self.elements[e].physics().stored_energy(self.element_state(e))
+        self.energy_view().stored_energy(e)
     }
     /// Σ ½·J·ω² over all bodies (J).
     pub fn kinetic_energy(&self) -> f64 {
-        (0..self.bodies.len()).map(|b| 0.5 * self.inertia[b] * self.y[b] * self.y[b]).sum()
+        self.energy_view().kinetic_energy()
+    }
+    /// The energies of the present state.
+    pub fn energy_view(&self) -> EnergyView<'_> {
+        EnergyView { elements: &self.elements, y: &self.y, work: &self.work, impulse_loss: &self.impulse_loss, inertia: &self.inertia }
+    }
+    /// The energies of a state saved in `cp` from this network (`None` if `cp` holds none or
+    /// is of a network of another size).
+    pub fn checkpoint_energy_view<'a>(&'a self, cp: &'a crate::state::Checkpoint) -> Option<EnergyView<'a>> {
+        let s = cp.network_state()?;
+        (s.elements.len() == self.elements.len() && s.y.len() == self.y.len())
+            .then(|| EnergyView { elements: &s.elements, y: &s.y, work: &s.work, impulse_loss: &s.impulse_loss, inertia: &self.inertia })
     }
     /// Energy that element `e` has dissipated since the start: work taken from the bodies that
     /// is not stored in it (J, ≥ 0 for a passive element).

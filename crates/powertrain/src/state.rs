@@ -74,11 +74,11 @@ fn show_tag(tag: &[u8; 4]) -> String {
 pub struct NetworkState {
     time: f64,
     step: f64,
-    y: Vec<f64>,
-    work: Vec<f64>,
-    impulse_loss: Vec<f64>,
+    pub(crate) y: Vec<f64>,
+    pub(crate) work: Vec<f64>,
+    pub(crate) impulse_loss: Vec<f64>,
     power: Vec<f64>,
-    elements: Vec<Element>,
+    pub(crate) elements: Vec<Element>,
 }
 
 fn kind(e: &Element) -> &'static str {
@@ -270,7 +270,11 @@ impl Checkpoint {
 
     /// The saved state in the form of an FMU state (`None` if nothing was saved).
     pub fn state(&self) -> Option<NetworkState> {
-        self.saved.then(|| self.state.clone())
+        self.network_state().cloned()
+    }
+
+    pub(crate) fn network_state(&self) -> Option<&NetworkState> {
+        self.saved.then_some(&self.state)
     }
 }
 

@@ -39,6 +39,9 @@ fn step_ends_match_a_run_at_the_internal_step_and_points_between_interpolate() {
         for k in 1..=5 {
             fine.advance(COMM, H).unwrap();
             let got = outputs(&fine);
+            // One at a time (as an FMU reads them), the same values.
+            let one_by_one: Vec<f64> = (0..got.len()).map(|i| fine.output(i)).collect();
+            assert_eq!(bits(&one_by_one), bits(&got), "output(k) against outputs()");
             if k == 5 {
                 assert_eq!(bits(&got), bits(&next), "at a step end the outputs are those of the 5 ms run, t = {}", coarse.time());
                 assert!((fine.communication_time() - coarse.time()).abs() < 1e-12);
@@ -111,8 +114,10 @@ fn a_saved_state_inside_a_step_continues_bit_for_bit() {
     }
 }
 
-#[test]
-fn a_failed_step_inside_a_step_computed_ahead_changes_nothing() {
+/// A failing step leaves the assembly as before the call. `comm_steps` before the failure:
+/// inside a step computed ahead (the step is redone up to there, then the next one fails) or at
+/// its end (the next step ahead fails).
+fn failure_changes_nothing(comm_steps: usize) {
     let drive = |a: &mut Assembly, n: usize| {
         for _ in 0..n {
             a.advance(COMM, H).unwrap();
@@ -123,10 +128,9 @@ fn a_failed_step_inside_a_step_computed_ahead_changes_nothing() {
         x.external_control = true;
         x.external.gear = 1;
         x.external.throttle = 0.5;
-        drive(x, 1502);
+        drive(x, comm_steps);
     }
-    // A slope that makes the grade force non-finite fails the step (the input changed, so the
-    // step computed ahead is redone up to here first, then the new one fails).
+    // A slope that makes the grade force non-finite fails the step.
     a.external.slope = f64::NAN;
     assert!(a.advance(COMM, H).is_err());
     a.external.slope = 0.0;
@@ -136,4 +140,14 @@ fn a_failed_step_inside_a_step_computed_ahead_changes_nothing() {
         twin.advance(COMM, H).unwrap();
         assert_eq!(bits(&outputs(&a)), bits(&outputs(&twin)), "step {k} after the failure");
     }
+}
+
+#[test]
+fn a_failed_step_inside_a_step_computed_ahead_changes_nothing() {
+    failure_changes_nothing(1502);
+}
+
+#[test]
+fn a_failed_step_ahead_from_a_step_end_changes_nothing() {
+    failure_changes_nothing(1500);
 }

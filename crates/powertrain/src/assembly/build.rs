@@ -14,7 +14,7 @@ use crate::differential::{DifferentialHandle, DifferentialParams};
 use crate::engine::{EngineElement, EngineMap};
 use crate::gearbox::{GearboxHandle, GearboxKind, GearboxParams};
 use crate::longitudinal::{RoadLoad, VehicleParams};
-use crate::network::{BodyId, Element, ElementId, Method, Network, NetworkBuilder, Ports};
+use crate::network::{BodyId, Element, ElementId, EnergyView, Method, Network, NetworkBuilder, Ports};
 use crate::tire::{MfLongitudinal, TireElement, TirFile};
 use std::collections::BTreeMap;
 use std::path::{Path, PathBuf};
@@ -330,7 +330,10 @@ impl Interface {
 }
 
 /// The energy audit: engine work + external work = kinetic + every loss + grade + stored + balance.
-pub const ENERGY_OUTPUTS: &[(&str, &str)] = &[
+/// The number of energy-audit outputs (the last outputs of every assembly).
+pub const N_ENERGY: usize = 13;
+
+pub const ENERGY_OUTPUTS: &[(&str, &str); N_ENERGY] = &[
     ("engine_work", "Work the engine delivered to the crank since the start"),
     ("external_work", "Work of external torque sources since the start"),
     ("kinetic", "Kinetic energy gained since the start"),
@@ -792,6 +795,7 @@ impl Assembly {
     /// ([`Controller::update_located`]). So the shift instants do not move with the step size
     /// (by up to one step otherwise).
     pub fn step(&mut self) -> Result<(), String> {
+        self.comm.live_changed();
         let h = self.net.step_size();
         let t_end = self.net.time() + h;
         let min_piece = 1e-6 * h;
@@ -947,7 +951,8 @@ impl Assembly {
         self.control.as_ref().map(|c| c.phase().code()).unwrap_or(0)
     }
 
-    fn energy(&self) -> [f64; 13] {
+    /// The energy-audit outputs ([`ENERGY_OUTPUTS`] order) of a state of this assembly's network.
+    pub(super) fn energy(&self, net: EnergyView) -> [f64; N_ENERGY] {
         let mut work = [0.0; 10];
         let mut lost = [0.0; 10];
         let mut stored = 0.0;
@@ -956,7 +961,7 @@ impl Assembly {
             let i = cat as usize;
             // As `Network::dissipated`, with the stored energy (a quadrature for a tire)
             // evaluated once.
-            let (w, now) = (self.net.work(e), self.net.stored_energy(e));
+            let (w, now) = (net.work(e), net.stored_energy(e));
             work[i] += w;
             lost[i] += -w - (now - self.stored0[e]);
             stored += now - self.stored0[e];
@@ -964,15 +969,16 @@ impl Assembly {
         use Category as C;
         let engine = work[C::Engine as usize];
         let external = work[C::External as usize];
-        let kinetic = self.net.kinetic_energy() - self.kinetic0;
+        let kinetic = net.kinetic_energy() - self.kinetic0;
         let grade = -work[C::Grade as usize];
         let losses = [C::Clutch, C::Gears, C::Tire, C::Rolling, C::Air, C::Brake, C::Shaft].map(|c| lost[c as usize]);
         let balance = engine + external - kinetic - losses.iter().sum::<f64>() - grade - stored;
         [engine, external, kinetic, losses[0], losses[1], losses[2], losses[3], losses[4], losses[5], losses[6], grade, stored, balance]
     }
 
-    /// Writes every output of the solver's present state, in `interface().outputs` order, into
-    /// `out` (no allocation); [`Assembly::outputs`] gives those at the communication time.
+    /// Writes every output of the solver's present state but the energy audit (the last
+    /// [`N_ENERGY`]), in `interface().outputs` order, into `out` (no allocation);
+    /// [`Assembly::outputs`] gives all of them at the communication time.
     pub(super) fn live_outputs(&self, out: &mut [f64]) {
         let mut k = 0;
         let mut put = |x: f64| {
@@ -1038,8 +1044,8 @@ impl Assembly {
                 BlockRt::Control => put(self.control_phase() as f64),
             }
         }
-        for x in self.energy() {
-            put(x);
-        }
+        // The energy audit (the last N_ENERGY outputs) is left to `energy`: a quadrature for
+        // every tire, computed only when it is read.
+        debug_assert_eq!(k + N_ENERGY, self.interface.outputs.len());
     }
 }

@@ -31,7 +31,7 @@
 //! within h²/8·|ÿ| of the solution (0.002 rad/s for an engine speed changing at 600 rad/s² over
 //! 5 ms). A failed step leaves everything as before the call.
 
-use super::build::{Assembly, BlockRt, Commands, ValueType};
+use super::build::{Assembly, BlockRt, Commands, ValueType, N_ENERGY};
 use crate::control::Controller;
 use crate::state::Checkpoint;
 
@@ -66,14 +66,30 @@ pub(crate) struct Comm {
     /// Outputs at the anchor and at the solver's time (valid while `ahead`).
     pub(crate) out_anchor: Vec<f64>,
     pub(crate) out_solver: Vec<f64>,
-    /// Whether `out_solver` holds the outputs of the solver's present state.
+    /// Whether `out_solver` holds the outputs of the solver's present state (all but the
+    /// energy audit, which is computed when it is read, into the two caches below).
     pub(crate) out_solver_valid: bool,
     scratch: Vec<f64>,
+    /// The energy audit at the anchor and at the solver's state, once computed.
+    energy_anchor: Option<[f64; N_ENERGY]>,
+    energy_solver: Option<[f64; N_ENERGY]>,
 }
 
 impl Comm {
     pub(crate) fn new(n_outputs: usize) -> Comm {
         Comm { out_anchor: vec![0.0; n_outputs], out_solver: vec![0.0; n_outputs], scratch: vec![0.0; n_outputs], ..Comm::default() }
+    }
+
+    /// The solver's state changed: its outputs are to be computed again.
+    pub(crate) fn live_changed(&mut self) {
+        self.out_solver_valid = false;
+        self.energy_solver = None;
+    }
+
+    /// Both ends of the step computed ahead were replaced (a restored FMU state).
+    pub(crate) fn forget_energy(&mut self) {
+        self.energy_anchor = None;
+        self.energy_solver = None;
     }
 }
 
@@ -97,6 +113,7 @@ impl Assembly {
 
     /// Restores the evolving state saved by `save_snapshot` (not the inputs).
     pub(crate) fn restore_snapshot(&mut self, s: &Snapshot) {
+        self.comm.live_changed();
         self.net.restore_from(&s.net);
         self.control.clone_from(&s.control);
         self.commands = s.commands;
@@ -132,14 +149,28 @@ impl Assembly {
             self.comm.time = if target >= self.net.time() - eps { self.net.time() } else { target };
             return Ok(());
         }
-        let mut undo = std::mem::take(&mut self.comm.undo);
-        self.save_snapshot(&mut undo);
         let (ahead, slot, time) = (self.comm.ahead, self.comm.slot, self.comm.time);
+        // The common case of a master communicating more often than the internal step: the
+        // solver goes on from its present state with one step ahead. That state becomes the
+        // new anchor (in the slot the present one does not use), which is all an undo needs.
+        let from = self.net.time();
+        let redo = ahead && time < from - eps && self.inputs_changed();
+        let only_ahead = !redo && target - from > eps && target - from < internal_step - eps;
+        let mut undo = std::mem::take(&mut self.comm.undo);
+        if !only_ahead {
+            self.save_snapshot(&mut undo);
+        }
         let step = self.net.step_size();
         let result = self.advance_to(target, internal_step);
         self.net.set_step_size(step);
         if result.is_err() {
-            self.restore_snapshot(&undo);
+            if only_ahead {
+                let anchor = std::mem::take(&mut self.comm.slots[1 - slot]);
+                self.restore_snapshot(&anchor);
+                self.comm.slots[1 - slot] = anchor;
+            } else {
+                self.restore_snapshot(&undo);
+            }
             (self.comm.ahead, self.comm.slot, self.comm.time) = (ahead, slot, time);
             // A failing call writes only `scratch` and the slot the step computed ahead does not
             // use: the outputs of that step are still in `out_solver`.
@@ -160,7 +191,7 @@ impl Assembly {
                 let anchor = std::mem::take(&mut self.comm.slots[slot]);
                 self.restore_snapshot(&anchor);
                 self.comm.slots[slot] = anchor;
-                self.comm.out_solver_valid = false;
+                self.comm.live_changed();
                 let piece = self.comm.time - self.net.time();
                 if piece > eps {
                     self.swap_inputs(slot);
@@ -176,7 +207,7 @@ impl Assembly {
         if rest >= internal_step - eps {
             let n = crate::params::checked_substeps(rest, internal_step)?;
             self.net.set_step_size(rest / n as f64);
-            self.comm.out_solver_valid = false;
+            self.comm.live_changed();
             for _ in 0..n {
                 self.step()?;
             }
@@ -188,6 +219,7 @@ impl Assembly {
             self.save_snapshot(&mut anchor);
             self.comm.slots[slot] = anchor;
             let anchor_outputs_ready = self.comm.out_solver_valid;
+            let anchor_energy = self.comm.energy_solver;
             if !anchor_outputs_ready {
                 let mut scratch = std::mem::take(&mut self.comm.scratch);
                 self.live_outputs(&mut scratch);
@@ -201,6 +233,7 @@ impl Assembly {
             } else {
                 std::mem::swap(&mut c.out_anchor, &mut c.scratch);
             }
+            c.energy_anchor = anchor_energy;
             let mut out = std::mem::take(&mut self.comm.out_solver);
             self.live_outputs(&mut out);
             let c = &mut self.comm;
@@ -237,29 +270,95 @@ impl Assembly {
     /// `out` (no allocation): the solver's state's, or while it runs ahead the interpolant
     /// between the anchor and the solver's time.
     pub fn outputs(&self, out: &mut [f64]) {
-        let c = &self.comm;
-        if !c.ahead {
+        let n = out.len().min(self.interface().outputs.len());
+        let first_energy = n.saturating_sub(N_ENERGY);
+        let live = self.energy(self.net.energy_view());
+        if !self.comm.ahead {
             self.live_outputs(out);
+            out[first_energy..n].copy_from_slice(&live[..n - first_energy]);
             return;
         }
-        let (ta, tb) = (c.slots[c.slot].net_time(), self.net.time());
-        let theta = if tb > ta { ((c.time - ta) / (tb - ta)).clamp(0.0, 1.0) } else { 1.0 };
-        for (k, x) in out.iter_mut().enumerate() {
-            let (a, b) = (c.out_anchor.get(k).copied().unwrap_or(0.0), c.out_solver.get(k).copied().unwrap_or(0.0));
-            let discrete = self.interface().outputs.get(k).is_some_and(|o| o.ty == ValueType::Integer);
-            *x = if theta >= 1.0 {
-                b
-            } else if discrete {
-                a
-            } else {
-                a + theta * (b - a)
-            };
+        let theta = self.interpolation_fraction();
+        let anchor = self.anchor_energy();
+        for (k, x) in out.iter_mut().enumerate().take(first_energy) {
+            *x = self.interpolated(k, theta);
+        }
+        for (j, x) in out[first_energy..n].iter_mut().enumerate() {
+            *x = lerp(anchor[j], live[j], theta);
+        }
+    }
+
+    /// Output `k` (in `interface().outputs` order) at the communication time, as
+    /// [`Assembly::outputs`] gives it. The outputs of the solver's state are computed once
+    /// after each step, at the first call, the energy audit at the first call for one of its
+    /// outputs (no allocation).
+    pub fn output(&mut self, k: usize) -> f64 {
+        let n = self.interface().outputs.len();
+        if k >= n {
+            return 0.0;
+        }
+        if k + N_ENERGY >= n {
+            let j = k + N_ENERGY - n;
+            if self.comm.energy_solver.is_none() {
+                self.comm.energy_solver = Some(self.energy(self.net.energy_view()));
+            }
+            let live = self.comm.energy_solver.expect("computed")[j];
+            if !self.comm.ahead {
+                return live;
+            }
+            if self.comm.energy_anchor.is_none() {
+                self.comm.energy_anchor = Some(self.anchor_energy());
+            }
+            return lerp(self.comm.energy_anchor.expect("computed")[j], live, self.interpolation_fraction());
+        }
+        if self.comm.ahead {
+            return self.interpolated(k, self.interpolation_fraction());
+        }
+        if !self.comm.out_solver_valid {
+            let mut out = std::mem::take(&mut self.comm.out_solver);
+            self.live_outputs(&mut out);
+            self.comm.out_solver = out;
+            self.comm.out_solver_valid = true;
+        }
+        self.comm.out_solver.get(k).copied().unwrap_or(0.0)
+    }
+
+    /// The energy audit at the anchor of the step computed ahead.
+    fn anchor_energy(&self) -> [f64; N_ENERGY] {
+        let c = &self.comm;
+        match self.net.checkpoint_energy_view(&c.slots[c.slot].net) {
+            Some(view) => self.energy(view),
+            None => [0.0; N_ENERGY],
+        }
+    }
+
+    /// θ of the communication time between the anchor and the solver's time.
+    fn interpolation_fraction(&self) -> f64 {
+        let c = &self.comm;
+        let (ta, tb) = (c.slots[c.slot].net.time(), self.net.time());
+        if tb > ta {
+            ((c.time - ta) / (tb - ta)).clamp(0.0, 1.0)
+        } else {
+            1.0
+        }
+    }
+
+    fn interpolated(&self, k: usize, theta: f64) -> f64 {
+        let c = &self.comm;
+        let (a, b) = (c.out_anchor.get(k).copied().unwrap_or(0.0), c.out_solver.get(k).copied().unwrap_or(0.0));
+        if self.interface().outputs.get(k).is_some_and(|o| o.ty == ValueType::Integer) && theta < 1.0 {
+            a
+        } else {
+            lerp(a, b, theta)
         }
     }
 }
 
-impl Snapshot {
-    fn net_time(&self) -> f64 {
-        self.net.time()
+/// a + θ·(b − a), exactly b at θ = 1.
+fn lerp(a: f64, b: f64, theta: f64) -> f64 {
+    if theta >= 1.0 {
+        b
+    } else {
+        a + theta * (b - a)
     }
 }

@@ -115,6 +115,7 @@ impl Assembly {
         self.inputs = s.inputs;
         self.external = s.external;
         self.external_control = s.external_control;
+        self.comm.forget_energy();
         match ahead {
             Some((time, anchor, out_anchor, out_solver)) => {
                 let c = &mut self.comm;
@@ -128,7 +129,7 @@ impl Assembly {
             }
             None => {
                 self.comm.ahead = false;
-                self.comm.out_solver_valid = false;
+                self.comm.live_changed();
             }
         }
         Ok(())
