@@ -1,5 +1,5 @@
 <?xml version="1.0" encoding="UTF-8"?>
-<fmiModelDescription fmiVersion="2.0" modelName="vehicle4x4" guid="{26d8bae9-b9de-972f-809a-984c1079f56a}" description="20 t 4x4 truck: engine, clutch, 7F+R gearbox, transfer case, two axle differentials, four braked wheels, built-in control" author="powertrain-fmu contributors" version="0.1.0" generationTool="powertrain-fmu 0.1.0" license="MIT" variableNamingConvention="structured" numberOfEventIndicators="0">
+<fmiModelDescription fmiVersion="2.0" modelName="vehicle4x4" guid="{e57a270f-ca85-c25e-1ed2-376934cb87d0}" description="20 t 4x4 truck: engine, clutch, 7F+R gearbox, transfer case, two axle differentials, four braked wheels, built-in control" author="powertrain-fmu contributors" version="0.1.0" generationTool="powertrain-fmu 0.1.0" license="MIT" variableNamingConvention="structured" numberOfEventIndicators="0">
   <CoSimulation modelIdentifier="vehicle4x4" needsExecutionTool="false" canHandleVariableCommunicationStepSize="true" canInterpolateInputs="false" maxOutputDerivativeOrder="0" canRunAsynchronuously="false" canBeInstantiatedOnlyOncePerProcess="false" canNotUseMemoryManagementFunctions="true" canGetAndSetFMUstate="true" canSerializeFMUstate="true" providesDirectionalDerivative="false"/>
   <UnitDefinitions>
     <Unit name="1">
@@ -563,7 +563,7 @@
     <ScalarVariable name="wheel_2r.tire" valueReference="160" description="Tire property file (.tir, PAC2002), relative to the description" causality="parameter" variability="fixed" initial="exact">
       <String start="315_80R22.5_pac2002.tir"/>
     </ScalarVariable>
-    <ScalarVariable name="solver.internal_step" valueReference="161" description="Internal step of the fixed-step solver; a communication step is cut into equal substeps no longer than this" causality="parameter" variability="fixed" initial="exact">
+    <ScalarVariable name="solver.internal_step" valueReference="161" description="Internal step of the fixed-step solver: a longer communication step is cut into equal substeps no longer than this; a shorter one is served from a whole internal step computed ahead, its outputs interpolated (an input set inside that step is applied at its instant)" causality="parameter" variability="fixed" initial="exact">
       <Real unit="s" displayUnit="ms" min="1e-6" max="0.1" start="0.005"/>
     </ScalarVariable>
     <ScalarVariable name="solver.method" valueReference="162" description="Solver: 1 = extrapolated linearly implicit Euler (ode14x-like), 2 = classic RK4 (non-stiff models only)" causality="parameter" variability="fixed" initial="exact">

@@ -1,5 +1,5 @@
 <?xml version="1.0" encoding="UTF-8"?>
-<fmiModelDescription fmiVersion="2.0" modelName="vehicle6x4" guid="{7b5550f3-b421-ed60-9010-5ed90d5627bd}" description="33 t 6x4 truck: engine, clutch, 7F+R gearbox, inter-axle and two axle differentials, six braked wheels, built-in control" author="powertrain-fmu contributors" version="0.1.0" generationTool="powertrain-fmu 0.1.0" license="MIT" variableNamingConvention="structured" numberOfEventIndicators="0">
+<fmiModelDescription fmiVersion="2.0" modelName="vehicle6x4" guid="{786a549b-b1f9-7b65-b1e0-ab268048d938}" description="33 t 6x4 truck: engine, clutch, 7F+R gearbox, inter-axle and two axle differentials, six braked wheels, built-in control" author="powertrain-fmu contributors" version="0.1.0" generationTool="powertrain-fmu 0.1.0" license="MIT" variableNamingConvention="structured" numberOfEventIndicators="0">
   <CoSimulation modelIdentifier="vehicle6x4" needsExecutionTool="false" canHandleVariableCommunicationStepSize="true" canInterpolateInputs="false" maxOutputDerivativeOrder="0" canRunAsynchronuously="false" canBeInstantiatedOnlyOncePerProcess="false" canNotUseMemoryManagementFunctions="true" canGetAndSetFMUstate="true" canSerializeFMUstate="true" providesDirectionalDerivative="false"/>
   <UnitDefinitions>
     <Unit name="1">
@@ -611,7 +611,7 @@
     <ScalarVariable name="wheel_3r.tire" valueReference="176" description="Tire property file (.tir, PAC2002), relative to the description" causality="parameter" variability="fixed" initial="exact">
       <String start="315_80R22.5_pac2002.tir"/>
     </ScalarVariable>
-    <ScalarVariable name="solver.internal_step" valueReference="177" description="Internal step of the fixed-step solver; a communication step is cut into equal substeps no longer than this" causality="parameter" variability="fixed" initial="exact">
+    <ScalarVariable name="solver.internal_step" valueReference="177" description="Internal step of the fixed-step solver: a longer communication step is cut into equal substeps no longer than this; a shorter one is served from a whole internal step computed ahead, its outputs interpolated (an input set inside that step is applied at its instant)" causality="parameter" variability="fixed" initial="exact">
       <Real unit="s" displayUnit="ms" min="1e-6" max="0.1" start="0.005"/>
     </ScalarVariable>
     <ScalarVariable name="solver.method" valueReference="178" description="Solver: 1 = extrapolated linearly implicit Euler (ode14x-like), 2 = classic RK4 (non-stiff models only)" causality="parameter" variability="fixed" initial="exact">

@@ -74,7 +74,10 @@ pub fn info(src: &Source) -> Result<ModelInfo, String> {
     doc.push_str(&format!("<h2>{}</h2>\n<p>{}</p>\n", escape(&d.name), escape(&d.description)));
     doc.push_str(
         "<p>An assembly of blocks solved as one system by a fixed-step solver (extrapolated linearly \
-         implicit Euler steps, like Simulink's ode14x, or RK4). Each block's equations are in its own \
+         implicit Euler steps, like Simulink's ode14x, or RK4). A communication step shorter than the internal step does \
+         not shorten it: the solver runs one internal step ahead and the outputs between its ends are interpolated linearly \
+         (Integer outputs keep the value of the step's start); inputs set at a point inside that step take effect at that \
+         point. Outputs are computed when they are read. Each block's equations are in its own \
          FMU's documentation. Parameters are named <code>block.parameter</code>. The energy outputs \
          close the audit: engine_work + external_work = kinetic + clutch + gears + tire_slip + rolling \
          + air + brakes + shafts + grade + stored + balance.</p>\n<h3>Description</h3>\n<pre>\n",
@@ -92,7 +95,11 @@ pub fn info(src: &Source) -> Result<ModelInfo, String> {
     for s in &itf.strings {
         b.string(&s.name, s.description).parameter().start_str(&s.value);
     }
-    b.real("solver.internal_step", "Internal step of the fixed-step solver; a communication step is cut into equal substeps no longer than this")
+    b.real(
+        "solver.internal_step",
+        "Internal step of the fixed-step solver: a longer communication step is cut into equal substeps no longer than this; \
+         a shorter one is served from a whole internal step computed ahead, its outputs interpolated (an input set inside that step is applied at its instant)",
+    )
         .parameter()
         .unit("s")
         .display_unit("ms")
