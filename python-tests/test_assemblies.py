@@ -39,6 +39,31 @@ def test_vehicle6x6_runs_the_paper_scenario_in_fmpy(truck_run):
     assert abs(r["energy.balance"][-1]) < 0.005 * work
 
 
+def test_a_1ms_master_gets_the_internal_steps_and_their_interpolant():
+    """A master at 1 ms (a real-time rig's frame) against the truck's 5 ms internal step: at every
+    5 ms the outputs are those of a 5 ms master bit for bit; between, the linear interpolant
+    (Integer outputs: the value of the step's start)."""
+    names = ["engine.speed", "vehicle.speed", "clutch.slip", "energy.engine_work", "energy.balance", "gearbox.gear"]
+    run = lambda h: simulate_fmu(
+        str(named_fmu("vehicle6x6")), fmi_type="CoSimulation", stop_time=12.0, output_interval=h, output=names
+    )
+    fine, coarse = run(0.001), run(0.005)
+    assert len(fine) == 5 * (len(coarse) - 1) + 1
+    for name in names:
+        f, c = fine[name], coarse[name]
+        assert np.array_equal(f[::5], c), f"{name} at the step ends"
+        theta = (np.arange(len(f)) % 5) / 5.0
+        left = np.repeat(c[:-1], 5)
+        right = np.repeat(c[1:], 5)
+        if name == "gearbox.gear":
+            expected = left
+        else:
+            expected = left + theta[:-1] * (right - left)
+        assert np.allclose(f[:-1], expected, rtol=1e-12, atol=1e-9 * max(1.0, np.abs(c).max())), name
+    # The run went through the launch and the first three upshifts.
+    assert set(coarse["gearbox.gear"]) >= {1, 2, 3, 4}
+
+
 def test_external_control_drives_the_truck_from_inputs(tmp_path):
     """An ECU's commands through the inputs: first gear, clutch closed at full throttle, for 10 s."""
     inputs = np.array(

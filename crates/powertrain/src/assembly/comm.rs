@@ -206,7 +206,11 @@ impl Assembly {
         let rest = target - self.net.time();
         if rest >= internal_step - eps {
             let n = crate::params::checked_substeps(rest, internal_step)?;
-            self.net.set_step_size(rest / n as f64);
+            // A communication step of n internal steps (up to rounding: (t + h) − t is not h)
+            // takes exactly the internal step, as a step computed ahead does, so that both
+            // kinds of master see the same steps bit for bit.
+            let hs = rest / n as f64;
+            self.net.set_step_size(if (hs - internal_step).abs() <= eps { internal_step } else { hs });
             self.comm.live_changed();
             for _ in 0..n {
                 self.step()?;
