@@ -6,7 +6,8 @@
 //!                                                   (a) real-time factor and accuracy of each preset
 //! bench scaling [--runs N]                          (c) time per step of chains of N inertia–shaft pairs
 //! bench fmu [--runs N]                              in-process cost of fmi2DoStep + fmi2GetReal at 1 ms
-//!                                                   (over BENCH_FMU_STEPS steps, default 20000)
+//!                                                   (BENCH_FMU_STEPS steps, default 20000, of
+//!                                                   BENCH_FMU_H seconds, default 0.001)
 //! bench load --lib PATH [--runs N]                  (d) dlopen + instantiate + initialize, fresh process each
 //! bench profile PRESET [SECONDS] [STEP]              runs a preset in-process (for perf / callgrind)
 //! bench dump FILE [STEP] [METHOD]                   every output at every communication point, full precision

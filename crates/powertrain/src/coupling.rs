@@ -134,6 +134,11 @@ impl Coupling {
         self.stiffness * x + self.damping * rate
     }
 
+    /// The factor of the output side for the power-flow direction (η or 1/η; 1 without losses).
+    pub(crate) fn flow(&self) -> f64 {
+        self.flow
+    }
+
     fn side_factor(&self, k: usize) -> f64 {
         if k >= self.output_from {
             self.flow

@@ -17,9 +17,8 @@
 //! twist of a stuck clutch since it locked).
 //!
 //! ## Solver
-//! A linearly implicit Euler step with the Jacobian frozen at the start of the internal step,
-//! `(I − h·J)·Δy = h·f(y)`, is reduced exactly to the bodies: each element's own state is
-//! eliminated locally (it couples only its own bodies), leaving
+//! A linearly implicit Euler step, `(I − h·J)·Δy = h·f(y)`, is reduced exactly to the bodies:
+//! each element's own state is eliminated locally (it couples only its own bodies), leaving
 //!
 //! ```text
 //!   [M − h·Σ_e (J_ww + h·J_wx·W·J_xw)]·Δω = h·Σ_e (τ + h·J_wx·W·ẋ),    W = 1/(1 − h·J_xx)
@@ -30,6 +29,14 @@
 //! Steps with 1, 2, …, K substeps are combined by Aitken–Neville extrapolation in h, as
 //! Simulink's ode14x does (order K = `Method::Implicit { order }`). `Method::Rk4` is the classic
 //! explicit Runge–Kutta method for non-stiff assemblies.
+//!
+//! J is the Jacobian at the start of a step, kept with its factorised matrices for up to
+//! [`JACOBIAN_REUSE`] steps while the step size and every coupling's mode, port gains and power
+//! flow stay as they were (the stiff parts — shafts, stuck couplings — are linear, and only the
+//! tires' and the engine's slopes drift). With such an approximate J the step is a W-method: it
+//! stays consistent, the extrapolation keeps its order, and only the damping of the stiff modes
+//! depends on J. The kept Jacobian is part of the saved state, so a restored state goes on
+//! exactly as the original.
 //!
 //! Friction couplings (clutch, brake, differential lock, gear mesh) switch between slip and stick
 //! at internal-step boundaries (see `coupling.rs`); their mode is frozen within a step, and a step
@@ -85,7 +92,7 @@ pub struct ElemEval {
 
 /// Partial derivatives of an element at one state: τ over port speeds (ww) and own state (wx),
 /// ẋ over port speeds (xw) and own state (xx).
-#[derive(Clone, Copy, Debug, Default)]
+#[derive(Clone, Copy, Debug, Default, PartialEq, Serialize, Deserialize)]
 pub struct ElemJac {
     pub ww: [[f64; 3]; 3],
     pub wx: [f64; 3],
@@ -384,7 +391,8 @@ impl NetworkBuilder {
                 lus: vec![lu; k],
                 stamp,
                 diag,
-                jac: vec![ElemJac::default(); ne],
+                frozen: FrozenJacobian { jac: vec![ElemJac::default(); ne], ..FrozenJacobian::default() },
+                factored: false,
                 table: vec![vec![0.0; ns]; k],
                 y0: vec![0.0; ns],
                 yk: vec![0.0; ns],
@@ -433,6 +441,36 @@ impl EnergyView<'_> {
     }
 }
 
+/// Internal steps for which the implicit method keeps a Jacobian and its factorised matrices
+/// (see the module documentation).
+pub const JACOBIAN_REUSE: usize = 8;
+
+/// What a kept Jacobian depends on discretely, per coupling: a change of any (a lock, a
+/// breakaway, a gear or lock selection, a reversal of the power flow through a lossy mesh)
+/// makes the next step compute it anew.
+#[derive(Clone, Copy, Debug, PartialEq, Serialize, Deserialize)]
+pub(crate) struct CouplingKey {
+    mode: Mode,
+    gains: [f64; 3],
+    flow: f64,
+}
+
+impl CouplingKey {
+    fn of(c: &Coupling) -> CouplingKey {
+        CouplingKey { mode: c.mode, gains: c.ports.gain, flow: c.flow() }
+    }
+}
+
+/// The element Jacobians the implicit steps use, the step they were factorised for and how
+/// many more steps may use them.
+#[derive(Clone, Debug, Default, PartialEq, Serialize, Deserialize)]
+pub(crate) struct FrozenJacobian {
+    pub(crate) jac: Vec<ElemJac>,
+    pub(crate) h: f64,
+    pub(crate) left: usize,
+    pub(crate) key: Vec<CouplingKey>,
+}
+
 /// Substeps of a step within which a coupling changes mode (see [`Network::step`]).
 pub const EVENT_SUBSTEPS: usize = 4;
 
@@ -440,12 +478,15 @@ pub const EVENT_SUBSTEPS: usize = 4;
 pub const MAX_ORDER: usize = 6;
 
 #[derive(Clone, Debug, Serialize, Deserialize)]
-struct Workspace {
+pub(crate) struct Workspace {
     lus: Vec<SparseLu>,
     stamp: Vec<[[usize; 3]; 3]>,
     diag: Vec<usize>,
+    /// The Jacobian the implicit steps use, kept over steps (see [`JACOBIAN_REUSE`]).
+    pub(crate) frozen: FrozenJacobian,
+    /// Whether `lus` hold the factorised matrices of `frozen` (not after a restored state).
     #[serde(skip)]
-    jac: Vec<ElemJac>,
+    pub(crate) factored: bool,
     table: Vec<Vec<f64>>,
     y0: Vec<f64>,
     yk: Vec<f64>,
@@ -483,7 +524,7 @@ pub struct Network {
     pub(crate) impulse_loss: Vec<f64>,
     /// Power each element delivers to the bodies at the current state (W).
     pub(crate) power: Vec<f64>,
-    ws: Workspace,
+    pub(crate) ws: Workspace,
     /// The dynamic state saved by `save_undo`, to undo a failed communication step (state.rs).
     #[serde(skip)]
     pub(crate) undo: crate::state::Checkpoint,
@@ -757,8 +798,28 @@ impl Network {
         // the power for the work trapezoid and, for the implicit method, the Jacobians.
         match self.method {
             Method::Implicit { order } => {
-                let ws = &mut self.ws;
-                Self::evaluate(&self.elements, &self.inertia, self.time, &self.y, &mut ws.f0, &mut ws.power_start, Some(&mut ws.jac));
+                if self.ws.frozen.left > 0 && self.ws.frozen.h == h && self.coupling_keys_match() {
+                    // The kept Jacobian (factorised again if the state was restored).
+                    if !self.ws.factored {
+                        self.factor_columns(h, order)?;
+                    }
+                    self.ws.frozen.left -= 1;
+                    let ws = &mut self.ws;
+                    Self::evaluate(&self.elements, &self.inertia, self.time, &self.y, &mut ws.f0, &mut ws.power_start, None);
+                } else {
+                    let ws = &mut self.ws;
+                    Self::evaluate(&self.elements, &self.inertia, self.time, &self.y, &mut ws.f0, &mut ws.power_start, Some(&mut ws.frozen.jac));
+                    ws.frozen.h = h;
+                    ws.frozen.left = 0;
+                    ws.frozen.key.clear();
+                    for el in &self.elements {
+                        if let Element::Coupling(c) = el {
+                            ws.frozen.key.push(CouplingKey::of(c));
+                        }
+                    }
+                    self.factor_columns(h, order)?;
+                    self.ws.frozen.left = JACOBIAN_REUSE - 1;
+                }
                 self.implicit_step(h, order)?
             }
             Method::Rk4 => {
@@ -825,12 +886,27 @@ impl Network {
         })
     }
 
-    /// The extrapolated linearly implicit Euler step from `y` with `ws.f0` = f(y) and `ws.jac`
-    /// the Jacobians at y.
-    fn implicit_step(&mut self, h: f64, order: usize) -> Result<(), String> {
+    /// Whether every coupling is in the mode, with the gains and the power flow, that the kept
+    /// Jacobian was computed with.
+    fn coupling_keys_match(&self) -> bool {
+        let mut keys = self.ws.frozen.key.iter();
+        for el in &self.elements {
+            if let Element::Coupling(c) = el {
+                if keys.next() != Some(&CouplingKey::of(c)) {
+                    return false;
+                }
+            }
+        }
+        keys.next().is_none()
+    }
+
+    /// The matrices of the extrapolation columns (substeps h/(j + 1)) from the kept element
+    /// Jacobians, factorised; the elimination weights W_e of every column.
+    fn factor_columns(&mut self, h: f64, order: usize) -> Result<(), String> {
+        self.ws.factored = false;
         let nb = self.bodies.len();
-        let Workspace { lus, stamp, diag, jac, table, y0, yk, f, f0, rhs, k2, wgt, with_state, .. } = &mut self.ws;
-        y0.copy_from_slice(&self.y);
+        let Workspace { lus, stamp, diag, frozen, wgt, with_state, .. } = &mut self.ws;
+        let jac = &frozen.jac;
         // W_e = 1/(1 − hs·J_xx) of every element with a state, for every column.
         let ne = self.elements.len();
         for (j, w) in wgt.chunks_exact_mut(ne).take(order).enumerate() {
@@ -866,12 +942,28 @@ impl Network {
         }
         // Factor the columns' matrices, two at a time.
         for pair in lus[..order].chunks_mut(2) {
-            match pair {
-                [a, b] => SparseLu::factor_pair(a, b)?,
-                [a] => a.factor()?,
-                _ => {}
+            let r = match pair {
+                [a, b] => SparseLu::factor_pair(a, b),
+                [a] => a.factor(),
+                _ => Ok(()),
+            };
+            if r.is_err() {
+                frozen.left = 0;
+                return r;
             }
         }
+        self.ws.factored = true;
+        Ok(())
+    }
+
+    /// The extrapolated linearly implicit Euler step from `y` with `ws.f0` = f(y), the kept
+    /// Jacobians and their factorised column matrices.
+    fn implicit_step(&mut self, h: f64, order: usize) -> Result<(), String> {
+        let nb = self.bodies.len();
+        let ne = self.elements.len();
+        let Workspace { lus, frozen, table, y0, yk, f, f0, rhs, k2, wgt, with_state, .. } = &mut self.ws;
+        let jac = &frozen.jac;
+        y0.copy_from_slice(&self.y);
         for j in 0..order {
             let n_sub = (j + 1) as f64;
             let hs = h / n_sub;

@@ -21,12 +21,12 @@
 
 use crate::dynamometer::{DynoMode, Dynamometer, Measurement};
 use crate::engine::Engine;
-use crate::network::{Element, Network};
+use crate::network::{Element, FrozenJacobian, Network};
 use serde::de::DeserializeOwned;
 use serde::{Deserialize, Serialize};
 
 /// Format version of every payload written here; bump it when a saved struct changes.
-pub const VERSION: u16 = 2;
+pub const VERSION: u16 = 3;
 const FRAME: usize = 4 + 2 + 4;
 
 /// Writes `value` framed with `tag`, [`VERSION`] and its length.
@@ -79,6 +79,8 @@ pub struct NetworkState {
     pub(crate) impulse_loss: Vec<f64>,
     power: Vec<f64>,
     pub(crate) elements: Vec<Element>,
+    /// The Jacobian the implicit method keeps over steps (network.rs).
+    frozen: FrozenJacobian,
 }
 
 fn kind(e: &Element) -> &'static str {
@@ -104,6 +106,7 @@ impl Network {
             impulse_loss: self.impulse_loss.clone(),
             power: self.power.clone(),
             elements: self.elements.clone(),
+            frozen: self.ws.frozen.clone(),
         }
     }
 
@@ -118,6 +121,8 @@ impl Network {
         self.impulse_loss = s.impulse_loss;
         self.power = s.power;
         self.elements = s.elements;
+        self.ws.frozen = s.frozen;
+        self.ws.factored = false;
         Ok(())
     }
 
@@ -136,6 +141,18 @@ impl Network {
         expect("work accumulators", s.work.len(), ne)?;
         expect("impact-loss accumulators", s.impulse_loss.len(), ne)?;
         expect("power values", s.power.len(), ne)?;
+        expect("element Jacobians", s.frozen.jac.len(), ne)?;
+        let couplings = self.elements.iter().filter(|e| matches!(e, Element::Coupling(_))).count();
+        if s.frozen.left > 0 && (s.frozen.key.len() != couplings || !(s.frozen.h > 0.0 && s.frozen.h.is_finite())) {
+            return Err(format!(
+                "the saved network's kept Jacobian is for {} couplings and a step of {} s; this one has {couplings} couplings",
+                s.frozen.key.len(),
+                s.frozen.h
+            ));
+        }
+        if s.frozen.left >= crate::network::JACOBIAN_REUSE {
+            return Err(format!("the saved network's Jacobian may be kept {} more steps, at most {} are possible", s.frozen.left, crate::network::JACOBIAN_REUSE - 1));
+        }
         if s.step.is_nan() || s.step <= 0.0 || s.step.is_infinite() || !s.time.is_finite() {
             return Err(format!("the saved network has an invalid time {} or internal step {}", s.time, s.step));
         }
@@ -230,6 +247,14 @@ pub struct Checkpoint {
     state: NetworkState,
 }
 
+/// Copies a kept Jacobian in place (no allocation once the vectors have their sizes).
+fn copy_frozen(dst: &mut FrozenJacobian, src: &FrozenJacobian) {
+    dst.jac.clone_from(&src.jac);
+    dst.key.clone_from(&src.key);
+    dst.h = src.h;
+    dst.left = src.left;
+}
+
 /// Copies the dynamic fields of `src` into `dst` (same variant) without allocating.
 fn copy_element(dst: &mut Element, src: &Element) {
     match (dst, src) {
@@ -301,6 +326,7 @@ impl Network {
         }
         s.time = self.time;
         s.step = self.step;
+        copy_frozen(&mut s.frozen, &self.ws.frozen);
     }
 
     /// Restores the state saved in `cp` by [`Network::save_to`] (nothing if `cp` holds none or
@@ -319,6 +345,8 @@ impl Network {
         }
         self.time = s.time;
         self.step = s.step;
+        copy_frozen(&mut self.ws.frozen, &s.frozen);
+        self.ws.factored = false;
     }
 
     /// Saves the dynamic state for [`Network::undo`] (call at the start of a communication step).
