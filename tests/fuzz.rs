@@ -1,6 +1,6 @@
 //! A call-sequence fuzzer for the C ABI of libfmus.so.
 //!
-//! Each sequence instantiates one model twice: `hit` receives random fmi2* calls with random,
+//! Each sequence instantiates one of the shipped models twice: `hit` receives random fmi2* calls with random,
 //! often invalid, arguments (NULL pointers, NaN and infinite values, values out of range,
 //! unknown and mistyped value references, zero / negative / NaN / huge / past-the-stop steps,
 //! calls in states the standard forbids, FMU states of other models, NULL and junk state
@@ -17,7 +17,7 @@
 //!
 //! The PRNG is a SplitMix64 written here; each sequence has its own seed (`FUZZ_SEED` +
 //! sequence number), printed on a failure so that it can be replayed alone with
-//! `FUZZ_SEED=<seed> FUZZ_SEQUENCES=1`. `FUZZ_SEQUENCES` (default 2000) sets how many
+//! `FUZZ_SEED=<seed> FUZZ_SEQUENCES=1`. `FUZZ_SEQUENCES` (default 5000) sets how many
 //! sequences the test tries; `scripts/fuzz` runs the long mode.
 
 use abi_tests::*;
@@ -850,8 +850,6 @@ impl Drop for Fuzz<'_> {
     }
 }
 
-const MODELS: &[&str] = &["Inertia", "Shaft", "vehicle6x6", "Gearbox7R", "Clutch", "Control", "Tire", "Engine"];
-
 fn env_u64(name: &str, default: u64) -> u64 {
     match std::env::var(name) {
         Ok(v) => {
@@ -870,19 +868,24 @@ fn random_call_sequences_keep_every_invariant() {
     let calls = env_u64("FUZZ_CALLS", 60) as usize;
     let mut totals = Totals::default();
     let started = Instant::now();
-    // Instances of another model, for foreign states and bytes.
-    let other = Instance::initialized("Differential", None, &[]);
-    let other_bytes = {
+    // Every shipped model; instances of another model, for foreign states and bytes (the
+    // Differential's, or the Brake's for a sequence on the Differential).
+    let models = shipped();
+    let foreign = |name: &str| {
+        let other = Instance::initialized(name, None, &[]);
         let s = other.get_state();
-        let b = other.serialize(s);
+        let bytes = other.serialize(s);
         other.free_state(s);
-        b
+        (other, bytes)
     };
+    let (differential, differential_bytes) = foreign("Differential");
+    let (brake, brake_bytes) = foreign("Brake");
     let mut failures = Vec::new();
     for k in 0..sequences {
         let seed = seed0.wrapping_add(k);
         let mut rng = Rng(seed);
-        let name = *rng.pick(MODELS);
+        let name = rng.pick(&models).as_str();
+        let (other, other_bytes) = if name == "Differential" { (&brake, &brake_bytes) } else { (&differential, &differential_bytes) };
         take_messages();
         let mut f = Fuzz {
             h0: step_size(name),
@@ -891,8 +894,8 @@ fn random_call_sequences_keep_every_invariant() {
             name,
             hit: Instance::new(name),
             shadow: Instance::new(name),
-            other: &other,
-            other_bytes: &other_bytes,
+            other,
+            other_bytes,
             expect: Expect { phase: Phase::Instantiated, time: 0.0, stop: None },
             states: Vec::new(),
             blobs: Vec::new(),
