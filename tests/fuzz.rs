@@ -1,11 +1,11 @@
 //! A call-sequence fuzzer for the C ABI of libfmus.so.
 //!
-//! Each sequence instantiates one of the shipped models twice: `hit` receives random fmi2* calls with random,
-//! often invalid, arguments (NULL pointers, NaN and infinite values, values out of range,
-//! unknown and mistyped value references, zero / negative / NaN / huge / past-the-stop steps,
-//! calls in states the standard forbids, FMU states of other models, NULL and junk state
-//! pointers, truncated, corrupted and foreign serialized bytes, unknown log categories,
-//! calls on a NULL instance); `shadow` receives only the calls that are valid. The fuzzer keeps
+//! Each sequence instantiates one of the shipped models twice: `hit` receives random fmi2* calls
+//! with random, often invalid, arguments (NULL pointers, NaN and infinite values, values out of
+//! range, unknown and mistyped value references, zero / negative / NaN / huge / past-the-stop
+//! steps, calls in states the standard forbids, FMU states of other models, NULL and junk state
+//! pointers, truncated, corrupted and foreign serialized bytes, unknown log categories, calls on a
+//! NULL instance); `shadow` receives only the calls that are valid. The fuzzer keeps
 //! its own model of the expected call state (FMI 2.0 §4.2.4), time and stop time, and checks
 //! after every call:
 //!
