@@ -406,6 +406,8 @@ impl NetworkBuilder {
                 k3: vec![0.0; ns],
                 k4: vec![0.0; ns],
                 power_start: vec![0.0; ne],
+                power_mid: vec![0.0; ne],
+                rate: vec![0.0; nb],
             },
             undo: Default::default(),
         };
@@ -504,6 +506,10 @@ pub(crate) struct Workspace {
     k3: Vec<f64>,
     k4: Vec<f64>,
     power_start: Vec<f64>,
+    /// Each element's power at the half step of the two-substep column (implicit, order ≥ 2).
+    power_mid: Vec<f64>,
+    /// The rate of every body's speed over the last step (see [`Network::step_rate`]).
+    rate: Vec<f64>,
 }
 
 /// An assembled network with its state and preallocated solver buffers.
@@ -522,7 +528,8 @@ pub struct Network {
     pub(crate) work: Vec<f64>,
     /// Energy each coupling dissipated in lock-up impacts (J, ≥ 0).
     pub(crate) impulse_loss: Vec<f64>,
-    /// Power each element delivers to the bodies at the current state (W).
+    /// Power each element delivered to the bodies at the end of the last step (W), for the
+    /// trapezoid rule of the work (order 1, RK4; see `step_refined`).
     pub(crate) power: Vec<f64>,
     pub(crate) ws: Workspace,
     /// The dynamic state saved by `save_undo`, to undo a failed communication step (state.rs).
@@ -562,10 +569,11 @@ impl Network {
     pub fn speed(&self, b: BodyId) -> f64 {
         self.y[b]
     }
-    /// The rate of body `b`'s speed (rad/s² or m/s²) at the end of the last step, with the
-    /// modes and inputs of that step (before a lock-up at its end); 0 before the first step.
-    pub fn end_rate(&self, b: BodyId) -> f64 {
-        self.ws.f.get(b).copied().unwrap_or(0.0)
+    /// The rate of body `b`'s speed (rad/s² or m/s²) over the last step, with its modes and
+    /// inputs: at the half step of the two-substep column (implicit, order ≥ 2), else at its
+    /// end (before a lock-up there); 0 before the first step.
+    pub fn step_rate(&self, b: BodyId) -> f64 {
+        self.ws.rate.get(b).copied().unwrap_or(0.0)
     }
     #[inline]
     pub fn angle(&self, b: BodyId) -> f64 {
@@ -842,12 +850,23 @@ impl Network {
             self.step = big;
             return r;
         }
-        // Work over the step (trapezoid) with the modes the step used.
-        {
-            let ws = &mut self.ws;
-            Self::derivatives(&self.elements, &self.inertia, self.time + h, &self.y, &mut ws.f, &mut self.power);
-            for e in 0..self.elements.len() {
-                self.work[e] += 0.5 * h * (ws.power_start[e] + self.power[e]);
+        // Work over the step with the modes the step used: the midpoint rule at the half-step
+        // state of the two-substep column (an evaluation the step has made anyway), else the
+        // trapezoid rule with an evaluation at the end.
+        match self.method {
+            Method::Implicit { order } if order >= 2 => {
+                let ws = &self.ws;
+                for e in 0..self.elements.len() {
+                    self.work[e] += h * ws.power_mid[e];
+                }
+            }
+            _ => {
+                let ws = &mut self.ws;
+                Self::derivatives(&self.elements, &self.inertia, self.time + h, &self.y, &mut ws.f, &mut self.power);
+                for e in 0..self.elements.len() {
+                    self.work[e] += 0.5 * h * (ws.power_start[e] + self.power[e]);
+                }
+                ws.rate.copy_from_slice(&ws.f[..nb]);
             }
         }
         if self.y[..ns].iter().any(|v| !v.is_finite()) {
@@ -961,7 +980,7 @@ impl Network {
     fn implicit_step(&mut self, h: f64, order: usize) -> Result<(), String> {
         let nb = self.bodies.len();
         let ne = self.elements.len();
-        let Workspace { lus, frozen, table, y0, yk, f, f0, rhs, k2, wgt, with_state, .. } = &mut self.ws;
+        let Workspace { lus, frozen, table, y0, yk, f, f0, rhs, k2, wgt, with_state, power_mid, rate, .. } = &mut self.ws;
         let jac = &frozen.jac;
         y0.copy_from_slice(&self.y);
         for j in 0..order {
@@ -972,6 +991,12 @@ impl Network {
             for i in 0..(j + 1) {
                 let fk: &[f64] = if i == 0 {
                     f0
+                } else if j == 1 {
+                    // The half step of the two-substep column: its power integrates the work
+                    // (midpoint rule), its rates are the step's.
+                    Self::derivatives(&self.elements, &self.inertia, self.time, yk, f, power_mid);
+                    rate.copy_from_slice(&f[..nb]);
+                    f
                 } else {
                     Self::derivatives(&self.elements, &self.inertia, self.time, yk, f, k2);
                     f

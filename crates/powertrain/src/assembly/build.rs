@@ -375,8 +375,8 @@ pub struct Assembly {
     vehicle: Option<usize>,
     wheels_per_axle: [usize; 3],
     pub(super) acceleration: f64,
-    /// Rates of the engine speed (rad/s²) and the vehicle speed (m/s²) at the end of the last
-    /// step, for locating the control block's conditions.
+    /// Rates of the engine speed (rad/s²) and the vehicle speed (m/s²) over the last step
+    /// (`Network::step_rate`), for locating the control block's conditions.
     pub(super) rates: [f64; 2],
     /// The communication time and the step computed ahead of it (comm.rs).
     pub(super) comm: super::comm::Comm,
@@ -899,7 +899,7 @@ impl Assembly {
         self.net.step()?;
         let h = self.net.step_size();
         self.acceleration = (self.vehicle_speed() - v0) / h;
-        self.rates = [self.engine.map_or(0.0, |_| self.net.end_rate(self.engine_body())), self.vehicle.map_or(0.0, |_| self.net.end_rate(self.vehicle_body()))];
+        self.rates = [self.engine.map_or(0.0, |_| self.net.step_rate(self.engine_body())), self.vehicle.map_or(0.0, |_| self.net.step_rate(self.vehicle_body()))];
         Ok(())
     }
 
