@@ -1,5 +1,5 @@
 <?xml version="1.0" encoding="UTF-8"?>
-<fmiModelDescription fmiVersion="2.0" modelName="vehicle4x2" guid="{25bd0302-b50c-8159-f7b1-42cefdcf404b}" description="18 t 4x2 truck: engine, clutch, 5F+R gearbox, rear axle differential, four braked wheels, built-in start/shift/brake control" author="powertrain-fmu contributors" version="0.1.0" generationTool="powertrain-fmu 0.1.0" license="MIT" variableNamingConvention="structured" numberOfEventIndicators="0">
+<fmiModelDescription fmiVersion="2.0" modelName="vehicle4x2" guid="{9aa861cc-595d-d508-8d3e-ff8f081405bb}" description="18 t 4x2 truck: engine, clutch, 5F+R gearbox, rear axle differential, four braked wheels, built-in start/shift/brake control" author="powertrain-fmu contributors" version="0.1.0" generationTool="powertrain-fmu 0.1.0" license="MIT" variableNamingConvention="structured" numberOfEventIndicators="0">
   <CoSimulation modelIdentifier="vehicle4x2" needsExecutionTool="false" canHandleVariableCommunicationStepSize="true" canInterpolateInputs="false" maxOutputDerivativeOrder="0" canRunAsynchronuously="false" canBeInstantiatedOnlyOncePerProcess="false" canNotUseMemoryManagementFunctions="true" canGetAndSetFMUstate="true" canSerializeFMUstate="true" providesDirectionalDerivative="false"/>
   <UnitDefinitions>
     <Unit name="1">
@@ -78,7 +78,7 @@
     <Category name="logStatusFatal" description="Calls that return fmi2Fatal"/>
     <Category name="logAll" description="Every call with its arguments"/>
   </LogCategories>
-  <DefaultExperiment startTime="0" stopTime="60" stepSize="0.01"/>
+  <DefaultExperiment startTime="0" stopTime="60" stepSize="0.02"/>
   <ModelVariables>
     <ScalarVariable name="clutch.r_o" valueReference="0" description="Outer radius of the friction lining" causality="parameter" variability="fixed" initial="exact">
       <Real unit="m" displayUnit="mm" min="0.001" max="2" start="0.215"/>
@@ -474,7 +474,7 @@
       <String start="315_80R22.5_pac2002.tir"/>
     </ScalarVariable>
     <ScalarVariable name="solver.internal_step" valueReference="131" description="Internal step of the fixed-step solver: a longer communication step is cut into equal substeps no longer than this; a shorter one is served from a whole internal step computed ahead, its outputs interpolated (an input set inside that step is applied at its instant)" causality="parameter" variability="fixed" initial="exact">
-      <Real unit="s" displayUnit="ms" min="1e-6" max="0.1" start="0.005"/>
+      <Real unit="s" displayUnit="ms" min="1e-6" max="0.1" start="0.004"/>
     </ScalarVariable>
     <ScalarVariable name="solver.method" valueReference="132" description="Solver: 1 = extrapolated linearly implicit Euler (ode14x-like), 2 = classic RK4 (non-stiff models only)" causality="parameter" variability="fixed" initial="exact">
       <Integer min="1" max="2" start="1"/>

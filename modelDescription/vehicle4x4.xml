@@ -1,5 +1,5 @@
 <?xml version="1.0" encoding="UTF-8"?>
-<fmiModelDescription fmiVersion="2.0" modelName="vehicle4x4" guid="{e57a270f-ca85-c25e-1ed2-376934cb87d0}" description="20 t 4x4 truck: engine, clutch, 7F+R gearbox, transfer case, two axle differentials, four braked wheels, built-in control" author="powertrain-fmu contributors" version="0.1.0" generationTool="powertrain-fmu 0.1.0" license="MIT" variableNamingConvention="structured" numberOfEventIndicators="0">
+<fmiModelDescription fmiVersion="2.0" modelName="vehicle4x4" guid="{9a7907cd-a5e5-4f5f-e7d0-c4777dd28045}" description="20 t 4x4 truck: engine, clutch, 7F+R gearbox, transfer case, two axle differentials, four braked wheels, built-in control" author="powertrain-fmu contributors" version="0.1.0" generationTool="powertrain-fmu 0.1.0" license="MIT" variableNamingConvention="structured" numberOfEventIndicators="0">
   <CoSimulation modelIdentifier="vehicle4x4" needsExecutionTool="false" canHandleVariableCommunicationStepSize="true" canInterpolateInputs="false" maxOutputDerivativeOrder="0" canRunAsynchronuously="false" canBeInstantiatedOnlyOncePerProcess="false" canNotUseMemoryManagementFunctions="true" canGetAndSetFMUstate="true" canSerializeFMUstate="true" providesDirectionalDerivative="false"/>
   <UnitDefinitions>
     <Unit name="1">
@@ -78,7 +78,7 @@
     <Category name="logStatusFatal" description="Calls that return fmi2Fatal"/>
     <Category name="logAll" description="Every call with its arguments"/>
   </LogCategories>
-  <DefaultExperiment startTime="0" stopTime="60" stepSize="0.01"/>
+  <DefaultExperiment startTime="0" stopTime="60" stepSize="0.02"/>
   <ModelVariables>
     <ScalarVariable name="clutch.r_o" valueReference="0" description="Outer radius of the friction lining" causality="parameter" variability="fixed" initial="exact">
       <Real unit="m" displayUnit="mm" min="0.001" max="2" start="0.215"/>
@@ -564,7 +564,7 @@
       <String start="315_80R22.5_pac2002.tir"/>
     </ScalarVariable>
     <ScalarVariable name="solver.internal_step" valueReference="161" description="Internal step of the fixed-step solver: a longer communication step is cut into equal substeps no longer than this; a shorter one is served from a whole internal step computed ahead, its outputs interpolated (an input set inside that step is applied at its instant)" causality="parameter" variability="fixed" initial="exact">
-      <Real unit="s" displayUnit="ms" min="1e-6" max="0.1" start="0.005"/>
+      <Real unit="s" displayUnit="ms" min="1e-6" max="0.1" start="0.004"/>
     </ScalarVariable>
     <ScalarVariable name="solver.method" valueReference="162" description="Solver: 1 = extrapolated linearly implicit Euler (ode14x-like), 2 = classic RK4 (non-stiff models only)" causality="parameter" variability="fixed" initial="exact">
       <Integer min="1" max="2" start="1"/>

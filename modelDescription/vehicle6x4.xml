@@ -1,5 +1,5 @@
 <?xml version="1.0" encoding="UTF-8"?>
-<fmiModelDescription fmiVersion="2.0" modelName="vehicle6x4" guid="{786a549b-b1f9-7b65-b1e0-ab268048d938}" description="33 t 6x4 truck: engine, clutch, 7F+R gearbox, inter-axle and two axle differentials, six braked wheels, built-in control" author="powertrain-fmu contributors" version="0.1.0" generationTool="powertrain-fmu 0.1.0" license="MIT" variableNamingConvention="structured" numberOfEventIndicators="0">
+<fmiModelDescription fmiVersion="2.0" modelName="vehicle6x4" guid="{257f7070-6724-7cc6-e607-9d2f98d88d01}" description="33 t 6x4 truck: engine, clutch, 7F+R gearbox, inter-axle and two axle differentials, six braked wheels, built-in control" author="powertrain-fmu contributors" version="0.1.0" generationTool="powertrain-fmu 0.1.0" license="MIT" variableNamingConvention="structured" numberOfEventIndicators="0">
   <CoSimulation modelIdentifier="vehicle6x4" needsExecutionTool="false" canHandleVariableCommunicationStepSize="true" canInterpolateInputs="false" maxOutputDerivativeOrder="0" canRunAsynchronuously="false" canBeInstantiatedOnlyOncePerProcess="false" canNotUseMemoryManagementFunctions="true" canGetAndSetFMUstate="true" canSerializeFMUstate="true" providesDirectionalDerivative="false"/>
   <UnitDefinitions>
     <Unit name="1">
@@ -78,7 +78,7 @@
     <Category name="logStatusFatal" description="Calls that return fmi2Fatal"/>
     <Category name="logAll" description="Every call with its arguments"/>
   </LogCategories>
-  <DefaultExperiment startTime="0" stopTime="100" stepSize="0.01"/>
+  <DefaultExperiment startTime="0" stopTime="100" stepSize="0.02"/>
   <ModelVariables>
     <ScalarVariable name="bogie.ratio" valueReference="0" description="Ratio i of pinion speed to carrier speed" causality="parameter" variability="fixed" initial="exact">
       <Real unit="1" min="0.05" max="50" start="1"/>
@@ -612,7 +612,7 @@
       <String start="315_80R22.5_pac2002.tir"/>
     </ScalarVariable>
     <ScalarVariable name="solver.internal_step" valueReference="177" description="Internal step of the fixed-step solver: a longer communication step is cut into equal substeps no longer than this; a shorter one is served from a whole internal step computed ahead, its outputs interpolated (an input set inside that step is applied at its instant)" causality="parameter" variability="fixed" initial="exact">
-      <Real unit="s" displayUnit="ms" min="1e-6" max="0.1" start="0.005"/>
+      <Real unit="s" displayUnit="ms" min="1e-6" max="0.1" start="0.004"/>
     </ScalarVariable>
     <ScalarVariable name="solver.method" valueReference="178" description="Solver: 1 = extrapolated linearly implicit Euler (ode14x-like), 2 = classic RK4 (non-stiff models only)" causality="parameter" variability="fixed" initial="exact">
       <Integer min="1" max="2" start="1"/>

@@ -1,5 +1,5 @@
 <?xml version="1.0" encoding="UTF-8"?>
-<fmiModelDescription fmiVersion="2.0" modelName="vehicle6x6" guid="{ffaa616c-9a02-6923-7cf8-3fffb2bd9227}" description="41 t 6x6 truck: engine, clutch, 7F+R gearbox, five differentials, six braked wheels, Magic Formula tires, built-in start/shift/brake control" author="powertrain-fmu contributors" version="0.1.0" generationTool="powertrain-fmu 0.1.0" license="MIT" variableNamingConvention="structured" numberOfEventIndicators="0">
+<fmiModelDescription fmiVersion="2.0" modelName="vehicle6x6" guid="{4f556dee-7c8a-8997-59da-e28f1e46be60}" description="41 t 6x6 truck: engine, clutch, 7F+R gearbox, five differentials, six braked wheels, Magic Formula tires, built-in start/shift/brake control" author="powertrain-fmu contributors" version="0.1.0" generationTool="powertrain-fmu 0.1.0" license="MIT" variableNamingConvention="structured" numberOfEventIndicators="0">
   <CoSimulation modelIdentifier="vehicle6x6" needsExecutionTool="false" canHandleVariableCommunicationStepSize="true" canInterpolateInputs="false" maxOutputDerivativeOrder="0" canRunAsynchronuously="false" canBeInstantiatedOnlyOncePerProcess="false" canNotUseMemoryManagementFunctions="true" canGetAndSetFMUstate="true" canSerializeFMUstate="true" providesDirectionalDerivative="false"/>
   <UnitDefinitions>
     <Unit name="1">
@@ -78,7 +78,7 @@
     <Category name="logStatusFatal" description="Calls that return fmi2Fatal"/>
     <Category name="logAll" description="Every call with its arguments"/>
   </LogCategories>
-  <DefaultExperiment startTime="0" stopTime="100" stepSize="0.01"/>
+  <DefaultExperiment startTime="0" stopTime="100" stepSize="0.02"/>
   <ModelVariables>
     <ScalarVariable name="bogie.ratio" valueReference="0" description="Ratio i of pinion speed to carrier speed" causality="parameter" variability="fixed" initial="exact">
       <Real unit="1" min="0.05" max="50" start="1"/>
@@ -690,7 +690,7 @@
       <String start="315_80R22.5_pac2002.tir"/>
     </ScalarVariable>
     <ScalarVariable name="solver.internal_step" valueReference="203" description="Internal step of the fixed-step solver: a longer communication step is cut into equal substeps no longer than this; a shorter one is served from a whole internal step computed ahead, its outputs interpolated (an input set inside that step is applied at its instant)" causality="parameter" variability="fixed" initial="exact">
-      <Real unit="s" displayUnit="ms" min="1e-6" max="0.1" start="0.005"/>
+      <Real unit="s" displayUnit="ms" min="1e-6" max="0.1" start="0.004"/>
     </ScalarVariable>
     <ScalarVariable name="solver.method" valueReference="204" description="Solver: 1 = extrapolated linearly implicit Euler (ode14x-like), 2 = classic RK4 (non-stiff models only)" causality="parameter" variability="fixed" initial="exact">
       <Integer min="1" max="2" start="1"/>

@@ -10,7 +10,7 @@ import subprocess
 
 import numpy as np
 import pytest
-from fmpy import simulate_fmu
+from fmpy import read_model_description, simulate_fmu
 
 from conftest import REPO, named_fmu
 
@@ -40,21 +40,23 @@ def test_vehicle6x6_runs_the_paper_scenario_in_fmpy(truck_run):
 
 
 def test_a_1ms_master_gets_the_internal_steps_and_their_interpolant():
-    """A master at 1 ms (a real-time rig's frame) against the truck's 5 ms internal step: at every
-    5 ms the outputs are those of a 5 ms master bit for bit; between, the linear interpolant
-    (Integer outputs: the value of the step's start)."""
+    """A master at 1 ms (a real-time rig's frame) against the truck's internal step (4 ms): at
+    every step end the outputs are those of a master communicating at the internal step, bit for
+    bit; between, the linear interpolant (Integer outputs: the value of the step's start)."""
+    path = str(named_fmu("vehicle6x6"))
+    internal = next(v for v in read_model_description(path).modelVariables if v.name == "solver.internal_step")
+    per = round(float(internal.start) / 0.001)
+    assert per >= 2 and abs(per * 0.001 - float(internal.start)) < 1e-12, internal.start
     names = ["engine.speed", "vehicle.speed", "clutch.slip", "energy.engine_work", "energy.balance", "gearbox.gear"]
-    run = lambda h: simulate_fmu(
-        str(named_fmu("vehicle6x6")), fmi_type="CoSimulation", stop_time=12.0, output_interval=h, output=names
-    )
-    fine, coarse = run(0.001), run(0.005)
-    assert len(fine) == 5 * (len(coarse) - 1) + 1
+    run = lambda h: simulate_fmu(path, fmi_type="CoSimulation", stop_time=12.0, output_interval=h, output=names)
+    fine, coarse = run(0.001), run(per * 0.001)
+    assert len(fine) == per * (len(coarse) - 1) + 1
     for name in names:
         f, c = fine[name], coarse[name]
-        assert np.array_equal(f[::5], c), f"{name} at the step ends"
-        theta = (np.arange(len(f)) % 5) / 5.0
-        left = np.repeat(c[:-1], 5)
-        right = np.repeat(c[1:], 5)
+        assert np.array_equal(f[::per], c), f"{name} at the step ends"
+        theta = (np.arange(len(f)) % per) / per
+        left = np.repeat(c[:-1], per)
+        right = np.repeat(c[1:], per)
         if name == "gearbox.gear":
             expected = left
         else:

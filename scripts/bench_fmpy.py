@@ -2,11 +2,12 @@
 
 Measures, with fmpy's FMU2Slave, (b) a master loop at a 1 ms communication step over the same
 number of steps for vehicle6x6.fmu and Inertia.fmu: each step is one doStep and one getReal of
-a few outputs (Inertia: w, phi; vehicle6x6: vehicle.speed, engine.speed, clutch.slip), timed
-from the first doStep to the last getReal, after instantiate/setup/initialize; and (d) the
-load time: extract the archive, load the library (FMU2Slave), instantiate, setupExperiment,
-enter and exit initialization mode, each run from a fresh extraction directory. Every figure
-is the median over --runs runs (the two models' loops alternate).
+a few outputs (Inertia: w, phi; vehicle6x6: vehicle.speed, engine.speed, and in a third run
+clutch.slip as well; see RUNS), timed from the first doStep to the last getReal, after
+instantiate/setup/initialize; and (d) the load time: extract the archive, load the library
+(FMU2Slave), instantiate, setupExperiment, enter and exit initialization mode, each run from a
+fresh extraction directory. Every figure is the median over --runs rounds (the runs of a round
+follow each other; a ratio is the median of the rounds' ratios).
 
 Then reads the Rust half's JSON (bench all --json), prints the whole table and writes
 BENCHMARKS.md with the machine it ran on.
@@ -29,7 +30,15 @@ import fmpy
 from fmpy import extract, read_model_description
 from fmpy.fmi2 import FMU2Slave
 
-OUTPUTS = {"Inertia": ["w", "phi"], "vehicle6x6": ["vehicle.speed", "engine.speed", "clutch.slip"]}
+# (label, model, outputs read each step). The target compares the truck reading as many values
+# as the Inertia FMU has outputs (two): each further value costs fmpy's ctypes marshalling about
+# 0.1-0.2 us whatever the model; the three-output run shows that cost.
+RUNS = [
+    ("Inertia", "Inertia", ["w", "phi"]),
+    ("vehicle6x6", "vehicle6x6", ["vehicle.speed", "engine.speed"]),
+    ("vehicle6x6_3", "vehicle6x6", ["vehicle.speed", "engine.speed", "clutch.slip"]),
+]
+MODELS = sorted({m for _, m, _ in RUNS})
 H = 1e-3
 
 
@@ -42,10 +51,10 @@ def slave(path, unzipdir, md):
     return s
 
 
-def master_loop(path, md, unzipdir, steps):
+def master_loop(path, md, unzipdir, steps, outputs):
     """Seconds per step of doStep(1 ms) + getReal(outputs)."""
     vr = {v.name: v.valueReference for v in md.modelVariables}
-    refs = [vr[n] for n in OUTPUTS[md.modelName]]
+    refs = [vr[n] for n in outputs]
     s = slave(path, unzipdir, md)
     t = 0.0
     start = time.perf_counter()
@@ -125,19 +134,23 @@ def main():
 
     with open(a.rust) as f:
         rust = json.load(f)
-    paths = {m: os.path.join(a.fmus, f"{m}.fmu") for m in OUTPUTS}
+    paths = {m: os.path.join(a.fmus, f"{m}.fmu") for m in MODELS}
     mds = {m: read_model_description(p) for m, p in paths.items()}
     dirs = {m: extract(p) for m, p in paths.items()}
 
-    # (b) master loops, alternating the models.
-    per = {m: [] for m in OUTPUTS}
+    # (b) master loops, alternating the runs.
+    per = {label: [] for label, _, _ in RUNS}
     for _ in range(a.runs):
-        for m in OUTPUTS:
-            per[m].append(master_loop(paths[m], mds[m], dirs[m], a.steps))
-    fm = {m: statistics.median(v) * 1e6 for m, v in per.items()}
-    ratio = fm["vehicle6x6"] / fm["Inertia"]
+        for label, m, outs in RUNS:
+            per[label].append(master_loop(paths[m], mds[m], dirs[m], a.steps, outs))
+    fm = {label: statistics.median(v) * 1e6 for label, v in per.items()}
+    # The ratios of each round (the runs of a round follow each other), then their median: a
+    # slow moment of the machine then affects both sides of one ratio.
+    ratio = statistics.median(v / i for v, i in zip(per["vehicle6x6"], per["Inertia"]))
+    ratio3 = statistics.median(v / i for v, i in zip(per["vehicle6x6_3"], per["Inertia"]))
+    internal = next(float(v.start) for v in mds["vehicle6x6"].modelVariables if v.name == "solver.internal_step")
     inproc = rust["fmu_in_process_us"]
-    share = {m: inproc[m] / fm[m] for m in OUTPUTS}
+    share = {label: inproc[label] / fm[label] for label, _, _ in RUNS}
     libsize = {}
     for m, d in dirs.items():
         so = os.path.join(d, "binaries", "linux64", f"{mds[m].coSimulation.modelIdentifier}.so")
@@ -178,7 +191,8 @@ def main():
              f"engine speed {100 * p6['w_rms']:.3f} % of their range | {yes(rms_ok)} |")
     L.append(f"| ... the same, largest difference | vehicle speed {100 * p6['v_max']:.3f} %, engine speed "
              f"{100 * p6['w_max']:.3f} % of their range | {yes(max_ok)} |")
-    L.append(f"| fmpy at 1 ms: vehicle6x6 ≤ 1.3× Inertia's wall time | {ratio:.2f}× | {yes(ratio <= 1.3)} |")
+    L.append(f"| fmpy at 1 ms: vehicle6x6 ≤ 1.3× Inertia's wall time (two outputs read each) | {ratio:.2f}× "
+             f"(with a third output read: {ratio3:.2f}×) | {yes(ratio <= 1.3)} |")
     L.append(f"| scaling exponent ≤ 1.2 (chains of N inertia–shaft pairs) | {sc['exponent']:.3f} | {yes(sc['exponent'] <= 1.2)} |")
     if a.alloc:
         counts = []
@@ -215,9 +229,13 @@ def main():
              "the rest is fmpy's and ctypes' Python overhead.\n")
     L.append("| model | outputs read | fmpy wall per step [µs] | in-process per step [µs] | FMU share |")
     L.append("|---|---|---|---|---|")
-    for m in OUTPUTS:
-        L.append(f"| {m} | {', '.join(OUTPUTS[m])} | {fm[m]:.2f} | {inproc[m]:.2f} | {100 * share[m]:.0f} % |")
-    L.append(f"\nvehicle6x6 / Inertia wall time: **{ratio:.2f}×**.\n")
+    for label, m, outs in RUNS:
+        L.append(f"| {m} | {', '.join(outs)} | {fm[label]:.2f} | {inproc[label]:.2f} | {100 * share[label]:.0f} % |")
+    L.append(f"\nvehicle6x6 / Inertia wall time (median of the rounds' ratios), two outputs read each: **{ratio:.2f}×**; "
+             f"with the third: {ratio3:.2f}×. "
+             f"The truck's internal step is {internal * 1e3:g} ms: at this 1 ms communication step one call in "
+             f"{internal / H:.0f} takes a whole internal step and the others interpolate (docs/design.md, "
+             "\"Communication points inside an internal step\").\n")
 
     L.append("## (c) Scaling with drivetrain size\n")
     L.append("Chains of N inertia–shaft pairs closed by one more inertia and driven by a sine torque, generated as "

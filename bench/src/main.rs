@@ -259,9 +259,15 @@ fn scaling(runs: usize) -> String {
 // ------------------------------------------------------------------------------------------
 // In-process FMU: fmi2DoStep + fmi2GetReal through the fmus crate's exported functions.
 
-unsafe fn instantiate(name: &str) -> (fmi2Component, Vec<u32>) {
+/// The runs of the fmpy half (`RUNS` in scripts/bench_fmpy.py): (label, model, outputs read).
+const FMU_RUNS: &[(&str, &str, &[&str])] = &[
+    ("Inertia", "Inertia", &["w", "phi"]),
+    ("vehicle6x6", "vehicle6x6", &["vehicle.speed", "engine.speed"]),
+    ("vehicle6x6_3", "vehicle6x6", &["vehicle.speed", "engine.speed", "clutch.slip"]),
+];
+
+unsafe fn instantiate(name: &str, outs: &[&str]) -> (fmi2Component, Vec<u32>) {
     let info = fmus::shipped_models().unwrap().into_iter().find(|i| i.model_name == name).unwrap();
-    let outs: &[&str] = if name == "Inertia" { &["w", "phi"] } else { &["vehicle.speed", "engine.speed", "clutch.slip"] };
     let vrs = outs.iter().map(|o| info.vr(o).unwrap()).collect();
     let inst = CString::new("bench").unwrap();
     let guid = CString::new(info.guid.clone()).unwrap();
@@ -281,9 +287,9 @@ unsafe fn instantiate(name: &str) -> (fmi2Component, Vec<u32>) {
 }
 
 /// Seconds per (fmi2DoStep of 1 ms + fmi2GetReal of the outputs the fmpy master reads).
-fn fmu_step_cost(name: &str, steps: usize) -> f64 {
+fn fmu_step_cost(name: &str, outs: &[&str], steps: usize) -> f64 {
     unsafe {
-        let (c, vrs) = instantiate(name);
+        let (c, vrs) = instantiate(name, outs);
         let mut out = vec![0.0; vrs.len()];
         let h: f64 = std::env::var("BENCH_FMU_H").ok().and_then(|s| s.parse().ok()).unwrap_or(1e-3);
         let start = Instant::now();
@@ -304,10 +310,10 @@ fn fmu(runs: usize) -> String {
     println!("In-process FMU (fmus::fmi2DoStep at 1 ms + fmi2GetReal of the outputs the fmpy master reads),");
     println!("    {steps} steps from t = 0, median of {runs} runs");
     let mut res = Json::default();
-    for name in ["Inertia", "vehicle6x6"] {
-        let t = median((0..runs).map(|_| fmu_step_cost(name, steps)).collect());
-        println!("    {name:<12} {:>8.3} us per step", t * 1e6);
-        res.num(name, t * 1e6);
+    for &(label, name, outs) in FMU_RUNS {
+        let t = median((0..runs).map(|_| fmu_step_cost(name, outs, steps)).collect());
+        println!("    {name:<12} {:>8.3} us per step ({})", t * 1e6, outs.join(", "));
+        res.num(label, t * 1e6);
     }
     println!();
     res.done()

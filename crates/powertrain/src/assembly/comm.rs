@@ -1,7 +1,7 @@
 //! Communication points inside an internal step.
 //!
 //! An importer may communicate more often than the assembly's internal step (a 1 ms master
-//! with the presets' 5 ms step, a real-time rig's frame). Stepping the drivetrain at every
+//! with the presets' 4 ms step, a real-time rig's frame). Stepping the drivetrain at every
 //! communication point would make it take steps nobody asked for: five times the work at 1 ms,
 //! for accuracy the internal step was chosen not to need. Instead the solver keeps its own step
 //! and runs ahead of the importer:
@@ -28,8 +28,8 @@
 //!
 //! So at communication points that are internal step ends the outputs are those of a run
 //! communicating at the internal step, bit for bit; between them they are the interpolant,
-//! within h²/8·|ÿ| of the solution (0.002 rad/s for an engine speed changing at 600 rad/s² over
-//! 5 ms). A failed step leaves everything as before the call.
+//! within h²/8·|ÿ| of the solution (0.0012 rad/s for an engine speed changing at 600 rad/s² over
+//! 4 ms). A failed step leaves everything as before the call.
 
 use super::build::{Assembly, BlockRt, Commands, ValueType, N_ENERGY};
 use crate::control::Controller;
