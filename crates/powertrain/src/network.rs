@@ -410,6 +410,7 @@ impl NetworkBuilder {
                 rate: vec![0.0; nb],
             },
             undo: Default::default(),
+            jacobian_reuse: JACOBIAN_REUSE,
         };
         net.settle_modes();
         Ok(net)
@@ -532,6 +533,8 @@ pub struct Network {
     /// trapezoid rule of the work (order 1, RK4; see `step_refined`).
     pub(crate) power: Vec<f64>,
     pub(crate) ws: Workspace,
+    /// Steps a Jacobian is kept for (1 ..= [`JACOBIAN_REUSE`]; 1: a new one every step).
+    jacobian_reuse: usize,
     /// The dynamic state saved by `save_undo`, to undo a failed communication step (state.rs).
     #[serde(skip)]
     pub(crate) undo: crate::state::Checkpoint,
@@ -555,6 +558,12 @@ impl Network {
         if h > 0.0 && h.is_finite() {
             self.step = h;
         }
+    }
+    /// How many steps the implicit method keeps a Jacobian for, at most [`JACOBIAN_REUSE`]
+    /// (the default); 1 computes it at every step.
+    pub fn set_jacobian_reuse(&mut self, steps: usize) {
+        self.jacobian_reuse = steps.clamp(1, JACOBIAN_REUSE);
+        self.ws.frozen.left = self.ws.frozen.left.min(self.jacobian_reuse - 1);
     }
     pub fn method(&self) -> Method {
         self.method
@@ -826,7 +835,7 @@ impl Network {
                         }
                     }
                     self.factor_columns(h, order)?;
-                    self.ws.frozen.left = JACOBIAN_REUSE - 1;
+                    self.ws.frozen.left = self.jacobian_reuse - 1;
                 }
                 self.implicit_step(h, order)?
             }

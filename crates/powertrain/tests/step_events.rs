@@ -197,3 +197,39 @@ fn a_command_ramp_acts_with_its_mean_over_each_step() {
     eprintln!("launch: largest engine speed difference 5 ms vs 0.05 ms {worst:.5} rad/s");
     assert!(worst < 0.005, "largest difference {worst} rad/s");
 }
+
+#[test]
+fn a_jacobian_kept_over_steps_changes_the_truck_run_by_a_fraction_of_its_step_error() {
+    // The implicit method keeps a Jacobian for up to 8 steps (a W-method). Against a new one at
+    // every step, over the launch and the first four shifts at the preset's own step, the speeds
+    // differ by far less than either differs from a 10x finer step (0.85 % of the engine speed's
+    // range at worst, 0.07 % RMS; BENCHMARKS.md).
+    let path = PathBuf::from(env!("CARGO_MANIFEST_DIR")).join("../../vehicles/vehicle6x6.toml");
+    let desc = Description::parse(&std::fs::read_to_string(&path).unwrap(), "vehicle6x6.toml").unwrap();
+    let run = |reuse: usize| {
+        let mut a = Assembly::new(&desc, &NoOverrides, path.parent().unwrap()).unwrap();
+        a.set_jacobian_reuse(reuse);
+        let (mut w, mut v) = (vec![], vec![]);
+        let comm = desc.experiment.step_size;
+        for _ in 0..(20.0 / comm).round() as usize {
+            a.advance(comm, desc.solver.internal_step).unwrap();
+            w.push(a.engine_speed());
+            v.push(a.vehicle_speed());
+        }
+        (w, v)
+    };
+    let (w1, v1) = run(1);
+    let (w8, v8) = run(8);
+    let diff = |a: &[f64], b: &[f64]| {
+        let range = b.iter().cloned().fold(f64::MIN, f64::max) - b.iter().cloned().fold(f64::MAX, f64::min);
+        let worst = a.iter().zip(b).map(|(x, y)| (x - y).abs()).fold(0.0, f64::max) / range;
+        let rms = (a.iter().zip(b).map(|(x, y)| (x - y).powi(2)).sum::<f64>() / a.len() as f64).sqrt() / range;
+        (worst, rms)
+    };
+    let (ww, wr) = diff(&w8, &w1);
+    let (vw, vr) = diff(&v8, &v1);
+    eprintln!("kept Jacobian vs a new one every step: engine speed {:.4} % / {:.5} % RMS, vehicle speed {:.5} % / {:.6} % RMS", 100.0 * ww, 100.0 * wr, 100.0 * vw, 100.0 * vr);
+    // Measured: 0.0044 % / 0.0008 % RMS (engine), 0.00015 % / 0.00006 % RMS (vehicle).
+    assert!(ww < 2e-4 && wr < 4e-5, "engine speed: largest {ww}, rms {wr} of the range");
+    assert!(vw < 1e-5 && vr < 3e-6, "vehicle speed: largest {vw}, rms {vr} of the range");
+}

@@ -717,6 +717,10 @@ impl Assembly {
     pub fn internal_step(&self) -> f64 {
         self.net.step_size()
     }
+    /// See [`Network::set_jacobian_reuse`].
+    pub fn set_jacobian_reuse(&mut self, steps: usize) {
+        self.net.set_jacobian_reuse(steps);
+    }
     pub fn set_internal_step(&mut self, h: f64) {
         self.net.set_step_size(h);
     }
