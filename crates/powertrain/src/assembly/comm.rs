@@ -2,7 +2,7 @@
 //!
 //! An importer may communicate more often than the assembly's internal step (a 1 ms master
 //! with the presets' 4 ms step, a real-time rig's frame). Stepping the drivetrain at every
-//! communication point would make it take steps nobody asked for: five times the work at 1 ms,
+//! communication point would make it take steps nobody asked for: four times the work at 1 ms,
 //! for accuracy the internal step was chosen not to need. Instead the solver keeps its own step
 //! and runs ahead of the importer:
 //!
