@@ -292,9 +292,10 @@ impl AssemblyFmu {
         Assembly::with_files(&desc, &ov, &|n| src.read(n))
     }
 
+    /// Writes every output of the state just built (at initialization the solver is not ahead).
     fn write_outputs(&mut self, v: &mut Values) {
         let Some(a) = &self.asm else { return };
-        a.outputs(&mut self.out);
+        a.outputs_now(&mut self.out);
         for (k, (vr, ty)) in self.outputs.iter().enumerate() {
             match ty {
                 ValueType::Real => v.set_real(*vr, self.out[k]),

@@ -15,7 +15,7 @@ fn truck() -> Assembly {
     Assembly::new(&desc, &NoOverrides, path.parent().unwrap()).unwrap()
 }
 
-fn outputs(a: &Assembly) -> Vec<f64> {
+fn outputs(a: &mut Assembly) -> Vec<f64> {
     let mut out = vec![0.0; a.interface().outputs.len()];
     a.outputs(&mut out);
     out
@@ -30,15 +30,15 @@ fn step_ends_match_a_run_at_the_internal_step_and_points_between_interpolate() {
     // 4 s: the launch (a clutch ramp with stick/slip), the first upshift and its clutch events.
     let (mut fine, mut coarse) = (truck(), truck());
     let n = 800;
-    let mut prev = outputs(&coarse);
+    let mut prev = outputs(&mut coarse);
     let discrete: Vec<bool> = coarse.interface().outputs.iter().map(|o| o.ty == ValueType::Integer).collect();
     let mut worst_between: f64 = 0.0;
     for _ in 0..n {
         coarse.advance(H, H).unwrap();
-        let next = outputs(&coarse);
+        let next = outputs(&mut coarse);
         for k in 1..=5 {
             fine.advance(COMM, H).unwrap();
-            let got = outputs(&fine);
+            let got = outputs(&mut fine);
             // One at a time (as an FMU reads them), the same values.
             let one_by_one: Vec<f64> = (0..got.len()).map(|i| fine.output(i)).collect();
             assert_eq!(bits(&one_by_one), bits(&got), "output(k) against outputs()");
@@ -84,7 +84,7 @@ fn an_input_set_inside_a_step_takes_effect_at_that_instant() {
     for k in 0..200 {
         a.advance(COMM, H).unwrap();
         b.advance(COMM, H).unwrap();
-        assert_eq!(bits(&outputs(&a)), bits(&outputs(&b)), "step {k}");
+        assert_eq!(bits(&outputs(&mut a)), bits(&outputs(&mut b)), "step {k}");
     }
     // And the change acted: the same run without it is faster by then.
     let mut c = truck();
@@ -106,11 +106,11 @@ fn a_saved_state_inside_a_step_continues_bit_for_bit() {
     a.save_state(&mut bytes).unwrap();
     let mut b = truck();
     b.restore_state(&bytes).unwrap();
-    assert_eq!(bits(&outputs(&a)), bits(&outputs(&b)));
+    assert_eq!(bits(&outputs(&mut a)), bits(&outputs(&mut b)));
     for k in 0..2000 {
         a.advance(COMM, H).unwrap();
         b.advance(COMM, H).unwrap();
-        assert_eq!(bits(&outputs(&a)), bits(&outputs(&b)), "step {k} after the restore");
+        assert_eq!(bits(&outputs(&mut a)), bits(&outputs(&mut b)), "step {k} after the restore");
     }
 }
 
@@ -134,11 +134,11 @@ fn failure_changes_nothing(comm_steps: usize) {
     a.external.slope = f64::NAN;
     assert!(a.advance(COMM, H).is_err());
     a.external.slope = 0.0;
-    assert_eq!(bits(&outputs(&a)), bits(&outputs(&twin)), "after the failed step");
+    assert_eq!(bits(&outputs(&mut a)), bits(&outputs(&mut twin)), "after the failed step");
     for k in 0..500 {
         a.advance(COMM, H).unwrap();
         twin.advance(COMM, H).unwrap();
-        assert_eq!(bits(&outputs(&a)), bits(&outputs(&twin)), "step {k} after the failure");
+        assert_eq!(bits(&outputs(&mut a)), bits(&outputs(&mut twin)), "step {k} after the failure");
     }
 }
 
@@ -150,4 +150,27 @@ fn a_failed_step_inside_a_step_computed_ahead_changes_nothing() {
 #[test]
 fn a_failed_step_ahead_from_a_step_end_changes_nothing() {
     failure_changes_nothing(1500);
+}
+
+#[test]
+fn outputs_first_read_inside_a_step_computed_ahead_are_exact() {
+    // A master that reads only the engine speed, and from a point inside a step on the clutch
+    // torque and a tire force too: only the blocks read are computed at the step ends, so the
+    // first reads need the anchor's values, which the step computed again gives. Every value
+    // equals that of a twin that reads every output at every point.
+    let (mut lazy, mut full) = (truck(), truck());
+    let names: Vec<String> = lazy.interface().outputs.iter().map(|o| o.name.clone()).collect();
+    let idx = |n: &str| names.iter().position(|x| x == n).unwrap();
+    let (engine, clutch, fx) = (idx("engine.speed"), idx("clutch.torque"), idx("wheel_1l.Fx"));
+    for k in 0..3000 {
+        lazy.advance(COMM, H).unwrap();
+        full.advance(COMM, H).unwrap();
+        let all = outputs(&mut full);
+        assert_eq!(lazy.output(engine).to_bits(), all[engine].to_bits(), "engine speed at {k} ms");
+        if k >= 1502 {
+            assert_eq!(lazy.output(clutch).to_bits(), all[clutch].to_bits(), "clutch torque at {k} ms");
+            assert_eq!(lazy.output(fx).to_bits(), all[fx].to_bits(), "tire force at {k} ms");
+        }
+        assert_eq!(lazy.time().to_bits(), full.time().to_bits(), "the solver's time at {k} ms");
+    }
 }

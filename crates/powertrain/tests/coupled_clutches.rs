@@ -104,7 +104,7 @@ fn simulate_description() -> (f64, Vec<f64>, [Vec<f64>; 4], [Vec<bool>; 3]) {
     let mut t = vec![0.0];
     let mut w: [Vec<f64>; 4] = Default::default();
     let mut stuck: [Vec<bool>; 3] = Default::default();
-    let mut record = |a: &Assembly, w: &mut [Vec<f64>; 4], stuck: &mut [Vec<bool>; 3]| {
+    let mut record = |a: &mut Assembly, w: &mut [Vec<f64>; 4], stuck: &mut [Vec<bool>; 3]| {
         a.outputs(&mut out);
         for k in 0..4 {
             w[k].push(out[wi[k]]);
@@ -113,12 +113,12 @@ fn simulate_description() -> (f64, Vec<f64>, [Vec<f64>; 4], [Vec<bool>; 3]) {
             stuck[k].push(out[si[k]] > 0.5);
         }
     };
-    record(&a, &mut w, &mut stuck);
+    record(&mut a, &mut w, &mut stuck);
     let n = (desc.experiment.stop_time / h).round() as usize;
     for i in 0..n {
         a.step().unwrap();
         t.push((i + 1) as f64 * h);
-        record(&a, &mut w, &mut stuck);
+        record(&mut a, &mut w, &mut stuck);
     }
     (h, t, w, stuck)
 }

@@ -380,6 +380,10 @@ pub struct Assembly {
     pub(super) rates: [f64; 2],
     /// The communication time and the step computed ahead of it (comm.rs).
     pub(super) comm: super::comm::Comm,
+    /// (first output, number of outputs) of every block.
+    out_blocks: Vec<(usize, usize)>,
+    /// The block of every output but the energy audit.
+    output_block: Vec<usize>,
     categories: Vec<Option<Category>>,
     stored0: Vec<f64>,
     kinetic0: f64,
@@ -682,12 +686,22 @@ impl Assembly {
             acceleration: 0.0,
             rates: [0.0; 2],
             comm: super::comm::Comm::default(),
+            out_blocks: Vec::new(),
+            output_block: Vec::new(),
             categories,
             stored0,
             kinetic0: 0.0,
             interface,
         };
-        a.comm = super::comm::Comm::new(a.interface.outputs.len());
+        (a.out_blocks, a.output_block) = a.output_layout();
+        if a.output_block.len() + N_ENERGY != a.interface.outputs.len() {
+            return Err(format!(
+                "internal error: the blocks give {} outputs, the interface declares {}",
+                a.output_block.len() + N_ENERGY,
+                a.interface.outputs.len()
+            ));
+        }
+        a.comm = super::comm::Comm::new(a.interface.outputs.len(), a.blocks.len());
         a.apply_signals(0.0);
         a.net.settle_modes();
         a.reset_energy_baseline();
@@ -984,72 +998,108 @@ impl Assembly {
     /// [`N_ENERGY`]), in `interface().outputs` order, into `out` (no allocation);
     /// [`Assembly::outputs`] gives all of them at the communication time.
     pub(super) fn live_outputs(&self, out: &mut [f64]) {
-        let mut k = 0;
-        let mut put = |x: f64| {
-            if k < out.len() {
-                out[k] = x;
-            }
-            k += 1;
-        };
-        let net = &self.net;
-        for blk in &self.blocks {
-            match blk {
-                BlockRt::Inertia { body } => {
-                    put(net.speed(*body));
-                    put(net.angle(*body));
-                }
-                BlockRt::Shaft { spring } => {
-                    let s = net.element_eval(*spring);
-                    put(-s.torque[0]);
-                    put(net.element_state(*spring));
-                }
-                BlockRt::Torque { .. } => {}
-                BlockRt::Engine { body, element } => {
-                    let t = net.element_eval(*element).torque[0];
-                    put(net.speed(*body));
-                    put(t);
-                    put(t * net.speed(*body));
-                }
-                BlockRt::Clutch(h) => {
-                    put(h.slip(net));
-                    put(h.torque(net));
-                    put(h.is_stuck(net) as i32 as f64);
-                }
-                BlockRt::Gearbox(h) => {
-                    put(h.gear() as f64);
-                    put(net.speed(h.input));
-                    put(net.speed(h.output));
-                }
-                BlockRt::Differential(h) => {
-                    put(net.speed(h.left));
-                    put(net.speed(h.right));
-                }
-                BlockRt::Wheel { body, tire, brake, .. } => {
-                    put(net.speed(*body));
-                    let f = net.element_eval(*tire).torque[1];
-                    put(f);
-                    let (slip, fz) = match net.element(*tire) {
-                        Element::Tire(t) => (t.transient_slip(net.element_state(*tire)), t.fz),
-                        _ => (0.0, 0.0),
-                    };
-                    put(slip);
-                    put(fz);
-                    put(brake.torque(net));
-                }
-                BlockRt::Vehicle { body, params, .. } => {
-                    put(net.speed(*body));
-                    put(net.angle(*body));
-                    put(self.acceleration);
-                    let loads = params.axle_loads(self.acceleration, self.commands.slope);
-                    for l in loads.iter().take(params.axles) {
-                        put(*l);
-                    }
-                }
-                BlockRt::Control => put(self.control_phase() as f64),
-            }
+        for b in 0..self.blocks.len() {
+            self.live_block_outputs(b, out);
         }
-        // The energy audit (the last N_ENERGY outputs) is left to `energy`: a quadrature for
-        // every tire, computed only when it is read.
-        debug_assert_eq!(k + N_ENERGY, self.interface.outputs.len());
+    }
+
+    /// Writes the outputs of block `b` of the solver's present state into their places in `out`
+    /// (`interface().outputs` order; no allocation).
+    pub(super) fn live_block_outputs(&self, b: usize, out: &mut [f64]) {
+        let (Some(blk), Some(&(first, count))) = (self.blocks.get(b), self.out_blocks.get(b)) else { return };
+        let Some(out) = out.get_mut(first..first + count) else { return };
+        let mut slots = out.iter_mut();
+        self.block_outputs(blk, &mut |x| {
+            if let Some(slot) = slots.next() {
+                *slot = x;
+            }
+        });
+    }
+
+    /// The outputs of one block, in interface order, through `put`.
+    fn block_outputs(&self, blk: &BlockRt, put: &mut dyn FnMut(f64)) {
+        let net = &self.net;
+        match blk {
+            BlockRt::Inertia { body } => {
+                put(net.speed(*body));
+                put(net.angle(*body));
+            }
+            BlockRt::Shaft { spring } => {
+                let s = net.element_eval(*spring);
+                put(-s.torque[0]);
+                put(net.element_state(*spring));
+            }
+            BlockRt::Torque { .. } => {}
+            BlockRt::Engine { body, element } => {
+                let t = net.element_eval(*element).torque[0];
+                put(net.speed(*body));
+                put(t);
+                put(t * net.speed(*body));
+            }
+            BlockRt::Clutch(h) => {
+                put(h.slip(net));
+                put(h.torque(net));
+                put(h.is_stuck(net) as i32 as f64);
+            }
+            BlockRt::Gearbox(h) => {
+                put(h.gear() as f64);
+                put(net.speed(h.input));
+                put(net.speed(h.output));
+            }
+            BlockRt::Differential(h) => {
+                put(net.speed(h.left));
+                put(net.speed(h.right));
+            }
+            BlockRt::Wheel { body, tire, brake, .. } => {
+                put(net.speed(*body));
+                let f = net.element_eval(*tire).torque[1];
+                put(f);
+                let (slip, fz) = match net.element(*tire) {
+                    Element::Tire(t) => (t.transient_slip(net.element_state(*tire)), t.fz),
+                    _ => (0.0, 0.0),
+                };
+                put(slip);
+                put(fz);
+                put(brake.torque(net));
+            }
+            BlockRt::Vehicle { body, params, .. } => {
+                put(net.speed(*body));
+                put(net.angle(*body));
+                put(self.acceleration);
+                let loads = params.axle_loads(self.acceleration, self.commands.slope);
+                for l in loads.iter().take(params.axles) {
+                    put(*l);
+                }
+            }
+            BlockRt::Control => put(self.control_phase() as f64),
+        }
+    }
+
+    /// (first output, number of outputs) of every block, and the block of every output but the
+    /// energy audit (the last [`N_ENERGY`]).
+    fn output_layout(&self) -> (Vec<(usize, usize)>, Vec<usize>) {
+        let mut blocks = Vec::with_capacity(self.blocks.len());
+        let mut of = Vec::new();
+        for (b, blk) in self.blocks.iter().enumerate() {
+            let mut count = 0;
+            self.block_outputs(blk, &mut |_| count += 1);
+            blocks.push((of.len(), count));
+            of.extend(std::iter::repeat(b).take(count));
+        }
+        (blocks, of)
+    }
+
+    /// The block whose outputs include output `k` (`None` for the energy audit).
+    pub(super) fn block_of_output(&self, k: usize) -> Option<usize> {
+        self.output_block.get(k).copied()
+    }
+
+    pub(super) fn n_blocks(&self) -> usize {
+        self.blocks.len()
+    }
+
+    /// (first output, number of outputs) of block `b`.
+    pub(super) fn out_blocks_of(&self, b: usize) -> Option<&(usize, usize)> {
+        self.out_blocks.get(b)
     }
 }

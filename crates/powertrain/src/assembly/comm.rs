@@ -66,18 +66,28 @@ pub(crate) struct Comm {
     /// Outputs at the anchor and at the solver's time (valid while `ahead`).
     pub(crate) out_anchor: Vec<f64>,
     pub(crate) out_solver: Vec<f64>,
-    /// Whether `out_solver` holds the outputs of the solver's present state (all but the
-    /// energy audit, which is computed when it is read, into the two caches below).
+    /// Whether `out_solver` holds the outputs of the solver's present state (those of the
+    /// blocks in `wanted`; the energy audit is computed when it is read, into the caches below).
     pub(crate) out_solver_valid: bool,
     scratch: Vec<f64>,
+    /// The blocks whose outputs have been read: only theirs are computed at the step ends.
+    wanted: Vec<bool>,
+    /// The internal step of the step computed ahead (s).
+    pub(crate) ahead_step: f64,
     /// The energy audit at the anchor and at the solver's state, once computed.
     energy_anchor: Option<[f64; N_ENERGY]>,
     energy_solver: Option<[f64; N_ENERGY]>,
 }
 
 impl Comm {
-    pub(crate) fn new(n_outputs: usize) -> Comm {
-        Comm { out_anchor: vec![0.0; n_outputs], out_solver: vec![0.0; n_outputs], scratch: vec![0.0; n_outputs], ..Comm::default() }
+    pub(crate) fn new(n_outputs: usize, n_blocks: usize) -> Comm {
+        Comm {
+            out_anchor: vec![0.0; n_outputs],
+            out_solver: vec![0.0; n_outputs],
+            scratch: vec![0.0; n_outputs],
+            wanted: vec![false; n_blocks],
+            ..Comm::default()
+        }
     }
 
     /// The solver's state changed: its outputs are to be computed again.
@@ -226,7 +236,7 @@ impl Assembly {
             let anchor_energy = self.comm.energy_solver;
             if !anchor_outputs_ready {
                 let mut scratch = std::mem::take(&mut self.comm.scratch);
-                self.live_outputs(&mut scratch);
+                self.wanted_outputs(&mut scratch);
                 self.comm.scratch = scratch;
             }
             self.net.set_step_size(internal_step);
@@ -239,11 +249,12 @@ impl Assembly {
             }
             c.energy_anchor = anchor_energy;
             let mut out = std::mem::take(&mut self.comm.out_solver);
-            self.live_outputs(&mut out);
+            self.wanted_outputs(&mut out);
             let c = &mut self.comm;
             c.out_solver = out;
             c.out_solver_valid = true;
             c.ahead = true;
+            c.ahead_step = internal_step;
             c.slot = slot;
             c.time = target;
         } else {
@@ -271,9 +282,13 @@ impl Assembly {
     }
 
     /// Writes every output at the communication time, in `interface().outputs` order, into
-    /// `out` (no allocation): the solver's state's, or while it runs ahead the interpolant
-    /// between the anchor and the solver's time.
-    pub fn outputs(&self, out: &mut [f64]) {
+    /// `out` (no allocation once every block's outputs are computed; see [`Assembly::output`]):
+    /// the solver's state's, or while it runs ahead the interpolant between the anchor and the
+    /// solver's time.
+    pub fn outputs(&mut self, out: &mut [f64]) {
+        for b in 0..self.n_blocks() {
+            self.want(b);
+        }
         let n = out.len().min(self.interface().outputs.len());
         let first_energy = n.saturating_sub(N_ENERGY);
         let live = self.energy(self.net.energy_view());
@@ -292,10 +307,22 @@ impl Assembly {
         }
     }
 
+    /// Every output of the solver's present state, which is the communication time's when the
+    /// solver does not run ahead (as after initialization).
+    pub fn outputs_now(&self, out: &mut [f64]) {
+        let n = out.len().min(self.interface().outputs.len());
+        let first_energy = n.saturating_sub(N_ENERGY);
+        self.live_outputs(out);
+        let live = self.energy(self.net.energy_view());
+        out[first_energy..n].copy_from_slice(&live[..n - first_energy]);
+    }
+
     /// Output `k` (in `interface().outputs` order) at the communication time, as
-    /// [`Assembly::outputs`] gives it. The outputs of the solver's state are computed once
-    /// after each step, at the first call, the energy audit at the first call for one of its
-    /// outputs (no allocation).
+    /// [`Assembly::outputs`] gives it (no allocation). Outputs are computed when they are read:
+    /// from the first read of one of a block's outputs on, that block's are computed at every
+    /// step end (the first read inside a step computed ahead computes the step again, the same
+    /// bit for bit, for its value at the anchor); the energy audit once after each step, at the
+    /// first read of one of its outputs.
     pub fn output(&mut self, k: usize) -> f64 {
         let n = self.interface().outputs.len();
         if k >= n {
@@ -315,16 +342,81 @@ impl Assembly {
             }
             return lerp(self.comm.energy_anchor.expect("computed")[j], live, self.interpolation_fraction());
         }
+        if let Some(b) = self.block_of_output(k) {
+            self.want(b);
+        }
         if self.comm.ahead {
             return self.interpolated(k, self.interpolation_fraction());
         }
         if !self.comm.out_solver_valid {
             let mut out = std::mem::take(&mut self.comm.out_solver);
-            self.live_outputs(&mut out);
+            self.wanted_outputs(&mut out);
             self.comm.out_solver = out;
             self.comm.out_solver_valid = true;
         }
         self.comm.out_solver.get(k).copied().unwrap_or(0.0)
+    }
+
+    /// The outputs of every wanted block of the solver's present state, into their places.
+    fn wanted_outputs(&self, out: &mut [f64]) {
+        for b in 0..self.comm.wanted.len() {
+            if self.comm.wanted[b] {
+                self.live_block_outputs(b, out);
+            }
+        }
+    }
+
+    /// Adds block `b` to the blocks whose outputs are computed, and computes them where they
+    /// are needed now: at the solver's state, and while it runs ahead at the anchor too.
+    fn want(&mut self, b: usize) {
+        if self.comm.wanted.get(b) != Some(&false) {
+            return;
+        }
+        self.comm.wanted[b] = true;
+        if !self.comm.out_solver_valid {
+            return;
+        }
+        if !self.comm.ahead {
+            let mut out = std::mem::take(&mut self.comm.out_solver);
+            self.live_block_outputs(b, &mut out);
+            self.comm.out_solver = out;
+            return;
+        }
+        // The anchor's values of the block: from the anchor, the step computed ahead again
+        // (the same state, inputs and step, so the same result bit for bit).
+        let (slot, time, step) = (self.comm.slot, self.comm.time, self.net.step_size());
+        let mut undo = std::mem::take(&mut self.comm.undo);
+        self.save_snapshot(&mut undo);
+        let anchor = std::mem::take(&mut self.comm.slots[slot]);
+        self.restore_snapshot(&anchor);
+        self.comm.slots[slot] = anchor;
+        let mut out = std::mem::take(&mut self.comm.out_anchor);
+        self.wanted_outputs(&mut out);
+        self.comm.out_anchor = out;
+        self.swap_inputs(slot);
+        self.net.set_step_size(self.comm.ahead_step);
+        let redone = self.step();
+        self.swap_inputs(slot);
+        self.net.set_step_size(step);
+        if redone.is_err() {
+            // Not seen (it succeeded before): back to the step computed ahead, with the block's
+            // anchor values taken as its step-end values.
+            self.restore_snapshot(&undo);
+            let mut out = std::mem::take(&mut self.comm.out_solver);
+            self.live_block_outputs(b, &mut out);
+            if let Some(&(first, count)) = self.out_blocks_of(b) {
+                self.comm.out_anchor[first..first + count].copy_from_slice(&out[first..first + count]);
+            }
+            self.comm.out_solver = out;
+        } else {
+            let mut out = std::mem::take(&mut self.comm.out_solver);
+            self.wanted_outputs(&mut out);
+            self.comm.out_solver = out;
+        }
+        self.comm.undo = undo;
+        self.comm.out_solver_valid = true;
+        self.comm.ahead = true;
+        self.comm.time = time;
     }
 
     /// The energy audit at the anchor of the step computed ahead.

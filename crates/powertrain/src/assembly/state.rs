@@ -40,6 +40,8 @@ struct AssemblyState {
 #[derive(Serialize, Deserialize)]
 struct AheadState {
     time: f64,
+    /// The internal step it was computed with (s).
+    step: f64,
     anchor: NetworkState,
     control: Option<Controller>,
     commands: Commands,
@@ -117,8 +119,9 @@ impl Assembly {
         self.external_control = s.external_control;
         self.comm.forget_energy();
         match ahead {
-            Some((time, anchor, out_anchor, out_solver)) => {
+            Some((time, step, anchor, out_anchor, out_solver)) => {
                 let c = &mut self.comm;
+                c.ahead_step = step;
                 c.slot = 0;
                 c.slots[0] = anchor;
                 c.out_anchor = out_anchor;
@@ -143,6 +146,7 @@ impl Assembly {
         let a = &c.slots[c.slot];
         Some(AheadState {
             time: c.time,
+            step: c.ahead_step,
             anchor: a.net.state()?,
             control: a.control.clone(),
             commands: a.commands,
@@ -159,7 +163,7 @@ impl Assembly {
 
     /// Checks a saved step computed ahead against this assembly; gives the communication time,
     /// the anchor and the outputs at both ends.
-    fn check_ahead(&self, a: AheadState) -> Result<(f64, Snapshot, Vec<f64>, Vec<f64>), String> {
+    fn check_ahead(&self, a: AheadState) -> Result<(f64, f64, Snapshot, Vec<f64>, Vec<f64>), String> {
         self.net.check_state(&a.anchor)?;
         let n_out = self.interface().outputs.len();
         if a.gears.len() != self.blocks.len() || a.inputs.len() != self.inputs.len() || a.out_anchor.len() != n_out || a.out_solver.len() != n_out {
@@ -168,8 +172,8 @@ impl Assembly {
         if a.control.is_some() != self.control.is_some() {
             return Err("the saved assembly and this one differ in having a control block".to_string());
         }
-        if !a.time.is_finite() {
-            return Err(format!("the saved communication time {} is not finite", a.time));
+        if !a.time.is_finite() || !(a.step > 0.0 && a.step.is_finite()) {
+            return Err(format!("the saved communication time {} or internal step {} is invalid", a.time, a.step));
         }
         let snap = Snapshot {
             net: Checkpoint::from_state(a.anchor),
@@ -182,6 +186,6 @@ impl Assembly {
             external: a.external,
             external_control: a.external_control,
         };
-        Ok((a.time, snap, a.out_anchor, a.out_solver))
+        Ok((a.time, a.step, snap, a.out_anchor, a.out_solver))
     }
 }
