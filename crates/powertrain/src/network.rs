@@ -400,6 +400,7 @@ impl NetworkBuilder {
                 f0: vec![0.0; ns],
                 wgt: vec![0.0; k * ne],
                 with_state,
+                state_couplings: Vec::new(),
                 rhs: vec![0.0; nb],
                 k1: vec![0.0; ns],
                 k2: vec![0.0; ns],
@@ -474,6 +475,23 @@ pub(crate) struct FrozenJacobian {
     pub(crate) key: Vec<CouplingKey>,
 }
 
+/// How an element's own state enters a substep of an extrapolation column (substep hs, W the
+/// elimination weight 1/(1 − hs·J_xx)): it pushes the body equations by `push_k·ẋ` and moves by
+/// `gain·(ẋ + Σ pull_k·Δω_k)`.
+#[derive(Clone, Copy, Debug, Default)]
+struct StateCoupling {
+    /// Position of the element's state in y.
+    x: usize,
+    n: usize,
+    body: [usize; 3],
+    /// hs²·J_wx,k·W
+    push: [f64; 3],
+    /// J_xw,k
+    pull: [f64; 3],
+    /// hs·W
+    gain: f64,
+}
+
 /// Substeps of a step within which a coupling changes mode (see [`Network::step`]).
 pub const EVENT_SUBSTEPS: usize = 4;
 
@@ -501,6 +519,10 @@ pub(crate) struct Workspace {
     wgt: Vec<f64>,
     /// The elements with a state of their own (the kinds never change).
     with_state: Vec<usize>,
+    /// Per extrapolation column, the elements with a state and their couplings to the bodies
+    /// in the substeps, from the kept Jacobian (built with the column matrices).
+    #[serde(skip)]
+    state_couplings: Vec<Vec<StateCoupling>>,
     rhs: Vec<f64>,
     k1: Vec<f64>,
     k2: Vec<f64>,
@@ -933,15 +955,25 @@ impl Network {
     fn factor_columns(&mut self, h: f64, order: usize) -> Result<(), String> {
         self.ws.factored = false;
         let nb = self.bodies.len();
-        let Workspace { lus, stamp, diag, frozen, wgt, with_state, .. } = &mut self.ws;
+        let Workspace { lus, stamp, diag, frozen, wgt, with_state, state_couplings, .. } = &mut self.ws;
         let jac = &frozen.jac;
         // W_e = 1/(1 − hs·J_xx) of every element with a state, for every column.
         let ne = self.elements.len();
+        state_couplings.resize_with(order, Vec::new);
         for (j, w) in wgt.chunks_exact_mut(ne).take(order).enumerate() {
             let hs = h / (j + 1) as f64;
             w.iter_mut().for_each(|x| *x = 0.0);
+            let column = &mut state_couplings[j];
+            column.clear();
             for &e in with_state.iter() {
                 w[e] = 1.0 / (1.0 - hs * jac[e].xx);
+                let p = self.elements[e].ports();
+                let mut c = StateCoupling { x: 2 * nb + e, n: p.n, body: p.body, gain: hs * w[e], ..StateCoupling::default() };
+                for k in 0..p.n {
+                    c.push[k] = hs * hs * jac[e].wx[k] * w[e];
+                    c.pull[k] = jac[e].xw[k];
+                }
+                column.push(c);
             }
         }
         // The body matrix of every column (substep hs = h/(j + 1)), stamped in one pass over
@@ -988,9 +1020,7 @@ impl Network {
     /// Jacobians and their factorised column matrices.
     fn implicit_step(&mut self, h: f64, order: usize) -> Result<(), String> {
         let nb = self.bodies.len();
-        let ne = self.elements.len();
-        let Workspace { lus, frozen, table, y0, yk, f, f0, rhs, k2, wgt, with_state, power_mid, rate, .. } = &mut self.ws;
-        let jac = &frozen.jac;
+        let Workspace { lus, table, y0, yk, f, f0, rhs, k2, state_couplings, power_mid, rate, .. } = &mut self.ws;
         y0.copy_from_slice(&self.y);
         for j in 0..order {
             let n_sub = (j + 1) as f64;
@@ -1013,25 +1043,20 @@ impl Network {
                 for b in 0..nb {
                     rhs[b] = hs * fk[b] * self.inertia[b];
                 }
-                for &e in with_state.iter() {
-                    let jac = &jac[e];
-                    let wgt = wgt[j * ne + e];
-                    let dx = fk[2 * nb + e];
-                    let p = self.elements[e].ports();
-                    for k in 0..p.n {
-                        rhs[p.body[k]] += hs * hs * jac.wx[k] * wgt * dx;
+                let column = &state_couplings[j];
+                for c in column {
+                    let dx = fk[c.x];
+                    for k in 0..c.n {
+                        rhs[c.body[k]] += c.push[k] * dx;
                     }
                 }
                 lus[j].solve(rhs);
-                for &e in with_state.iter() {
-                    let jac = &jac[e];
-                    let wgt = wgt[j * ne + e];
-                    let p = self.elements[e].ports();
-                    let mut coupled = fk[2 * nb + e];
-                    for k in 0..p.n {
-                        coupled += jac.xw[k] * rhs[p.body[k]];
+                for c in column {
+                    let mut coupled = fk[c.x];
+                    for k in 0..c.n {
+                        coupled += c.pull[k] * rhs[c.body[k]];
                     }
-                    yk[2 * nb + e] += hs * wgt * coupled;
+                    yk[c.x] += c.gain * coupled;
                 }
                 for b in 0..nb {
                     let dw = rhs[b];
