@@ -377,6 +377,7 @@ impl NetworkBuilder {
         let with_state: Vec<usize> = (0..ne).filter(|&e| elements[e].has_state()).collect();
         let mut net = Network {
             bodies: self.bodies,
+            inv_inertia: inertia.iter().map(|j| 1.0 / j).collect(),
             inertia,
             element_names: names,
             elements,
@@ -540,6 +541,8 @@ pub(crate) struct Workspace {
 pub struct Network {
     bodies: Vec<Body>,
     inertia: Vec<f64>,
+    /// 1/J of every body (the equations of motion multiply by it).
+    inv_inertia: Vec<f64>,
     element_names: Vec<String>,
     pub(crate) elements: Vec<Element>,
     pub(crate) step: f64,
@@ -753,19 +756,19 @@ impl Network {
     }
 
 
-    /// Evaluates f(y) into `f` and each element's power into `power` (no allocation); with
+    /// Evaluates f(y) into `f` and, with `power`, each element's power (no allocation); with
     /// `jac`, also every element's Jacobian (from the same evaluation).
     #[inline(always)]
     fn evaluate(
         elements: &[Element],
-        inertia: &[f64],
+        inv_inertia: &[f64],
         time: f64,
         y: &[f64],
         f: &mut [f64],
-        power: &mut [f64],
+        mut power: Option<&mut [f64]>,
         mut jac: Option<&mut [ElemJac]>,
     ) {
-        let nb = inertia.len();
+        let nb = inv_inertia.len();
         let (w, rest) = y.split_at(nb);
         let (phi, x) = rest.split_at(nb);
         let (fw, rest) = f.split_at_mut(nb);
@@ -779,7 +782,9 @@ impl Network {
                     if let Some(jac) = jac.as_deref_mut() {
                         jac[e] = ElemJac::default();
                     }
-                    power[e] = 0.0;
+                    if let Some(power) = power.as_deref_mut() {
+                        power[e] = 0.0;
+                    }
                     fx[e] = 0.0;
                     continue;
                 }
@@ -795,23 +800,27 @@ impl Network {
                 None => el.eval(&s, &mut out),
             }
             let p = el.ports();
-            let mut pw = 0.0;
             for k in 0..p.n {
                 fw[p.body[k]] += out.torque[k];
-                pw += out.torque[k] * w[p.body[k]];
             }
-            power[e] = pw;
+            if let Some(power) = power.as_deref_mut() {
+                let mut pw = 0.0;
+                for k in 0..p.n {
+                    pw += out.torque[k] * w[p.body[k]];
+                }
+                power[e] = pw;
+            }
             fx[e] = if el.has_state() { out.dx } else { 0.0 };
         }
         for b in 0..nb {
-            fw[b] /= inertia[b];
+            fw[b] *= inv_inertia[b];
             fphi[b] = w[b];
         }
     }
 
     /// Evaluates f(y) into `f` and each element's power into `power` (no allocation).
-    fn derivatives(elements: &[Element], inertia: &[f64], time: f64, y: &[f64], f: &mut [f64], power: &mut [f64]) {
-        Self::evaluate(elements, inertia, time, y, f, power, None)
+    fn derivatives(elements: &[Element], inv_inertia: &[f64], time: f64, y: &[f64], f: &mut [f64], power: &mut [f64]) {
+        Self::evaluate(elements, inv_inertia, time, y, f, Some(power), None)
     }
 
     /// Advances the network by one internal step.
@@ -844,10 +853,13 @@ impl Network {
                     }
                     self.ws.frozen.left -= 1;
                     let ws = &mut self.ws;
-                    Self::evaluate(&self.elements, &self.inertia, self.time, &self.y, &mut ws.f0, &mut ws.power_start, None);
+                    // The power at the start only serves the trapezoid rule (order 1).
+                    let power = (order < 2).then_some(&mut ws.power_start[..]);
+                    Self::evaluate(&self.elements, &self.inv_inertia, self.time, &self.y, &mut ws.f0, power, None);
                 } else {
                     let ws = &mut self.ws;
-                    Self::evaluate(&self.elements, &self.inertia, self.time, &self.y, &mut ws.f0, &mut ws.power_start, Some(&mut ws.frozen.jac));
+                    let power = (order < 2).then_some(&mut ws.power_start[..]);
+                    Self::evaluate(&self.elements, &self.inv_inertia, self.time, &self.y, &mut ws.f0, power, Some(&mut ws.frozen.jac));
                     ws.frozen.h = h;
                     ws.frozen.left = 0;
                     ws.frozen.key.clear();
@@ -863,7 +875,7 @@ impl Network {
             }
             Method::Rk4 => {
                 let ws = &mut self.ws;
-                Self::derivatives(&self.elements, &self.inertia, self.time, &self.y, &mut ws.k1, &mut ws.power_start);
+                Self::derivatives(&self.elements, &self.inv_inertia, self.time, &self.y, &mut ws.k1, &mut ws.power_start);
                 self.rk4_step(h)
             }
         }
@@ -893,7 +905,7 @@ impl Network {
             }
             _ => {
                 let ws = &mut self.ws;
-                Self::derivatives(&self.elements, &self.inertia, self.time + h, &self.y, &mut ws.f, &mut self.power);
+                Self::derivatives(&self.elements, &self.inv_inertia, self.time + h, &self.y, &mut ws.f, &mut self.power);
                 for e in 0..self.elements.len() {
                     self.work[e] += 0.5 * h * (ws.power_start[e] + self.power[e]);
                 }
@@ -1033,11 +1045,11 @@ impl Network {
                 } else if j == 1 {
                     // The half step of the two-substep column: its power integrates the work
                     // (midpoint rule), its rates are the step's.
-                    Self::derivatives(&self.elements, &self.inertia, self.time, yk, f, power_mid);
+                    Self::derivatives(&self.elements, &self.inv_inertia, self.time, yk, f, power_mid);
                     rate.copy_from_slice(&f[..nb]);
                     f
                 } else {
-                    Self::derivatives(&self.elements, &self.inertia, self.time, yk, f, k2);
+                    Self::derivatives(&self.elements, &self.inv_inertia, self.time, yk, f, k2);
                     f
                 };
                 for b in 0..nb {
@@ -1067,11 +1079,12 @@ impl Network {
             table[j].copy_from_slice(yk);
             // Aitken–Neville: the error of implicit Euler is a series in h, n_j = j + 1.
             for k in (0..j).rev() {
-                let ratio = (j + 1) as f64 / (k + 1) as f64;
+                // 1/(n_j/n_k − 1), multiplied rather than divided by (exactly 1 for order 2).
+                let c = 1.0 / ((j + 1) as f64 / (k + 1) as f64 - 1.0);
                 let (lo, hi) = table.split_at_mut(k + 1);
                 let (tk, tk1) = (&mut lo[k], &hi[0]);
-                for i in 0..tk.len() {
-                    tk[i] = tk1[i] + (tk1[i] - tk[i]) / (ratio - 1.0);
+                for (a, &b) in tk.iter_mut().zip(tk1.iter()) {
+                    *a = b + (b - *a) * c;
                 }
             }
             // table[0] now holds the value extrapolated from all j + 1 substep counts.
@@ -1089,15 +1102,15 @@ impl Network {
         for i in 0..ns {
             ws.yk[i] = ws.y0[i] + 0.5 * h * ws.k1[i];
         }
-        Self::derivatives(&self.elements, &self.inertia, t + 0.5 * h, &ws.yk, &mut ws.k2, &mut ws.f);
+        Self::derivatives(&self.elements, &self.inv_inertia, t + 0.5 * h, &ws.yk, &mut ws.k2, &mut ws.f);
         for i in 0..ns {
             ws.yk[i] = ws.y0[i] + 0.5 * h * ws.k2[i];
         }
-        Self::derivatives(&self.elements, &self.inertia, t + 0.5 * h, &ws.yk, &mut ws.k3, &mut ws.f);
+        Self::derivatives(&self.elements, &self.inv_inertia, t + 0.5 * h, &ws.yk, &mut ws.k3, &mut ws.f);
         for i in 0..ns {
             ws.yk[i] = ws.y0[i] + h * ws.k3[i];
         }
-        Self::derivatives(&self.elements, &self.inertia, t + h, &ws.yk, &mut ws.k4, &mut ws.f);
+        Self::derivatives(&self.elements, &self.inv_inertia, t + h, &ws.yk, &mut ws.k4, &mut ws.f);
         for i in 0..ns {
             self.y[i] = ws.y0[i] + h / 6.0 * (ws.k1[i] + 2.0 * ws.k2[i] + 2.0 * ws.k3[i] + ws.k4[i]);
         }
