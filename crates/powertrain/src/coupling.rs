@@ -156,13 +156,13 @@ impl Coupling {
         w: &[f64],
         rate: f64,
         x_state: &mut f64,
-        inertia: &[f64],
+        inv_inertia: &[f64],
         h: f64,
         method: Method,
     ) -> bool {
         let x = *x_state;
         let old_stiffness = self.stiffness;
-        let inv = self.ports.inverse_inertia(inertia);
+        let inv = self.ports.inverse_inertia(inv_inertia);
         let j_eff = if inv > 0.0 { 1.0 / inv } else { 0.0 };
         let kappa = match method {
             Method::Implicit { .. } => STUCK_STIFFNESS_IMPLICIT,

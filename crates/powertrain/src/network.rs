@@ -75,9 +75,10 @@ impl Ports {
     pub fn rate(&self, w: &[f64]) -> f64 {
         (0..self.n).map(|k| self.gain[k] * w[self.body[k]]).sum()
     }
-    /// `Σ g_k²/J_k`: the inverse of the inertia the port sees when its bodies are free.
-    pub fn inverse_inertia(&self, inertia: &[f64]) -> f64 {
-        (0..self.n).map(|k| self.gain[k] * self.gain[k] / inertia[self.body[k]]).sum()
+    /// `Σ g_k²/J_k` from the bodies' `1/J`: the inverse of the inertia the port sees when its
+    /// bodies are free.
+    pub fn inverse_inertia(&self, inv_inertia: &[f64]) -> f64 {
+        (0..self.n).map(|k| self.gain[k] * self.gain[k] * inv_inertia[self.body[k]]).sum()
     }
 }
 
@@ -696,7 +697,7 @@ impl Network {
             let Element::Coupling(c) = &mut self.elements[e] else { continue };
             let (w, rest) = self.y.split_at_mut(nb);
             let rate = c.ports.rate(w);
-            if c.update_mode_at_step_start(w, rate, &mut rest[nb + e], &self.inertia, self.step, self.method) {
+            if c.update_mode_at_step_start(w, rate, &mut rest[nb + e], &self.inv_inertia, self.step, self.method) {
                 self.y[2 * nb + e] = 0.0;
                 locked.get_or_insert(e);
             }
@@ -732,7 +733,7 @@ impl Network {
                 }
                 let p = c.ports;
                 let rate = p.rate(&self.y[..nb]);
-                let inv = p.inverse_inertia(&self.inertia);
+                let inv = p.inverse_inertia(&self.inv_inertia);
                 if inv <= 0.0 || rate == 0.0 {
                     continue;
                 }

@@ -996,8 +996,10 @@ impl ElementPhysics for TireElement {
 
     #[inline]
     fn prepare(&mut self) {
-        let a = self.compute_load();
-        self.cache = LoadCache(Some((self.fz.to_bits(), a)));
+        if !matches!(&self.cache.0, Some((key, _)) if *key == self.fz.to_bits()) {
+            let a = self.compute_load();
+            self.cache = LoadCache(Some((self.fz.to_bits(), a)));
+        }
     }
 
     #[inline]
