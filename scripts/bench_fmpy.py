@@ -7,7 +7,8 @@ clutch.slip as well; see RUNS), timed from the first doStep to the last getReal,
 instantiate/setup/initialize; and (d) the load time: extract the archive, load the library
 (FMU2Slave), instantiate, setupExperiment, enter and exit initialization mode, each run from a
 fresh extraction directory. Every figure is the median over --runs rounds (the runs of a round
-follow each other; a ratio is the median of the rounds' ratios).
+follow each other); the loops of (b) run in --processes fresh processes, and a ratio is the
+median over the processes of each one's median of its rounds' ratios.
 
 Then reads the Rust half's JSON (bench all --json), prints the whole table and writes
 BENCHMARKS.md with the machine it ran on.
@@ -23,6 +24,7 @@ import platform
 import shutil
 import statistics
 import subprocess
+import sys
 import tempfile
 import time
 
@@ -116,6 +118,20 @@ def machine(load_before):
     }
 
 
+def loops(fmus, runs, steps):
+    """(b) in this process: per run label, the seconds per step of every round."""
+    paths = {m: os.path.join(fmus, f"{m}.fmu") for m in MODELS}
+    mds = {m: read_model_description(p) for m, p in paths.items()}
+    dirs = {m: extract(p) for m, p in paths.items()}
+    per = {label: [] for label, _, _ in RUNS}
+    for _ in range(runs):
+        for label, m, outs in RUNS:
+            per[label].append(master_loop(paths[m], mds[m], dirs[m], steps, outs))
+    for d in dirs.values():
+        shutil.rmtree(d, ignore_errors=True)
+    return per
+
+
 def yes(ok):
     return "**met**" if ok else "**not met**"
 
@@ -130,7 +146,12 @@ def main():
     ap.add_argument("--history", help="markdown appended verbatim (before/after figures)")
     ap.add_argument("--alloc", help="output of the allocation test (cargo test ... -- --nocapture)")
     ap.add_argument("--load-before", default="?")
+    ap.add_argument("--processes", type=int, default=3, help="fresh processes for (b)")
+    ap.add_argument("--loops-only", action="store_true", help="(b) only, as JSON on stdout (used by --processes)")
     a = ap.parse_args()
+    if a.loops_only:
+        print(json.dumps(loops(a.fmus, a.runs, a.steps)))
+        return
 
     with open(a.rust) as f:
         rust = json.load(f)
@@ -138,16 +159,28 @@ def main():
     mds = {m: read_model_description(p) for m, p in paths.items()}
     dirs = {m: extract(p) for m, p in paths.items()}
 
-    # (b) master loops, alternating the runs.
+    # (b) master loops, alternating the runs, in several fresh processes: the two models' copies
+    # of the library land at other addresses in each, and single processes were seen to differ
+    # by 10 % in the Inertia loop alone.
     per = {label: [] for label, _, _ in RUNS}
-    for _ in range(a.runs):
-        for label, m, outs in RUNS:
-            per[label].append(master_loop(paths[m], mds[m], dirs[m], a.steps, outs))
+    process_ratios = []
+    for _ in range(a.processes):
+        out = subprocess.run(
+            [sys.executable, __file__, "--fmus", a.fmus, "--rust", a.rust, "--out", a.out, "--runs", str(a.runs),
+             "--steps", str(a.steps), "--loops-only"],
+            capture_output=True, text=True, check=True,
+        ).stdout
+        p = json.loads(out)
+        for label in per:
+            per[label].extend(p[label])
+        # The ratios of each round (the runs of a round follow each other), then their median.
+        process_ratios.append(
+            (statistics.median(v / i for v, i in zip(p["vehicle6x6"], p["Inertia"])),
+             statistics.median(v / i for v, i in zip(p["vehicle6x6_3"], p["Inertia"])))
+        )
     fm = {label: statistics.median(v) * 1e6 for label, v in per.items()}
-    # The ratios of each round (the runs of a round follow each other), then their median: a
-    # slow moment of the machine then affects both sides of one ratio.
-    ratio = statistics.median(v / i for v, i in zip(per["vehicle6x6"], per["Inertia"]))
-    ratio3 = statistics.median(v / i for v, i in zip(per["vehicle6x6_3"], per["Inertia"]))
+    ratio = statistics.median(r for r, _ in process_ratios)
+    ratio3 = statistics.median(r for _, r in process_ratios)
     internal = next(float(v.start) for v in mds["vehicle6x6"].modelVariables if v.name == "solver.internal_step")
     inproc = rust["fmu_in_process_us"]
     share = {label: inproc[label] / fm[label] for label, _, _ in RUNS}
@@ -231,8 +264,9 @@ def main():
     L.append("|---|---|---|---|---|")
     for label, m, outs in RUNS:
         L.append(f"| {m} | {', '.join(outs)} | {fm[label]:.2f} | {inproc[label]:.2f} | {100 * share[label]:.0f} % |")
-    L.append(f"\nvehicle6x6 / Inertia wall time (median of the rounds' ratios), two outputs read each: **{ratio:.2f}×**; "
-             f"with the third: {ratio3:.2f}×. "
+    L.append(f"\nvehicle6x6 / Inertia wall time, two outputs read each: **{ratio:.2f}×**; with the third: {ratio3:.2f}× "
+             f"(the median over {a.processes} fresh processes of each one's median ratio over its rounds; per process: "
+             + ", ".join(f"{r:.2f}× / {r3:.2f}×" for r, r3 in process_ratios) + "). "
              f"The truck's internal step is {internal * 1e3:g} ms: at this 1 ms communication step one call in "
              f"{internal / H:.0f} takes a whole internal step and the others interpolate (docs/design.md, "
              "\"Communication points inside an internal step\").\n")
