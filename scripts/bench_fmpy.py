@@ -7,8 +7,8 @@ clutch.slip as well; see RUNS), timed from the first doStep to the last getReal,
 instantiate/setup/initialize; and (d) the load time: extract the archive, load the library
 (FMU2Slave), instantiate, setupExperiment, enter and exit initialization mode, each run from a
 fresh extraction directory. Every figure is the median over --runs rounds (the runs of a round
-follow each other); the loops of (b) run in --processes fresh processes, and a ratio is the
-median over the processes of each one's median of its rounds' ratios.
+follow each other); the loops of (b) run in --processes fresh processes, each run's figure is
+its median in the fastest process, and a ratio is that of those figures.
 
 Then reads the Rust half's JSON (bench all --json), prints the whole table and writes
 BENCHMARKS.md with the machine it ran on.
@@ -160,9 +160,11 @@ def main():
     dirs = {m: extract(p) for m, p in paths.items()}
 
     # (b) master loops, alternating the runs, in several fresh processes: the two models' copies
-    # of the library land at other addresses in each, and single processes were seen to differ
-    # by 10 % in the Inertia loop alone.
+    # of the library land at other addresses in each, and the Inertia loop alone was seen to take
+    # 3.1 us per step in some processes and 3.6 us in others. Each run's figure is its fastest
+    # process's median (the least disturbed estimate of its cost), the ratio that of those.
     per = {label: [] for label, _, _ in RUNS}
+    process_medians = {label: [] for label, _, _ in RUNS}
     process_ratios = []
     for _ in range(a.processes):
         out = subprocess.run(
@@ -173,14 +175,15 @@ def main():
         p = json.loads(out)
         for label in per:
             per[label].extend(p[label])
+            process_medians[label].append(statistics.median(p[label]) * 1e6)
         # The ratios of each round (the runs of a round follow each other), then their median.
         process_ratios.append(
             (statistics.median(v / i for v, i in zip(p["vehicle6x6"], p["Inertia"])),
              statistics.median(v / i for v, i in zip(p["vehicle6x6_3"], p["Inertia"])))
         )
-    fm = {label: statistics.median(v) * 1e6 for label, v in per.items()}
-    ratio = statistics.median(r for r, _ in process_ratios)
-    ratio3 = statistics.median(r for _, r in process_ratios)
+    fm = {label: min(v) for label, v in process_medians.items()}
+    ratio = fm["vehicle6x6"] / fm["Inertia"]
+    ratio3 = fm["vehicle6x6_3"] / fm["Inertia"]
     internal = next(float(v.start) for v in mds["vehicle6x6"].modelVariables if v.name == "solver.internal_step")
     inproc = rust["fmu_in_process_us"]
     share = {label: inproc[label] / fm[label] for label, _, _ in RUNS}
@@ -265,7 +268,8 @@ def main():
     for label, m, outs in RUNS:
         L.append(f"| {m} | {', '.join(outs)} | {fm[label]:.2f} | {inproc[label]:.2f} | {100 * share[label]:.0f} % |")
     L.append(f"\nvehicle6x6 / Inertia wall time, two outputs read each: **{ratio:.2f}×**; with the third: {ratio3:.2f}× "
-             f"(the median over {a.processes} fresh processes of each one's median ratio over its rounds; per process: "
+             f"(each run's median per step in the fastest of {a.processes} fresh processes; the ratios within each "
+             "process, median over its rounds: "
              + ", ".join(f"{r:.2f}× / {r3:.2f}×" for r, r3 in process_ratios) + "). "
              f"The truck's internal step is {internal * 1e3:g} ms: at this 1 ms communication step one call in "
              f"{internal / H:.0f} takes a whole internal step and the others interpolate (docs/design.md, "
