@@ -26,7 +26,7 @@ use serde::de::DeserializeOwned;
 use serde::{Deserialize, Serialize};
 
 /// Format version of every payload written here; bump it when a saved struct changes.
-pub const VERSION: u16 = 4;
+pub const VERSION: u16 = 5;
 const FRAME: usize = 4 + 2 + 4;
 
 /// Writes `value` framed with `tag`, [`VERSION`] and its length.

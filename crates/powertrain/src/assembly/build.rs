@@ -855,28 +855,27 @@ impl Assembly {
         }
         let (w, v) = (self.engine_speed(), self.vehicle_speed());
         let [dw, dv] = self.rates;
+        let mut piece = self.to_scheduled_change(t, rest, h);
         let control = self.control.as_ref().expect("active control");
-        let mut piece = rest;
-        if let Some(te) = control.next_event() {
-            if te > t + 1e-6 * h && te < t + rest {
-                piece = te - t;
-            }
-        }
         match control.predict_condition(w, v, dw, dv, piece) {
             Some(dt) if dt <= LOCATE_TOLERANCE * h => {
                 // The condition is met now (within the location's tolerance).
                 self.commands_at(t, true);
-                piece = rest;
-                if let Some(te) = self.control.as_ref().and_then(|c| c.next_event()) {
-                    if te > t + 1e-6 * h && te < t + rest {
-                        piece = te - t;
-                    }
-                }
+                piece = self.to_scheduled_change(t, rest, h);
             }
             Some(dt) if dt < piece => piece = dt,
             _ => {}
         }
         piece
+    }
+
+    /// `rest`, or the time from `t` to the control block's next scheduled change if that comes
+    /// first.
+    fn to_scheduled_change(&self, t: f64, rest: f64, h: f64) -> f64 {
+        match self.control.as_ref().and_then(|c| c.next_event()) {
+            Some(te) if te > t + 1e-6 * h && te < t + rest => te - t,
+            _ => rest,
+        }
     }
 
     /// Sets the commands for the time from `t` on: the control block's (updated to `t`, with
@@ -1096,10 +1095,5 @@ impl Assembly {
 
     pub(super) fn n_blocks(&self) -> usize {
         self.blocks.len()
-    }
-
-    /// (first output, number of outputs) of block `b`.
-    pub(super) fn out_blocks_of(&self, b: usize) -> Option<&(usize, usize)> {
-        self.out_blocks.get(b)
     }
 }

@@ -123,8 +123,13 @@ impl Assembly {
 
     /// Restores the evolving state saved by `save_snapshot` (not the inputs).
     pub(crate) fn restore_snapshot(&mut self, s: &Snapshot) {
-        self.comm.live_changed();
         self.net.restore_from(&s.net);
+        self.restore_beside_network(s);
+    }
+
+    /// Restores what `restore_snapshot` restores beside the network.
+    pub(crate) fn restore_beside_network(&mut self, s: &Snapshot) {
+        self.comm.live_changed();
         self.control.clone_from(&s.control);
         self.commands = s.commands;
         self.acceleration = s.acceleration;
@@ -175,9 +180,7 @@ impl Assembly {
         self.net.set_step_size(step);
         if result.is_err() {
             if only_ahead {
-                let anchor = std::mem::take(&mut self.comm.slots[1 - slot]);
-                self.restore_snapshot(&anchor);
-                self.comm.slots[1 - slot] = anchor;
+                self.restore_slot(1 - slot);
             } else {
                 self.restore_snapshot(&undo);
             }
@@ -198,17 +201,10 @@ impl Assembly {
                 // Drop the step computed ahead: from the anchor to the communication point with
                 // the inputs it was computed with, then on with the new ones.
                 let slot = self.comm.slot;
-                let anchor = std::mem::take(&mut self.comm.slots[slot]);
-                self.restore_snapshot(&anchor);
-                self.comm.slots[slot] = anchor;
-                self.comm.live_changed();
+                self.restore_slot(slot);
                 let piece = self.comm.time - self.net.time();
                 if piece > eps {
-                    self.swap_inputs(slot);
-                    self.net.set_step_size(piece);
-                    let r = self.step();
-                    self.swap_inputs(slot);
-                    r?;
+                    self.step_with_inputs_of(slot, piece)?;
                 }
             }
             // Otherwise the step computed ahead is taken as it is: the solver's state stays.
@@ -221,7 +217,6 @@ impl Assembly {
             // kinds of master see the same steps bit for bit.
             let hs = rest / n as f64;
             self.net.set_step_size(if (hs - internal_step).abs() <= eps { internal_step } else { hs });
-            self.comm.live_changed();
             for _ in 0..n {
                 self.step()?;
             }
@@ -248,11 +243,8 @@ impl Assembly {
                 std::mem::swap(&mut c.out_anchor, &mut c.scratch);
             }
             c.energy_anchor = anchor_energy;
-            let mut out = std::mem::take(&mut self.comm.out_solver);
-            self.wanted_outputs(&mut out);
+            self.compute_solver_outputs();
             let c = &mut self.comm;
-            c.out_solver = out;
-            c.out_solver_valid = true;
             c.ahead = true;
             c.ahead_step = internal_step;
             c.slot = slot;
@@ -261,6 +253,33 @@ impl Assembly {
             self.comm.time = self.net.time();
         }
         Ok(())
+    }
+
+    /// Restores the solver's state from the anchor in `slots[slot]`.
+    fn restore_slot(&mut self, slot: usize) {
+        let anchor = std::mem::take(&mut self.comm.slots[slot]);
+        self.restore_snapshot(&anchor);
+        self.comm.slots[slot] = anchor;
+    }
+
+    /// One step of `h` with the inputs saved in `slots[slot]` (those a step computed ahead was
+    /// made with); the step size and the present inputs are kept.
+    fn step_with_inputs_of(&mut self, slot: usize, h: f64) -> Result<(), String> {
+        let step = self.net.step_size();
+        self.swap_inputs(slot);
+        self.net.set_step_size(h);
+        let r = self.step();
+        self.swap_inputs(slot);
+        self.net.set_step_size(step);
+        r
+    }
+
+    /// The outputs of every wanted block at the solver's present state, into `out_solver`.
+    fn compute_solver_outputs(&mut self) {
+        let mut out = std::mem::take(&mut self.comm.out_solver);
+        self.wanted_outputs(&mut out);
+        self.comm.out_solver = out;
+        self.comm.out_solver_valid = true;
     }
 
     /// Swaps the inputs with those saved in `slots[slot]` (no allocation: the vectors trade
@@ -289,14 +308,13 @@ impl Assembly {
         for b in 0..self.n_blocks() {
             self.want(b);
         }
+        if !self.comm.ahead {
+            self.outputs_now(out);
+            return;
+        }
         let n = out.len().min(self.interface().outputs.len());
         let first_energy = n.saturating_sub(N_ENERGY);
         let live = self.energy(self.net.energy_view());
-        if !self.comm.ahead {
-            self.live_outputs(out);
-            out[first_energy..n].copy_from_slice(&live[..n - first_energy]);
-            return;
-        }
         let theta = self.interpolation_fraction();
         let anchor = self.anchor_energy();
         for (k, x) in out.iter_mut().enumerate().take(first_energy) {
@@ -349,10 +367,7 @@ impl Assembly {
             return self.interpolated(k, self.interpolation_fraction());
         }
         if !self.comm.out_solver_valid {
-            let mut out = std::mem::take(&mut self.comm.out_solver);
-            self.wanted_outputs(&mut out);
-            self.comm.out_solver = out;
-            self.comm.out_solver_valid = true;
+            self.compute_solver_outputs();
         }
         self.comm.out_solver.get(k).copied().unwrap_or(0.0)
     }
@@ -384,37 +399,26 @@ impl Assembly {
         }
         // The anchor's values of the block: from the anchor, the step computed ahead again
         // (the same state, inputs and step, so the same result bit for bit).
-        let (slot, time, step) = (self.comm.slot, self.comm.time, self.net.step_size());
+        let (slot, time) = (self.comm.slot, self.comm.time);
         let mut undo = std::mem::take(&mut self.comm.undo);
         self.save_snapshot(&mut undo);
-        let anchor = std::mem::take(&mut self.comm.slots[slot]);
-        self.restore_snapshot(&anchor);
-        self.comm.slots[slot] = anchor;
+        self.restore_slot(slot);
         let mut out = std::mem::take(&mut self.comm.out_anchor);
         self.wanted_outputs(&mut out);
         self.comm.out_anchor = out;
-        self.swap_inputs(slot);
-        self.net.set_step_size(self.comm.ahead_step);
-        let redone = self.step();
-        self.swap_inputs(slot);
-        self.net.set_step_size(step);
+        let redone = self.step_with_inputs_of(slot, self.comm.ahead_step);
         if redone.is_err() {
-            // Not seen (it succeeded before): back to the step computed ahead, with the block's
-            // anchor values taken as its step-end values.
+            // Not seen (it succeeded before): back to the step computed ahead, whose other
+            // blocks' values are still in `out_solver`; the anchor's values are in place.
             self.restore_snapshot(&undo);
             let mut out = std::mem::take(&mut self.comm.out_solver);
             self.live_block_outputs(b, &mut out);
-            if let Some(&(first, count)) = self.out_blocks_of(b) {
-                self.comm.out_anchor[first..first + count].copy_from_slice(&out[first..first + count]);
-            }
             self.comm.out_solver = out;
+            self.comm.out_solver_valid = true;
         } else {
-            let mut out = std::mem::take(&mut self.comm.out_solver);
-            self.wanted_outputs(&mut out);
-            self.comm.out_solver = out;
+            self.compute_solver_outputs();
         }
         self.comm.undo = undo;
-        self.comm.out_solver_valid = true;
         self.comm.ahead = true;
         self.comm.time = time;
     }

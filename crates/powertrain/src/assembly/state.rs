@@ -7,11 +7,12 @@
 //! speeds (they locate the control block's conditions), the commands of the last step, the
 //! own inputs, the external commands and `external_control`, and, while the solver runs ahead
 //! of the communication time (comm.rs), the anchor of that step with its inputs, the
-//! communication time and the outputs at both ends. The signals (constants, sines,
+//! communication time, its internal step and the outputs at both ends (both states in the
+//! form of a `comm::Snapshot`). The signals (constants, sines,
 //! steps) are functions of time and the energy-audit references are fixed at the build, so
 //! neither is saved.
 
-use super::build::{Assembly, BlockRt, Commands};
+use super::build::{Assembly, Commands};
 use crate::control::Controller;
 use super::comm::Snapshot;
 use crate::state::{decode, encode, Checkpoint, NetworkState};
@@ -21,64 +22,78 @@ const TAG: &[u8; 4] = b"ASMB";
 
 #[derive(Serialize, Deserialize)]
 struct AssemblyState {
-    net: NetworkState,
-    control: Option<Controller>,
-    /// (gear, range) of every gearbox block, in block order.
-    gearboxes: Vec<(i32, i32)>,
-    acceleration: f64,
-    rates: [f64; 2],
-    commands: Commands,
-    inputs: Vec<f64>,
-    external: Commands,
-    external_control: bool,
+    /// The solver's state.
+    live: SavedSnapshot,
     /// The step computed ahead of the communication time (comm.rs), if the solver is ahead.
     ahead: Option<Box<AheadState>>,
 }
 
-/// The anchor of a step computed ahead, the inputs it was computed with, the communication
-/// time and the outputs at both ends.
+/// The evolving state of an assembly (a `comm::Snapshot`) in saved form.
 #[derive(Serialize, Deserialize)]
-struct AheadState {
-    time: f64,
-    /// The internal step it was computed with (s).
-    step: f64,
-    anchor: NetworkState,
+struct SavedSnapshot {
+    net: NetworkState,
     control: Option<Controller>,
-    commands: Commands,
+    /// (gear, range) of every block (the non-gearboxes' entries unused).
+    gears: Vec<(i32, i32)>,
     acceleration: f64,
     rates: [f64; 2],
-    /// (gear, range) of every block.
-    gears: Vec<(i32, i32)>,
+    commands: Commands,
     inputs: Vec<f64>,
     external: Commands,
     external_control: bool,
+}
+
+/// The anchor of a step computed ahead (with the inputs it was computed with), the
+/// communication time, the internal step and the outputs at both ends.
+#[derive(Serialize, Deserialize)]
+struct AheadState {
+    time: f64,
+    step: f64,
+    anchor: SavedSnapshot,
     out_anchor: Vec<f64>,
     out_solver: Vec<f64>,
+}
+
+impl SavedSnapshot {
+    fn of(s: &Snapshot) -> Option<SavedSnapshot> {
+        Some(SavedSnapshot {
+            net: s.net.state()?,
+            control: s.control.clone(),
+            gears: s.gears.clone(),
+            acceleration: s.acceleration,
+            rates: s.rates,
+            commands: s.commands,
+            inputs: s.inputs.clone(),
+            external: s.external,
+            external_control: s.external_control,
+        })
+    }
+
+    /// The snapshot, and the network state apart.
+    fn split(self) -> (NetworkState, Snapshot) {
+        let SavedSnapshot { net, control, gears, acceleration, rates, commands, inputs, external, external_control } = self;
+        (net, Snapshot { net: Checkpoint::default(), control, commands, acceleration, rates, gears, inputs, external, external_control })
+    }
 }
 
 impl Assembly {
     /// Appends the state (one framed payload, tag `ASMB`) to `out`.
     pub fn save_state(&self, out: &mut Vec<u8>) -> Result<(), String> {
-        let gearboxes = self
-            .blocks
-            .iter()
-            .filter_map(|b| match b {
-                BlockRt::Gearbox(h) => Some((h.gear, h.range)),
-                _ => None,
-            })
-            .collect();
-        let s = AssemblyState {
-            net: self.net.state(),
-            control: self.control.clone(),
-            gearboxes,
-            acceleration: self.acceleration,
-            rates: self.rates,
-            commands: self.commands,
-            inputs: self.inputs.clone(),
-            external: self.external,
-            external_control: self.external_control,
-            ahead: self.ahead_state().map(Box::new),
+        let mut live = Snapshot::default();
+        self.save_snapshot(&mut live);
+        let c = &self.comm;
+        let ahead = if c.ahead {
+            Some(Box::new(AheadState {
+                time: c.time,
+                step: c.ahead_step,
+                anchor: SavedSnapshot::of(&c.slots[c.slot]).ok_or("the step computed ahead has no anchor")?,
+                out_anchor: c.out_anchor.clone(),
+                out_solver: c.out_solver.clone(),
+            }))
+        } else {
+            None
         };
+        let s = AssemblyState { live: SavedSnapshot::of(&live).ok_or("the network state was not saved")?, ahead };
         encode(TAG, &s, out)
     }
 
@@ -86,40 +101,29 @@ impl Assembly {
     /// description; checks everything first and changes nothing on error.
     pub fn restore_state(&mut self, bytes: &[u8]) -> Result<(), String> {
         let s: AssemblyState = decode(TAG, bytes)?;
-        let n_gearboxes = self.blocks.iter().filter(|b| matches!(b, BlockRt::Gearbox(_))).count();
-        if s.gearboxes.len() != n_gearboxes {
-            return Err(format!("the saved assembly has {} gearboxes, this one {n_gearboxes}", s.gearboxes.len()));
-        }
-        if s.control.is_some() != self.control.is_some() {
-            return Err("the saved assembly and this one differ in having a control block".to_string());
-        }
-        if s.inputs.len() != self.inputs.len() {
-            return Err(format!("the saved assembly has {} inputs, this one {}", s.inputs.len(), self.inputs.len()));
-        }
-        let ahead = match s.ahead {
-            Some(a) => Some(self.check_ahead(*a)?),
-            None => None,
-        };
-        self.net.set_state(s.net)?;
-        let mut saved = s.gearboxes.into_iter();
-        for b in &mut self.blocks {
-            if let BlockRt::Gearbox(h) = b {
-                if let Some((gear, range)) = saved.next() {
-                    h.gear = gear;
-                    h.range = range;
-                }
+        self.check_saved(&s.live)?;
+        if let Some(a) = &s.ahead {
+            self.check_saved(&a.anchor)?;
+            let n_out = self.interface().outputs.len();
+            if a.out_anchor.len() != n_out || a.out_solver.len() != n_out {
+                return Err(format!("the saved step computed ahead has {} outputs, this assembly {n_out}", a.out_anchor.len()));
+            }
+            if !a.time.is_finite() || !(a.step > 0.0 && a.step.is_finite()) {
+                return Err(format!("the saved communication time {} or internal step {} is invalid", a.time, a.step));
             }
         }
-        self.control = s.control;
-        self.acceleration = s.acceleration;
-        self.rates = s.rates;
-        self.commands = s.commands;
-        self.inputs = s.inputs;
-        self.external = s.external;
-        self.external_control = s.external_control;
+        let (net, live) = s.live.split();
+        self.net.set_state(net)?;
+        self.restore_beside_network(&live);
+        self.inputs = live.inputs;
+        self.external = live.external;
+        self.external_control = live.external_control;
         self.comm.forget_energy();
-        match ahead {
-            Some((time, step, anchor, out_anchor, out_solver)) => {
+        match s.ahead {
+            Some(a) => {
+                let AheadState { time, step, anchor, out_anchor, out_solver } = *a;
+                let (net, mut anchor) = anchor.split();
+                anchor.net = Checkpoint::from_state(net);
                 let c = &mut self.comm;
                 c.ahead_step = step;
                 c.slot = 0;
@@ -130,62 +134,24 @@ impl Assembly {
                 c.time = time;
                 c.ahead = true;
             }
-            None => {
-                self.comm.ahead = false;
-                self.comm.live_changed();
-            }
+            None => self.comm.ahead = false,
         }
         Ok(())
     }
 
-    fn ahead_state(&self) -> Option<AheadState> {
-        let c = &self.comm;
-        if !c.ahead {
-            return None;
+    /// Checks that `s` is a state of this assembly (its network, blocks, control block and
+    /// inputs).
+    fn check_saved(&self, s: &SavedSnapshot) -> Result<(), String> {
+        self.net.check_state(&s.net)?;
+        if s.gears.len() != self.blocks.len() {
+            return Err(format!("the saved assembly has {} blocks, this one {}", s.gears.len(), self.blocks.len()));
         }
-        let a = &c.slots[c.slot];
-        Some(AheadState {
-            time: c.time,
-            step: c.ahead_step,
-            anchor: a.net.state()?,
-            control: a.control.clone(),
-            commands: a.commands,
-            acceleration: a.acceleration,
-            rates: a.rates,
-            gears: a.gears.clone(),
-            inputs: a.inputs.clone(),
-            external: a.external,
-            external_control: a.external_control,
-            out_anchor: c.out_anchor.clone(),
-            out_solver: c.out_solver.clone(),
-        })
-    }
-
-    /// Checks a saved step computed ahead against this assembly; gives the communication time,
-    /// the anchor and the outputs at both ends.
-    fn check_ahead(&self, a: AheadState) -> Result<(f64, f64, Snapshot, Vec<f64>, Vec<f64>), String> {
-        self.net.check_state(&a.anchor)?;
-        let n_out = self.interface().outputs.len();
-        if a.gears.len() != self.blocks.len() || a.inputs.len() != self.inputs.len() || a.out_anchor.len() != n_out || a.out_solver.len() != n_out {
-            return Err("the saved step computed ahead is of another model".to_string());
-        }
-        if a.control.is_some() != self.control.is_some() {
+        if s.control.is_some() != self.control.is_some() {
             return Err("the saved assembly and this one differ in having a control block".to_string());
         }
-        if !a.time.is_finite() || !(a.step > 0.0 && a.step.is_finite()) {
-            return Err(format!("the saved communication time {} or internal step {} is invalid", a.time, a.step));
+        if s.inputs.len() != self.inputs.len() {
+            return Err(format!("the saved assembly has {} inputs, this one {}", s.inputs.len(), self.inputs.len()));
         }
-        let snap = Snapshot {
-            net: Checkpoint::from_state(a.anchor),
-            control: a.control,
-            commands: a.commands,
-            acceleration: a.acceleration,
-            rates: a.rates,
-            gears: a.gears,
-            inputs: a.inputs,
-            external: a.external,
-            external_control: a.external_control,
-        };
-        Ok((a.time, a.step, snap, a.out_anchor, a.out_solver))
+        Ok(())
     }
 }
