@@ -346,9 +346,17 @@ fn an_instance_keeps_stepping_correctly_after_every_kind_of_error() {
                 13 => ((api.fmi2GetBoolean)(hit.c, &vr_w, 1, &mut n), "not a Boolean variable"),
                 14 => (hit.set("w", 1.0), "variable 'w'"),
                 15 => (hit.set_state(foreign), "the FMU state belongs to model Shaft"),
-                16 => ((api.fmi2DeSerializeFMUstate)(hit.c, corrupt.as_ptr() as *const c_char, corrupt.len(), &mut st), "checksum mismatch"),
-                17 => ((api.fmi2DeSerializeFMUstate)(hit.c, good.as_ptr() as *const c_char, good.len() - 9, &mut st), "truncated"),
-                18 => ((api.fmi2SetDebugLogging)(hit.c, 1, 1, &unknown.as_ptr()), "unknown log category 'noSuchCategory'"),
+                16 => (
+                    (api.fmi2DeSerializeFMUstate)(hit.c, corrupt.as_ptr() as *const c_char, corrupt.len(), &mut st),
+                    "checksum mismatch",
+                ),
+                17 => (
+                    (api.fmi2DeSerializeFMUstate)(hit.c, good.as_ptr() as *const c_char, good.len() - 9, &mut st),
+                    "truncated",
+                ),
+                18 => {
+                    ((api.fmi2SetDebugLogging)(hit.c, 1, 1, &unknown.as_ptr()), "unknown log category 'noSuchCategory'")
+                }
                 19 => ((api.fmi2GetRealStatus)(hit.c, fmi2PendingStatus, &mut x), "fmi2PendingStatus"),
                 20 => (hit.step(t, f64::NAN), "communicationStepSize NaN"),
                 _ => ((api.fmi2SetFMUstate)(hit.c, null_mut()), "the FMU state is NULL"),
@@ -392,7 +400,9 @@ fn shaft_refuses_bad_values_too() {
 /// saw the absurd input.
 #[test]
 fn a_step_the_physics_cannot_take_is_refused_and_undone() {
-    for (name, input) in [("Inertia", "T_1"), ("Clutch", "T_in"), ("Gearbox7R", "T_in"), ("Tire", "T_drive"), ("Engine", "T_out")] {
+    for (name, input) in
+        [("Inertia", "T_1"), ("Clutch", "T_in"), ("Gearbox7R", "T_in"), ("Tire", "T_drive"), ("Engine", "T_out")]
+    {
         let h = step_size(name);
         let shadow = Instance::initialized(name, None, &[]);
         let hit = Instance::initialized(name, None, &[]);

@@ -141,7 +141,12 @@ impl Fuzz<'_> {
     fn fail(&self, what: String) -> Failure {
         let keep = env_u64("FUZZ_LOG_CALLS", 12) as usize;
         let tail: Vec<&String> = self.log.iter().rev().take(keep).collect::<Vec<_>>().into_iter().rev().collect();
-        format!("{} (seed {:#x}): {what}\n  last calls:\n    {}", self.name, self.rng.0, tail.iter().map(|s| s.as_str()).collect::<Vec<_>>().join("\n    "))
+        format!(
+            "{} (seed {:#x}): {what}\n  last calls:\n    {}",
+            self.name,
+            self.rng.0,
+            tail.iter().map(|s| s.as_str()).collect::<Vec<_>>().join("\n    ")
+        )
     }
 
     /// Checks `got` against whether the call was `valid`; an error must be logged.
@@ -201,7 +206,8 @@ impl Fuzz<'_> {
             .and_then(|(_, x)| if let In::R(x) = x { Some(*x) } else { None })
             .or(*start)
             .unwrap_or(0.0);
-        let x = if v.causality == Causality::Input && self.rng.chance(0.7) { base * (0.5 + self.rng.unit()) } else { base };
+        let x =
+            if v.causality == Causality::Input && self.rng.chance(0.7) { base * (0.5 + self.rng.unit()) } else { base };
         x.clamp(min.unwrap_or(f64::NEG_INFINITY), max.unwrap_or(f64::INFINITY))
     }
 
@@ -329,7 +335,10 @@ impl Fuzz<'_> {
             self.totals.calls += 1;
             // (Both may fail alike when the last good state is itself beyond recovery.)
             if a != b {
-                return Err(self.fail(format!("after the failed {what}, a step with ordinary inputs returned {a:?} (shadow {b:?}): {}", last_error())));
+                return Err(self.fail(format!(
+                    "after the failed {what}, a step with ordinary inputs returned {a:?} (shadow {b:?}): {}",
+                    last_error()
+                )));
             }
             if matches!(a, Status::Ok | Status::Warning) {
                 self.totals.steps += 1;
@@ -481,7 +490,8 @@ impl Fuzz<'_> {
     }
 
     fn set_string(&mut self) -> Result<(), Failure> {
-        let strings: Vec<ScalarVariable> = self.vars().iter().filter(|v| v.kind.var_type() == VarType::String).cloned().collect();
+        let strings: Vec<ScalarVariable> =
+            self.vars().iter().filter(|v| v.kind.var_type() == VarType::String).cloned().collect();
         let mut valid = self.expect.phase.can_set();
         let (vr, text): (u32, Option<CString>) = match strings.first() {
             Some(v) if self.rng.chance(0.7) => {
@@ -505,8 +515,12 @@ impl Fuzz<'_> {
             _ => {
                 // A variable that is not a String, or an unknown value reference.
                 valid = false;
-                let others: Vec<u32> =
-                    self.vars().iter().filter(|v| v.kind.var_type() != VarType::String).map(|v| v.value_reference).collect();
+                let others: Vec<u32> = self
+                    .vars()
+                    .iter()
+                    .filter(|v| v.kind.var_type() != VarType::String)
+                    .map(|v| v.value_reference)
+                    .collect();
                 let vr = if self.rng.chance(0.5) && !others.is_empty() {
                     *self.rng.pick(&others)
                 } else {
@@ -544,7 +558,8 @@ impl Fuzz<'_> {
                 let v = &self.vars()[k];
                 if v.kind.var_type() != ty && !self.rng.chance(0.2) {
                     // mostly ask for the right type
-                    let same: Vec<u32> = self.vars().iter().filter(|v| v.kind.var_type() == ty).map(|v| v.value_reference).collect();
+                    let same: Vec<u32> =
+                        self.vars().iter().filter(|v| v.kind.var_type() == ty).map(|v| v.value_reference).collect();
                     if let Some(r) = same.get(self.rng.below(same.len().max(1))) {
                         vrs.push(*r);
                         continue;
@@ -571,10 +586,18 @@ impl Fuzz<'_> {
             let c = self.hit.c;
             let api = self.hit.api;
             match ty {
-                VarType::Real => (api.fmi2GetReal)(c, vrs.as_ptr(), n, if null_out { null_mut() } else { r_hit.as_mut_ptr() }),
-                VarType::Integer => (api.fmi2GetInteger)(c, vrs.as_ptr(), n, if null_out { null_mut() } else { i_hit.as_mut_ptr() }),
-                VarType::Boolean => (api.fmi2GetBoolean)(c, vrs.as_ptr(), n, if null_out { null_mut() } else { i_hit.as_mut_ptr() }),
-                VarType::String => (api.fmi2GetString)(c, vrs.as_ptr(), n, if null_out { null_mut() } else { s_hit.as_mut_ptr() }),
+                VarType::Real => {
+                    (api.fmi2GetReal)(c, vrs.as_ptr(), n, if null_out { null_mut() } else { r_hit.as_mut_ptr() })
+                }
+                VarType::Integer => {
+                    (api.fmi2GetInteger)(c, vrs.as_ptr(), n, if null_out { null_mut() } else { i_hit.as_mut_ptr() })
+                }
+                VarType::Boolean => {
+                    (api.fmi2GetBoolean)(c, vrs.as_ptr(), n, if null_out { null_mut() } else { i_hit.as_mut_ptr() })
+                }
+                VarType::String => {
+                    (api.fmi2GetString)(c, vrs.as_ptr(), n, if null_out { null_mut() } else { s_hit.as_mut_ptr() })
+                }
             }
         };
         self.check(&format!("fmi2Get{ty:?}({vrs:?})"), got, valid)?;
@@ -592,9 +615,10 @@ impl Fuzz<'_> {
             assert_eq!(s, Status::Ok);
             let same = match ty {
                 VarType::Real => r_hit.iter().zip(&r_sh).all(|(a, b)| a.to_bits() == b.to_bits()),
-                VarType::String => s_hit.iter().zip(&s_sh).all(|(a, b)| unsafe {
-                    std::ffi::CStr::from_ptr(*a) == std::ffi::CStr::from_ptr(*b)
-                }),
+                VarType::String => s_hit
+                    .iter()
+                    .zip(&s_sh)
+                    .all(|(a, b)| unsafe { std::ffi::CStr::from_ptr(*a) == std::ffi::CStr::from_ptr(*b) }),
                 _ => i_hit == i_sh,
             };
             if !same {
@@ -655,7 +679,8 @@ impl Fuzz<'_> {
             // NULL slot pointer: an error; a slot holding NULL: a no-op.
             let null_slot = self.rng.chance(0.5);
             let mut s: fmi2FMUstate = null_mut();
-            let got = unsafe { (self.hit.api.fmi2FreeFMUstate)(self.hit.c, if null_slot { null_mut() } else { &mut s }) };
+            let got =
+                unsafe { (self.hit.api.fmi2FreeFMUstate)(self.hit.c, if null_slot { null_mut() } else { &mut s }) };
             return self.check("fmi2FreeFMUstate(NULL)", got, !null_slot);
         }
         let k = self.rng.below(self.states.len());
@@ -737,18 +762,36 @@ impl Fuzz<'_> {
         let (what, got, valid) = unsafe {
             match self.rng.below(12) {
                 0 => ("fmi2CancelStep", (api.fmi2CancelStep)(c), false),
-                1 => ("fmi2GetDirectionalDerivative", (api.fmi2GetDirectionalDerivative)(c, &vr, 1, &vr, 1, &1.0, &mut x), false),
+                1 => (
+                    "fmi2GetDirectionalDerivative",
+                    (api.fmi2GetDirectionalDerivative)(c, &vr, 1, &vr, 1, &1.0, &mut x),
+                    false,
+                ),
                 2 => ("fmi2SetRealInputDerivatives", (api.fmi2SetRealInputDerivatives)(c, &vr, 1, &1, &1.0), false),
                 3 => ("fmi2GetRealOutputDerivatives", (api.fmi2GetRealOutputDerivatives)(c, &vr, 1, &1, &mut x), false),
                 4 => ("fmi2GetStatus", (api.fmi2GetStatus)(c, fmi2DoStepStatus, &mut st), false),
-                5 => ("fmi2GetRealStatus(last successful time)", (api.fmi2GetRealStatus)(c, fmi2LastSuccessfulTime, &mut x), p.can_status()),
+                5 => (
+                    "fmi2GetRealStatus(last successful time)",
+                    (api.fmi2GetRealStatus)(c, fmi2LastSuccessfulTime, &mut x),
+                    p.can_status(),
+                ),
                 6 => ("fmi2GetRealStatus(pending)", (api.fmi2GetRealStatus)(c, fmi2PendingStatus, &mut x), false),
-                7 => ("fmi2GetBooleanStatus(terminated)", (api.fmi2GetBooleanStatus)(c, fmi2Terminated, &mut n), p.can_status()),
+                7 => (
+                    "fmi2GetBooleanStatus(terminated)",
+                    (api.fmi2GetBooleanStatus)(c, fmi2Terminated, &mut n),
+                    p.can_status(),
+                ),
                 8 => ("fmi2GetIntegerStatus", (api.fmi2GetIntegerStatus)(c, fmi2DoStepStatus, &mut n), false),
                 9 => ("fmi2GetStringStatus", (api.fmi2GetStringStatus)(c, fmi2PendingStatus, &mut sp), false),
                 10 => {
                     let cats: Vec<CString> = if self.rng.chance(0.5) {
-                        self.hit.info.log_categories.iter().take(1 + self.rng.below(3)).map(|c| CString::new(c.name.clone()).unwrap()).collect()
+                        self.hit
+                            .info
+                            .log_categories
+                            .iter()
+                            .take(1 + self.rng.below(3))
+                            .map(|c| CString::new(c.name.clone()).unwrap())
+                            .collect()
                     } else {
                         vec![CString::new("noSuchCategory").unwrap()]
                     };
@@ -773,7 +816,8 @@ impl Fuzz<'_> {
             }
         };
         self.check(what, got, valid)?;
-        if what.starts_with("fmi2GetRealStatus(last") && valid && (x - self.expect.time).abs() > 1e-9 * x.abs().max(1.0) {
+        if what.starts_with("fmi2GetRealStatus(last") && valid && (x - self.expect.time).abs() > 1e-9 * x.abs().max(1.0)
+        {
             return Err(self.fail(format!("last successful time {x}, expected {}", self.expect.time)));
         }
         Ok(())
@@ -885,7 +929,8 @@ fn random_call_sequences_keep_every_invariant() {
         let seed = seed0.wrapping_add(k);
         let mut rng = Rng(seed);
         let name = rng.pick(&models).as_str();
-        let (other, other_bytes) = if name == "Differential" { (&brake, &brake_bytes) } else { (&differential, &differential_bytes) };
+        let (other, other_bytes) =
+            if name == "Differential" { (&brake, &brake_bytes) } else { (&differential, &differential_bytes) };
         take_messages();
         let mut f = Fuzz {
             h0: step_size(name),

@@ -379,7 +379,12 @@ pub fn drive(model: &str, t: f64) -> Vec<(&'static str, In)> {
         "Clutch" => vec![("T_in", R(300.0)), ("T_out", R(100.0)), ("engagement", R((t / 0.5).min(1.0)))],
         "Control" => vec![("w_engine", R(100.0 + 50.0 * t)), ("v_vehicle", R(2.0 * t))],
         "Differential" => {
-            vec![("T_in", R(500.0)), ("T_l", R(100.0)), ("T_r", R(120.0)), ("lock", R(if t >= 0.3 { 0.5 } else { 0.0 }))]
+            vec![
+                ("T_in", R(500.0)),
+                ("T_l", R(100.0)),
+                ("T_r", R(120.0)),
+                ("lock", R(if t >= 0.3 { 0.5 } else { 0.0 })),
+            ]
         }
         "Dynamometer" => vec![("u", R(0.8))],
         "Engine" => vec![("u", R(0.5 + 0.3 * s(1.0))), ("T_out", R(500.0))],
@@ -387,7 +392,16 @@ pub fn drive(model: &str, t: f64) -> Vec<(&'static str, In)> {
         "Gearbox7R" | "Gearbox5R" => vec![
             ("T_in", R(200.0)),
             ("T_out", R(50.0)),
-            ("gear", I(if t < 0.3 { 1 } else if t < 0.6 { 2 } else { -1 })),
+            (
+                "gear",
+                I(if t < 0.3 {
+                    1
+                } else if t < 0.6 {
+                    2
+                } else {
+                    -1
+                }),
+            ),
         ],
         "Gearbox1" => vec![("T_in", R(200.0)), ("T_out", R(50.0)), ("gear", I(if t < 0.3 { 1 } else { 0 }))],
         "LongitudinalDynamics" => vec![("Fx_total", R(20000.0)), ("slope", R(0.02))],
@@ -472,7 +486,12 @@ impl Instance {
     #[allow(clippy::not_unsafe_ptr_arg_deref)]
     pub fn serialize(&self, s: fmi2FMUstate) -> Vec<u8> {
         let mut size = 0usize;
-        assert_eq!(unsafe { (self.api.fmi2SerializedFMUstateSize)(self.c, s, &mut size) }, Status::Ok, "{}", last_error());
+        assert_eq!(
+            unsafe { (self.api.fmi2SerializedFMUstateSize)(self.c, s, &mut size) },
+            Status::Ok,
+            "{}",
+            last_error()
+        );
         let mut bytes = vec![0u8; size];
         let st = unsafe { (self.api.fmi2SerializeFMUstate)(self.c, s, bytes.as_mut_ptr() as *mut c_char, size) };
         assert_eq!(st, Status::Ok, "{}", last_error());
@@ -481,7 +500,9 @@ impl Instance {
     /// A state from bytes, or the logged error.
     pub fn deserialize(&self, bytes: &[u8]) -> Result<fmi2FMUstate, String> {
         let mut s: fmi2FMUstate = std::ptr::null_mut();
-        match unsafe { (self.api.fmi2DeSerializeFMUstate)(self.c, bytes.as_ptr() as *const c_char, bytes.len(), &mut s) } {
+        match unsafe {
+            (self.api.fmi2DeSerializeFMUstate)(self.c, bytes.as_ptr() as *const c_char, bytes.len(), &mut s)
+        } {
             Status::Ok => Ok(s),
             other => Err(format!("{other:?}: {}", last_error())),
         }

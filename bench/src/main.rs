@@ -119,7 +119,17 @@ fn rtf(runs: usize, step: Option<f64>, order: Option<usize>, only: Option<&str>)
     println!("    one run at a 10x finer internal step (differences relative to the fine run's range)");
     println!(
         "{:<12} {:>8} {:>9} {:>6} {:>9} {:>10} {:>9} {:>8} {:>8} {:>8} {:>8}",
-        "preset", "stop [s]", "step [ms]", "order", "wall [s]", "RTF", "us/step", "v max%", "v rms%", "w max%", "w rms%"
+        "preset",
+        "stop [s]",
+        "step [ms]",
+        "order",
+        "wall [s]",
+        "RTF",
+        "us/step",
+        "v max%",
+        "v rms%",
+        "w max%",
+        "w rms%"
     );
     let mut out = Vec::new();
     for path in presets() {
@@ -246,12 +256,20 @@ fn scaling(runs: usize) -> String {
         let b = median(builds);
         println!("{:>6} {:>7} {:>9} {:>9} {:>12.3} {:>12.2}", n, shape.0, shape.1, steps, t * 1e6, b * 1e3);
         pts.push(((n as f64).ln(), t.ln()));
-        rows.push(Json::default().num("n", n as f64).num("bodies", shape.0 as f64).num("us_per_step", t * 1e6).num("build_ms", b * 1e3).done());
+        rows.push(
+            Json::default()
+                .num("n", n as f64)
+                .num("bodies", shape.0 as f64)
+                .num("us_per_step", t * 1e6)
+                .num("build_ms", b * 1e3)
+                .done(),
+        );
     }
     let m = pts.len() as f64;
     let (sx, sy) = pts.iter().fold((0.0, 0.0), |(a, b), p| (a + p.0, b + p.1));
     let (mx, my) = (sx / m, sy / m);
-    let slope = pts.iter().map(|p| (p.0 - mx) * (p.1 - my)).sum::<f64>() / pts.iter().map(|p| (p.0 - mx).powi(2)).sum::<f64>();
+    let slope =
+        pts.iter().map(|p| (p.0 - mx) * (p.1 - my)).sum::<f64>() / pts.iter().map(|p| (p.0 - mx).powi(2)).sum::<f64>();
     println!("    fitted exponent (log-log least squares of time per step against N): {slope:.3}\n");
     Json::default().raw("rows", list(rows)).num("exponent", slope).done()
 }
@@ -278,7 +296,15 @@ unsafe fn instantiate(name: &str, outs: &[&str]) -> (fmi2Component, Vec<u32>) {
         stepFinished: None,
         componentEnvironment: std::ptr::null_mut::<c_void>(),
     };
-    let c = fmus::fmi2Instantiate(inst.as_ptr(), fmi2CoSimulation, guid.as_ptr(), std::ptr::null(), &cb, fmi2False, fmi2False);
+    let c = fmus::fmi2Instantiate(
+        inst.as_ptr(),
+        fmi2CoSimulation,
+        guid.as_ptr(),
+        std::ptr::null(),
+        &cb,
+        fmi2False,
+        fmi2False,
+    );
     assert!(!c.is_null(), "instantiate {name}");
     assert_eq!(fmus::fmi2SetupExperiment(c, fmi2False, 0.0, 0.0, fmi2False, 0.0), Status::Ok);
     assert_eq!(fmus::fmi2EnterInitializationMode(c), Status::Ok);
@@ -360,8 +386,14 @@ fn load_once(lib: &Path, model: &str) {
 
 fn load(lib: &Path, runs: usize) -> String {
     println!("(d) Load through the C ABI (libloading: dlopen + symbol lookup; fmi2Instantiate; fmi2SetupExperiment +");
-    println!("    Enter/ExitInitializationMode), each run in a fresh process, median of {runs} runs: {}", lib.display());
-    println!("{:<12} {:>12} {:>16} {:>12} {:>12}", "model", "dlopen [ms]", "instantiate [ms]", "init [ms]", "total [ms]");
+    println!(
+        "    Enter/ExitInitializationMode), each run in a fresh process, median of {runs} runs: {}",
+        lib.display()
+    );
+    println!(
+        "{:<12} {:>12} {:>16} {:>12} {:>12}",
+        "model", "dlopen [ms]", "instantiate [ms]", "init [ms]", "total [ms]"
+    );
     let exe = std::env::current_exe().unwrap();
     let mut res = Vec::new();
     for model in ["Inertia", "vehicle6x6"] {
@@ -369,7 +401,8 @@ fn load(lib: &Path, runs: usize) -> String {
         for _ in 0..runs {
             let o = std::process::Command::new(&exe).arg("load-once").arg(lib).arg(model).output().unwrap();
             assert!(o.status.success(), "{}", String::from_utf8_lossy(&o.stderr));
-            let v: Vec<f64> = String::from_utf8_lossy(&o.stdout).split_whitespace().map(|s| s.parse().unwrap()).collect();
+            let v: Vec<f64> =
+                String::from_utf8_lossy(&o.stdout).split_whitespace().map(|s| s.parse().unwrap()).collect();
             for k in 0..3 {
                 parts[k].push(v[k]);
             }
@@ -407,7 +440,12 @@ fn profile(preset: &str, seconds: f64, step: Option<f64>) {
         a.step().unwrap();
     }
     let wall = t0.elapsed().as_secs_f64();
-    println!("{preset}: {n} steps of {} ms in {wall:.3} s: {:.3} us/step, {:.0}x real time", h * 1e3, wall / n as f64 * 1e6, seconds / wall);
+    println!(
+        "{preset}: {n} steps of {} ms in {wall:.3} s: {:.3} us/step, {:.0}x real time",
+        h * 1e3,
+        wall / n as f64 * 1e6,
+        seconds / wall
+    );
 }
 
 fn main() {
@@ -439,9 +477,15 @@ fn main() {
             let path = root().join("vehicles").join(format!("{}.toml", args[1]));
             describe(&load_description(&path), &root().join("vehicles"));
         }
-        Some("dump") => dump(Path::new(&args[1]), args.get(2).map(|s| s.parse().unwrap()), args.get(3).map(String::as_str)),
+        Some("dump") => {
+            dump(Path::new(&args[1]), args.get(2).map(|s| s.parse().unwrap()), args.get(3).map(String::as_str))
+        }
         Some("load-once") => load_once(Path::new(&args[1]), &args[2]),
-        Some("profile") => profile(&args[1], args.get(2).map(|s| s.parse().unwrap()).unwrap_or(100.0), args.get(3).map(|s| s.parse().unwrap())),
+        Some("profile") => profile(
+            &args[1],
+            args.get(2).map(|s| s.parse().unwrap()).unwrap_or(100.0),
+            args.get(3).map(|s| s.parse().unwrap()),
+        ),
         Some("all") => {
             let mut j = Json::default();
             j.raw("presets", list(rtf(runs, None, None, None)));
@@ -475,7 +519,15 @@ pub fn trace_window(desc: &Description, dir: &Path, h: f64, t0: f64, t1: f64) {
         a.step().unwrap();
         if a.time() >= t0 && ((a.time() / 0.005).round() * 0.005 - a.time()).abs() < 1e-9 {
             a.outputs(&mut out);
-            eprintln!("{:.4} w {:.3} slip {:.3} stuck {} phase {} gear {}", a.time(), a.engine_speed(), out[ic], out[ist], out[ip], a.gear());
+            eprintln!(
+                "{:.4} w {:.3} slip {:.3} stuck {} phase {} gear {}",
+                a.time(),
+                a.engine_speed(),
+                out[ic],
+                out[ist],
+                out[ip],
+                a.gear()
+            );
         }
     }
 }
@@ -489,7 +541,13 @@ pub fn describe(desc: &Description, dir: &Path) {
         let kind = match n.element(e) {
             powertrain::network::Element::Spring(_) => "spring",
             powertrain::network::Element::Torque(_) => "torque",
-            powertrain::network::Element::Coupling(c) => if c.ports.n == 3 { "coupling3" } else { "coupling" },
+            powertrain::network::Element::Coupling(c) => {
+                if c.ports.n == 3 {
+                    "coupling3"
+                } else {
+                    "coupling"
+                }
+            }
             powertrain::network::Element::Engine(_) => "engine",
             powertrain::network::Element::Cylinder(_) => "cylinder",
             powertrain::network::Element::Tire(_) => "tire",

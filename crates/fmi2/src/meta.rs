@@ -267,22 +267,15 @@ impl ModelBuilder {
         self
     }
     pub fn default_experiment(&mut self, start: f64, stop: f64, step: Option<f64>) -> &mut Self {
-        self.info.default_experiment = Some(DefaultExperiment {
-            start_time: start,
-            stop_time: stop,
-            tolerance: None,
-            step_size: step,
-        });
+        self.info.default_experiment =
+            Some(DefaultExperiment { start_time: start, stop_time: stop, tolerance: None, step_size: step });
         self
     }
     pub fn capabilities(&mut self) -> &mut CoSimCapabilities {
         &mut self.info.capabilities
     }
     pub fn log_category(&mut self, name: &str, description: &str) -> &mut Self {
-        self.info.log_categories.push(LogCategory {
-            name: name.to_string(),
-            description: description.to_string(),
-        });
+        self.info.log_categories.push(LogCategory { name: name.to_string(), description: description.to_string() });
         self
     }
 
@@ -324,10 +317,7 @@ impl ModelBuilder {
     pub fn build(mut self) -> Result<ModelInfo, String> {
         for (name, desc) in crate::STANDARD_LOG_CATEGORIES {
             if !self.info.log_categories.iter().any(|c| c.name == *name) {
-                self.info.log_categories.push(LogCategory {
-                    name: name.to_string(),
-                    description: desc.to_string(),
-                });
+                self.info.log_categories.push(LogCategory { name: name.to_string(), description: desc.to_string() });
             }
         }
         let mut units: Vec<Unit> = Vec::new();
@@ -381,22 +371,16 @@ impl<'a> VarBuilder<'a> {
     }
     pub fn input(self) -> Self {
         self.var.causality = Causality::Input;
-        self.var.variability = if self.var.kind.var_type() == VarType::Real {
-            Variability::Continuous
-        } else {
-            Variability::Discrete
-        };
+        self.var.variability =
+            if self.var.kind.var_type() == VarType::Real { Variability::Continuous } else { Variability::Discrete };
         self.var.initial = None;
         self
     }
     /// An output computed by the model (`initial="calculated"`, no start value).
     pub fn output(self) -> Self {
         self.var.causality = Causality::Output;
-        self.var.variability = if self.var.kind.var_type() == VarType::Real {
-            Variability::Continuous
-        } else {
-            Variability::Discrete
-        };
+        self.var.variability =
+            if self.var.kind.var_type() == VarType::Real { Variability::Continuous } else { Variability::Discrete };
         self.var.initial = Some(Initial::Calculated);
         self
     }
@@ -531,7 +515,12 @@ pub fn validate(info: &ModelInfo) -> Result<(), String> {
             C::Independent => v.variability == V::Continuous && vt == VarType::Real,
         };
         if !ok {
-            return Err(format!("{}: causality {:?} with variability {:?} is not allowed", at(), v.causality, v.variability));
+            return Err(format!(
+                "{}: causality {:?} with variability {:?} is not allowed",
+                at(),
+                v.causality,
+                v.variability
+            ));
         }
         if vt != VarType::Real && v.variability == V::Continuous {
             return Err(format!("{}: only Real variables may be continuous", at()));

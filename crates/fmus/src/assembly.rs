@@ -10,10 +10,10 @@
 use crate::iface;
 use fmi2::{Log, Model, ModelInfo, ModelType, Values};
 use powertrain::assembly::{Assembly, Description, Interface, Overrides, ValueType};
+use powertrain::state::{decode, encode};
 use std::collections::HashMap;
 use std::path::Path;
 use std::sync::{Arc, OnceLock};
-use powertrain::state::{decode, encode};
 
 /// The resource that holds the description inside an FMU.
 pub const DESCRIPTION_RESOURCE: &str = "model.toml";
@@ -84,9 +84,15 @@ pub fn info(src: &Source) -> Result<ModelInfo, String> {
     );
     doc.push_str(&escape(&d.text));
     doc.push_str("</pre>\n");
-    let mut b = iface::builder(&d.name, if d.description.is_empty() { "Assembled drivetrain" } else { &d.description }, &doc);
+    let mut b =
+        iface::builder(&d.name, if d.description.is_empty() { "Assembled drivetrain" } else { &d.description }, &doc);
     for p in &itf.params {
-        let mut v = b.real(&p.name, p.spec.description).parameter().unit(p.spec.unit).start(p.value).range(p.spec.min, p.spec.max);
+        let mut v = b
+            .real(&p.name, p.spec.description)
+            .parameter()
+            .unit(p.spec.unit)
+            .start(p.value)
+            .range(p.spec.min, p.spec.max);
         if let Some(du) = p.spec.display_unit {
             v = v.display_unit(du);
         }
@@ -106,24 +112,38 @@ pub fn info(src: &Source) -> Result<ModelInfo, String> {
         .start(d.solver.internal_step)
         .range(1e-6, 0.1);
     let method = if d.solver.method == "rk4" { 2.0 } else { 1.0 };
-    b.integer("solver.method", "Solver: 1 = extrapolated linearly implicit Euler (ode14x-like), 2 = classic RK4 (non-stiff models only)")
-        .parameter()
-        .start(method)
-        .range(1.0, 2.0);
+    b.integer(
+        "solver.method",
+        "Solver: 1 = extrapolated linearly implicit Euler (ode14x-like), 2 = classic RK4 (non-stiff models only)",
+    )
+    .parameter()
+    .start(method)
+    .range(1.0, 2.0);
     b.integer("solver.order", "Extrapolation order of the implicit solver (substep counts 1..order)")
         .parameter()
         .start(d.solver.order as f64)
         .range(1.0, powertrain::network::MAX_ORDER as f64);
     if itf.has_control {
-        b.boolean("external_control", "false: the built-in control block drives the vehicle (the paper's scenario); true: the command inputs do")
-            .parameter()
-            .start_bool(false);
+        b.boolean(
+            "external_control",
+            "false: the built-in control block drives the vehicle (the paper's scenario); true: the command inputs do",
+        )
+        .parameter()
+        .start_bool(false);
         for (name, unit, desc, start) in COMMANDS {
             b.real(name, desc).input().unit(unit).start(*start).range(0.0, 1.0);
         }
         b.integer("gear", "Gear: -1 reverse, 0 neutral, 1..n (used when external_control)").input().start(0.0);
-        b.integer("range", "Range: 0 normal, 1 reduced (used when external_control)").input().start(0.0).range(0.0, 1.0);
-        b.real("slope", "Road slope, positive uphill").input().unit("rad").display_unit("deg").start(0.0).range(-0.8, 0.8);
+        b.integer("range", "Range: 0 normal, 1 reduced (used when external_control)")
+            .input()
+            .start(0.0)
+            .range(0.0, 1.0);
+        b.real("slope", "Road slope, positive uphill")
+            .input()
+            .unit("rad")
+            .display_unit("deg")
+            .start(0.0)
+            .range(-0.8, 0.8);
     }
     for i in &itf.inputs {
         b.real(&i.name, i.description).input().unit(i.unit).start(i.start);
@@ -167,7 +187,11 @@ pub struct DescribedModel {
 
 impl DescribedModel {
     /// A preset: its description file name, text, and the files it names.
-    pub const fn preset(file: &'static str, text: &'static str, files: &'static [(&'static str, &'static str)]) -> Self {
+    pub const fn preset(
+        file: &'static str,
+        text: &'static str,
+        files: &'static [(&'static str, &'static str)],
+    ) -> Self {
         DescribedModel { preset: Some((file, text, files)), cache: OnceLock::new() }
     }
     /// Any description packaged by `fmu-build --from`: read from the FMU's resources.
@@ -181,7 +205,8 @@ impl DescribedModel {
                 .cache
                 .get_or_init(|| {
                     let desc = Description::parse(text, file)?;
-                    let src = Source { desc, files: files.iter().map(|(n, t)| (n.to_string(), t.to_string())).collect() };
+                    let src =
+                        Source { desc, files: files.iter().map(|(n, t)| (n.to_string(), t.to_string())).collect() };
                     Ok((Arc::new(info(&src)?), Arc::new(src)))
                 })
                 .clone(),
@@ -253,13 +278,22 @@ impl AssemblyFmu {
             let v = |n: &str| info.vr(n);
             (
                 Some(v("external_control")?),
-                Some([v("throttle")?, v("clutch")?, v("brake")?, v("diff_lock")?, v("gear")?, v("range")?, v("slope")?]),
+                Some([
+                    v("throttle")?,
+                    v("clutch")?,
+                    v("brake")?,
+                    v("diff_lock")?,
+                    v("gear")?,
+                    v("range")?,
+                    v("slope")?,
+                ]),
             )
         } else {
             (None, None)
         };
         let inputs = itf.inputs.iter().map(|i| info.vr(&i.name)).collect::<Result<_, _>>()?;
-        let outputs: Vec<(u32, ValueType)> = itf.outputs.iter().map(|o| Ok((info.vr(&o.name)?, o.ty))).collect::<Result<_, String>>()?;
+        let outputs: Vec<(u32, ValueType)> =
+            itf.outputs.iter().map(|o| Ok((info.vr(&o.name)?, o.ty))).collect::<Result<_, String>>()?;
         let mut output_of = vec![None; outputs.iter().map(|&(vr, _)| vr as usize + 1).max().unwrap_or(0)];
         for (k, &(vr, _)) in outputs.iter().enumerate() {
             output_of[vr as usize] = Some(k as u32);

@@ -2,10 +2,10 @@
 //! block's interface has one source.
 
 use fmi2::meta::ModelBuilder;
-use powertrain::state::{decode, encode, NetworkState};
-use powertrain::Network;
 use fmi2::ModelInfo;
 use powertrain::params::{ParamSpec, SignalSpec};
+use powertrain::state::{decode, encode, NetworkState};
+use powertrain::Network;
 
 pub const AUTHOR: &str = "powertrain-fmu contributors";
 pub const TOOL: &str = concat!("powertrain-fmu ", env!("CARGO_PKG_VERSION"));

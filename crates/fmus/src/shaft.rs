@@ -3,8 +3,8 @@
 use crate::iface;
 use fmi2::{Log, Model, ModelInfo, Values};
 use powertrain::shaft::{self, Shaft};
-use std::sync::Arc;
 use powertrain::state::{decode, encode};
+use std::sync::Arc;
 
 pub fn info() -> Result<ModelInfo, String> {
     let mut b = iface::builder(

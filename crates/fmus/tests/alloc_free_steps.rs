@@ -69,7 +69,8 @@ fn no_model_allocates_in_a_step_after_initialization() {
     let mut report = Vec::new();
     for info in &models {
         // Resources (tire files, descriptions) written out as an importer's extracted FMU.
-        let dir = std::env::temp_dir().join(format!("alloc_free_steps_{}_{}", std::process::id(), info.model_identifier));
+        let dir =
+            std::env::temp_dir().join(format!("alloc_free_steps_{}_{}", std::process::id(), info.model_identifier));
         let _ = std::fs::remove_dir_all(&dir);
         std::fs::create_dir_all(&dir).unwrap();
         for (path, bytes) in &info.resources {
@@ -91,7 +92,10 @@ fn no_model_allocates_in_a_step_after_initialization() {
             info.variables
                 .iter()
                 .filter(|v| v.causality == Causality::Output)
-                .filter(|v| matches!(v.kind, VarKind::Real { .. }) == real && (real || matches!(v.kind, VarKind::Integer { .. })))
+                .filter(|v| {
+                    matches!(v.kind, VarKind::Real { .. }) == real
+                        && (real || matches!(v.kind, VarKind::Integer { .. }))
+                })
                 .map(|v| v.value_reference)
                 .collect()
         };
@@ -114,7 +118,15 @@ fn no_model_allocates_in_a_step_after_initialization() {
         let mut ints = vec![0; int_out.len()];
         let mut t = 0.0;
         unsafe {
-            let c = fmus::fmi2Instantiate(name.as_ptr(), fmi2CoSimulation, guid.as_ptr(), uri.as_ptr(), &cb, fmi2False, fmi2False);
+            let c = fmus::fmi2Instantiate(
+                name.as_ptr(),
+                fmi2CoSimulation,
+                guid.as_ptr(),
+                uri.as_ptr(),
+                &cb,
+                fmi2False,
+                fmi2False,
+            );
             assert!(!c.is_null(), "{}: instantiate", info.model_name);
             assert_eq!(fmus::fmi2SetupExperiment(c, fmi2False, 0.0, 0.0, fmi2False, 0.0), Status::Ok);
             assert_eq!(fmus::fmi2EnterInitializationMode(c), Status::Ok);

@@ -58,7 +58,8 @@ unsafe fn cycle(info: &fmi2::ModelInfo, guid: &CString, uri: &CString) {
         componentEnvironment: std::ptr::null_mut(),
     };
     let h = info.default_experiment.as_ref().and_then(|e| e.step_size).unwrap_or(1e-3);
-    let c = fmus::fmi2Instantiate(name.as_ptr(), fmi2CoSimulation, guid.as_ptr(), uri.as_ptr(), &cb, fmi2False, fmi2False);
+    let c =
+        fmus::fmi2Instantiate(name.as_ptr(), fmi2CoSimulation, guid.as_ptr(), uri.as_ptr(), &cb, fmi2False, fmi2False);
     assert!(!c.is_null(), "{}: instantiate", info.model_name);
     let ok = |s: Status, what: &str| assert_eq!(s, Status::Ok, "{}: {what}", info.model_name);
     ok(fmus::fmi2SetupExperiment(c, fmi2False, 0.0, 0.0, fmi2False, 0.0), "setup");

@@ -15,7 +15,16 @@ fn main() -> Result<(), String> {
     let names: Vec<String> = a.interface().outputs.iter().map(|o| o.name.clone()).collect();
     let mut out = vec![0.0; names.len()];
     let idx = |n: &str| names.iter().position(|x| x == n);
-    let show = ["engine.speed", "gearbox.gear", "clutch.slip", "vehicle.speed", "vehicle.distance", "energy.engine_work", "energy.balance", "control.phase"];
+    let show = [
+        "engine.speed",
+        "gearbox.gear",
+        "clutch.slip",
+        "vehicle.speed",
+        "vehicle.distance",
+        "energy.engine_work",
+        "energy.balance",
+        "control.phase",
+    ];
     println!("{:>7} {}", "t", show.join(" | "));
     let h = desc.solver.internal_step;
     let n = (stop / h).round() as usize;
@@ -27,7 +36,9 @@ fn main() -> Result<(), String> {
             let vals: Vec<String> = show
                 .iter()
                 .map(|s| match idx(s) {
-                    Some(k) if s.ends_with("speed") && s.starts_with("engine") => format!("{:8.1} rpm", out[k] * 30.0 / std::f64::consts::PI),
+                    Some(k) if s.ends_with("speed") && s.starts_with("engine") => {
+                        format!("{:8.1} rpm", out[k] * 30.0 / std::f64::consts::PI)
+                    }
                     Some(k) if *s == "vehicle.speed" => format!("{:6.2} km/h", out[k] * 3.6),
                     Some(k) => format!("{:10.3}", out[k]),
                     None => "-".into(),

@@ -14,10 +14,42 @@ use crate::network::{BodyId, ElementId, Network, NetworkBuilder, Ports};
 use crate::params::ParamSpec;
 
 pub const PARAMS: &[ParamSpec] = &[
-    ParamSpec { name: "mu", unit: "1", display_unit: None, default: 0.4, min: 0.0, max: 2.0, description: "Pad friction coefficient" },
-    ParamSpec { name: "R_m", unit: "m", display_unit: Some("mm"), default: 0.18, min: 1e-3, max: 2.0, description: "Mean friction radius" },
-    ParamSpec { name: "surfaces", unit: "1", display_unit: None, default: 2.0, min: 1.0, max: 20.0, description: "Number of friction surfaces N" },
-    ParamSpec { name: "F_max", unit: "N", display_unit: Some("kN"), default: 70000.0, min: 0.0, max: 1e7, description: "Clamp force at full demand" },
+    ParamSpec {
+        name: "mu",
+        unit: "1",
+        display_unit: None,
+        default: 0.4,
+        min: 0.0,
+        max: 2.0,
+        description: "Pad friction coefficient",
+    },
+    ParamSpec {
+        name: "R_m",
+        unit: "m",
+        display_unit: Some("mm"),
+        default: 0.18,
+        min: 1e-3,
+        max: 2.0,
+        description: "Mean friction radius",
+    },
+    ParamSpec {
+        name: "surfaces",
+        unit: "1",
+        display_unit: None,
+        default: 2.0,
+        min: 1.0,
+        max: 20.0,
+        description: "Number of friction surfaces N",
+    },
+    ParamSpec {
+        name: "F_max",
+        unit: "N",
+        display_unit: Some("kN"),
+        default: 70000.0,
+        min: 0.0,
+        max: 1e7,
+        description: "Clamp force at full demand",
+    },
 ];
 
 #[derive(Clone, Copy, Debug, PartialEq)]

@@ -140,10 +140,31 @@ pub const INPUTS: &[SignalSpec] = &[
 
 pub const OUTPUTS: &[SignalSpec] = &[
     SignalSpec { name: "throttle", unit: "1", display_unit: Some("%"), description: "Throttle command 0..1" },
-    SignalSpec { name: "clutch", unit: "1", display_unit: Some("%"), description: "Clutch engagement command 0 (open)..1 (closed)" },
-    SignalSpec { name: "gear", unit: "1", display_unit: None, description: "Gear command (integer): 0 neutral, 1..n_gears" },
-    SignalSpec { name: "brake", unit: "1", display_unit: Some("%"), description: "Brake command 0..1 (fraction of the maximum clamp force)" },
-    SignalSpec { name: "phase", unit: "1", display_unit: None, description: "Control phase: 0 stand, 1 launch, 2 drive, 3 shift-open, 4 shift-change, 5 shift-close, 6 brake, 7 hold" },
+    SignalSpec {
+        name: "clutch",
+        unit: "1",
+        display_unit: Some("%"),
+        description: "Clutch engagement command 0 (open)..1 (closed)",
+    },
+    SignalSpec {
+        name: "gear",
+        unit: "1",
+        display_unit: None,
+        description: "Gear command (integer): 0 neutral, 1..n_gears",
+    },
+    SignalSpec {
+        name: "brake",
+        unit: "1",
+        display_unit: Some("%"),
+        description: "Brake command 0..1 (fraction of the maximum clamp force)",
+    },
+    SignalSpec {
+        name: "phase",
+        unit: "1",
+        display_unit: None,
+        description:
+            "Control phase: 0 stand, 1 launch, 2 drive, 3 shift-open, 4 shift-change, 5 shift-close, 6 brake, 7 hold",
+    },
 ];
 
 impl ControlParams {
@@ -294,7 +315,15 @@ impl Controller {
     /// with [`ControlParams::from_values`] / [`ControlParams::from_params`], which check them,
     /// or use [`Controller::checked`]).
     pub fn new(params: ControlParams) -> Controller {
-        Controller { params, phase: Phase::Stand, phase_start: 0.0, brake_start: 0.0, gear: 1, shifts: 0, vehicle_speed: 0.0 }
+        Controller {
+            params,
+            phase: Phase::Stand,
+            phase_start: 0.0,
+            brake_start: 0.0,
+            gear: 1,
+            shifts: 0,
+            vehicle_speed: 0.0,
+        }
     }
 
     /// [`Controller::new`] after checking every parameter against its spec.
@@ -305,7 +334,15 @@ impl Controller {
 
     /// Back to standing still at t = 0.
     pub fn reset(&mut self) {
-        *self = Controller { params: self.params, phase: Phase::Stand, phase_start: 0.0, brake_start: 0.0, gear: 1, shifts: 0, vehicle_speed: 0.0 };
+        *self = Controller {
+            params: self.params,
+            phase: Phase::Stand,
+            phase_start: 0.0,
+            brake_start: 0.0,
+            gear: 1,
+            shifts: 0,
+            vehicle_speed: 0.0,
+        };
     }
 
     pub fn params(&self) -> &ControlParams {
@@ -350,7 +387,14 @@ impl Controller {
     /// a condition or no crossing is predicted within `horizon` (s), `Some(0.0)` when the
     /// condition holds already. A solver ends its step at this instant and then calls
     /// [`Controller::update_located`], so that the decision does not wait for the next step.
-    pub fn predict_condition(&self, engine_speed: f64, vehicle_speed: f64, engine_rate: f64, vehicle_rate: f64, horizon: f64) -> Option<f64> {
+    pub fn predict_condition(
+        &self,
+        engine_speed: f64,
+        vehicle_speed: f64,
+        engine_rate: f64,
+        vehicle_rate: f64,
+        horizon: f64,
+    ) -> Option<f64> {
         let p = &self.params;
         // Time until g + ġ·dt reaches 0 for the event function g (met when g ≥ 0).
         let crossing = |g: f64, rate: f64| -> Option<f64> {
@@ -474,13 +518,15 @@ impl Controller {
             Phase::Brake => {
                 let mut brake = p.brake_level * ramp(e, p.brake_ramp_time);
                 if p.stop_release_speed > 0.0 && self.vehicle_speed.abs() < p.stop_release_speed {
-                    let eased = p.stop_brake_level + (p.brake_level - p.stop_brake_level) * self.vehicle_speed.abs() / p.stop_release_speed;
+                    let eased = p.stop_brake_level
+                        + (p.brake_level - p.stop_brake_level) * self.vehicle_speed.abs() / p.stop_release_speed;
                     brake = brake.min(eased);
                 }
                 (0.0, 1.0 - ramp(e, p.brake_clutch_open_time), self.gear, brake)
             }
             Phase::Hold => {
-                let from = if p.stop_release_speed > 0.0 { p.stop_brake_level.min(p.brake_level) } else { p.brake_level };
+                let from =
+                    if p.stop_release_speed > 0.0 { p.stop_brake_level.min(p.brake_level) } else { p.brake_level };
                 (0.0, 0.0, self.gear, from + (p.brake_level - from) * ramp(e, p.brake_ramp_time))
             }
         };
@@ -544,8 +590,9 @@ mod tests {
         let d = ControlParams::default();
         assert_eq!(ControlParams::from_values(&d.to_values()).unwrap(), d);
         assert!(ControlParams::from_values(&[1.0]).is_err());
-        let e = ControlParams::from_params(|n| if n == "n_gears" { 2.5 } else { crate::params::spec(PARAMS, n).default })
-            .unwrap_err();
+        let e =
+            ControlParams::from_params(|n| if n == "n_gears" { 2.5 } else { crate::params::spec(PARAMS, n).default })
+                .unwrap_err();
         assert!(e.contains("whole number"), "{e}");
     }
 }

@@ -202,7 +202,12 @@ impl Coupling {
         }
         self.stiffness = wn * wn * j_eff;
         self.damping = 2.0 * wn * j_eff;
-        if self.mode == Mode::Stuck && !locked_now && old_stiffness > 0.0 && self.stiffness > 0.0 && self.stiffness != old_stiffness {
+        if self.mode == Mode::Stuck
+            && !locked_now
+            && old_stiffness > 0.0
+            && self.stiffness > 0.0
+            && self.stiffness != old_stiffness
+        {
             *x_state = x * (old_stiffness / self.stiffness);
         }
         let x = *x_state;

@@ -16,13 +16,69 @@ use crate::network::{BodyId, ElementId, Network, NetworkBuilder, Ports};
 use crate::params::ParamSpec;
 
 pub const PARAMS: &[ParamSpec] = &[
-    ParamSpec { name: "ratio", unit: "1", display_unit: None, default: 4.7, min: 0.05, max: 50.0, description: "Ratio i of pinion speed to carrier speed" },
-    ParamSpec { name: "efficiency", unit: "1", display_unit: None, default: 0.96, min: 0.5, max: 1.0, description: "Mesh efficiency; losses oppose the power flow" },
-    ParamSpec { name: "split", unit: "1", display_unit: None, default: 0.5, min: 0.01, max: 0.99, description: "Share s of the carrier torque sent to the left output (0.5 = open differential)" },
-    ParamSpec { name: "J_in", unit: "kg.m2", display_unit: None, default: 0.05, min: 1e-9, max: 1e6, description: "Inertia of the input pinion" },
-    ParamSpec { name: "J_l", unit: "kg.m2", display_unit: None, default: 0.1, min: 1e-9, max: 1e6, description: "Inertia of the left side shaft gear" },
-    ParamSpec { name: "J_r", unit: "kg.m2", display_unit: None, default: 0.1, min: 1e-9, max: 1e6, description: "Inertia of the right side shaft gear" },
-    ParamSpec { name: "lock_torque", unit: "N.m", display_unit: None, default: 50000.0, min: 0.0, max: 1e8, description: "Torque capacity of the closed lock between the two sides" },
+    ParamSpec {
+        name: "ratio",
+        unit: "1",
+        display_unit: None,
+        default: 4.7,
+        min: 0.05,
+        max: 50.0,
+        description: "Ratio i of pinion speed to carrier speed",
+    },
+    ParamSpec {
+        name: "efficiency",
+        unit: "1",
+        display_unit: None,
+        default: 0.96,
+        min: 0.5,
+        max: 1.0,
+        description: "Mesh efficiency; losses oppose the power flow",
+    },
+    ParamSpec {
+        name: "split",
+        unit: "1",
+        display_unit: None,
+        default: 0.5,
+        min: 0.01,
+        max: 0.99,
+        description: "Share s of the carrier torque sent to the left output (0.5 = open differential)",
+    },
+    ParamSpec {
+        name: "J_in",
+        unit: "kg.m2",
+        display_unit: None,
+        default: 0.05,
+        min: 1e-9,
+        max: 1e6,
+        description: "Inertia of the input pinion",
+    },
+    ParamSpec {
+        name: "J_l",
+        unit: "kg.m2",
+        display_unit: None,
+        default: 0.1,
+        min: 1e-9,
+        max: 1e6,
+        description: "Inertia of the left side shaft gear",
+    },
+    ParamSpec {
+        name: "J_r",
+        unit: "kg.m2",
+        display_unit: None,
+        default: 0.1,
+        min: 1e-9,
+        max: 1e6,
+        description: "Inertia of the right side shaft gear",
+    },
+    ParamSpec {
+        name: "lock_torque",
+        unit: "N.m",
+        display_unit: None,
+        default: 50000.0,
+        min: 0.0,
+        max: 1e8,
+        description: "Torque capacity of the closed lock between the two sides",
+    },
 ];
 
 #[derive(Clone, Copy, Debug, PartialEq)]
@@ -39,7 +95,15 @@ pub struct DifferentialParams {
 impl DifferentialParams {
     pub fn from_values(v: &[f64]) -> Result<DifferentialParams, String> {
         let c = |i: usize| PARAMS[i].check(v[i]);
-        Ok(DifferentialParams { ratio: c(0)?, efficiency: c(1)?, split: c(2)?, j_in: c(3)?, j_l: c(4)?, j_r: c(5)?, lock_torque: c(6)? })
+        Ok(DifferentialParams {
+            ratio: c(0)?,
+            efficiency: c(1)?,
+            split: c(2)?,
+            j_in: c(3)?,
+            j_l: c(4)?,
+            j_r: c(5)?,
+            lock_torque: c(6)?,
+        })
     }
     pub fn defaults() -> DifferentialParams {
         let v: Vec<f64> = PARAMS.iter().map(|p| p.default).collect();
@@ -71,7 +135,14 @@ impl DifferentialHandle {
     }
 
     /// Adds the mesh and the lock between three existing bodies.
-    pub fn attach(b: &mut NetworkBuilder, name: &str, p: DifferentialParams, input: BodyId, left: BodyId, right: BodyId) -> DifferentialHandle {
+    pub fn attach(
+        b: &mut NetworkBuilder,
+        name: &str,
+        p: DifferentialParams,
+        input: BodyId,
+        left: BodyId,
+        right: BodyId,
+    ) -> DifferentialHandle {
         let ports = Ports::three(input, 1.0 / p.ratio, left, -p.split, right, -(1.0 - p.split));
         let mesh = b.coupling(name, Coupling::mesh(ports, p.efficiency, 1));
         let lock = b.coupling(&format!("{name}.lock"), Coupling::friction(Ports::two(left, 1.0, right, -1.0)));

@@ -142,10 +142,30 @@ pub const INPUTS: &[SignalSpec] = &[
 
 pub const OUTPUTS: &[SignalSpec] = &[
     SignalSpec { name: "w", unit: "rad/s", display_unit: Some("rpm"), description: "Engine flange speed" },
-    SignalSpec { name: "T_load", unit: "N.m", display_unit: None, description: "Load torque the dynamometer applies now" },
-    SignalSpec { name: "T_mean", unit: "N.m", display_unit: None, description: "Cycle-mean torque (work per crank angle) over the last measurement window" },
-    SignalSpec { name: "P_mean", unit: "W", display_unit: Some("kW"), description: "Mean power T_load·w over the last measurement window" },
-    SignalSpec { name: "w_mean", unit: "rad/s", display_unit: Some("rpm"), description: "Mean speed over the last measurement window" },
+    SignalSpec {
+        name: "T_load",
+        unit: "N.m",
+        display_unit: None,
+        description: "Load torque the dynamometer applies now",
+    },
+    SignalSpec {
+        name: "T_mean",
+        unit: "N.m",
+        display_unit: None,
+        description: "Cycle-mean torque (work per crank angle) over the last measurement window",
+    },
+    SignalSpec {
+        name: "P_mean",
+        unit: "W",
+        display_unit: Some("kW"),
+        description: "Mean power T_load·w over the last measurement window",
+    },
+    SignalSpec {
+        name: "w_mean",
+        unit: "rad/s",
+        display_unit: Some("rpm"),
+        description: "Mean speed over the last measurement window",
+    },
 ];
 
 /// Settings of the test bed (see [`PARAMS`]).
@@ -161,7 +181,14 @@ pub struct DynoParams {
 
 impl Default for DynoParams {
     fn default() -> Self {
-        DynoParams { bandwidth: 20.0, damping_ratio: 1.0, window_cycles: 10.0, tolerance: 1e-5, max_time: 60.0, max_torque: 2e4 }
+        DynoParams {
+            bandwidth: 20.0,
+            damping_ratio: 1.0,
+            window_cycles: 10.0,
+            tolerance: 1e-5,
+            max_time: 60.0,
+            max_torque: 2e4,
+        }
     }
 }
 
@@ -372,10 +399,7 @@ impl<E: DynoEngine> Dynamometer<E> {
             // The window follows the speed in load mode.
             self.win_target = self.window_steps();
         }
-        Err(format!(
-            "dynamometer: no steady state within {} s (last window: {:?})",
-            self.params.max_time, self.last
-        ))
+        Err(format!("dynamometer: no steady state within {} s (last window: {:?})", self.params.max_time, self.last))
     }
 
     /// Holds the engine at `speed` (rad/s) with throttle `throttle` until the window means are

@@ -46,7 +46,9 @@
 //! torque (outside the range the end value is held anyway). [`EngineMap::from_params`] builds
 //! the map from these names (and [`PARAMS`]), [`EngineMap::from_table`] from the three arrays.
 
-use crate::network::{BodyId, ElemEval, ElemJac, ElemState, Element, ElementId, ElementPhysics, Method, Network, NetworkBuilder, Ports};
+use crate::network::{
+    BodyId, ElemEval, ElemJac, ElemState, Element, ElementId, ElementPhysics, Method, Network, NetworkBuilder, Ports,
+};
 use crate::params::{ParamSpec, SignalSpec};
 use serde::{Deserialize, Serialize};
 
@@ -687,9 +689,8 @@ mod tests {
         let m = EngineMap::default_truck();
         m.validate().unwrap();
         assert_eq!(TABLE_PARAMS.len(), 3 * N_TABLE);
-        let get = |name: &str| {
-            TABLE_PARAMS.iter().chain(PARAMS.iter()).find(|p| p.name == name).map(|p| p.default).unwrap()
-        };
+        let get =
+            |name: &str| TABLE_PARAMS.iter().chain(PARAMS.iter()).find(|p| p.name == name).map(|p| p.default).unwrap();
         let m2 = EngineMap::from_params(get).unwrap();
         for (a, b) in m.full_load.iter().zip(&m2.full_load) {
             assert!((a.0 - b.0).abs() < 1e-12 && (a.1 - b.1).abs() < 1e-12);

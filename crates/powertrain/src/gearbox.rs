@@ -20,14 +20,46 @@ use crate::params::ParamSpec;
 
 macro_rules! ratio {
     ($name:expr, $default:expr, $desc:expr) => {
-        ParamSpec { name: $name, unit: "1", display_unit: None, default: $default, min: 0.05, max: 50.0, description: $desc }
+        ParamSpec {
+            name: $name,
+            unit: "1",
+            display_unit: None,
+            default: $default,
+            min: 0.05,
+            max: 50.0,
+            description: $desc,
+        }
     };
 }
 
 const COMMON: [ParamSpec; 3] = [
-    ParamSpec { name: "efficiency", unit: "1", display_unit: None, default: 0.97, min: 0.5, max: 1.0, description: "Mesh efficiency; losses oppose the power flow in driving and overrun" },
-    ParamSpec { name: "J_in", unit: "kg.m2", display_unit: None, default: 0.1, min: 1e-9, max: 1e6, description: "Inertia of the input shaft with its gears" },
-    ParamSpec { name: "J_out", unit: "kg.m2", display_unit: None, default: 0.1, min: 1e-9, max: 1e6, description: "Inertia of the output shaft with its gears" },
+    ParamSpec {
+        name: "efficiency",
+        unit: "1",
+        display_unit: None,
+        default: 0.97,
+        min: 0.5,
+        max: 1.0,
+        description: "Mesh efficiency; losses oppose the power flow in driving and overrun",
+    },
+    ParamSpec {
+        name: "J_in",
+        unit: "kg.m2",
+        display_unit: None,
+        default: 0.1,
+        min: 1e-9,
+        max: 1e6,
+        description: "Inertia of the input shaft with its gears",
+    },
+    ParamSpec {
+        name: "J_out",
+        unit: "kg.m2",
+        display_unit: None,
+        default: 0.1,
+        min: 1e-9,
+        max: 1e6,
+        description: "Inertia of the output shaft with its gears",
+    },
 ];
 
 pub const PARAMS_7R: &[ParamSpec] = &[
@@ -161,7 +193,14 @@ impl GearboxHandle {
     }
 
     /// Adds the mesh between two existing bodies, in `gear`.
-    pub fn attach(b: &mut NetworkBuilder, name: &str, p: GearboxParams, gear: i32, input: BodyId, output: BodyId) -> GearboxHandle {
+    pub fn attach(
+        b: &mut NetworkBuilder,
+        name: &str,
+        p: GearboxParams,
+        gear: i32,
+        input: BodyId,
+        output: BodyId,
+    ) -> GearboxHandle {
         let i0 = p.ratio(gear, 0);
         let mut mesh = Coupling::mesh(Ports::two(input, 1.0 / i0.unwrap_or(1.0), output, -1.0), p.efficiency, 1);
         if i0.is_none() {

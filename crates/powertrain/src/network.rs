@@ -44,10 +44,10 @@
 
 use crate::coupling::{Coupling, Mode};
 use crate::engine::EngineElement;
-use crate::piston::CylinderElement;
 use crate::longitudinal::RoadLoad;
-use crate::tire::TireElement;
+use crate::piston::CylinderElement;
 use crate::sparse::SparseLu;
+use crate::tire::TireElement;
 use serde::{Deserialize, Serialize};
 
 pub type BodyId = usize;
@@ -672,14 +672,25 @@ impl Network {
     }
     /// The energies of the present state.
     pub fn energy_view(&self) -> EnergyView<'_> {
-        EnergyView { elements: &self.elements, y: &self.y, work: &self.work, impulse_loss: &self.impulse_loss, inertia: &self.inertia }
+        EnergyView {
+            elements: &self.elements,
+            y: &self.y,
+            work: &self.work,
+            impulse_loss: &self.impulse_loss,
+            inertia: &self.inertia,
+        }
     }
     /// The energies of a state saved in `cp` from this network (`None` if `cp` holds none or
     /// is of a network of another size).
     pub fn checkpoint_energy_view<'a>(&'a self, cp: &'a crate::state::Checkpoint) -> Option<EnergyView<'a>> {
         let s = cp.network_state()?;
-        (s.elements.len() == self.elements.len() && s.y.len() == self.y.len())
-            .then(|| EnergyView { elements: &s.elements, y: &s.y, work: &s.work, impulse_loss: &s.impulse_loss, inertia: &self.inertia })
+        (s.elements.len() == self.elements.len() && s.y.len() == self.y.len()).then(|| EnergyView {
+            elements: &s.elements,
+            y: &s.y,
+            work: &s.work,
+            impulse_loss: &s.impulse_loss,
+            inertia: &self.inertia,
+        })
     }
     /// Energy that element `e` has dissipated since the start: work taken from the bodies that
     /// is not stored in it (J, ≥ 0 for a passive element).
@@ -755,7 +766,6 @@ impl Network {
             }
         }
     }
-
 
     /// Evaluates f(y) into `f` and, with `power`, each element's power (no allocation); with
     /// `jac`, also every element's Jacobian (from the same evaluation).
@@ -860,7 +870,15 @@ impl Network {
                 } else {
                     let ws = &mut self.ws;
                     let power = (order < 2).then_some(&mut ws.power_start[..]);
-                    Self::evaluate(&self.elements, &self.inv_inertia, self.time, &self.y, &mut ws.f0, power, Some(&mut ws.frozen.jac));
+                    Self::evaluate(
+                        &self.elements,
+                        &self.inv_inertia,
+                        self.time,
+                        &self.y,
+                        &mut ws.f0,
+                        power,
+                        Some(&mut ws.frozen.jac),
+                    );
                     ws.frozen.h = h;
                     ws.frozen.left = 0;
                     ws.frozen.key.clear();
@@ -876,7 +894,14 @@ impl Network {
             }
             Method::Rk4 => {
                 let ws = &mut self.ws;
-                Self::derivatives(&self.elements, &self.inv_inertia, self.time, &self.y, &mut ws.k1, &mut ws.power_start);
+                Self::derivatives(
+                    &self.elements,
+                    &self.inv_inertia,
+                    self.time,
+                    &self.y,
+                    &mut ws.k1,
+                    &mut ws.power_start,
+                );
                 self.rk4_step(h)
             }
         }
@@ -906,7 +931,14 @@ impl Network {
             }
             _ => {
                 let ws = &mut self.ws;
-                Self::derivatives(&self.elements, &self.inv_inertia, self.time + h, &self.y, &mut ws.f, &mut self.power);
+                Self::derivatives(
+                    &self.elements,
+                    &self.inv_inertia,
+                    self.time + h,
+                    &self.y,
+                    &mut ws.f,
+                    &mut self.power,
+                );
                 for e in 0..self.elements.len() {
                     self.work[e] += 0.5 * h * (ws.power_start[e] + self.power[e]);
                 }
@@ -981,7 +1013,8 @@ impl Network {
             for &e in with_state.iter() {
                 w[e] = 1.0 / (1.0 - hs * jac[e].xx);
                 let p = self.elements[e].ports();
-                let mut c = StateCoupling { x: 2 * nb + e, n: p.n, body: p.body, gain: hs * w[e], ..StateCoupling::default() };
+                let mut c =
+                    StateCoupling { x: 2 * nb + e, n: p.n, body: p.body, gain: hs * w[e], ..StateCoupling::default() };
                 for k in 0..p.n {
                     c.push[k] = hs * hs * jac[e].wx[k] * w[e];
                     c.pull[k] = jac[e].xw[k];

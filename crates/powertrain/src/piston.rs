@@ -96,7 +96,9 @@
 
 use crate::dynamometer::DynoEngine;
 use crate::engine::{EngineMap, RPM};
-use crate::network::{BodyId, ElemEval, ElemJac, ElemState, Element, ElementId, ElementPhysics, Method, Network, NetworkBuilder, Ports};
+use crate::network::{
+    BodyId, ElemEval, ElemJac, ElemState, Element, ElementId, ElementPhysics, Method, Network, NetworkBuilder, Ports,
+};
 use crate::params::{ParamSpec, SignalSpec};
 use serde::{Deserialize, Serialize};
 use std::f64::consts::PI;
@@ -158,11 +160,20 @@ impl Geometry {
         self.clearance_volume() + self.area() * self.x(theta)
     }
     fn validate(&self) -> Result<(), String> {
-        for (n, v) in [("bore", self.bore), ("stroke", self.stroke), ("rod", self.rod), ("compression_ratio", self.compression_ratio)] {
+        for (n, v) in [
+            ("bore", self.bore),
+            ("stroke", self.stroke),
+            ("rod", self.rod),
+            ("compression_ratio", self.compression_ratio),
+        ] {
             crate::params::spec(PARAMS, n).check(v)?;
         }
         if self.rod <= self.crank_radius() {
-            return Err(format!("piston: rod length {} m must exceed the crank radius {} m", self.rod, self.crank_radius()));
+            return Err(format!(
+                "piston: rod length {} m must exceed the crank radius {} m",
+                self.rod,
+                self.crank_radius()
+            ));
         }
         Ok(())
     }
@@ -189,7 +200,15 @@ pub struct GasModel {
 
 impl Default for GasModel {
     fn default() -> Self {
-        GasModel { p_intake: 2.2e5, p_crankcase: 1.0e5, n_poly: 1.35, soc: -4.0 * DEG, duration: 55.0 * DEG, wiebe_a: 6.908, wiebe_m: 1.5 }
+        GasModel {
+            p_intake: 2.2e5,
+            p_crankcase: 1.0e5,
+            n_poly: 1.35,
+            soc: -4.0 * DEG,
+            duration: 55.0 * DEG,
+            wiebe_a: 6.908,
+            wiebe_m: 1.5,
+        }
     }
 }
 
@@ -431,7 +450,8 @@ impl CylinderModel {
     #[inline]
     pub fn dtorque_dw(&self, theta: f64, w: f64, _w_fuel: f64, _u: f64) -> f64 {
         let n = self.n_cyl as f64;
-        self.engine.dfriction_torque_dw(w) / n - 2.0 * self.m_osc * w * self.geometry.dx(theta) * self.geometry.ddx(theta)
+        self.engine.dfriction_torque_dw(w) / n
+            - 2.0 * self.m_osc * w * self.geometry.dx(theta) * self.geometry.ddx(theta)
     }
     /// ∂T_cyl/∂ω_f (N·m·s/rad).
     #[inline]
@@ -540,7 +560,8 @@ impl Layout {
     /// The default V8: 90° V, cross-plane crank, firing order 1-2-7-3-4-5-6-8 (module doc).
     pub fn v8_crossplane() -> Layout {
         let throw_angles = vec![0.0, 90.0 * DEG, 270.0 * DEG, 180.0 * DEG];
-        let cylinders = (0..8).map(|c| CylinderPlace { throw: c / 2, bank: if c % 2 == 0 { 0.0 } else { 90.0 * DEG } }).collect();
+        let cylinders =
+            (0..8).map(|c| CylinderPlace { throw: c / 2, bank: if c % 2 == 0 { 0.0 } else { 90.0 * DEG } }).collect();
         Layout { throw_angles, cylinders, firing_order: vec![1, 2, 7, 3, 4, 5, 6, 8] }
     }
 
@@ -572,16 +593,27 @@ impl Layout {
         }
         for (c, p) in self.cylinders.iter().enumerate() {
             if p.throw >= self.throw_angles.len() {
-                return Err(format!("piston layout: cylinder {} sits on throw {} of {}", c + 1, p.throw + 1, self.throw_angles.len()));
+                return Err(format!(
+                    "piston layout: cylinder {} sits on throw {} of {}",
+                    c + 1,
+                    p.throw + 1,
+                    self.throw_angles.len()
+                ));
             }
         }
         let mut seen = vec![false; n];
         if self.firing_order.len() != n {
-            return Err(format!("piston layout: the firing order names {} cylinders, the engine has {n}", self.firing_order.len()));
+            return Err(format!(
+                "piston layout: the firing order names {} cylinders, the engine has {n}",
+                self.firing_order.len()
+            ));
         }
         for &c in &self.firing_order {
             if c == 0 || c > n || seen[c - 1] {
-                return Err(format!("piston layout: firing order {:?} must name each cylinder 1..{n} once", self.firing_order));
+                return Err(format!(
+                    "piston layout: firing order {:?} must name each cylinder 1..{n} once",
+                    self.firing_order
+                ));
             }
             seen[c - 1] = true;
         }
@@ -648,7 +680,12 @@ impl PistonConfig {
         let v = |n: &str| crate::params::spec(PARAMS, n).default;
         PistonConfig {
             engine: EngineMap::default_truck(),
-            geometry: Geometry { bore: v("bore"), stroke: v("stroke"), rod: v("rod"), compression_ratio: v("compression_ratio") },
+            geometry: Geometry {
+                bore: v("bore"),
+                stroke: v("stroke"),
+                rod: v("rod"),
+                compression_ratio: v("compression_ratio"),
+            },
             gas: GasModel::default(),
             layout: Layout::v8_crossplane(),
             m_osc: v("m_osc"),
@@ -705,30 +742,222 @@ impl PistonConfig {
 }
 
 pub const PARAMS: &[ParamSpec] = &[
-    ParamSpec { name: "bore", unit: "m", display_unit: Some("mm"), default: 0.120, min: 0.01, max: 1.0, description: "Cylinder bore" },
-    ParamSpec { name: "stroke", unit: "m", display_unit: Some("mm"), default: 0.140, min: 0.01, max: 2.0, description: "Piston stroke (twice the crank radius)" },
-    ParamSpec { name: "rod", unit: "m", display_unit: Some("mm"), default: 0.240, min: 0.01, max: 5.0, description: "Connecting-rod length (centre to centre)" },
-    ParamSpec { name: "compression_ratio", unit: "1", display_unit: None, default: 17.0, min: 2.0, max: 40.0, description: "Geometric compression ratio" },
-    ParamSpec { name: "p_intake", unit: "Pa", display_unit: Some("bar"), default: 2.2e5, min: 1e4, max: 1e7, description: "Intake (boost) pressure, absolute; the exhaust stroke is at the same pressure" },
-    ParamSpec { name: "p_crankcase", unit: "Pa", display_unit: Some("bar"), default: 1.0e5, min: 0.0, max: 1e6, description: "Crankcase pressure under the piston" },
-    ParamSpec { name: "n_poly", unit: "1", display_unit: None, default: 1.35, min: 1.0, max: 1.7, description: "Polytropic exponent of compression and expansion" },
-    ParamSpec { name: "soc", unit: "rad", display_unit: Some("deg"), default: -4.0 * DEG, min: -60.0 * DEG, max: 60.0 * DEG, description: "Start of combustion relative to firing TDC (negative: before TDC)" },
-    ParamSpec { name: "burn_duration", unit: "rad", display_unit: Some("deg"), default: 55.0 * DEG, min: 1.0 * DEG, max: 180.0 * DEG, description: "Combustion duration of the Wiebe heat release" },
-    ParamSpec { name: "wiebe_a", unit: "1", display_unit: None, default: 6.908, min: 0.1, max: 20.0, description: "Wiebe efficiency parameter a" },
-    ParamSpec { name: "wiebe_m", unit: "1", display_unit: None, default: 1.5, min: 0.0, max: 10.0, description: "Wiebe shape factor m" },
-    ParamSpec { name: "m_osc", unit: "kg", display_unit: None, default: 3.0, min: 0.0, max: 1e3, description: "Oscillating mass per cylinder (piston, pin, rings, small end of the rod)" },
-    ParamSpec { name: "fuel_filter_time", unit: "s", display_unit: Some("ms"), default: 0.02, min: 1e-4, max: 10.0, description: "Time constant of the low-pass filter on the speed the fuel metering and governors see" },
-    ParamSpec { name: "J_throw", unit: "kg.m2", display_unit: None, default: 0.15, min: 1e-5, max: 1e3, description: "Inertia of each crank throw with the rotating part of its rods" },
-    ParamSpec { name: "J_damper", unit: "kg.m2", display_unit: None, default: 0.3, min: 1e-5, max: 1e3, description: "Torsional damper ring inertia" },
-    ParamSpec { name: "J_flywheel", unit: "kg.m2", display_unit: None, default: 2.6, min: 1e-5, max: 1e4, description: "Flywheel inertia" },
-    ParamSpec { name: "c_crank", unit: "N.m/rad", display_unit: None, default: 1.5e6, min: 1.0, max: 1e10, description: "Torsional stiffness of each crank section between throws" },
-    ParamSpec { name: "k_crank", unit: "N.m.s/rad", display_unit: None, default: 5.0, min: 0.0, max: 1e6, description: "Damping of each crank section" },
-    ParamSpec { name: "c_flywheel", unit: "N.m/rad", display_unit: None, default: 2.0e6, min: 1.0, max: 1e10, description: "Torsional stiffness from the last throw to the flywheel" },
-    ParamSpec { name: "k_flywheel", unit: "N.m.s/rad", display_unit: None, default: 5.0, min: 0.0, max: 1e6, description: "Damping from the last throw to the flywheel" },
-    ParamSpec { name: "c_damper", unit: "N.m/rad", display_unit: None, default: 4.0e5, min: 1.0, max: 1e10, description: "Stiffness of the torsional damper's elastic element" },
-    ParamSpec { name: "k_damper", unit: "N.m.s/rad", display_unit: None, default: 100.0, min: 0.0, max: 1e6, description: "Damping of the torsional damper" },
-    ParamSpec { name: "w_start", unit: "rad/s", display_unit: Some("rpm"), default: 650.0 * RPM, min: -1e4, max: 1e4, description: "Initial speed of every body" },
-    ParamSpec { name: "internal_step", unit: "s", display_unit: Some("ms"), default: 5e-5, min: 1e-7, max: 1e-2, description: "Internal step (keep it below about 1 deg of crank angle at the highest speed)" },
+    ParamSpec {
+        name: "bore",
+        unit: "m",
+        display_unit: Some("mm"),
+        default: 0.120,
+        min: 0.01,
+        max: 1.0,
+        description: "Cylinder bore",
+    },
+    ParamSpec {
+        name: "stroke",
+        unit: "m",
+        display_unit: Some("mm"),
+        default: 0.140,
+        min: 0.01,
+        max: 2.0,
+        description: "Piston stroke (twice the crank radius)",
+    },
+    ParamSpec {
+        name: "rod",
+        unit: "m",
+        display_unit: Some("mm"),
+        default: 0.240,
+        min: 0.01,
+        max: 5.0,
+        description: "Connecting-rod length (centre to centre)",
+    },
+    ParamSpec {
+        name: "compression_ratio",
+        unit: "1",
+        display_unit: None,
+        default: 17.0,
+        min: 2.0,
+        max: 40.0,
+        description: "Geometric compression ratio",
+    },
+    ParamSpec {
+        name: "p_intake",
+        unit: "Pa",
+        display_unit: Some("bar"),
+        default: 2.2e5,
+        min: 1e4,
+        max: 1e7,
+        description: "Intake (boost) pressure, absolute; the exhaust stroke is at the same pressure",
+    },
+    ParamSpec {
+        name: "p_crankcase",
+        unit: "Pa",
+        display_unit: Some("bar"),
+        default: 1.0e5,
+        min: 0.0,
+        max: 1e6,
+        description: "Crankcase pressure under the piston",
+    },
+    ParamSpec {
+        name: "n_poly",
+        unit: "1",
+        display_unit: None,
+        default: 1.35,
+        min: 1.0,
+        max: 1.7,
+        description: "Polytropic exponent of compression and expansion",
+    },
+    ParamSpec {
+        name: "soc",
+        unit: "rad",
+        display_unit: Some("deg"),
+        default: -4.0 * DEG,
+        min: -60.0 * DEG,
+        max: 60.0 * DEG,
+        description: "Start of combustion relative to firing TDC (negative: before TDC)",
+    },
+    ParamSpec {
+        name: "burn_duration",
+        unit: "rad",
+        display_unit: Some("deg"),
+        default: 55.0 * DEG,
+        min: 1.0 * DEG,
+        max: 180.0 * DEG,
+        description: "Combustion duration of the Wiebe heat release",
+    },
+    ParamSpec {
+        name: "wiebe_a",
+        unit: "1",
+        display_unit: None,
+        default: 6.908,
+        min: 0.1,
+        max: 20.0,
+        description: "Wiebe efficiency parameter a",
+    },
+    ParamSpec {
+        name: "wiebe_m",
+        unit: "1",
+        display_unit: None,
+        default: 1.5,
+        min: 0.0,
+        max: 10.0,
+        description: "Wiebe shape factor m",
+    },
+    ParamSpec {
+        name: "m_osc",
+        unit: "kg",
+        display_unit: None,
+        default: 3.0,
+        min: 0.0,
+        max: 1e3,
+        description: "Oscillating mass per cylinder (piston, pin, rings, small end of the rod)",
+    },
+    ParamSpec {
+        name: "fuel_filter_time",
+        unit: "s",
+        display_unit: Some("ms"),
+        default: 0.02,
+        min: 1e-4,
+        max: 10.0,
+        description: "Time constant of the low-pass filter on the speed the fuel metering and governors see",
+    },
+    ParamSpec {
+        name: "J_throw",
+        unit: "kg.m2",
+        display_unit: None,
+        default: 0.15,
+        min: 1e-5,
+        max: 1e3,
+        description: "Inertia of each crank throw with the rotating part of its rods",
+    },
+    ParamSpec {
+        name: "J_damper",
+        unit: "kg.m2",
+        display_unit: None,
+        default: 0.3,
+        min: 1e-5,
+        max: 1e3,
+        description: "Torsional damper ring inertia",
+    },
+    ParamSpec {
+        name: "J_flywheel",
+        unit: "kg.m2",
+        display_unit: None,
+        default: 2.6,
+        min: 1e-5,
+        max: 1e4,
+        description: "Flywheel inertia",
+    },
+    ParamSpec {
+        name: "c_crank",
+        unit: "N.m/rad",
+        display_unit: None,
+        default: 1.5e6,
+        min: 1.0,
+        max: 1e10,
+        description: "Torsional stiffness of each crank section between throws",
+    },
+    ParamSpec {
+        name: "k_crank",
+        unit: "N.m.s/rad",
+        display_unit: None,
+        default: 5.0,
+        min: 0.0,
+        max: 1e6,
+        description: "Damping of each crank section",
+    },
+    ParamSpec {
+        name: "c_flywheel",
+        unit: "N.m/rad",
+        display_unit: None,
+        default: 2.0e6,
+        min: 1.0,
+        max: 1e10,
+        description: "Torsional stiffness from the last throw to the flywheel",
+    },
+    ParamSpec {
+        name: "k_flywheel",
+        unit: "N.m.s/rad",
+        display_unit: None,
+        default: 5.0,
+        min: 0.0,
+        max: 1e6,
+        description: "Damping from the last throw to the flywheel",
+    },
+    ParamSpec {
+        name: "c_damper",
+        unit: "N.m/rad",
+        display_unit: None,
+        default: 4.0e5,
+        min: 1.0,
+        max: 1e10,
+        description: "Stiffness of the torsional damper's elastic element",
+    },
+    ParamSpec {
+        name: "k_damper",
+        unit: "N.m.s/rad",
+        display_unit: None,
+        default: 100.0,
+        min: 0.0,
+        max: 1e6,
+        description: "Damping of the torsional damper",
+    },
+    ParamSpec {
+        name: "w_start",
+        unit: "rad/s",
+        display_unit: Some("rpm"),
+        default: 650.0 * RPM,
+        min: -1e4,
+        max: 1e4,
+        description: "Initial speed of every body",
+    },
+    ParamSpec {
+        name: "internal_step",
+        unit: "s",
+        display_unit: Some("ms"),
+        default: 5e-5,
+        min: 1e-7,
+        max: 1e-2,
+        description: "Internal step (keep it below about 1 deg of crank angle at the highest speed)",
+    },
 ];
 
 pub const INPUTS: &[SignalSpec] = &[
@@ -739,7 +968,12 @@ pub const INPUTS: &[SignalSpec] = &[
 pub const OUTPUTS: &[SignalSpec] = &[
     SignalSpec { name: "w", unit: "rad/s", display_unit: Some("rpm"), description: "Flywheel speed" },
     SignalSpec { name: "phi", unit: "rad", display_unit: Some("deg"), description: "Flywheel angle" },
-    SignalSpec { name: "T", unit: "N.m", display_unit: None, description: "Crank torque into the flywheel (last crank section)" },
+    SignalSpec {
+        name: "T",
+        unit: "N.m",
+        display_unit: None,
+        description: "Crank torque into the flywheel (last crank section)",
+    },
     SignalSpec { name: "T_cyl", unit: "N.m", display_unit: None, description: "Sum of the cylinder torques" },
     SignalSpec { name: "P", unit: "W", display_unit: Some("kW"), description: "Power into the flywheel T·w" },
 ];
@@ -783,15 +1017,26 @@ impl PistonEngine {
         let model = Arc::new(cfg.cylinder_model()?);
         let mut b = NetworkBuilder::new();
         let damper = b.body("damper ring", cfg.j_damper, w_start, 0.0);
-        let throws: Vec<BodyId> =
-            (0..cfg.layout.throw_angles.len()).map(|k| b.body(&format!("throw {}", k + 1), cfg.j_throw, w_start, 0.0)).collect();
+        let throws: Vec<BodyId> = (0..cfg.layout.throw_angles.len())
+            .map(|k| b.body(&format!("throw {}", k + 1), cfg.j_throw, w_start, 0.0))
+            .collect();
         let flywheel = b.body("flywheel", cfg.j_flywheel, w_start, 0.0);
-        let damper_spring = b.spring("damper", Ports::two(damper, 1.0, throws[0], -1.0), cfg.c_damper, cfg.k_damper, 0.0);
+        let damper_spring =
+            b.spring("damper", Ports::two(damper, 1.0, throws[0], -1.0), cfg.c_damper, cfg.k_damper, 0.0);
         let mut sections = Vec::new();
         for k in 0..throws.len() {
-            let (next, c, d) =
-                if k + 1 < throws.len() { (throws[k + 1], cfg.c_crank, cfg.k_crank) } else { (flywheel, cfg.c_flywheel, cfg.k_flywheel) };
-            sections.push(b.spring(&format!("crank section {}", k + 1), Ports::two(throws[k], 1.0, next, -1.0), c, d, 0.0));
+            let (next, c, d) = if k + 1 < throws.len() {
+                (throws[k + 1], cfg.c_crank, cfg.k_crank)
+            } else {
+                (flywheel, cfg.c_flywheel, cfg.k_flywheel)
+            };
+            sections.push(b.spring(
+                &format!("crank section {}", k + 1),
+                Ports::two(throws[k], 1.0, next, -1.0),
+                c,
+                d,
+                0.0,
+            ));
         }
         let mut cylinders = Vec::new();
         for (c, place) in cfg.layout.cylinders.iter().enumerate() {

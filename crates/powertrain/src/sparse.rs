@@ -102,7 +102,8 @@ impl SparseLu {
         assert!(nnz < u32::MAX as usize, "matrix too large");
         let (mut lower_ptr, mut lower, mut update_ptr, mut update) = (vec![0u32], Vec::new(), vec![0u32], Vec::new());
         for i in 0..n {
-            let slot_in_row = |j: usize| row_ptr[i] + cols[row_ptr[i]..row_ptr[i + 1]].binary_search(&j).expect("symbolic fill");
+            let slot_in_row =
+                |j: usize| row_ptr[i] + cols[row_ptr[i]..row_ptr[i + 1]].binary_search(&j).expect("symbolic fill");
             for p in row_ptr[i]..diag[i] {
                 let k = cols[p];
                 lower.push((p as u32, k as u32));
@@ -263,10 +264,7 @@ fn minimum_degree_order(adj: &[BTreeSet<usize>]) -> Vec<usize> {
     let mut eliminated = vec![false; n];
     let mut order = Vec::with_capacity(n);
     for _ in 0..n {
-        let v = (0..n)
-            .filter(|&v| !eliminated[v])
-            .min_by_key(|&v| (graph[v].len(), v))
-            .expect("a vertex is left");
+        let v = (0..n).filter(|&v| !eliminated[v]).min_by_key(|&v| (graph[v].len(), v)).expect("a vertex is left");
         eliminated[v] = true;
         order.push(v);
         let nb: Vec<usize> = graph[v].iter().copied().collect();

@@ -19,7 +19,7 @@
 //! (vector lengths, element kinds and port bodies), so damaged bytes give an error, never a
 //! panic later in a step.
 
-use crate::dynamometer::{DynoMode, Dynamometer, Measurement};
+use crate::dynamometer::{Dynamometer, DynoMode, Measurement};
 use crate::engine::Engine;
 use crate::network::{Element, FrozenJacobian, Network};
 use serde::de::DeserializeOwned;
@@ -56,9 +56,13 @@ pub fn decode<T: DeserializeOwned>(tag: &[u8; 4], bytes: &[u8]) -> Result<T, Str
     let len = u32::from_le_bytes(bytes[6..10].try_into().unwrap()) as usize;
     let payload = &bytes[FRAME..];
     if payload.len() != len {
-        return Err(format!("the {what} state declares {len} bytes but {} follow (truncated or damaged)", payload.len()));
+        return Err(format!(
+            "the {what} state declares {len} bytes but {} follow (truncated or damaged)",
+            payload.len()
+        ));
     }
-    let (value, rest) = postcard::take_from_bytes::<T>(payload).map_err(|e| format!("the {what} state is damaged: {e}"))?;
+    let (value, rest) =
+        postcard::take_from_bytes::<T>(payload).map_err(|e| format!("the {what} state is damaged: {e}"))?;
     if !rest.is_empty() {
         return Err(format!("the {what} state is damaged: {} bytes left over", rest.len()));
     }
@@ -151,7 +155,11 @@ impl Network {
             ));
         }
         if s.frozen.left >= crate::network::JACOBIAN_REUSE {
-            return Err(format!("the saved network's Jacobian may be kept {} more steps, at most {} are possible", s.frozen.left, crate::network::JACOBIAN_REUSE - 1));
+            return Err(format!(
+                "the saved network's Jacobian may be kept {} more steps, at most {} are possible",
+                s.frozen.left,
+                crate::network::JACOBIAN_REUSE - 1
+            ));
         }
         if s.step.is_nan() || s.step <= 0.0 || s.step.is_infinite() || !s.time.is_finite() {
             return Err(format!("the saved network has an invalid time {} or internal step {}", s.time, s.step));

@@ -43,7 +43,12 @@ fn step_ends_match_a_run_at_the_internal_step_and_points_between_interpolate() {
             let one_by_one: Vec<f64> = (0..got.len()).map(|i| fine.output(i)).collect();
             assert_eq!(bits(&one_by_one), bits(&got), "output(k) against outputs()");
             if k == 5 {
-                assert_eq!(bits(&got), bits(&next), "at a step end the outputs are those of the 5 ms run, t = {}", coarse.time());
+                assert_eq!(
+                    bits(&got),
+                    bits(&next),
+                    "at a step end the outputs are those of the 5 ms run, t = {}",
+                    coarse.time()
+                );
                 assert!((fine.communication_time() - coarse.time()).abs() < 1e-12);
             } else {
                 let theta = k as f64 / 5.0;

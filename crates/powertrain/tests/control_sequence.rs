@@ -122,7 +122,12 @@ fn stand_launch_seven_shifts_brake_and_hold() {
 
     // Stand: clutch open, lowest gear, no throttle, no brake, until the start delay.
     for x in s.iter().filter(|x| x.t < 1.0 - 1e-12) {
-        assert_eq!((x.c.phase, x.c.throttle, x.c.clutch, x.c.gear, x.c.brake), (Phase::Stand, 0.0, 0.0, 1, 0.0), "t {}", x.t);
+        assert_eq!(
+            (x.c.phase, x.c.throttle, x.c.clutch, x.c.gear, x.c.brake),
+            (Phase::Stand, 0.0, 0.0, 1, 0.0),
+            "t {}",
+            x.t
+        );
     }
     // Launch: the clutch closes linearly over 1.5 s at throttle 0.6, then full throttle.
     let slope_tol = DT / 1.5 + 1e-12;
@@ -203,7 +208,10 @@ fn stand_launch_seven_shifts_brake_and_hold() {
     assert!(s.last().unwrap().t - s[h_i].t > 10.0, "the run must go on after the stop");
     let th = s[h_i].t;
     assert!(close(s[h_i].c.brake, p.stop_brake_level, 0.6 * DT / 0.5 + 1e-9), "hold starts eased: {}", s[h_i].c.brake);
-    assert!(s[h_i..].iter().filter(|x| x.t >= th + 0.5 + DT).all(|x| close(x.c.brake, 0.6, 1e-12)), "then holds at 0.6");
+    assert!(
+        s[h_i..].iter().filter(|x| x.t >= th + 0.5 + DT).all(|x| close(x.c.brake, 0.6, 1e-12)),
+        "then holds at 0.6"
+    );
     for x in &s[h_i..] {
         assert_eq!((x.c.phase, x.c.throttle, x.c.clutch), (Phase::Hold, 0.0, 0.0));
         assert!(x.v <= p.standstill_speed);

@@ -55,7 +55,8 @@ fn normal_force(k: usize, t: f64) -> f64 {
 
 fn simulate(h: f64) -> (Vec<f64>, [Vec<f64>; 4], [Vec<bool>; 3]) {
     let mut b = NetworkBuilder::new();
-    let j: Vec<usize> = (0..4).map(|k| b.body(&format!("J{}", k + 1), 1.0, if k == 0 { 10.0 } else { 0.0 }, 0.0)).collect();
+    let j: Vec<usize> =
+        (0..4).map(|k| b.body(&format!("J{}", k + 1), 1.0, if k == 0 { 10.0 } else { 0.0 }, 0.0)).collect();
     let drive = b.torque("torque", Ports::one(j[0], 1.0));
     let clutches: Vec<usize> = (0..3)
         .map(|k| b.coupling(&format!("clutch{}", k + 1), Coupling::friction(Ports::two(j[k], 1.0, j[k + 1], -1.0))))
@@ -144,7 +145,13 @@ fn compare(h: f64, t: &[f64], w: &[Vec<f64>; 4], stuck: &[Vec<bool>; 3]) {
         let lo = r.w[k].iter().cloned().fold(f64::INFINITY, f64::min);
         let hi = r.w[k].iter().cloned().fold(f64::NEG_INFINITY, f64::max);
         let worst = (0..r.t.len()).map(|i| (w[k][at(r.t[i])] - r.w[k][i]).abs()).fold(0.0, f64::max);
-        eprintln!("J{}: max deviation {:.4} rad/s = {:.3}% of the range {:.2}", k + 1, worst, 100.0 * worst / (hi - lo), hi - lo);
+        eprintln!(
+            "J{}: max deviation {:.4} rad/s = {:.3}% of the range {:.2}",
+            k + 1,
+            worst,
+            100.0 * worst / (hi - lo),
+            hi - lo
+        );
         assert!(worst <= 0.005 * (hi - lo), "J{}: {worst} vs range {}", k + 1, hi - lo);
     }
     for k in 0..3 {

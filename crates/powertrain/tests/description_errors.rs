@@ -59,7 +59,10 @@ fn unknown_parameter() {
     let t = GOOD.replace("k = 1.0", "kk = 1.0");
     let e = error(&t);
     assert!(e.starts_with(&format!("truck.toml:{}:", line_of(&t, "kk = "))), "{e}");
-    assert!(e.contains("block 'shaft'") && e.contains("unknown parameter 'kk'") && e.contains("known: c, k, phi_i"), "{e}");
+    assert!(
+        e.contains("block 'shaft'") && e.contains("unknown parameter 'kk'") && e.contains("known: c, k, phi_i"),
+        "{e}"
+    );
 }
 
 #[test]
@@ -115,5 +118,8 @@ fn toml_syntax_errors_have_a_line() {
 fn a_wrong_value_type() {
     let t = GOOD.replace("c = 1000.0", "c = \"stiff\"");
     let e = error(&t);
-    assert!(e.starts_with(&format!("truck.toml:{}:", line_of(&t, "stiff"))) && e.contains("'c' must be a number"), "{e}");
+    assert!(
+        e.starts_with(&format!("truck.toml:{}:", line_of(&t, "stiff"))) && e.contains("'c' must be a number"),
+        "{e}"
+    );
 }

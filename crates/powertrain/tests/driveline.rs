@@ -81,7 +81,12 @@ fn stuck_clutch_transmits_torque_below_its_static_limit_and_slips_above_it() {
         }
         if should_slip {
             assert!(c.slip(&net) > 0.1, "slips: {}", c.slip(&net));
-            assert!((c.torque(&net) - t_k).abs() < 1e-9 * t_k, "slipping torque {} = μ_k·F_n·r·N {}", c.torque(&net), t_k);
+            assert!(
+                (c.torque(&net) - t_k).abs() < 1e-9 * t_k,
+                "slipping torque {} = μ_k·F_n·r·N {}",
+                c.torque(&net),
+                t_k
+            );
         } else {
             assert!(c.slip(&net).abs() < 1e-9, "no slip: {}", c.slip(&net));
             let carried = drive * j2 / (j1 + j2);
@@ -139,7 +144,12 @@ fn brake_holds_against_a_drive_torque_below_its_limit() {
         net.step().unwrap();
     }
     assert!(held_at.abs() < 1e-8, "deflection {held_at}");
-    assert!(net.speed(wheel).abs() < 1e-12 && (net.angle(wheel) - held_at).abs() < 1e-12, "{} {}", net.speed(wheel), net.angle(wheel));
+    assert!(
+        net.speed(wheel).abs() < 1e-12 && (net.angle(wheel) - held_at).abs() < 1e-12,
+        "{} {}",
+        net.speed(wheel),
+        net.angle(wheel)
+    );
     // Above the limit it turns.
     net.set_torque(drive, 1.05 * p.torque(0.5));
     for _ in 0..1000 {
@@ -169,7 +179,13 @@ fn gearbox_run(efficiency: f64, drive: f64, load: f64, w_out0: f64) -> (f64, f64
         output_work += load * 0.5 * H * (wo0 + net.speed(g.output));
     }
     let i = g.ratio().unwrap();
-    (net.speed(g.input) / net.speed(g.output) / i, input_work, output_work, net.kinetic_energy() - ke0, net.dissipated(g.mesh, 0.0))
+    (
+        net.speed(g.input) / net.speed(g.output) / i,
+        input_work,
+        output_work,
+        net.kinetic_energy() - ke0,
+        net.dissipated(g.mesh, 0.0),
+    )
 }
 
 #[test]
@@ -239,11 +255,19 @@ fn differential_obeys_equations_3_and_4_and_the_lock_equalises_the_sides() {
     // accelerates faster; the difference of accelerations is the load over J.
     let mesh = net.element_eval(d.mesh);
     assert!((mesh.torque[1] - mesh.torque[2]).abs() < 1e-6 * mesh.torque[1].abs(), "T_l = T_r: {mesh:?}");
-    assert!((-mesh.torque[0] * p.ratio - (mesh.torque[1] + mesh.torque[2])).abs() < 1e-6 * mesh.torque[1].abs(), "T_in·i = T_l + T_r");
+    assert!(
+        (-mesh.torque[0] * p.ratio - (mesh.torque[1] + mesh.torque[2])).abs() < 1e-6 * mesh.torque[1].abs(),
+        "T_in·i = T_l + T_r"
+    );
     assert!(net.speed(d.left) > net.speed(d.right) + 1.0);
     d.set_lock(&mut net, 1.0);
     for _ in 0..50 {
         net.step().unwrap();
     }
-    assert!((net.speed(d.left) - net.speed(d.right)).abs() < 1e-9, "locked: {} {}", net.speed(d.left), net.speed(d.right));
+    assert!(
+        (net.speed(d.left) - net.speed(d.right)).abs() < 1e-9,
+        "locked: {} {}",
+        net.speed(d.left),
+        net.speed(d.right)
+    );
 }

@@ -3,7 +3,7 @@
 //! motoring curve is measured at zero throttle, and in load mode the engine settles where the
 //! curve meets the load on the falling side of the curve.
 
-use powertrain::dynamometer::{DynoMode, DynoParams, Dynamometer};
+use powertrain::dynamometer::{Dynamometer, DynoMode, DynoParams};
 use powertrain::engine::{truck_motoring_at_rpm, Engine, RPM, TRUCK_FULL_LOAD_RPM};
 use powertrain::Method;
 

@@ -152,7 +152,11 @@ fn torque_slope_matches_finite_differences() {
             if kink {
                 continue;
             }
-            assert!((fd - m.dtorque_dw(w, u)).abs() < 1e-5 * (1.0 + fd.abs()), "w {w} u {u}: {fd} vs {}", m.dtorque_dw(w, u));
+            assert!(
+                (fd - m.dtorque_dw(w, u)).abs() < 1e-5 * (1.0 + fd.abs()),
+                "w {w} u {u}: {fd} vs {}",
+                m.dtorque_dw(w, u)
+            );
             checked += 1;
         }
     }

@@ -9,7 +9,7 @@
 //!   Engine block's torque within 2 % at several speeds and loads, the fundamental of the crank
 //!   torque ripple is the firing frequency, and it idles within 2 % against a drag.
 
-use powertrain::dynamometer::{DynoParams, Dynamometer};
+use powertrain::dynamometer::{Dynamometer, DynoParams};
 use powertrain::engine::{EngineMap, RPM};
 use powertrain::network::{ElemEval, ElemJac, ElemState, ElementPhysics};
 use powertrain::piston::{CylinderMap, Layout, PistonConfig, PistonEngine};
@@ -61,7 +61,11 @@ fn map_rows_and_gas_model_are_consistent() {
     let (imax, pmax) = p.iter().enumerate().fold((0, 0.0), |a, (i, &v)| if v > a.1 { (i, v) } else { a });
     let work = map.loads.last().unwrap() * 4.0 * PI;
     let eta = work / q;
-    println!("full-load row: Q {q:.0} J, peak {:.1} bar at {:.0} deg ATDC, indicated efficiency {eta:.3}", pmax / 1e5, imax as f64 - 360.0);
+    println!(
+        "full-load row: Q {q:.0} J, peak {:.1} bar at {:.0} deg ATDC, indicated efficiency {eta:.3}",
+        pmax / 1e5,
+        imax as f64 - 360.0
+    );
     assert!(pmax > 1.2e7 && pmax < 2.5e7, "peak pressure {} bar", pmax / 1e5);
     assert!(imax > 360 && imax < 390, "peak at {} deg", imax);
     assert!(eta > 0.40 && eta < 0.65, "indicated efficiency {eta}");
@@ -88,7 +92,11 @@ fn rigid_crank_mean_equals_the_engine_block_and_holds_only_firing_harmonics() {
             let t = rigid_crank_torque(&e, w, u, 2880);
             let h = harmonics(&t, 40);
             let target = map.torque(w, u);
-            assert!((h[0] - target).abs() < 1e-3 * target.abs().max(50.0), "{rpm} rpm u {u}: mean {} vs {target}", h[0]);
+            assert!(
+                (h[0] - target).abs() < 1e-3 * target.abs().max(50.0),
+                "{rpm} rpm u {u}: mean {} vs {target}",
+                h[0]
+            );
             // Per-cycle harmonic 8 = 4 per revolution (the V8 firing frequency) dominates; the
             // others below it are absent (identical cylinders 90° apart).
             let fund = h[8];
@@ -97,7 +105,11 @@ fn rigid_crank_mean_equals_the_engine_block_and_holds_only_firing_harmonics() {
                 if k % 8 != 0 {
                     assert!(h[k] < 1e-6 * fund, "{rpm} rpm u {u}: harmonic {k} = {} (fund {fund})", h[k]);
                 } else {
-                    assert!(h[k] <= fund * 1.0000001, "{rpm} rpm u {u}: harmonic {k} = {} above the fundamental {fund}", h[k]);
+                    assert!(
+                        h[k] <= fund * 1.0000001,
+                        "{rpm} rpm u {u}: harmonic {k} = {} above the fundamental {fund}",
+                        h[k]
+                    );
                 }
             }
         }
@@ -134,7 +146,13 @@ fn cylinder_element_jacobian_matches_finite_differences() {
     let c = e.cylinder(2);
     let nb = e.network().n_bodies();
     let b = c.ports.body[0];
-    for (w, wf, phi, u) in [(90.0, 91.0, 0.3, 1.0), (150.0, 149.0, 6.5, 0.5), (200.0, 200.5, 10.0, 0.0), (69.0, 68.5, 1.0, 0.0), (225.0, 226.0, 2.0, 1.0)] {
+    for (w, wf, phi, u) in [
+        (90.0, 91.0, 0.3, 1.0),
+        (150.0, 149.0, 6.5, 0.5),
+        (200.0, 200.5, 10.0, 0.0),
+        (69.0, 68.5, 1.0, 0.0),
+        (225.0, 226.0, 2.0, 1.0),
+    ] {
         let mut cyl = c.clone();
         cyl.throttle = u;
         let phis = vec![phi; nb];
@@ -160,7 +178,8 @@ fn cylinder_element_jacobian_matches_finite_differences() {
 }
 
 fn dyno(e: PistonEngine) -> Dynamometer<PistonEngine> {
-    Dynamometer::new(e, DynoParams { window_cycles: 4.0, tolerance: 2e-4, max_time: 20.0, ..DynoParams::default() }).unwrap()
+    Dynamometer::new(e, DynoParams { window_cycles: 4.0, tolerance: 2e-4, max_time: 20.0, ..DynoParams::default() })
+        .unwrap()
 }
 
 #[test]
@@ -171,7 +190,10 @@ fn elastic_v8_on_the_dynamometer_delivers_the_engine_block_torque_within_2_perce
         let w = rpm * RPM;
         let (t, p) = d.run_to_steady(w, u).unwrap();
         let target = map.torque(w, u);
-        println!("{rpm} rpm u {u}: piston {t:.1} N·m, engine block {target:.1} N·m ({:+.3} %)", 100.0 * (t - target) / target);
+        println!(
+            "{rpm} rpm u {u}: piston {t:.1} N·m, engine block {target:.1} N·m ({:+.3} %)",
+            100.0 * (t - target) / target
+        );
         assert!(rel(t, target) < 0.02, "{rpm} rpm u {u}: {t} vs {target}");
         assert!(rel(p, target * w) < 0.02);
     }
@@ -239,11 +261,8 @@ fn flywheel_mean_is_the_engine_block_torque_less_the_torsional_damping_losses() 
     let dt = d.time() - t0;
     let e = d.engine();
     let net = e.network();
-    let diss: f64 = springs
-        .iter()
-        .enumerate()
-        .map(|(i, &s)| -(net.work(s) - work0[i]) - (net.stored_energy(s) - stored0[i]))
-        .sum();
+    let diss: f64 =
+        springs.iter().enumerate().map(|(i, &s)| -(net.work(s) - work0[i]) - (net.stored_energy(s) - stored0[i])).sum();
     let cyl_work: f64 = cyls.iter().map(|&c| net.work(c)).sum::<f64>() - cyl0;
     let load_work = net.work(e.load_element()) - load0;
     // The network's energy balance over the window (work integrated by the trapezoid rule).
@@ -254,11 +273,20 @@ fn flywheel_mean_is_the_engine_block_torque_less_the_torsional_damping_losses() 
     // Cylinders: the Engine block's torque at the same speed and load (cycle mean, to 0.2 %).
     let cyl_mean = cyl_work / (m.speed * dt);
     let target = map.torque(w, 1.0);
-    println!("cylinders {cyl_mean:.1} N·m, engine block {target:.1}, damping {:.2} N·m, flywheel {:.1}", diss / (m.speed * dt), m.torque);
+    println!(
+        "cylinders {cyl_mean:.1} N·m, engine block {target:.1}, damping {:.2} N·m, flywheel {:.1}",
+        diss / (m.speed * dt),
+        m.torque
+    );
     assert!(rel(cyl_mean, target) < 2e-3, "cylinders {cyl_mean} vs {target}");
     // Flange: the dynamometer's measured mean = cylinders − damping losses (the rest is the
     // difference between the last window and this energy window: tiny).
-    assert!(rel(m.torque, cyl_mean - diss / (m.speed * dt)) < 1e-3, "flange {} vs {}", m.torque, cyl_mean - diss / (m.speed * dt));
+    assert!(
+        rel(m.torque, cyl_mean - diss / (m.speed * dt)) < 1e-3,
+        "flange {} vs {}",
+        m.torque,
+        cyl_mean - diss / (m.speed * dt)
+    );
 }
 
 #[test]
@@ -266,7 +294,8 @@ fn cycle_mean_converges_in_the_internal_step() {
     let w = 1400.0 * RPM;
     let mut means = vec![];
     for h in [1e-4, 5e-5, 2.5e-5] {
-        let e = PistonEngine::new(&PistonConfig::default_v8(), w, h, powertrain::Method::Implicit { order: 2 }).unwrap();
+        let e =
+            PistonEngine::new(&PistonConfig::default_v8(), w, h, powertrain::Method::Implicit { order: 2 }).unwrap();
         let mut d = dyno(e);
         means.push(d.run_to_steady(w, 0.8).unwrap().0);
     }

@@ -37,7 +37,12 @@ fn a_lock_inside_a_step_happens_within_a_quarter_of_it() {
     let exact = |w0: f64, acc: f64| w0 * t_lock + 0.5 * acc * t_lock * t_lock + wc * (0.3 - t_lock);
     let (pa, pb) = (exact(10.0, -25.0), exact(0.0, 50.0 / 3.0));
     assert_eq!(net.coupling(0).unwrap().mode, Mode::Stuck);
-    assert!((net.speed(a) - wc).abs() < 1e-9 && (net.speed(c) - wc).abs() < 1e-9, "common speed {} {}", net.speed(a), net.speed(c));
+    assert!(
+        (net.speed(a) - wc).abs() < 1e-9 && (net.speed(c) - wc).abs() < 1e-9,
+        "common speed {} {}",
+        net.speed(a),
+        net.speed(c)
+    );
     // A lock at the end of the step would leave the slip's angle error of about
     // ½·Δω·(0.3 − t*) ≈ 0.18 rad; located to h/4 it is a few hundredths.
     let slip_angle = (net.angle(a) - net.angle(c)) - (pa - pb);
@@ -118,7 +123,12 @@ fn shift_times_off_the_step_grid_are_met_at_their_instant() {
     // a shift and 0.18 % RMS. With the upshifts decided at step ends and the ramps held at
     // each step's start value it was 2.9 % and 0.33 %; with the commands changing only at the
     // next step as well 3.9 % and 0.47 % (7.6 % and 0.59 % without the lock substeps).
-    let edit = |t: &str| t.replace("n_gears = 7", "n_gears = 7\nlaunch_time = 1.5031\nshift_open_time = 0.3017\nshift_close_time = 0.5023");
+    let edit = |t: &str| {
+        t.replace(
+            "n_gears = 7",
+            "n_gears = 7\nlaunch_time = 1.5031\nshift_open_time = 0.3017\nshift_close_time = 0.5023",
+        )
+    };
     let (w, _) = truck(edit, 0.005, 40.0);
     let (wf, _) = truck(edit, 0.0005, 40.0);
     let range = wf.iter().cloned().fold(f64::MIN, f64::max) - wf.iter().cloned().fold(f64::MAX, f64::min);

@@ -108,7 +108,8 @@ fn top_gear_acceleration_follows_the_power_balance() {
     let j_wheel_side = 6.0 * 14.0 + 6.0 * 0.1; // wheels and differential side gears
     let m_eff = m + j_wheel_side / (r * r) + (j_prop_side + j_engine_side) * k * k;
     let eta = 0.97 * 0.98 * 0.96 * (1.0 / 3.0 + 2.0 / 3.0 * 0.98);
-    let (v, p_e, phase, gear) = (tr.col("vehicle.speed"), tr.col("engine.power"), tr.col("control.phase"), tr.col("gearbox.gear"));
+    let (v, p_e, phase, gear) =
+        (tr.col("vehicle.speed"), tr.col("engine.power"), tr.col("control.phase"), tr.col("gearbox.gear"));
     let wheels: Vec<String> = ["1l", "1r", "2l", "2r", "3l", "3r"].iter().map(|w| format!("wheel_{w}")).collect();
     let (fx, ww): (Vec<Vec<f64>>, Vec<Vec<f64>>) =
         wheels.iter().map(|w| (tr.col(&format!("{w}.Fx")), tr.col(&format!("{w}.speed")))).unzip();
@@ -122,7 +123,10 @@ fn top_gear_acceleration_follows_the_power_balance() {
         let p_slip: f64 = (0..6).map(|w| fx[w][i] * (r * ww[w][i] - v[i])).sum();
         let force = (eta * p_e[i] - p_slip) / v[i] - f_r * m * g - 0.5 * rho * cda * v[i] * v[i];
         let a_predicted = force / m_eff;
-        assert!((a_measured - a_predicted).abs() < 0.02 * a_predicted, "{t} s: a = {a_measured} vs power balance {a_predicted}");
+        assert!(
+            (a_measured - a_predicted).abs() < 0.02 * a_predicted,
+            "{t} s: a = {a_measured} vs power balance {a_predicted}"
+        );
         checked += 1;
     }
     assert_eq!(checked, 3);
@@ -138,7 +142,12 @@ fn the_truck_stops_and_stays_stopped_and_distance_never_decreases() {
         assert!(v[i].abs() < 0.01, "moving at {} m/s at {} s", v[i], tr.t[i]);
     }
     let last = v.len() - 1;
-    assert!(v[last].abs() < 1e-9 && (d[last] - d[hold + 500]).abs() < 1e-6, "no creep: {} m/s, {} m", v[last], d[last] - d[hold + 500]);
+    assert!(
+        v[last].abs() < 1e-9 && (d[last] - d[hold + 500]).abs() < 1e-6,
+        "no creep: {} m/s, {} m",
+        v[last],
+        d[last] - d[hold + 500]
+    );
     for i in 1..d.len() {
         assert!(d[i] >= d[i - 1] - 1e-9, "distance decreased by {} at {} s", d[i - 1] - d[i], tr.t[i]);
     }
@@ -162,7 +171,10 @@ fn the_energy_audit_closes_to_half_a_percent_of_engine_work() {
     let kinetic = *tr.col("energy.kinetic").last().unwrap();
     let w = tr.col("engine.speed");
     let engine = 0.5 * 3.51 * (w.last().unwrap().powi(2) - w[0].powi(2));
-    assert!((kinetic - engine).abs() < 1e-6 * final_work, "kinetic energy change {kinetic} J vs the idling engine's {engine} J");
+    assert!(
+        (kinetic - engine).abs() < 1e-6 * final_work,
+        "kinetic energy change {kinetic} J vs the idling engine's {engine} J"
+    );
 }
 
 #[test]
@@ -175,7 +187,11 @@ fn halving_the_internal_step_changes_the_traces_by_less_than_one_percent() {
         let range = a.iter().cloned().fold(0.0_f64, |m, x| m.max(x.abs())) * scale;
         let rms = ((0..a.len()).map(|i| (a[i] - b[i]).powi(2)).sum::<f64>() / a.len() as f64).sqrt();
         let worst = (0..a.len()).map(|i| (a[i] - b[i]).abs()).fold(0.0, f64::max);
-        eprintln!("{name}: rms difference {:.4}%, largest {:.3}% of the range", 100.0 * rms / range, 100.0 * worst / range);
+        eprintln!(
+            "{name}: rms difference {:.4}%, largest {:.3}% of the range",
+            100.0 * rms / range,
+            100.0 * worst / range
+        );
         assert!(rms < 0.01 * range, "{name}: rms difference {rms} vs range {range}");
     }
 }
@@ -184,9 +200,15 @@ fn halving_the_internal_step_changes_the_traces_by_less_than_one_percent() {
 fn the_other_presets_run_their_own_launch_shifts_and_stop() {
     for name in ["vehicle4x2", "vehicle4x4", "vehicle6x4"] {
         let tr = run(name, None);
-        let n_gears = tr.desc.block("control").and_then(|b| b.entries.iter().find(|e| e.0 == "n_gears")).map(|e| e.1.as_integer().unwrap()).unwrap();
+        let n_gears = tr
+            .desc
+            .block("control")
+            .and_then(|b| b.entries.iter().find(|e| e.0 == "n_gears"))
+            .map(|e| e.1.as_integer().unwrap())
+            .unwrap();
         assert_eq!(gear_sequence(&tr), (1..=n_gears).collect::<Vec<_>>(), "{name}");
-        let (v, phase, work, balance) = (tr.col("vehicle.speed"), tr.col("control.phase"), tr.col("energy.engine_work"), tr.col("energy.balance"));
+        let (v, phase, work, balance) =
+            (tr.col("vehicle.speed"), tr.col("control.phase"), tr.col("energy.engine_work"), tr.col("energy.balance"));
         assert!(v.iter().cloned().fold(0.0, f64::max) > 15.0, "{name} reaches speed");
         let braking = phase.iter().position(|&p| p == 6.0).unwrap_or_else(|| panic!("{name} brakes"));
         let hold = (braking..v.len()).find(|&i| v[i].abs() < 0.01).unwrap_or_else(|| panic!("{name} stops"));

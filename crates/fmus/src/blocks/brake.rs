@@ -11,20 +11,59 @@ use powertrain::{Network, NetworkBuilder, Ports};
 use std::sync::Arc;
 
 pub const WHEEL_PARAMS: &[ParamSpec] = &[
-    ParamSpec { name: "J", unit: "kg.m2", display_unit: None, default: 14.0, min: 1e-6, max: 1e4, description: "Inertia of the braked wheel (wheel, tire and brake disc)" },
-    ParamSpec { name: "w_start", unit: "rad/s", display_unit: Some("rpm"), default: 0.0, min: -1e5, max: 1e5, description: "Initial wheel speed" },
-    ParamSpec { name: "phi_start", unit: "rad", display_unit: Some("deg"), default: 0.0, min: -1e9, max: 1e9, description: "Initial wheel angle" },
+    ParamSpec {
+        name: "J",
+        unit: "kg.m2",
+        display_unit: None,
+        default: 14.0,
+        min: 1e-6,
+        max: 1e4,
+        description: "Inertia of the braked wheel (wheel, tire and brake disc)",
+    },
+    ParamSpec {
+        name: "w_start",
+        unit: "rad/s",
+        display_unit: Some("rpm"),
+        default: 0.0,
+        min: -1e5,
+        max: 1e5,
+        description: "Initial wheel speed",
+    },
+    ParamSpec {
+        name: "phi_start",
+        unit: "rad",
+        display_unit: Some("deg"),
+        default: 0.0,
+        min: -1e9,
+        max: 1e9,
+        description: "Initial wheel angle",
+    },
 ];
 
 pub const INPUTS: &[SignalSpec] = &[
-    SignalSpec { name: "T_drive", unit: "N.m", display_unit: None, description: "Net torque driving the wheel (drive minus road load), positive forward" },
-    SignalSpec { name: "demand", unit: "1", display_unit: Some("%"), description: "Brake demand 0..1: clamp force = demand·F_max" },
+    SignalSpec {
+        name: "T_drive",
+        unit: "N.m",
+        display_unit: None,
+        description: "Net torque driving the wheel (drive minus road load), positive forward",
+    },
+    SignalSpec {
+        name: "demand",
+        unit: "1",
+        display_unit: Some("%"),
+        description: "Brake demand 0..1: clamp force = demand·F_max",
+    },
 ];
 
 pub const OUTPUTS: &[SignalSpec] = &[
     SignalSpec { name: "w", unit: "rad/s", display_unit: Some("rpm"), description: "Wheel speed" },
     SignalSpec { name: "phi", unit: "rad", display_unit: Some("deg"), description: "Wheel angle" },
-    SignalSpec { name: "T_b", unit: "N.m", display_unit: None, description: "Brake torque acting on the wheel at the current inputs, positive against forward rotation" },
+    SignalSpec {
+        name: "T_b",
+        unit: "N.m",
+        display_unit: None,
+        description: "Brake torque acting on the wheel at the current inputs, positive against forward rotation",
+    },
 ];
 
 pub const EQUATIONS: &str = "\

@@ -4,20 +4,46 @@ use super::{advance, friction_torque, reals, spec_vrs, METHOD, SOLVER_NOTE};
 use crate::iface;
 use fmi2::{Log, Model, ModelInfo, Values};
 use powertrain::clutch::{self, ClutchHandle, ClutchParams};
-use powertrain::params::{spec, ParamSpec, SignalSpec, SOLVER_PARAMS};
 use powertrain::network::ElementId;
+use powertrain::params::{spec, ParamSpec, SignalSpec, SOLVER_PARAMS};
 use powertrain::{Network, NetworkBuilder, Ports};
 use std::sync::Arc;
 
 pub const START_PARAMS: &[ParamSpec] = &[
-    ParamSpec { name: "w_1_start", unit: "rad/s", display_unit: Some("rpm"), default: 0.0, min: -1e5, max: 1e5, description: "Initial speed of side 1 (driving side)" },
-    ParamSpec { name: "w_2_start", unit: "rad/s", display_unit: Some("rpm"), default: 0.0, min: -1e5, max: 1e5, description: "Initial speed of side 2 (driven side)" },
+    ParamSpec {
+        name: "w_1_start",
+        unit: "rad/s",
+        display_unit: Some("rpm"),
+        default: 0.0,
+        min: -1e5,
+        max: 1e5,
+        description: "Initial speed of side 1 (driving side)",
+    },
+    ParamSpec {
+        name: "w_2_start",
+        unit: "rad/s",
+        display_unit: Some("rpm"),
+        default: 0.0,
+        min: -1e5,
+        max: 1e5,
+        description: "Initial speed of side 2 (driven side)",
+    },
 ];
 
 pub const INPUTS: &[SignalSpec] = &[
     SignalSpec { name: "T_in", unit: "N.m", display_unit: None, description: "Torque driving side 1 (flywheel side)" },
-    SignalSpec { name: "T_out", unit: "N.m", display_unit: None, description: "Load torque resisting side 2 (disc side)" },
-    SignalSpec { name: "engagement", unit: "1", display_unit: Some("%"), description: "Engagement 0 (open) .. 1 (closed): clamp force = engagement·F_max" },
+    SignalSpec {
+        name: "T_out",
+        unit: "N.m",
+        display_unit: None,
+        description: "Load torque resisting side 2 (disc side)",
+    },
+    SignalSpec {
+        name: "engagement",
+        unit: "1",
+        display_unit: Some("%"),
+        description: "Engagement 0 (open) .. 1 (closed): clamp force = engagement·F_max",
+    },
 ];
 
 pub const OUTPUTS: &[SignalSpec] = &[
@@ -25,7 +51,12 @@ pub const OUTPUTS: &[SignalSpec] = &[
     SignalSpec { name: "phi_1", unit: "rad", display_unit: Some("deg"), description: "Angle of side 1" },
     SignalSpec { name: "w_2", unit: "rad/s", display_unit: Some("rpm"), description: "Speed of side 2" },
     SignalSpec { name: "phi_2", unit: "rad", display_unit: Some("deg"), description: "Angle of side 2" },
-    SignalSpec { name: "T_c", unit: "N.m", display_unit: None, description: "Torque the clutch transmits (loads side 1, drives side 2) at the current inputs" },
+    SignalSpec {
+        name: "T_c",
+        unit: "N.m",
+        display_unit: None,
+        description: "Torque the clutch transmits (loads side 1, drives side 2) at the current inputs",
+    },
     SignalSpec { name: "slip", unit: "rad/s", display_unit: Some("rpm"), description: "Slip speed w_1 - w_2" },
 ];
 

@@ -4,8 +4,8 @@ use crate::iface;
 use fmi2::{Log, Model, ModelInfo, Values};
 use powertrain::control::{self, Commands, ControlParams, Controller};
 use powertrain::params::{checked_substeps, ParamSpec};
-use std::sync::Arc;
 use powertrain::state::{decode, encode};
+use std::sync::Arc;
 
 /// The update period of the state machine (same name as the solver step of the other blocks).
 pub const UPDATE_PARAMS: &[ParamSpec] = &[ParamSpec {

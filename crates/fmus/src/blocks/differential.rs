@@ -22,9 +22,24 @@ pub const START_PARAMS: &[ParamSpec] = &[ParamSpec {
 
 pub const INPUTS: &[SignalSpec] = &[
     SignalSpec { name: "T_in", unit: "N.m", display_unit: None, description: "Torque driving the input pinion" },
-    SignalSpec { name: "T_l", unit: "N.m", display_unit: None, description: "Load torque resisting at the left output" },
-    SignalSpec { name: "T_r", unit: "N.m", display_unit: None, description: "Load torque resisting at the right output" },
-    SignalSpec { name: "lock", unit: "1", display_unit: Some("%"), description: "Lock 0 (open) .. 1 (closed): fraction of lock_torque coupling the two sides" },
+    SignalSpec {
+        name: "T_l",
+        unit: "N.m",
+        display_unit: None,
+        description: "Load torque resisting at the left output",
+    },
+    SignalSpec {
+        name: "T_r",
+        unit: "N.m",
+        display_unit: None,
+        description: "Load torque resisting at the right output",
+    },
+    SignalSpec {
+        name: "lock",
+        unit: "1",
+        display_unit: Some("%"),
+        description: "Lock 0 (open) .. 1 (closed): fraction of lock_torque coupling the two sides",
+    },
 ];
 
 pub const OUTPUTS: &[SignalSpec] = &[
@@ -34,8 +49,20 @@ pub const OUTPUTS: &[SignalSpec] = &[
     SignalSpec { name: "phi_l", unit: "rad", display_unit: Some("deg"), description: "Angle of the left output" },
     SignalSpec { name: "w_r", unit: "rad/s", display_unit: Some("rpm"), description: "Speed of the right output" },
     SignalSpec { name: "phi_r", unit: "rad", display_unit: Some("deg"), description: "Angle of the right output" },
-    SignalSpec { name: "T_left", unit: "N.m", display_unit: None, description: "Torque the differential (mesh and lock) transmits to the left output, at the end of the last step" },
-    SignalSpec { name: "T_right", unit: "N.m", display_unit: None, description: "Torque the differential (mesh and lock) transmits to the right output, at the end of the last step" },
+    SignalSpec {
+        name: "T_left",
+        unit: "N.m",
+        display_unit: None,
+        description:
+            "Torque the differential (mesh and lock) transmits to the left output, at the end of the last step",
+    },
+    SignalSpec {
+        name: "T_right",
+        unit: "N.m",
+        display_unit: None,
+        description:
+            "Torque the differential (mesh and lock) transmits to the right output, at the end of the last step",
+    },
 ];
 
 pub const EQUATIONS: &str = "\

@@ -5,11 +5,11 @@
 use super::{spec_vrs, METHOD};
 use crate::iface;
 use fmi2::{Log, Model, ModelInfo, Values};
-use powertrain::dynamometer::{self, DynoMode, DynoParams, Dynamometer};
+use powertrain::dynamometer::{self, Dynamometer, DynoMode, DynoParams};
 use powertrain::engine::{self, Engine, EngineMap, RPM};
-use powertrain::params::{spec, checked_substeps, ParamSpec, SOLVER_PARAMS};
-use std::sync::Arc;
+use powertrain::params::{checked_substeps, spec, ParamSpec, SOLVER_PARAMS};
 use powertrain::state::{decode, encode};
+use std::sync::Arc;
 
 /// The dynamometer parameters an FMU uses (tolerance and max_time only steer the Rust API's
 /// run-to-steady loops).
@@ -54,7 +54,10 @@ pub fn info() -> Result<ModelInfo, String> {
         iface::param(&mut b, p);
     }
     iface::params(&mut b, SOLVER_PARAMS);
-    b.integer("mode", "0: hold the speed set-point w_set; 1: apply the load torque T_set").parameter().start(0.0).range(0.0, 1.0);
+    b.integer("mode", "0: hold the speed set-point w_set; 1: apply the load torque T_set")
+        .parameter()
+        .start(0.0)
+        .range(0.0, 1.0);
     for s in dynamometer::INPUTS {
         let start = match s.name {
             "u" => 1.0,

@@ -4,7 +4,7 @@ use super::{spec_vrs, METHOD, SOLVER_NOTE};
 use crate::iface;
 use fmi2::{Log, Model, ModelInfo, Values};
 use powertrain::engine::{self, Engine, EngineMap};
-use powertrain::params::{spec, checked_substeps, SOLVER_PARAMS};
+use powertrain::params::{checked_substeps, spec, SOLVER_PARAMS};
 use std::sync::Arc;
 
 pub const EQUATIONS: &str = "\

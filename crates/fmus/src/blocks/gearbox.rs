@@ -8,18 +8,40 @@ use fmi2::{Log, Model, ModelInfo, Values};
 use powertrain::gearbox::{GearboxHandle, GearboxKind, GearboxParams};
 use powertrain::network::ElementId;
 use powertrain::params::{spec, ParamSpec, SignalSpec, SOLVER_PARAMS};
+use powertrain::state::{decode, encode, NetworkState};
 use powertrain::{Network, NetworkBuilder, Ports};
 use std::sync::Arc;
-use powertrain::state::{decode, encode, NetworkState};
 
 pub const START_PARAMS: &[ParamSpec] = &[
-    ParamSpec { name: "w_out_start", unit: "rad/s", display_unit: Some("rpm"), default: 0.0, min: -1e5, max: 1e5, description: "Initial speed of the output shaft" },
-    ParamSpec { name: "w_in_start", unit: "rad/s", display_unit: Some("rpm"), default: 0.0, min: -1e5, max: 1e5, description: "Initial speed of the input shaft when the box starts in neutral (in gear it starts at ratio·w_out_start)" },
+    ParamSpec {
+        name: "w_out_start",
+        unit: "rad/s",
+        display_unit: Some("rpm"),
+        default: 0.0,
+        min: -1e5,
+        max: 1e5,
+        description: "Initial speed of the output shaft",
+    },
+    ParamSpec {
+        name: "w_in_start",
+        unit: "rad/s",
+        display_unit: Some("rpm"),
+        default: 0.0,
+        min: -1e5,
+        max: 1e5,
+        description:
+            "Initial speed of the input shaft when the box starts in neutral (in gear it starts at ratio·w_out_start)",
+    },
 ];
 
 pub const INPUTS: &[SignalSpec] = &[
     SignalSpec { name: "T_in", unit: "N.m", display_unit: None, description: "Torque driving the input shaft" },
-    SignalSpec { name: "T_out", unit: "N.m", display_unit: None, description: "Load torque resisting at the output shaft" },
+    SignalSpec {
+        name: "T_out",
+        unit: "N.m",
+        display_unit: None,
+        description: "Load torque resisting at the output shaft",
+    },
 ];
 
 pub const OUTPUTS: &[SignalSpec] = &[
@@ -48,7 +70,9 @@ fn kind_of(name: &str) -> Option<GearboxKind> {
 
 fn build_info(name: &str, kind: GearboxKind) -> Result<ModelInfo, String> {
     let (what, gears) = match kind {
-        GearboxKind::SevenWithRange => ("7 forward gears and reverse with a normal and a reduced range (14 forward ratios)", 7),
+        GearboxKind::SevenWithRange => {
+            ("7 forward gears and reverse with a normal and a reduced range (14 forward ratios)", 7)
+        }
         GearboxKind::Five => ("5 forward gears and reverse", 5),
         GearboxKind::Single => ("a single ratio", 1),
     };
@@ -63,7 +87,9 @@ fn build_info(name: &str, kind: GearboxKind) -> Result<ModelInfo, String> {
     };
     let mut b = iface::builder(
         name,
-        &format!("Transmission with {what}: input and output shafts joined by the engaged gear mesh (Kučera & Píštěk §2.5)"),
+        &format!(
+            "Transmission with {what}: input and output shafts joined by the engaged gear mesh (Kučera & Píštěk §2.5)"
+        ),
         &iface::doc(
             &format!("{name}: transmission with {what}"),
             EQUATIONS,
@@ -88,7 +114,10 @@ fn build_info(name: &str, kind: GearboxKind) -> Result<ModelInfo, String> {
         iface::input(&mut b, s, 0.0);
     }
     let lowest = if kind == GearboxKind::Single { 0.0 } else { -1.0 };
-    b.integer("gear", "Selected gear: -1 reverse, 0 neutral, 1..n forward").input().start(1.0).range(lowest, gears as f64);
+    b.integer("gear", "Selected gear: -1 reverse, 0 neutral, 1..n forward")
+        .input()
+        .start(1.0)
+        .range(lowest, gears as f64);
     if kind == GearboxKind::SevenWithRange {
         b.integer("range", "Selected range: 0 normal, 1 reduced").input().start(0.0).range(0.0, 1.0);
     }
@@ -96,7 +125,10 @@ fn build_info(name: &str, kind: GearboxKind) -> Result<ModelInfo, String> {
         iface::output(&mut b, s, &[]);
     }
     b.integer("gear_engaged", "Engaged gear: -1 reverse, 0 neutral, 1..n forward").output().depends_on(&[]);
-    b.real("ratio_engaged", "Engaged total ratio w_in/w_out (negative in reverse, 0 in neutral)").output().unit("1").depends_on(&[]);
+    b.real("ratio_engaged", "Engaged total ratio w_in/w_out (negative in reverse, 0 in neutral)")
+        .output()
+        .unit("1")
+        .depends_on(&[]);
     b.default_experiment(0.0, 1.0, Some(1e-3));
     iface::fmu_state(&mut b);
     b.build()

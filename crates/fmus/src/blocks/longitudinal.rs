@@ -43,7 +43,11 @@ pub fn info() -> Result<ModelInfo, String> {
     );
     iface::params(&mut b, longitudinal::PARAMS);
     iface::params(&mut b, SOLVER_PARAMS);
-    b.real("Fx_total", "Sum of the longitudinal tire forces on the vehicle, positive forward").input().unit("N").display_unit("kN").start(0.0);
+    b.real("Fx_total", "Sum of the longitudinal tire forces on the vehicle, positive forward")
+        .input()
+        .unit("N")
+        .display_unit("kN")
+        .start(0.0);
     b.real("slope", "Road slope angle, positive uphill").input().unit("rad").display_unit("deg").start(0.0);
     b.real("v", "Vehicle speed").output().unit("m/s").display_unit("km/h").depends_on(&[]);
     b.real("distance", "Distance travelled").output().unit("m").depends_on(&[]);

@@ -5,7 +5,7 @@ use super::METHOD;
 use crate::iface;
 use fmi2::{Log, Model, ModelInfo, Values};
 use powertrain::engine::{self, EngineMap};
-use powertrain::params::{spec, checked_substeps, ParamSpec};
+use powertrain::params::{checked_substeps, spec, ParamSpec};
 use powertrain::piston::{self, PistonConfig, PistonEngine};
 use std::sync::Arc;
 

@@ -8,7 +8,7 @@ use fmi2::{Log, Model, ModelInfo, Values};
 use powertrain::coupling::Coupling;
 use powertrain::network::{ElemState, Element, ElementId};
 use powertrain::params::{spec, ParamSpec, SOLVER_PARAMS};
-use powertrain::tire::{MfLongitudinal, TireElement, TirFile};
+use powertrain::tire::{MfLongitudinal, TirFile, TireElement};
 use powertrain::{Network, NetworkBuilder, Ports};
 use std::sync::Arc;
 
@@ -17,10 +17,42 @@ pub const SHIPPED_TIR: &str = "315_80R22.5_pac2002.tir";
 const SHIPPED_TIR_TEXT: &str = include_str!("../../../../vehicles/315_80R22.5_pac2002.tir");
 
 pub const WHEEL_PARAMS: &[ParamSpec] = &[
-    ParamSpec { name: "J", unit: "kg.m2", display_unit: None, default: 14.0, min: 1e-6, max: 1e4, description: "Inertia of wheel, tire and brake disc" },
-    ParamSpec { name: "r_e", unit: "m", display_unit: Some("mm"), default: 0.52, min: 0.05, max: 3.0, description: "Effective rolling radius" },
-    ParamSpec { name: "w_start", unit: "rad/s", display_unit: Some("rpm"), default: 0.0, min: -1e5, max: 1e5, description: "Initial wheel speed" },
-    ParamSpec { name: "phi_start", unit: "rad", display_unit: Some("deg"), default: 0.0, min: -1e9, max: 1e9, description: "Initial wheel angle" },
+    ParamSpec {
+        name: "J",
+        unit: "kg.m2",
+        display_unit: None,
+        default: 14.0,
+        min: 1e-6,
+        max: 1e4,
+        description: "Inertia of wheel, tire and brake disc",
+    },
+    ParamSpec {
+        name: "r_e",
+        unit: "m",
+        display_unit: Some("mm"),
+        default: 0.52,
+        min: 0.05,
+        max: 3.0,
+        description: "Effective rolling radius",
+    },
+    ParamSpec {
+        name: "w_start",
+        unit: "rad/s",
+        display_unit: Some("rpm"),
+        default: 0.0,
+        min: -1e5,
+        max: 1e5,
+        description: "Initial wheel speed",
+    },
+    ParamSpec {
+        name: "phi_start",
+        unit: "rad",
+        display_unit: Some("deg"),
+        default: 0.0,
+        min: -1e9,
+        max: 1e9,
+        description: "Initial wheel angle",
+    },
 ];
 
 pub const EQUATIONS: &str = "\
@@ -66,15 +98,28 @@ pub fn info() -> Result<ModelInfo, String> {
     );
     iface::params(&mut b, WHEEL_PARAMS);
     iface::params(&mut b, SOLVER_PARAMS);
-    b.string("tir_file", "Tire property file (.tir, PAC2002) in the FMU's resources").parameter().start_str(SHIPPED_TIR);
+    b.string("tir_file", "Tire property file (.tir, PAC2002) in the FMU's resources")
+        .parameter()
+        .start_str(SHIPPED_TIR);
     b.real("T_drive", "Torque driving the wheel, positive forward").input().unit("N.m").start(0.0);
-    b.real("T_brake", "Brake torque magnitude (>= 0), acting against the rotation").input().unit("N.m").start(0.0).min(0.0);
+    b.real("T_brake", "Brake torque magnitude (>= 0), acting against the rotation")
+        .input()
+        .unit("N.m")
+        .start(0.0)
+        .min(0.0);
     b.real("Fz", "Vertical load on the tire").input().unit("N").display_unit("kN").start(35000.0);
     b.real("vx", "Vehicle (wheel centre) speed, positive forward").input().unit("m/s").display_unit("km/h").start(0.0);
     b.real("w", "Wheel speed").output().unit("rad/s").display_unit("rpm").depends_on(&[]);
     b.real("phi", "Wheel angle").output().unit("rad").display_unit("deg").depends_on(&[]);
-    b.real("Fx", "Longitudinal tire force on the vehicle, positive forward, at the current inputs").output().unit("N").display_unit("kN").depends_on(&["Fz", "vx"]);
-    b.real("slip", "Transient longitudinal slip kappa' = u/sigma_kappa, positive when driving").output().unit("1").depends_on(&["Fz"]);
+    b.real("Fx", "Longitudinal tire force on the vehicle, positive forward, at the current inputs")
+        .output()
+        .unit("N")
+        .display_unit("kN")
+        .depends_on(&["Fz", "vx"]);
+    b.real("slip", "Transient longitudinal slip kappa' = u/sigma_kappa, positive when driving")
+        .output()
+        .unit("1")
+        .depends_on(&["Fz"]);
     b.resource(SHIPPED_TIR, SHIPPED_TIR_TEXT.as_bytes().to_vec());
     b.default_experiment(0.0, 1.0, Some(1e-3));
     iface::fmu_state(&mut b);

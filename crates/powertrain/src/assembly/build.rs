@@ -15,7 +15,7 @@ use crate::engine::{EngineElement, EngineMap};
 use crate::gearbox::{GearboxHandle, GearboxKind, GearboxParams};
 use crate::longitudinal::{RoadLoad, VehicleParams};
 use crate::network::{BodyId, Element, ElementId, EnergyView, Method, Network, NetworkBuilder, Ports};
-use crate::tire::{MfLongitudinal, TireElement, TirFile};
+use crate::tire::{MfLongitudinal, TirFile, TireElement};
 use std::collections::BTreeMap;
 use std::path::{Path, PathBuf};
 
@@ -165,7 +165,12 @@ fn check_blocks(desc: &Description) -> Result<Vec<Checked<'_>>, String> {
         let spec = kinds::kind(&b.kind).ok_or_else(|| {
             desc.error_at(
                 b.kind_span.clone(),
-                &format!("block '{}': unknown block type '{}' (known: {})", b.name, b.kind, kinds::KIND_NAMES.join(", ")),
+                &format!(
+                    "block '{}': unknown block type '{}' (known: {})",
+                    b.name,
+                    b.kind,
+                    kinds::KIND_NAMES.join(", ")
+                ),
             )
         })?;
         let mut values: Vec<f64> = spec.params.iter().map(|p| p.default).collect();
@@ -191,7 +196,11 @@ fn check_blocks(desc: &Description) -> Result<Vec<Checked<'_>>, String> {
                 let mut known: Vec<&str> = spec.params.iter().map(|p| p.name).collect();
                 known.extend(spec.strings.iter().map(|s| s.name));
                 known.extend(spec.signals.iter().map(|s| s.name));
-                return Err(at(format!("unknown parameter '{key}' of block type '{}' (known: {})", spec.name, known.join(", "))));
+                return Err(at(format!(
+                    "unknown parameter '{key}' of block type '{}' (known: {})",
+                    spec.name,
+                    known.join(", ")
+                )));
             }
         }
         out.push(Checked { block: b, spec, values, strings, sources });
@@ -200,29 +209,45 @@ fn check_blocks(desc: &Description) -> Result<Vec<Checked<'_>>, String> {
     for single in ["vehicle", "control"] {
         if count(single) > 1 {
             let b = desc.blocks.iter().filter(|b| b.kind == single).nth(1).unwrap();
-            return Err(desc.error_at(b.span.clone(), &format!("block '{}': a description has at most one '{single}' block", b.name)));
+            return Err(desc.error_at(
+                b.span.clone(),
+                &format!("block '{}': a description has at most one '{single}' block", b.name),
+            ));
         }
     }
     if count("wheel") > 0 && count("vehicle") == 0 {
         let b = desc.blocks.iter().find(|b| b.kind == "wheel").unwrap();
-        return Err(desc.error_at(b.span.clone(), &format!("block '{}': wheels need a 'vehicle' block to act on", b.name)));
+        return Err(
+            desc.error_at(b.span.clone(), &format!("block '{}': wheels need a 'vehicle' block to act on", b.name))
+        );
     }
     if has_control {
         let c = desc.blocks.iter().find(|b| b.kind == "control").unwrap();
         for needed in ["engine", "vehicle"] {
             if count(needed) != 1 {
-                return Err(desc.error_at(c.span.clone(), &format!("block '{}': the control block needs exactly one '{needed}' block", c.name)));
+                return Err(desc.error_at(
+                    c.span.clone(),
+                    &format!("block '{}': the control block needs exactly one '{needed}' block", c.name),
+                ));
             }
         }
         if count("gearbox_7r") + count("gearbox_5r") + count("gearbox_1") != 1 || count("clutch") != 1 {
-            return Err(desc.error_at(c.span.clone(), &format!("block '{}': the control block needs exactly one clutch and one gearbox", c.name)));
+            return Err(desc.error_at(
+                c.span.clone(),
+                &format!("block '{}': the control block needs exactly one clutch and one gearbox", c.name),
+            ));
         }
     }
     Ok(out)
 }
 
 /// A port reference "block.port" resolved.
-fn resolve(desc: &Description, checked: &[Checked], name: &str, span: &std::ops::Range<usize>) -> Result<(usize, usize), String> {
+fn resolve(
+    desc: &Description,
+    checked: &[Checked],
+    name: &str,
+    span: &std::ops::Range<usize>,
+) -> Result<(usize, usize), String> {
     let (b, p) = name
         .split_once('.')
         .ok_or_else(|| desc.error_at(span.clone(), &format!("'{name}' is not of the form \"block.port\"")))?;
@@ -232,7 +257,14 @@ fn resolve(desc: &Description, checked: &[Checked], name: &str, span: &std::ops:
         .ok_or_else(|| desc.error_at(span.clone(), &format!("connection '{name}': there is no block '{b}'")))?;
     let pi = checked[bi].spec.ports.iter().position(|q| q.name == p).ok_or_else(|| {
         let known: Vec<&str> = checked[bi].spec.ports.iter().map(|q| q.name).collect();
-        desc.error_at(span.clone(), &format!("connection '{name}': block '{b}' ({}) has no port '{p}' (ports: {})", checked[bi].spec.name, known.join(", ")))
+        desc.error_at(
+            span.clone(),
+            &format!(
+                "connection '{name}': block '{b}' ({}) has no port '{p}' (ports: {})",
+                checked[bi].spec.name,
+                known.join(", ")
+            ),
+        )
     })?;
     Ok((bi, pi))
 }
@@ -253,18 +285,28 @@ impl Interface {
     /// the description as start), the own inputs, and the outputs.
     pub fn of(desc: &Description) -> Result<Interface, String> {
         let checked = check_blocks(desc)?;
-        let mut itf = Interface { params: vec![], strings: vec![], inputs: vec![], outputs: vec![], has_control: false };
+        let mut itf =
+            Interface { params: vec![], strings: vec![], inputs: vec![], outputs: vec![], has_control: false };
         for c in &checked {
             let n = &c.block.name;
             for (p, v) in c.spec.params.iter().zip(&c.values) {
                 itf.params.push(ParamDef { name: format!("{n}.{}", p.name), spec: *p, value: *v });
             }
             for (s, v) in c.spec.strings.iter().zip(&c.strings) {
-                itf.strings.push(StringParamDef { name: format!("{n}.{}", s.name), description: s.description, value: v.clone() });
+                itf.strings.push(StringParamDef {
+                    name: format!("{n}.{}", s.name),
+                    description: s.description,
+                    value: v.clone(),
+                });
             }
             for (s, src) in c.spec.signals.iter().zip(&c.sources) {
                 if *src == Source::Input {
-                    itf.inputs.push(InputDef { name: format!("{n}.{}", s.name), unit: s.unit, description: s.description, start: s.default });
+                    itf.inputs.push(InputDef {
+                        name: format!("{n}.{}", s.name),
+                        unit: s.unit,
+                        description: s.description,
+                        start: s.default,
+                    });
                 }
             }
             itf.has_control |= c.spec.name == "control";
@@ -277,7 +319,9 @@ impl Interface {
             };
             let outs: Vec<OutputDef> = match c.spec.name {
                 "inertia" => vec![real("w", "rad/s", Some("rpm"), "Speed"), real("phi", "rad", Some("deg"), "Angle")],
-                "shaft" => vec![real("T", "N.m", None, "Shaft torque (eq. 1)"), real("twist", "rad", Some("deg"), "Twist")],
+                "shaft" => {
+                    vec![real("T", "N.m", None, "Shaft torque (eq. 1)"), real("twist", "rad", Some("deg"), "Twist")]
+                }
                 "torque" => vec![],
                 "engine" => vec![
                     real("speed", "rad/s", Some("rpm"), "Engine speed"),
@@ -287,10 +331,22 @@ impl Interface {
                 "clutch" => vec![
                     real("slip", "rad/s", Some("rpm"), "Slip speed, driving minus driven side"),
                     real("torque", "N.m", None, "Transmitted torque"),
-                    OutputDef { name: format!("{n}.stuck"), unit: "1", display_unit: None, description: "1 when stuck, 0 when slipping or open".into(), ty: ValueType::Integer },
+                    OutputDef {
+                        name: format!("{n}.stuck"),
+                        unit: "1",
+                        display_unit: None,
+                        description: "1 when stuck, 0 when slipping or open".into(),
+                        ty: ValueType::Integer,
+                    },
                 ],
                 "gearbox_7r" | "gearbox_5r" | "gearbox_1" => vec![
-                    OutputDef { name: format!("{n}.gear"), unit: "1", display_unit: None, description: "Engaged gear (-1 reverse, 0 neutral)".into(), ty: ValueType::Integer },
+                    OutputDef {
+                        name: format!("{n}.gear"),
+                        unit: "1",
+                        display_unit: None,
+                        description: "Engaged gear (-1 reverse, 0 neutral)".into(),
+                        ty: ValueType::Integer,
+                    },
                     real("speed_in", "rad/s", Some("rpm"), "Input shaft speed"),
                     real("speed_out", "rad/s", Some("rpm"), "Output shaft speed"),
                 ],
@@ -317,13 +373,25 @@ impl Interface {
                     }
                     v
                 }
-                "control" => vec![OutputDef { name: format!("{n}.phase"), unit: "1", display_unit: None, description: "Phase of the control sequence".into(), ty: ValueType::Integer }],
+                "control" => vec![OutputDef {
+                    name: format!("{n}.phase"),
+                    unit: "1",
+                    display_unit: None,
+                    description: "Phase of the control sequence".into(),
+                    ty: ValueType::Integer,
+                }],
                 _ => vec![],
             };
             itf.outputs.extend(outs);
         }
         for (name, d) in ENERGY_OUTPUTS {
-            itf.outputs.push(OutputDef { name: format!("energy.{name}"), unit: "J", display_unit: Some("kJ"), description: d.to_string(), ty: ValueType::Real });
+            itf.outputs.push(OutputDef {
+                name: format!("energy.{name}"),
+                unit: "J",
+                display_unit: Some("kJ"),
+                description: d.to_string(),
+                ty: ValueType::Real,
+            });
         }
         Ok(itf)
     }
@@ -418,7 +486,11 @@ impl Assembly {
     }
 
     /// Builds the assembly; `read(name)` gives the text of a file the description names.
-    pub fn with_files(desc: &Description, overrides: &dyn Overrides, read: &dyn Fn(&str) -> Result<String, String>) -> Result<Assembly, String> {
+    pub fn with_files(
+        desc: &Description,
+        overrides: &dyn Overrides,
+        read: &dyn Fn(&str) -> Result<String, String>,
+    ) -> Result<Assembly, String> {
         let mut checked = check_blocks(desc)?;
         let interface = Interface::of(desc)?;
         for c in checked.iter_mut() {
@@ -461,7 +533,10 @@ impl Assembly {
                 if let Some(prev) = used.insert(end, conn.span.clone()) {
                     return Err(desc.error_at(
                         conn.span.clone(),
-                        &format!("port '{name}' is connected twice (first on line {})", super::desc::line_of(&desc.text, prev.start)),
+                        &format!(
+                            "port '{name}' is connected twice (first on line {})",
+                            super::desc::line_of(&desc.text, prev.start)
+                        ),
                     ));
                 }
             }
@@ -493,7 +568,10 @@ impl Assembly {
         for (bi, c) in checked.iter().enumerate() {
             for (pi, p) in c.spec.ports.iter().enumerate() {
                 if !p.optional && !used.contains_key(&(bi, pi)) {
-                    return Err(desc.error_at(c.block.span.clone(), &format!("port '{}.{}' is not connected", c.block.name, p.name)));
+                    return Err(desc.error_at(
+                        c.block.span.clone(),
+                        &format!("port '{}.{}' is not connected", c.block.name, p.name),
+                    ));
                 }
             }
         }
@@ -552,11 +630,17 @@ impl Assembly {
                 }
                 "shaft" => {
                     let (Some(&ea), Some(&eb)) = (end_at.get(&(bi, 0)), end_at.get(&(bi, 1))) else {
-                        return Err(desc.error_at(c.block.span.clone(), &format!("block '{name}': both shaft ends must meet a mass flange")));
+                        return Err(desc.error_at(
+                            c.block.span.clone(),
+                            &format!("block '{name}': both shaft ends must meet a mass flange"),
+                        ));
                     };
                     let (ba, bb) = (body_of[ea], body_of[eb]);
                     if ba == bb {
-                        return Err(desc.error_at(c.block.span.clone(), &format!("block '{name}': both ends are on one rigid body")));
+                        return Err(desc.error_at(
+                            c.block.span.clone(),
+                            &format!("block '{name}': both ends are on one rigid body"),
+                        ));
                     }
                     let spring = b.spring(name, Ports::two(ba, 1.0, bb, -1.0), v("c"), v("k"), v("phi_i"));
                     tag(&mut categories, spring, Category::Shaft);
@@ -564,7 +648,10 @@ impl Assembly {
                 }
                 "torque" => {
                     let Some(&e) = end_at.get(&(bi, 0)) else {
-                        return Err(desc.error_at(c.block.span.clone(), &format!("block '{name}': its flange must meet a mass flange")));
+                        return Err(desc.error_at(
+                            c.block.span.clone(),
+                            &format!("block '{name}': its flange must meet a mass flange"),
+                        ));
                     };
                     let element = b.torque(name, Ports::one(body_of[e], 1.0));
                     tag(&mut categories, element, Category::External);
@@ -607,7 +694,10 @@ impl Assembly {
                     let (_, vp, vbody) = vehicle_body.as_ref().expect("checked: a vehicle exists");
                     let axle = v("axle");
                     if axle.fract() != 0.0 || axle as usize > vp.axles {
-                        return Err(err(format!("parameter 'axle' = {axle} must be a whole number in [1, {}] (the vehicle's axles)", vp.axles)));
+                        return Err(err(format!(
+                            "parameter 'axle' = {axle} must be a whole number in [1, {}] (the vehicle's axles)",
+                            vp.axles
+                        )));
                     }
                     let axle = axle as usize - 1;
                     wheels_per_axle[axle] += 1;
@@ -621,16 +711,34 @@ impl Assembly {
                     t.fz = vp.axle_loads(0.0, 0.0)[axle] / 2.0;
                     let tire = b.element(name, Element::Tire(t), 0.0);
                     tag(&mut categories, tire, Category::Tire);
-                    let bp = BrakeParams::from_values(&[v("brake.mu"), v("brake.R_m"), v("brake.surfaces"), v("brake.F_max")]).map_err(err)?;
+                    let bp = BrakeParams::from_values(&[
+                        v("brake.mu"),
+                        v("brake.R_m"),
+                        v("brake.surfaces"),
+                        v("brake.F_max"),
+                    ])
+                    .map_err(err)?;
                     let brake = BrakeHandle::add(&mut b, &format!("{name}.brake"), bp, wheel);
                     tag(&mut categories, brake.coupling, Category::Brake);
                     BlockRt::Wheel { body: wheel, tire, brake, axle }
                 }
                 "vehicle" => {
                     let (_, p, vbody) = vehicle_body.as_ref().unwrap();
-                    let air = b.element("air", Element::Road(RoadLoad { ports: Ports::one(*vbody, 1.0), drag: 0.5 * p.rho_air * p.cd_a, force: 0.0 }), 0.0);
+                    let air = b.element(
+                        "air",
+                        Element::Road(RoadLoad {
+                            ports: Ports::one(*vbody, 1.0),
+                            drag: 0.5 * p.rho_air * p.cd_a,
+                            force: 0.0,
+                        }),
+                        0.0,
+                    );
                     tag(&mut categories, air, Category::Air);
-                    let grade = b.element("grade", Element::Road(RoadLoad { ports: Ports::one(*vbody, 1.0), drag: 0.0, force: 0.0 }), 0.0);
+                    let grade = b.element(
+                        "grade",
+                        Element::Road(RoadLoad { ports: Ports::one(*vbody, 1.0), drag: 0.0, force: 0.0 }),
+                        0.0,
+                    );
                     tag(&mut categories, grade, Category::Grade);
                     let rolling = b.coupling("rolling", Coupling::friction(Ports::one(*vbody, 1.0)));
                     tag(&mut categories, rolling, Category::Rolling);
@@ -916,7 +1024,10 @@ impl Assembly {
         self.net.step()?;
         let h = self.net.step_size();
         self.acceleration = (self.vehicle_speed() - v0) / h;
-        self.rates = [self.engine.map_or(0.0, |_| self.net.step_rate(self.engine_body())), self.vehicle.map_or(0.0, |_| self.net.step_rate(self.vehicle_body()))];
+        self.rates = [
+            self.engine.map_or(0.0, |_| self.net.step_rate(self.engine_body())),
+            self.vehicle.map_or(0.0, |_| self.net.step_rate(self.vehicle_body())),
+        ];
         Ok(())
     }
 
@@ -990,7 +1101,10 @@ impl Assembly {
         let grade = -work[C::Grade as usize];
         let losses = [C::Clutch, C::Gears, C::Tire, C::Rolling, C::Air, C::Brake, C::Shaft].map(|c| lost[c as usize]);
         let balance = engine + external - kinetic - losses.iter().sum::<f64>() - grade - stored;
-        [engine, external, kinetic, losses[0], losses[1], losses[2], losses[3], losses[4], losses[5], losses[6], grade, stored, balance]
+        [
+            engine, external, kinetic, losses[0], losses[1], losses[2], losses[3], losses[4], losses[5], losses[6],
+            grade, stored, balance,
+        ]
     }
 
     /// Writes every output of the solver's present state but the energy audit (the last

@@ -77,13 +77,69 @@ const P_DIFF: &[PortSpec] = &[mass("in", 0), mass("left", 1), mass("right", 2)];
 const P_WHEEL: &[PortSpec] = &[PortSpec { name: "hub", kind: PortKind::Mass(0), optional: true }];
 
 pub const WHEEL_PARAMS: &[ParamSpec] = &[
-    ParamSpec { name: "J", unit: "kg.m2", display_unit: None, default: 14.0, min: 1e-6, max: 1e4, description: "Inertia of wheel, tire and brake disc" },
-    ParamSpec { name: "r_e", unit: "m", display_unit: Some("mm"), default: 0.52, min: 0.05, max: 3.0, description: "Effective rolling radius" },
-    ParamSpec { name: "axle", unit: "1", display_unit: None, default: 1.0, min: 1.0, max: 3.0, description: "Axle the wheel is on (1 = front)" },
-    ParamSpec { name: "brake.mu", unit: "1", display_unit: None, default: 0.4, min: 0.0, max: 2.0, description: "Brake pad friction coefficient" },
-    ParamSpec { name: "brake.R_m", unit: "m", display_unit: Some("mm"), default: 0.18, min: 1e-3, max: 2.0, description: "Brake mean friction radius" },
-    ParamSpec { name: "brake.surfaces", unit: "1", display_unit: None, default: 2.0, min: 1.0, max: 20.0, description: "Brake friction surfaces" },
-    ParamSpec { name: "brake.F_max", unit: "N", display_unit: Some("kN"), default: 70000.0, min: 0.0, max: 1e7, description: "Brake clamp force at full demand" },
+    ParamSpec {
+        name: "J",
+        unit: "kg.m2",
+        display_unit: None,
+        default: 14.0,
+        min: 1e-6,
+        max: 1e4,
+        description: "Inertia of wheel, tire and brake disc",
+    },
+    ParamSpec {
+        name: "r_e",
+        unit: "m",
+        display_unit: Some("mm"),
+        default: 0.52,
+        min: 0.05,
+        max: 3.0,
+        description: "Effective rolling radius",
+    },
+    ParamSpec {
+        name: "axle",
+        unit: "1",
+        display_unit: None,
+        default: 1.0,
+        min: 1.0,
+        max: 3.0,
+        description: "Axle the wheel is on (1 = front)",
+    },
+    ParamSpec {
+        name: "brake.mu",
+        unit: "1",
+        display_unit: None,
+        default: 0.4,
+        min: 0.0,
+        max: 2.0,
+        description: "Brake pad friction coefficient",
+    },
+    ParamSpec {
+        name: "brake.R_m",
+        unit: "m",
+        display_unit: Some("mm"),
+        default: 0.18,
+        min: 1e-3,
+        max: 2.0,
+        description: "Brake mean friction radius",
+    },
+    ParamSpec {
+        name: "brake.surfaces",
+        unit: "1",
+        display_unit: None,
+        default: 2.0,
+        min: 1.0,
+        max: 20.0,
+        description: "Brake friction surfaces",
+    },
+    ParamSpec {
+        name: "brake.F_max",
+        unit: "N",
+        display_unit: Some("kN"),
+        default: 70000.0,
+        min: 0.0,
+        max: 1e7,
+        description: "Brake clamp force at full demand",
+    },
 ];
 
 pub const TORQUE_PARAMS: &[ParamSpec] = &[];
@@ -114,15 +170,32 @@ pub fn kind(name: &str) -> Option<KindSpec> {
             params: TORQUE_PARAMS.to_vec(),
             strings: &[],
             ports: P_TORQUE,
-            signals: &[SignalDef { name: "torque", unit: "N.m", description: "Torque driving the flange", default: 0.0, command: Command::None }],
+            signals: &[SignalDef {
+                name: "torque",
+                unit: "N.m",
+                description: "Torque driving the flange",
+                default: 0.0,
+                command: Command::None,
+            }],
         },
         "engine" => KindSpec {
             name: "engine",
             description: "Engine: external characteristic with idle and maximum-speed governors",
-            params: engine::PARAMS.iter().filter(|p| p.name != "phi_start").copied().chain(engine::TABLE_PARAMS.iter().copied()).collect(),
+            params: engine::PARAMS
+                .iter()
+                .filter(|p| p.name != "phi_start")
+                .copied()
+                .chain(engine::TABLE_PARAMS.iter().copied())
+                .collect(),
             strings: &[],
             ports: P_ENGINE,
-            signals: &[SignalDef { name: "throttle", unit: "1", description: "Throttle 0..1", default: 0.0, command: Command::Throttle }],
+            signals: &[SignalDef {
+                name: "throttle",
+                unit: "1",
+                description: "Throttle 0..1",
+                default: 0.0,
+                command: Command::Throttle,
+            }],
         },
         "clutch" => KindSpec {
             name: "clutch",
@@ -130,7 +203,13 @@ pub fn kind(name: &str) -> Option<KindSpec> {
             params: clutch::PARAMS.to_vec(),
             strings: &[],
             ports: P_TWO,
-            signals: &[SignalDef { name: "engagement", unit: "1", description: "Engagement 0 (open) .. 1 (closed)", default: 1.0, command: Command::Clutch }],
+            signals: &[SignalDef {
+                name: "engagement",
+                unit: "1",
+                description: "Engagement 0 (open) .. 1 (closed)",
+                default: 1.0,
+                command: Command::Clutch,
+            }],
         },
         "gearbox_7r" | "gearbox_5r" | "gearbox_1" => KindSpec {
             name: match name {
@@ -147,8 +226,20 @@ pub fn kind(name: &str) -> Option<KindSpec> {
             strings: &[],
             ports: P_TWO,
             signals: &[
-                SignalDef { name: "gear", unit: "1", description: "Gear: -1 reverse, 0 neutral, 1..n", default: 1.0, command: Command::Gear },
-                SignalDef { name: "range", unit: "1", description: "Range: 0 normal, 1 reduced", default: 0.0, command: Command::Range },
+                SignalDef {
+                    name: "gear",
+                    unit: "1",
+                    description: "Gear: -1 reverse, 0 neutral, 1..n",
+                    default: 1.0,
+                    command: Command::Gear,
+                },
+                SignalDef {
+                    name: "range",
+                    unit: "1",
+                    description: "Range: 0 normal, 1 reduced",
+                    default: 0.0,
+                    command: Command::Range,
+                },
             ],
         },
         "differential" => KindSpec {
@@ -157,15 +248,31 @@ pub fn kind(name: &str) -> Option<KindSpec> {
             params: differential::PARAMS.to_vec(),
             strings: &[],
             ports: P_DIFF,
-            signals: &[SignalDef { name: "lock", unit: "1", description: "Lock 0 (open) .. 1 (closed)", default: 0.0, command: Command::Lock }],
+            signals: &[SignalDef {
+                name: "lock",
+                unit: "1",
+                description: "Lock 0 (open) .. 1 (closed)",
+                default: 0.0,
+                command: Command::Lock,
+            }],
         },
         "wheel" => KindSpec {
             name: "wheel",
             description: "Wheel with Magic Formula tire and disc brake",
             params: WHEEL_PARAMS.to_vec(),
-            strings: &[StringParam { name: "tire", default: "315_80R22.5_pac2002.tir", description: "Tire property file (.tir, PAC2002), relative to the description" }],
+            strings: &[StringParam {
+                name: "tire",
+                default: "315_80R22.5_pac2002.tir",
+                description: "Tire property file (.tir, PAC2002), relative to the description",
+            }],
             ports: P_WHEEL,
-            signals: &[SignalDef { name: "brake", unit: "1", description: "Brake demand 0..1", default: 0.0, command: Command::Brake }],
+            signals: &[SignalDef {
+                name: "brake",
+                unit: "1",
+                description: "Brake demand 0..1",
+                default: 0.0,
+                command: Command::Brake,
+            }],
         },
         "vehicle" => KindSpec {
             name: "vehicle",
@@ -173,7 +280,13 @@ pub fn kind(name: &str) -> Option<KindSpec> {
             params: longitudinal::PARAMS.to_vec(),
             strings: &[],
             ports: &[],
-            signals: &[SignalDef { name: "slope", unit: "rad", description: "Road slope (positive uphill)", default: 0.0, command: Command::Slope }],
+            signals: &[SignalDef {
+                name: "slope",
+                unit: "rad",
+                description: "Road slope (positive uphill)",
+                default: 0.0,
+                command: Command::Slope,
+            }],
         },
         "control" => KindSpec {
             name: "control",
@@ -188,5 +301,17 @@ pub fn kind(name: &str) -> Option<KindSpec> {
     Some(k)
 }
 
-pub const KIND_NAMES: &[&str] =
-    &["inertia", "shaft", "torque", "engine", "clutch", "gearbox_7r", "gearbox_5r", "gearbox_1", "differential", "wheel", "vehicle", "control"];
+pub const KIND_NAMES: &[&str] = &[
+    "inertia",
+    "shaft",
+    "torque",
+    "engine",
+    "clutch",
+    "gearbox_7r",
+    "gearbox_5r",
+    "gearbox_1",
+    "differential",
+    "wheel",
+    "vehicle",
+    "control",
+];

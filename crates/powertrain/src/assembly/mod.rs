@@ -11,5 +11,5 @@ pub mod kinds;
 pub mod signal;
 pub mod state;
 
-pub use build::{Assembly, Commands, Interface, NoOverrides, Overrides, OutputDef, ValueType};
+pub use build::{Assembly, Commands, Interface, NoOverrides, OutputDef, Overrides, ValueType};
 pub use desc::Description;

@@ -9,9 +9,18 @@ pub enum Source {
     Control,
     Const(f64),
     /// offset + amplitude·sin(2π·frequency·t + phase)
-    Sine { amplitude: f64, frequency: f64, phase: f64, offset: f64 },
+    Sine {
+        amplitude: f64,
+        frequency: f64,
+        phase: f64,
+        offset: f64,
+    },
     /// `before` until `time`, `after` from then on.
-    Step { time: f64, before: f64, after: f64 },
+    Step {
+        time: f64,
+        before: f64,
+        after: f64,
+    },
     /// An FMU input of its own, `<block>.<signal>`.
     Input,
 }
@@ -21,7 +30,9 @@ impl Source {
         match *self {
             Source::Control => command,
             Source::Const(v) => v,
-            Source::Sine { amplitude, frequency, phase, offset } => offset + amplitude * (2.0 * PI * frequency * t + phase).sin(),
+            Source::Sine { amplitude, frequency, phase, offset } => {
+                offset + amplitude * (2.0 * PI * frequency * t + phase).sin()
+            }
             Source::Step { time, before, after } => {
                 if t >= time {
                     after

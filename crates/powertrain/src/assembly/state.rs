@@ -13,8 +13,8 @@
 //! neither is saved.
 
 use super::build::{Assembly, Commands};
-use crate::control::Controller;
 use super::comm::Snapshot;
+use crate::control::Controller;
 use crate::state::{decode, encode, Checkpoint, NetworkState};
 use serde::{Deserialize, Serialize};
 
@@ -71,8 +71,22 @@ impl SavedSnapshot {
 
     /// The snapshot, and the network state apart.
     fn split(self) -> (NetworkState, Snapshot) {
-        let SavedSnapshot { net, control, gears, acceleration, rates, commands, inputs, external, external_control } = self;
-        (net, Snapshot { net: Checkpoint::default(), control, commands, acceleration, rates, gears, inputs, external, external_control })
+        let SavedSnapshot { net, control, gears, acceleration, rates, commands, inputs, external, external_control } =
+            self;
+        (
+            net,
+            Snapshot {
+                net: Checkpoint::default(),
+                control,
+                commands,
+                acceleration,
+                rates,
+                gears,
+                inputs,
+                external,
+                external_control,
+            },
+        )
     }
 }
 
@@ -106,7 +120,10 @@ impl Assembly {
             self.check_saved(&a.anchor)?;
             let n_out = self.interface().outputs.len();
             if a.out_anchor.len() != n_out || a.out_solver.len() != n_out {
-                return Err(format!("the saved step computed ahead has {} outputs, this assembly {n_out}", a.out_anchor.len()));
+                return Err(format!(
+                    "the saved step computed ahead has {} outputs, this assembly {n_out}",
+                    a.out_anchor.len()
+                ));
             }
             if !a.time.is_finite() || !(a.step > 0.0 && a.step.is_finite()) {
                 return Err(format!("the saved communication time {} or internal step {} is invalid", a.time, a.step));
