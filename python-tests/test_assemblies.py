@@ -14,8 +14,8 @@ from fmpy import read_model_description, simulate_fmu
 
 from conftest import REPO, named_fmu
 
-SHARED = REPO.parent / "shared"
-REFERENCE = SHARED / "reference" / "modelica-reference-results" / "CoupledClutches" / "CoupledClutches.csv"
+# Dymola's result, copied into the repository (origin and licence: validation/reference/README.md).
+REFERENCE = REPO / "validation" / "reference" / "CoupledClutches" / "CoupledClutches.csv"
 RPM = math.pi / 30
 
 
@@ -99,7 +99,6 @@ def read_reference():
     return data[:, 0], [w1, w2, w3, w4]
 
 
-@pytest.mark.skipif(not REFERENCE.is_file(), reason="needs ../shared/reference beside the repository")
 def test_user_description_packaged_with_fmu_build_from_matches_dymola(tmp_path):
     cargo = os.environ.get("CARGO", "cargo")
     subprocess.run(

@@ -1,5 +1,5 @@
 //! Modelica.Mechanics.Rotational.Examples.CoupledClutches against Dymola's reference result
-//! (../shared/reference/modelica-reference-results/CoupledClutches, DASSL at tolerance 1e-6).
+//! (validation/reference/CoupledClutches, DASSL at tolerance 1e-6; origin and licence in its README).
 //!
 //! Four inertias of 1 kg·m² joined by three clutches (μ 0.5, peak 1.1, fn_max 20 N, cgeo 1):
 //! J1 starts at 10 rad/s and is driven by 10·sin(2π·5·t) N·m; clutch 1 is pressed with
@@ -20,7 +20,7 @@ struct Reference {
 
 fn reference() -> Reference {
     let path = PathBuf::from(env!("CARGO_MANIFEST_DIR"))
-        .join("../../../shared/reference/modelica-reference-results/CoupledClutches/CoupledClutches.csv");
+        .join("../../validation/reference/CoupledClutches/CoupledClutches.csv");
     let text = std::fs::read_to_string(&path).unwrap_or_else(|e| panic!("{}: {e}", path.display()));
     let mut r = Reference { t: vec![], w: Default::default(), mode: Default::default() };
     for line in text.lines().skip(1) {
@@ -78,9 +78,9 @@ fn simulate(h: f64) -> (Vec<f64>, [Vec<f64>; 4], [Vec<bool>; 3]) {
     for i in 0..n {
         let t = i as f64 * h;
         net.set_torque(drive, 10.0 * (2.0 * PI * 5.0 * t).sin());
-        for k in 0..3 {
+        for (k, &clutch) in clutches.iter().enumerate() {
             let fn_ = 20.0 * normal_force(k, t);
-            net.coupling_mut(clutches[k]).unwrap().set_capacity(1.1 * 0.5 * fn_, 0.5 * fn_);
+            net.coupling_mut(clutch).unwrap().set_capacity(1.1 * 0.5 * fn_, 0.5 * fn_);
         }
         net.step().unwrap();
         t_out.push((i + 1) as f64 * h);
@@ -90,6 +90,7 @@ fn simulate(h: f64) -> (Vec<f64>, [Vec<f64>; 4], [Vec<bool>; 3]) {
 }
 
 /// The same model from its description file, validation/CoupledClutches.toml.
+#[allow(clippy::type_complexity, reason = "the step and the traces, destructured at the one call site")]
 fn simulate_description() -> (f64, Vec<f64>, [Vec<f64>; 4], [Vec<bool>; 3]) {
     use powertrain::assembly::{Assembly, Description, NoOverrides};
     let path = PathBuf::from(env!("CARGO_MANIFEST_DIR")).join("../../validation/CoupledClutches.toml");
@@ -137,6 +138,7 @@ fn coupled_clutches_from_the_description_file_match_dymola() {
     compare(h, &t, &w, &stuck);
 }
 
+#[allow(clippy::needless_range_loop, reason = "the reference's and our traces of body (clutch) k are indexed together")]
 fn compare(h: f64, t: &[f64], w: &[Vec<f64>; 4], stuck: &[Vec<bool>; 3]) {
     let r = reference();
     // The reference repeats a time at each event; compare with our value at the same instant.

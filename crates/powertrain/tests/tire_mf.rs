@@ -5,7 +5,7 @@ use powertrain::tire::{MfLongitudinal, Side, TirFile};
 use std::path::PathBuf;
 
 fn tir_path() -> PathBuf {
-    PathBuf::from(env!("CARGO_MANIFEST_DIR")).join("../../../shared/reference/tires/315_80R22.5_pac2002.tir")
+    PathBuf::from(env!("CARGO_MANIFEST_DIR")).join("../../vehicles/315_80R22.5_pac2002.tir")
 }
 
 /// PAC2002 pure longitudinal force, written out from the Adams/Tire PAC2002 documentation and

@@ -4,7 +4,7 @@ use powertrain::tire::{MfLongitudinal, TirFile};
 use std::path::PathBuf;
 
 fn tir_path() -> PathBuf {
-    PathBuf::from(env!("CARGO_MANIFEST_DIR")).join("../../../shared/reference/tires/315_80R22.5_pac2002.tir")
+    PathBuf::from(env!("CARGO_MANIFEST_DIR")).join("../../vehicles/315_80R22.5_pac2002.tir")
 }
 
 fn reference_text() -> String {

@@ -7,7 +7,7 @@ use powertrain::{Method, Network, NetworkBuilder, Ports};
 use std::path::PathBuf;
 
 fn mf() -> MfLongitudinal {
-    let p = PathBuf::from(env!("CARGO_MANIFEST_DIR")).join("../../../shared/reference/tires/315_80R22.5_pac2002.tir");
+    let p = PathBuf::from(env!("CARGO_MANIFEST_DIR")).join("../../vehicles/315_80R22.5_pac2002.tir");
     MfLongitudinal::load(&p).unwrap()
 }
 
