@@ -314,7 +314,24 @@ impl ModelBuilder {
 
     /// Checks the interface against the FMI 2.0 rules (see `validate`), adds the units in use,
     /// the standard log categories and computes the GUID.
-    pub fn build(mut self) -> Result<ModelInfo, String> {
+    pub fn build(self) -> Result<ModelInfo, String> {
+        let mut info = self.finish()?;
+        info.guid = info.compute_guid();
+        Ok(info)
+    }
+
+    /// As [`build`](Self::build), but with `guid`, the GUID this same interface was built with
+    /// before, instead of computing it again (which takes most of the time of building a large
+    /// interface): for rebuilding an interface whose GUID is known.
+    pub fn build_with_guid(self, guid: &str) -> Result<ModelInfo, String> {
+        let mut info = self.finish()?;
+        info.guid = guid.to_string();
+        debug_assert_eq!(info.guid, info.compute_guid(), "model {}: not the interface of this GUID", info.model_name);
+        Ok(info)
+    }
+
+    /// Everything [`build`](Self::build) does but the GUID.
+    fn finish(mut self) -> Result<ModelInfo, String> {
         for (name, desc) in crate::STANDARD_LOG_CATEGORIES {
             if !self.info.log_categories.iter().any(|c| c.name == *name) {
                 self.info.log_categories.push(LogCategory { name: name.to_string(), description: desc.to_string() });
@@ -341,7 +358,6 @@ impl ModelBuilder {
         units.sort_by(|a, b| a.name.cmp(&b.name));
         self.info.units = units;
         validate(&self.info)?;
-        self.info.guid = self.info.compute_guid();
         Ok(self.info)
     }
 }
@@ -570,10 +586,10 @@ pub fn validate(info: &ModelInfo) -> Result<(), String> {
                     }
                 }
             }
-            VarKind::Integer { start: Some(s), min, max } => {
-                if min.is_some_and(|lo| *s < lo) || max.is_some_and(|hi| *s > hi) {
-                    return Err(format!("{}: start {} outside [{:?}, {:?}]", at(), s, min, max));
-                }
+            VarKind::Integer { start: Some(s), min, max }
+                if min.is_some_and(|lo| *s < lo) || max.is_some_and(|hi| *s > hi) =>
+            {
+                return Err(format!("{}: start {} outside [{:?}, {:?}]", at(), s, min, max));
             }
             _ => {}
         }

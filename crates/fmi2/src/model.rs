@@ -7,7 +7,7 @@
 
 use crate::meta::ModelInfo;
 use std::path::Path;
-use std::sync::Arc;
+use std::sync::{Arc, Mutex, MutexGuard, OnceLock};
 
 /// One variable's current value.
 #[derive(Clone, Debug, PartialEq)]
@@ -177,32 +177,141 @@ pub trait ModelType: Sync {
     fn info(&self, resources: Option<&Path>) -> Result<Arc<ModelInfo>, String>;
     /// A new model instance for `info` (as returned by `info`).
     fn instantiate(&self, info: &Arc<ModelInfo>, resources: Option<&Path>) -> Result<Box<dyn Model>, String>;
+    /// The GUID of the interface for `resources` if the model type knows it without building
+    /// the interface (see [`GuidCell`]); `fmi2Instantiate` then skips a model type whose GUID
+    /// differs. `None` (the default): the interface is built to compare GUIDs.
+    fn known_guid(&self, _resources: Option<&Path>) -> Option<&str> {
+        None
+    }
+    /// Drops what the model type keeps for its live instances (see [`Shared`]) if nothing uses
+    /// it any more. The runtime calls it after freeing an instance and after `fmi2Instantiate`
+    /// looked at the model type, so that a library without live instances holds no heap
+    /// memory in statics and unloading it (dlclose) leaks nothing.
+    fn release(&self) {}
 }
 
 /// The models a shared library serves.
 pub type Registry = &'static [&'static dyn ModelType];
 
-/// A model type with a fixed interface built once on first use.
+/// Makes a model instance for an interface (as `ModelType::instantiate`).
+type MakeModel = fn(&Arc<ModelInfo>) -> Result<Box<dyn Model>, String>;
+
+/// A value for a `static`, shared by whoever uses it (the live instances of a model type)
+/// and dropped when nobody does: built on first use by [`Shared::get_or_try_init`], dropped
+/// by [`Shared::release_if`]. It holds no heap memory while nobody uses the value, so that
+/// unloading the library (dlclose) leaks nothing: a `OnceLock` in a static would keep its
+/// value, on the heap, until the process ends.
+pub struct Shared<T> {
+    slot: Mutex<Option<T>>,
+}
+
+impl<T: Clone> Shared<T> {
+    pub const fn new() -> Self {
+        Shared { slot: Mutex::new(None) }
+    }
+
+    fn lock(&self) -> MutexGuard<'_, Option<T>> {
+        // A panic while building leaves the slot empty: nothing to recover.
+        self.slot.lock().unwrap_or_else(|poisoned| poisoned.into_inner())
+    }
+
+    /// The shared value, built by `build` if there is none (an error is not kept). Concurrent
+    /// callers wait for one build.
+    pub fn get_or_try_init<E>(&self, build: impl FnOnce() -> Result<T, E>) -> Result<T, E> {
+        let mut slot = self.lock();
+        if let Some(value) = &*slot {
+            return Ok(value.clone());
+        }
+        let value = build()?;
+        *slot = Some(value.clone());
+        Ok(value)
+    }
+
+    /// Drops the value if `unused` says nobody else holds it (typically
+    /// `Arc::strong_count(..) == 1`: a new holder can only clone it from here, under the lock).
+    pub fn release_if(&self, unused: impl FnOnce(&T) -> bool) {
+        let dropped = {
+            let mut slot = self.lock();
+            if slot.as_ref().is_some_and(unused) {
+                slot.take()
+            } else {
+                None
+            }
+        };
+        drop(dropped);
+    }
+}
+
+impl<T: Clone> Default for Shared<T> {
+    fn default() -> Self {
+        Shared::new()
+    }
+}
+
+/// The longest GUID a [`GuidCell`] holds (`{xxxxxxxx-xxxx-xxxx-xxxx-xxxxxxxxxxxx}` has 38 bytes).
+const GUID_CAPACITY: usize = 64;
+
+/// A model type's GUID in fixed-size static storage (no heap), set once the interface has
+/// been built: `fmi2Instantiate` compares GUIDs without building every model's interface.
+pub struct GuidCell {
+    guid: OnceLock<(u8, [u8; GUID_CAPACITY])>,
+}
+
+impl GuidCell {
+    pub const fn new() -> Self {
+        GuidCell { guid: OnceLock::new() }
+    }
+    /// The GUID, once set.
+    pub fn get(&self) -> Option<&str> {
+        let (len, bytes) = self.guid.get()?;
+        std::str::from_utf8(&bytes[..*len as usize]).ok()
+    }
+    /// Keeps `guid` (a GUID too long to keep is not kept; the first one set stays).
+    pub fn set(&self, guid: &str) {
+        if guid.len() <= GUID_CAPACITY {
+            let mut bytes = [0u8; GUID_CAPACITY];
+            bytes[..guid.len()].copy_from_slice(guid.as_bytes());
+            let _ = self.guid.set((guid.len() as u8, bytes));
+        }
+    }
+}
+
+impl Default for GuidCell {
+    fn default() -> Self {
+        GuidCell::new()
+    }
+}
+
+/// A model type with a fixed interface, built on first use and shared by the live instances
+/// (built again after the last one was freed); its GUID is kept in static storage.
 pub struct StaticModel {
     build: fn() -> Result<ModelInfo, String>,
-    make: fn(&Arc<ModelInfo>) -> Result<Box<dyn Model>, String>,
-    info: std::sync::OnceLock<Result<Arc<ModelInfo>, String>>,
+    make: MakeModel,
+    info: Shared<Arc<ModelInfo>>,
+    guid: GuidCell,
 }
 
 impl StaticModel {
-    pub const fn new(
-        build: fn() -> Result<ModelInfo, String>,
-        make: fn(&Arc<ModelInfo>) -> Result<Box<dyn Model>, String>,
-    ) -> Self {
-        StaticModel { build, make, info: std::sync::OnceLock::new() }
+    pub const fn new(build: fn() -> Result<ModelInfo, String>, make: MakeModel) -> Self {
+        StaticModel { build, make, info: Shared::new(), guid: GuidCell::new() }
     }
 }
 
 impl ModelType for StaticModel {
     fn info(&self, _resources: Option<&Path>) -> Result<Arc<ModelInfo>, String> {
-        self.info.get_or_init(|| (self.build)().map(Arc::new)).clone()
+        self.info.get_or_try_init(|| {
+            let info = (self.build)()?;
+            self.guid.set(&info.guid);
+            Ok(Arc::new(info))
+        })
     }
     fn instantiate(&self, info: &Arc<ModelInfo>, _resources: Option<&Path>) -> Result<Box<dyn Model>, String> {
         (self.make)(info)
+    }
+    fn known_guid(&self, _resources: Option<&Path>) -> Option<&str> {
+        self.guid.get()
+    }
+    fn release(&self) {
+        self.info.release_if(|info| Arc::strong_count(info) == 1);
     }
 }

@@ -179,10 +179,13 @@ fn escape(s: &str) -> String {
 /// of every file it names.
 type Preset = (&'static str, &'static str, &'static [(&'static str, &'static str)]);
 
+/// A description's interface and its parsed source.
+type Loaded = (Arc<ModelInfo>, Arc<Source>);
+
 /// A model type for descriptions: a preset compiled in, or whatever `resources/model.toml` holds.
 pub struct DescribedModel {
     preset: Option<Preset>,
-    cache: OnceLock<Result<(Arc<ModelInfo>, Arc<Source>), String>>,
+    cache: OnceLock<Result<Loaded, String>>,
 }
 
 impl DescribedModel {
@@ -199,7 +202,7 @@ impl DescribedModel {
         DescribedModel { preset: None, cache: OnceLock::new() }
     }
 
-    fn source(&self, resources: Option<&Path>) -> Result<(Arc<ModelInfo>, Arc<Source>), String> {
+    fn source(&self, resources: Option<&Path>) -> Result<Loaded, String> {
         match self.preset {
             Some((file, text, files)) => self
                 .cache

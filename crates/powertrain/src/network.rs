@@ -315,6 +315,7 @@ impl NetworkBuilder {
         self.element(name, Element::Coupling(c), 0.0)
     }
 
+    #[allow(clippy::needless_range_loop, reason = "the stamp's rows and columns are indexed with the ports' bodies")]
     pub fn build(self, step: f64, method: Method) -> Result<Network, String> {
         if !(step > 0.0 && step.is_finite()) {
             return Err(format!("internal step {step} s must be positive and finite"));
@@ -823,10 +824,8 @@ impl Network {
             }
             fx[e] = if el.has_state() { out.dx } else { 0.0 };
         }
-        for b in 0..nb {
-            fw[b] *= inv_inertia[b];
-            fphi[b] = w[b];
-        }
+        fw.iter_mut().zip(inv_inertia).for_each(|(v, inv)| *v *= inv);
+        fphi.copy_from_slice(w);
     }
 
     /// Evaluates f(y) into `f` and each element's power into `power` (no allocation).
@@ -997,6 +996,7 @@ impl Network {
 
     /// The matrices of the extrapolation columns (substeps h/(j + 1)) from the kept element
     /// Jacobians, factorised; the elimination weights W_e of every column.
+    #[allow(clippy::needless_range_loop, reason = "Jacobian rows and columns are indexed together with the stamp")]
     fn factor_columns(&mut self, h: f64, order: usize) -> Result<(), String> {
         self.ws.factored = false;
         let nb = self.bodies.len();

@@ -237,7 +237,7 @@ impl GasModel {
         let mut prev_f = g.volume(PI).powf(np - 1.0);
         for (i, (pm, pu)) in p_m.iter_mut().zip(p_u.iter_mut()).enumerate() {
             let th = i as f64 * dth;
-            if th < PI - 1e-12 || th >= 3.0 * PI - 1e-12 {
+            if !(PI - 1e-12..3.0 * PI - 1e-12).contains(&th) {
                 *pm = self.p_intake;
                 *pu = 0.0;
                 continue;

@@ -42,6 +42,7 @@ pub struct SparseLu {
 impl SparseLu {
     /// Symbolic analysis for an n×n matrix whose off-diagonal non-zeros are `edges` (in both
     /// directions; the pattern is made symmetric). The diagonal is always present.
+    #[allow(clippy::needless_range_loop, reason = "the slot number q is stored, not only used to index cols")]
     pub fn new(n: usize, edges: &[(usize, usize)]) -> SparseLu {
         let mut adj: Vec<BTreeSet<usize>> = vec![BTreeSet::new(); n];
         for &(i, j) in edges {
@@ -176,7 +177,7 @@ impl SparseLu {
                 m += 1;
             }
             let pivot = vals[self.diag[i]];
-            if !(pivot > 0.0) || !pivot.is_finite() {
+            if !(pivot > 0.0 && pivot.is_finite()) {
                 return Err(format!(
                     "the linear system of the implicit step is singular or indefinite (pivot {pivot:e} at unknown {i}): \
                      a body without inertia, or couplings that remove every degree of freedom"
@@ -216,7 +217,7 @@ impl SparseLu {
             }
             let d = a.diag[i];
             for (pivot, inv) in [(va[d], &mut ia[i]), (vb[d], &mut ib[i])] {
-                if !(pivot > 0.0) || !pivot.is_finite() {
+                if !(pivot > 0.0 && pivot.is_finite()) {
                     return Err(format!(
                         "the linear system of the implicit step is singular or indefinite (pivot {pivot:e} at unknown {i}): \
                          a body without inertia, or couplings that remove every degree of freedom"
@@ -285,6 +286,7 @@ fn minimum_degree_order(adj: &[BTreeSet<usize>]) -> Vec<usize> {
 mod tests {
     use super::*;
 
+    #[allow(clippy::needless_range_loop, reason = "rows i and k of the same matrix are indexed together")]
     fn dense_solve(a: &[Vec<f64>], b: &[f64]) -> Vec<f64> {
         let n = b.len();
         let mut m: Vec<Vec<f64>> = a.to_vec();
@@ -309,6 +311,7 @@ mod tests {
     }
 
     #[test]
+    #[allow(clippy::needless_range_loop, reason = "rows and columns of the same matrix are indexed together")]
     fn matches_dense_solution_on_a_graph_with_a_loop() {
         // A star (vehicle body 0 joined to wheels 1..4) plus a chain 4-5-6 and a loop 1-2.
         let edges = [(0, 1), (0, 2), (0, 3), (0, 4), (4, 5), (5, 6), (1, 2)];

@@ -1022,6 +1022,7 @@ impl ElementPhysics for TireElement {
 
     /// The value and the Jacobian from one evaluation of the formula.
     #[inline]
+    #[allow(clippy::needless_range_loop, reason = "port gains and Jacobian rows and columns are indexed together")]
     fn eval_jacobian(&self, s: &ElemState, out: &mut ElemEval, jac: &mut ElemJac) {
         let p = &self.ports;
         let (vx, dvx) = self.vx(s.w);

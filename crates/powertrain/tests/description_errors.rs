@@ -29,6 +29,7 @@ fn build(text: &str) -> Result<Assembly, String> {
     Assembly::new(&d, &NoOverrides, Path::new("."))
 }
 
+#[allow(clippy::err_expect, reason = "expect_err would print the whole assembly's Debug on failure")]
 fn error(text: &str) -> String {
     build(text).err().expect("the description must be refused")
 }

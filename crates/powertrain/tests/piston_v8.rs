@@ -101,14 +101,13 @@ fn rigid_crank_mean_equals_the_engine_block_and_holds_only_firing_harmonics() {
             // others below it are absent (identical cylinders 90° apart).
             let fund = h[8];
             assert!(fund > 100.0, "{rpm} rpm u {u}: firing harmonic {fund}");
-            for k in 1..=40 {
+            for (k, &hk) in h.iter().enumerate().skip(1) {
                 if k % 8 != 0 {
-                    assert!(h[k] < 1e-6 * fund, "{rpm} rpm u {u}: harmonic {k} = {} (fund {fund})", h[k]);
+                    assert!(hk < 1e-6 * fund, "{rpm} rpm u {u}: harmonic {k} = {hk} (fund {fund})");
                 } else {
                     assert!(
-                        h[k] <= fund * 1.0000001,
-                        "{rpm} rpm u {u}: harmonic {k} = {} above the fundamental {fund}",
-                        h[k]
+                        hk <= fund * 1.0000001,
+                        "{rpm} rpm u {u}: harmonic {k} = {hk} above the fundamental {fund}"
                     );
                 }
             }

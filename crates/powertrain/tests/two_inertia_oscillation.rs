@@ -12,6 +12,7 @@ struct Run {
     momentum: Vec<f64>,
 }
 
+#[allow(clippy::too_many_arguments, reason = "the oscillator's parameters, named as in the closed form")]
 fn run(j1: f64, j2: f64, c: f64, k: f64, w1: f64, w2: f64, h: f64, t_end: f64, method: Method) -> Run {
     let mut b = NetworkBuilder::new();
     let a = b.body("J1", j1, w1, 0.0);

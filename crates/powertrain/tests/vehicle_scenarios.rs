@@ -138,8 +138,8 @@ fn the_truck_stops_and_stays_stopped_and_distance_never_decreases() {
     let (v, d, phase) = (tr.col("vehicle.speed"), tr.col("vehicle.distance"), tr.col("control.phase"));
     let hold = phase.iter().position(|&p| p == 7.0).expect("the run reaches standstill and holds");
     assert!(tr.t[hold] < 90.0, "stopped at {} s, with time to stand", tr.t[hold]);
-    for i in hold..v.len() {
-        assert!(v[i].abs() < 0.01, "moving at {} m/s at {} s", v[i], tr.t[i]);
+    for (i, &vi) in v.iter().enumerate().skip(hold) {
+        assert!(vi.abs() < 0.01, "moving at {vi} m/s at {} s", tr.t[i]);
     }
     let last = v.len() - 1;
     assert!(

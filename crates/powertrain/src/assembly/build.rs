@@ -1197,7 +1197,7 @@ impl Assembly {
             let mut count = 0;
             self.block_outputs(blk, &mut |_| count += 1);
             blocks.push((of.len(), count));
-            of.extend(std::iter::repeat(b).take(count));
+            of.extend(std::iter::repeat_n(b, count));
         }
         (blocks, of)
     }

@@ -125,7 +125,7 @@ impl Assembly {
                     a.out_anchor.len()
                 ));
             }
-            if !a.time.is_finite() || !(a.step > 0.0 && a.step.is_finite()) {
+            if !(a.time.is_finite() && a.step > 0.0 && a.step.is_finite()) {
                 return Err(format!("the saved communication time {} or internal step {} is invalid", a.time, a.step));
             }
         }
