@@ -241,6 +241,13 @@ def main():
         steps = sum(c[2] for c in counts)
         L.append(f"| zero heap allocations per step (test `crates/fmus/tests/alloc_free_steps.rs`) | {total} allocations in "
                  f"{steps} steps over {len(counts)} shipped models | {yes(total == 0 and len(counts) > 0)} |")
+    archive = {f[:-4]: os.path.getsize(os.path.join(a.fmus, f)) for f in os.listdir(a.fmus) if f.endswith(".fmu")}
+    biggest = max(archive, key=archive.get)
+    L.append(f"| every FMU archive ≤ 1.5 MB | largest {archive[biggest] / 1e6:.2f} MB ({biggest}), smallest "
+             f"{min(archive.values()) / 1e6:.2f} MB | {yes(archive[biggest] <= 1.5e6)} |")
+    fresh = loads["vehicle6x6"][4]
+    L.append(f"| fresh fmpy load of vehicle6x6 ≤ 20 ms (extract, load library, instantiate, initialize) | {fresh:.1f} ms "
+             f"| {yes(fresh <= 20)} |")
     L.append("")
 
     L.append("## (a) Vehicle presets in-process\n")
@@ -287,13 +294,19 @@ def main():
 
     L.append("## (d) Load, instantiate and initialize\n")
     L.append("fmpy: extract the archive into a fresh directory, load the library (`FMU2Slave`, dlopen of the "
-             f"{libsize['vehicle6x6']:.1f} MB `libfmus.so` every FMU carries, release build with line tables), "
+             f"{libsize['vehicle6x6']:.1f} MB `libfmus.so` every FMU carries: release build, debug info split off), "
              "`instantiate`, then `setupExperiment` + enter/exit initialization (the assembly is built at exit). "
              "Warm file cache.\n")
     L.append("| model | extract [ms] | load library [ms] | instantiate [ms] | setup + initialize [ms] | total [ms] |")
     L.append("|---|---|---|---|---|---|")
     for m, v in loads.items():
         L.append(f"| {m} | {v[0]:.2f} | {v[1]:.2f} | {v[2]:.2f} | {v[3]:.2f} | {v[4]:.2f} |")
+    L.append("\nArchive sizes (deflate; the library is the same in each, the vehicles also carry their description "
+             "and tire file):\n")
+    L.append("| model | archive [kB] |")
+    L.append("|---|---|")
+    for m in sorted(archive, key=archive.get, reverse=True):
+        L.append(f"| {m} | {archive[m] / 1e3:.0f} |")
     if "load" in rust:
         L.append("\nThrough the C ABI from Rust (libloading), each run in a fresh process (the first instantiate of a "
                  "preset in a process also parses its description and builds its interface):\n")

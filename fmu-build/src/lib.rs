@@ -3,12 +3,14 @@
 //! - [`package`]: one [`fmi2::ModelInfo`] + the shared library → one `.fmu` archive;
 //! - [`docs`]: the archive's `documentation/index.html`;
 //! - [`golden`]: the committed `modelDescription/*.xml` files, written and checked;
-//! - [`workspace`]: finding the workspace and building `libfmus.so` with cargo.
+//! - [`inspect`]: what a packaged library needs from the system (ELF headers);
+//! - [`workspace`]: finding the workspace and building the portable, stripped `libfmus.so`.
 //!
 //! Nothing here knows a particular model: everything is driven by `ModelInfo`.
 
 pub mod docs;
 pub mod golden;
+pub mod inspect;
 pub mod package;
 pub mod workspace;
 

@@ -1,33 +1,44 @@
 //! `fmu-build`: builds `libfmus.so` and packages every shipped model as an FMI 2.0
-//! co-simulation FMU; keeps the committed `modelDescription/*.xml` files in step with the code.
+//! co-simulation FMU; keeps the committed `modelDescription/*.xml` files in step with the code;
+//! checks what the packaged libraries need from the systems they are loaded on.
 //!
 //! Arguments are parsed by hand: the command line is small and this keeps the tool free of
 //! dependencies beyond the workspace's own.
 
-use fmu_build::{golden, package, workspace};
+use fmu_build::package::Binary;
+use fmu_build::{golden, inspect, package, workspace};
 use std::path::PathBuf;
 use std::process::ExitCode;
 use std::sync::Arc;
 
 const USAGE: &str = "\
 usage:
-  fmu-build [all] [--out DIR] [--no-build]
-      build libfmus.so (cargo build --release -p fmus) and write DIR/<model>.fmu for every
-      shipped model (default DIR: target/fmu, where FMUs of models no longer shipped are
-      removed); --no-build packages the library already built
-  fmu-build --from FILE.toml [--out DIR] [--no-build]
+  fmu-build [all] [--out DIR] [--no-build] [--binary PLATFORM=PATH]...
+      build libfmus.so for linux64 (with cargo-zigbuild against glibc 2.17 when it is
+      installed, see scripts/venv; debug info split off into target/binaries/linux64/) and
+      write DIR/<model>.fmu for every shipped model (default DIR: target/fmu, where FMUs of
+      models no longer shipped are removed); --no-build packages the library already built;
+      --binary adds a library built elsewhere for another FMI platform (win64, win32,
+      darwin64, linux32), or replaces the linux64 one, in every FMU
+  fmu-build --from FILE.toml [--out DIR] [--no-build] [--binary PLATFORM=PATH]...
       package the assembly described in FILE.toml (blocks, parameters, connections; see
       vehicles/*.toml) as DIR/<name>.fmu (default DIR: target/fmu); a bad description is
       reported with its file, line and item, and nothing is written
+  fmu-build inspect FMU...
+      list each FMU's libraries: size, needed system libraries, newest glibc symbol version,
+      debug sections; exit non-zero if a linux64 library needs more than glibc 2.17 or
+      libraries beyond glibc's and libgcc_s, or carries debug sections
   fmu-build golden --write [--dir DIR]
       write DIR/<model>.xml for every shipped model (default DIR: modelDescription/)
   fmu-build golden --check [--dir DIR]
       exit non-zero if DIR differs from what the code produces
   fmu-build help";
 
+#[derive(Debug)]
 enum Cmd {
-    All { out: Option<PathBuf>, build: bool },
-    From { file: PathBuf, out: Option<PathBuf>, build: bool },
+    All { out: Option<PathBuf>, build: bool, binaries: Vec<Binary> },
+    From { file: PathBuf, out: Option<PathBuf>, build: bool, binaries: Vec<Binary> },
+    Inspect { fmus: Vec<PathBuf> },
     Golden { write: bool, dir: Option<PathBuf> },
     Help,
 }
@@ -41,19 +52,30 @@ fn parse(args: &[String]) -> Result<Cmd, String> {
     let mut rest = rest.iter();
     match command {
         "all" => {
-            let (mut out, mut build, mut from) = (None, true, None);
+            let (mut out, mut build, mut from, mut binaries) = (None, true, None, Vec::new());
             while let Some(arg) = rest.next() {
                 match arg.as_str() {
-                    "--out" => out = Some(value("--out", &mut rest)?),
+                    "--out" => out = Some(value("--out", "a folder", &mut rest)?),
                     "--no-build" => build = false,
-                    "--from" => from = Some(value("--from", &mut rest)?),
+                    "--from" => from = Some(value("--from", "a description file (.toml)", &mut rest)?),
+                    "--binary" => {
+                        let arg = value("--binary", "PLATFORM=PATH", &mut rest)?;
+                        binaries.push(Binary::parse(&arg.to_string_lossy())?);
+                    }
                     other => return Err(format!("`all`: unknown argument '{other}'")),
                 }
             }
             Ok(match from {
-                Some(file) => Cmd::From { file, out, build },
-                None => Cmd::All { out, build },
+                Some(file) => Cmd::From { file, out, build, binaries },
+                None => Cmd::All { out, build, binaries },
             })
+        }
+        "inspect" => {
+            let fmus: Vec<PathBuf> = rest.map(PathBuf::from).collect();
+            if fmus.is_empty() {
+                return Err("`inspect` needs one or more .fmu files".to_string());
+            }
+            Ok(Cmd::Inspect { fmus })
         }
         "golden" => {
             let (mut mode, mut dir) = (None, None);
@@ -64,7 +86,7 @@ fn parse(args: &[String]) -> Result<Cmd, String> {
                     }
                     "--write" => mode = Some(true),
                     "--check" => mode = Some(false),
-                    "--dir" => dir = Some(value("--dir", &mut rest)?),
+                    "--dir" => dir = Some(value("--dir", "a folder", &mut rest)?),
                     other => return Err(format!("`golden`: unknown argument '{other}'")),
                 }
             }
@@ -76,9 +98,32 @@ fn parse(args: &[String]) -> Result<Cmd, String> {
     }
 }
 
-/// The folder following option `opt`, or an error naming the option.
-fn value(opt: &str, args: &mut std::slice::Iter<'_, String>) -> Result<PathBuf, String> {
-    args.next().map(PathBuf::from).ok_or_else(|| format!("{opt} needs a folder argument"))
+/// The argument following option `opt`, or an error naming the option and what it takes.
+fn value(opt: &str, takes: &str, args: &mut std::slice::Iter<'_, String>) -> Result<PathBuf, String> {
+    args.next().filter(|a| !a.starts_with("--")).map(PathBuf::from).ok_or_else(|| format!("{opt} needs {takes}"))
+}
+
+/// The libraries to package: this machine's linux64 build (unless not built and replaced by a
+/// `--binary linux64=...`) and the `--binary` ones.
+fn binaries(build: bool, extra: Vec<Binary>) -> Result<Vec<Binary>, String> {
+    let root = workspace::root()?;
+    let mut all = Vec::new();
+    if !extra.iter().any(|b| b.platform == workspace::HOST_PLATFORM) {
+        let library = if build {
+            let built = workspace::build_library(&root)?;
+            let linkage = match built.linkage {
+                workspace::Linkage::Portable => "linked against glibc 2.17",
+                workspace::Linkage::Host => "linked against this machine's glibc",
+            };
+            println!("built {} ({linkage}; debug info in {})", built.path.display(), built.debug_info.display());
+            built.path
+        } else {
+            workspace::existing_library(&root)?
+        };
+        all.push(Binary::new(workspace::HOST_PLATFORM, library)?);
+    }
+    all.extend(extra);
+    Ok(all)
 }
 
 fn models() -> Result<Vec<Arc<fmi2::ModelInfo>>, String> {
@@ -90,9 +135,9 @@ fn models() -> Result<Vec<Arc<fmi2::ModelInfo>>, String> {
 }
 
 /// Builds the library (unless told not to) and packages every model, one line per FMU.
-fn all(out: Option<PathBuf>, build: bool) -> Result<(), String> {
+fn all(out: Option<PathBuf>, build: bool, extra: Vec<Binary>) -> Result<(), String> {
     let root = workspace::root()?;
-    let library = if build { workspace::build_library(&root)? } else { workspace::existing_library(&root)? };
+    let binaries = binaries(build, extra)?;
     // The default folder belongs to this tool: FMUs of models no longer shipped are removed
     // from it, so that tests globbing target/fmu/*.fmu see only current ones.
     let (out, owned) = match out {
@@ -101,7 +146,7 @@ fn all(out: Option<PathBuf>, build: bool) -> Result<(), String> {
     };
     let models = models()?;
     for info in &models {
-        let w = package::write_fmu(info, &library, &out).map_err(|e| format!("{}: {e}", info.model_name))?;
+        let w = package::write_fmu(info, &binaries, &out).map_err(|e| format!("{}: {e}", info.model_name))?;
         println!("wrote {} ({} entries, {} bytes, guid {})", w.path.display(), w.entries, w.bytes, info.guid);
     }
     if owned {
@@ -116,14 +161,30 @@ fn all(out: Option<PathBuf>, build: bool) -> Result<(), String> {
 
 /// Packages one user description. The description is checked (and the assembly built once)
 /// before the library is built or anything is written.
-fn from(file: &std::path::Path, out: Option<PathBuf>, build: bool) -> Result<(), String> {
+fn from(file: &std::path::Path, out: Option<PathBuf>, build: bool, extra: Vec<Binary>) -> Result<(), String> {
     let info = fmus::described_model(file)?;
     let root = workspace::root()?;
-    let library = if build { workspace::build_library(&root)? } else { workspace::existing_library(&root)? };
+    let binaries = binaries(build, extra)?;
     let out = out.unwrap_or_else(|| workspace::target_dir(&root).join("fmu"));
-    let w = package::write_fmu(&info, &library, &out).map_err(|e| format!("{}: {e}", info.model_name))?;
+    let w = package::write_fmu(&info, &binaries, &out).map_err(|e| format!("{}: {e}", info.model_name))?;
     println!("wrote {} ({} entries, {} bytes, guid {})", w.path.display(), w.entries, w.bytes, info.guid);
     Ok(())
+}
+
+/// One line per library of each FMU; false if any linux64 library misses the baseline.
+fn inspect(fmus: &[PathBuf]) -> Result<bool, String> {
+    let mut ok = true;
+    for fmu in fmus {
+        let report = inspect::inspect_fmu(fmu)?;
+        for line in inspect::describe(&report) {
+            println!("{line}");
+        }
+        for problem in report.problems() {
+            eprintln!("{}: {problem}", fmu.display());
+            ok = false;
+        }
+    }
+    Ok(ok)
 }
 
 fn golden(write: bool, dir: Option<PathBuf>) -> Result<bool, String> {
@@ -169,8 +230,9 @@ fn main() -> ExitCode {
         }
     };
     let result = match cmd {
-        Cmd::All { out, build } => all(out, build).map(|()| true),
-        Cmd::From { file, out, build } => from(&file, out, build).map(|()| true),
+        Cmd::All { out, build, binaries } => all(out, build, binaries).map(|()| true),
+        Cmd::From { file, out, build, binaries } => from(&file, out, build, binaries).map(|()| true),
+        Cmd::Inspect { fmus } => inspect(&fmus),
         Cmd::Golden { write, dir } => golden(write, dir),
         Cmd::Help => {
             println!("{USAGE}");
@@ -197,13 +259,32 @@ mod tests {
 
     #[test]
     fn command_lines() {
-        assert!(matches!(parse(&args("")), Ok(Cmd::All { out: None, build: true })));
-        assert!(matches!(parse(&args("--out x")), Ok(Cmd::All { out: Some(_), build: true })));
-        assert!(matches!(parse(&args("all --no-build --out x")), Ok(Cmd::All { out: Some(_), build: false })));
+        assert!(matches!(parse(&args("")), Ok(Cmd::All { out: None, build: true, .. })));
+        assert!(matches!(parse(&args("--out x")), Ok(Cmd::All { out: Some(_), build: true, .. })));
+        assert!(matches!(parse(&args("all --no-build --out x")), Ok(Cmd::All { out: Some(_), build: false, .. })));
         assert!(matches!(parse(&args("--from t.toml --out x")), Ok(Cmd::From { out: Some(_), build: true, .. })));
+        match parse(&args("all --binary win64=a/fmus.dll --binary darwin64=b.dylib")) {
+            Ok(Cmd::All { binaries, .. }) => {
+                let platforms: Vec<&str> = binaries.iter().map(|b| b.platform.as_str()).collect();
+                assert_eq!(platforms, ["win64", "darwin64"]);
+                assert_eq!(binaries[0].path, PathBuf::from("a/fmus.dll"));
+            }
+            _ => panic!("--binary not parsed"),
+        }
+        assert!(matches!(parse(&args("inspect a.fmu b.fmu")), Ok(Cmd::Inspect { fmus }) if fmus.len() == 2));
+        assert!(parse(&args("--from")).unwrap_err().contains("needs a description file"));
         assert!(matches!(parse(&args("golden --write")), Ok(Cmd::Golden { write: true, dir: None })));
         assert!(matches!(parse(&args("golden --check --dir d")), Ok(Cmd::Golden { write: false, dir: Some(_) })));
-        for bad in ["golden", "golden --write --check", "all --out", "all --bogus", "--from", "frobnicate"] {
+        for bad in [
+            "golden",
+            "golden --write --check",
+            "all --out",
+            "all --bogus",
+            "--from",
+            "frobnicate",
+            "inspect",
+            "--binary x",
+        ] {
             assert!(parse(&args(bad)).is_err(), "{bad}");
         }
     }

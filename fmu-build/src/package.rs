@@ -2,7 +2,7 @@
 //!
 //! ```text
 //! modelDescription.xml
-//! binaries/linux64/<modelIdentifier>.so
+//! binaries/<platform>/<modelIdentifier>.<so|dll|dylib>   (one per platform)
 //! documentation/index.html
 //! resources/<path>            (one per ModelInfo resource)
 //! ```
@@ -15,8 +15,43 @@ use std::path::{Path, PathBuf};
 use zip::write::SimpleFileOptions;
 use zip::{CompressionMethod, DateTime, ZipWriter};
 
-/// The FMI 2.0 platform folder of the binaries this tool packages.
-pub const PLATFORM: &str = "linux64";
+/// The FMI 2.0 platform folders (§2.3) and the file-name extension of a library for each.
+pub const PLATFORMS: [(&str, &str); 5] =
+    [("linux64", "so"), ("linux32", "so"), ("win64", "dll"), ("win32", "dll"), ("darwin64", "dylib")];
+
+/// One platform's shared library for an FMU.
+#[derive(Clone, Debug, PartialEq)]
+pub struct Binary {
+    /// The FMI platform folder: one of [`PLATFORMS`].
+    pub platform: String,
+    /// The library file.
+    pub path: PathBuf,
+}
+
+impl Binary {
+    /// A binary for `platform`, checked against the FMI platform names.
+    pub fn new(platform: &str, path: impl Into<PathBuf>) -> Result<Binary, String> {
+        extension(platform)?;
+        Ok(Binary { platform: platform.to_string(), path: path.into() })
+    }
+
+    /// `PLATFORM=PATH`, as given to `--binary`.
+    pub fn parse(arg: &str) -> Result<Binary, String> {
+        let (platform, path) = arg
+            .split_once('=')
+            .filter(|(p, f)| !p.is_empty() && !f.is_empty())
+            .ok_or_else(|| format!("--binary takes PLATFORM=PATH (e.g. win64=fmus.dll), not '{arg}'"))?;
+        Binary::new(platform, path)
+    }
+}
+
+/// The library extension of FMI platform `platform`.
+pub fn extension(platform: &str) -> Result<&'static str, String> {
+    PLATFORMS.iter().find(|(p, _)| *p == platform).map(|(_, ext)| *ext).ok_or_else(|| {
+        let names: Vec<&str> = PLATFORMS.iter().map(|(p, _)| *p).collect();
+        format!("unknown FMI platform '{platform}' (one of {})", names.join(", "))
+    })
+}
 
 /// One file inside an FMU archive.
 #[derive(Clone, Debug, PartialEq)]
@@ -28,28 +63,29 @@ pub struct Entry {
     pub mode: u32,
 }
 
-/// The archive path of the shared library of `info`.
-pub fn library_entry_path(info: &ModelInfo) -> String {
-    format!("binaries/{PLATFORM}/{}.so", info.model_identifier)
+/// The archive path of the shared library of `info` for `platform`.
+pub fn library_entry_path(info: &ModelInfo, platform: &str) -> Result<String, String> {
+    Ok(format!("binaries/{platform}/{}.{}", info.model_identifier, extension(platform)?))
 }
 
-/// Every entry of the FMU of `info`, with `library` the bytes of its shared library, in archive order.
-pub fn entries(info: &ModelInfo, library: Vec<u8>) -> Result<Vec<Entry>, String> {
+/// Every entry of the FMU of `info`, with `libraries` the bytes of its shared library per
+/// platform, in archive order.
+pub fn entries(info: &ModelInfo, libraries: Vec<(String, Vec<u8>)>) -> Result<Vec<Entry>, String> {
     check_file_name("model name", &info.model_name)?;
     check_file_name("model identifier", &info.model_identifier)?;
-    let mut entries = vec![
-        Entry {
-            path: "modelDescription.xml".to_string(),
-            contents: fmi2::xml::model_description(info).into_bytes(),
-            mode: 0o644,
-        },
-        Entry { path: library_entry_path(info), contents: library, mode: 0o755 },
-        Entry {
-            path: "documentation/index.html".to_string(),
-            contents: crate::docs::index_html(info).into_bytes(),
-            mode: 0o644,
-        },
-    ];
+    let mut entries = vec![Entry {
+        path: "modelDescription.xml".to_string(),
+        contents: fmi2::xml::model_description(info).into_bytes(),
+        mode: 0o644,
+    }];
+    for (platform, library) in libraries {
+        entries.push(Entry { path: library_entry_path(info, &platform)?, contents: library, mode: 0o755 });
+    }
+    entries.push(Entry {
+        path: "documentation/index.html".to_string(),
+        contents: crate::docs::index_html(info).into_bytes(),
+        mode: 0o644,
+    });
     for (path, contents) in &info.resources {
         check_resource_path(path).map_err(|e| format!("model {}: resource '{path}': {e}", info.model_name))?;
         entries.push(Entry { path: format!("resources/{path}"), contents: contents.clone(), mode: 0o644 });
@@ -86,12 +122,27 @@ pub struct Written {
     pub bytes: usize,
 }
 
-/// Packages `info` with the shared library at `library` into `out_dir/<model_name>.fmu`.
+/// Reads every binary's file; refuses an empty list and a platform given twice.
+pub fn read_binaries(binaries: &[Binary]) -> Result<Vec<(String, Vec<u8>)>, String> {
+    if binaries.is_empty() {
+        return Err("no shared library to package".to_string());
+    }
+    let mut read: Vec<(String, Vec<u8>)> = Vec::new();
+    for b in binaries {
+        if read.iter().any(|(p, _)| *p == b.platform) {
+            return Err(format!("two libraries for platform {}", b.platform));
+        }
+        let bytes = std::fs::read(&b.path)
+            .map_err(|e| format!("cannot read the {} shared library {}: {e}", b.platform, b.path.display()))?;
+        read.push((b.platform.clone(), bytes));
+    }
+    Ok(read)
+}
+
+/// Packages `info` with the shared libraries `binaries` into `out_dir/<model_name>.fmu`.
 /// The file is replaced atomically: on any error the previous file (or none) stays.
-pub fn write_fmu(info: &ModelInfo, library: &Path, out_dir: &Path) -> Result<Written, String> {
-    let so =
-        std::fs::read(library).map_err(|e| format!("cannot read the shared library {}: {e}", library.display()))?;
-    let entries = entries(info, so)?;
+pub fn write_fmu(info: &ModelInfo, binaries: &[Binary], out_dir: &Path) -> Result<Written, String> {
+    let entries = entries(info, read_binaries(binaries)?)?;
     let archive = zip_entries(&entries)?;
     std::fs::create_dir_all(out_dir).map_err(|e| format!("cannot create {}: {e}", out_dir.display()))?;
     let path = out_dir.join(format!("{}.fmu", info.model_name));
@@ -195,7 +246,7 @@ mod tests {
         let info = model();
         let out = tmp.0.join("out");
 
-        let written = write_fmu(&info, &so, &out).unwrap();
+        let written = write_fmu(&info, &[Binary::new("linux64", &so).unwrap()], &out).unwrap();
         assert_eq!(written.path, out.join("Dummy.fmu"));
         assert_eq!(written.entries, 5);
 
@@ -235,15 +286,41 @@ mod tests {
 
         // Packaging is reproducible.
         let first = std::fs::read(&written.path).unwrap();
-        write_fmu(&info, &so, &out).unwrap();
+        write_fmu(&info, &[Binary::new("linux64", &so).unwrap()], &out).unwrap();
         assert_eq!(std::fs::read(&written.path).unwrap(), first);
+    }
+
+    #[test]
+    fn one_library_per_platform() {
+        let tmp = TempDir::new("platforms");
+        let (so, dll) = (tmp.0.join("libfmus.so"), tmp.0.join("fmus.dll"));
+        std::fs::write(&so, b"\x7fELF").unwrap();
+        std::fs::write(&dll, b"MZ").unwrap();
+        let binaries =
+            [Binary::new("linux64", &so).unwrap(), Binary::parse(&format!("win64={}", dll.display())).unwrap()];
+        let written = write_fmu(&model(), &binaries, &tmp.0.join("out")).unwrap();
+        let files = read_zip(&written.path);
+        let get = |n: &str| files.iter().find(|(name, _, _)| name == n).map(|f| f.1.clone());
+        assert_eq!(get("binaries/linux64/Dummy.so").as_deref(), Some(&b"\x7fELF"[..]));
+        assert_eq!(get("binaries/win64/Dummy.dll").as_deref(), Some(&b"MZ"[..]));
+
+        let twice = [Binary::new("linux64", &so).unwrap(), Binary::new("linux64", &so).unwrap()];
+        assert!(write_fmu(&model(), &twice, &tmp.0.join("out"))
+            .unwrap_err()
+            .contains("two libraries for platform linux64"));
+        assert!(write_fmu(&model(), &[], &tmp.0.join("out")).is_err());
+        assert_eq!(Binary::parse("darwin64=/x/fmus.dylib").unwrap().platform, "darwin64");
+        for bad in ["win64", "=x", "win64=", "macos=x.dylib"] {
+            assert!(Binary::parse(bad).is_err(), "{bad}");
+        }
+        assert!(Binary::parse("macos=x").unwrap_err().contains("linux64, linux32, win64, win32, darwin64"));
     }
 
     #[test]
     fn missing_library_leaves_nothing() {
         let tmp = TempDir::new("missing");
         let out = tmp.0.join("out");
-        let err = write_fmu(&model(), &tmp.0.join("nope.so"), &out).unwrap_err();
+        let err = write_fmu(&model(), &[Binary::new("linux64", tmp.0.join("nope.so")).unwrap()], &out).unwrap_err();
         assert!(err.contains("nope.so"), "{err}");
         assert!(!out.join("Dummy.fmu").exists());
     }
@@ -253,7 +330,7 @@ mod tests {
         for bad in ["/abs", "../up", "a//b", "a\\b", "./x", ""] {
             let mut info = model();
             info.resources = vec![(bad.to_string(), vec![])];
-            let err = entries(&info, vec![]).unwrap_err();
+            let err = entries(&info, vec![("linux64".to_string(), vec![])]).unwrap_err();
             assert!(err.contains("resource"), "{bad}: {err}");
         }
     }

@@ -1,4 +1,18 @@
 //! The workspace this tool belongs to, and building the shared library in it.
+//!
+//! The library an FMU ships must load on the systems its users run (simulation rigs, HPC
+//! clusters), not only on the build machine. So it is built in two steps:
+//!
+//! 1. **Linked against glibc 2.17** (the manylinux2014 baseline: RHEL/CentOS 7 and every later
+//!    distribution). `cargo zigbuild --target x86_64-unknown-linux-gnu.2.17` links with zig's
+//!    linker against stubs of that glibc version, so every versioned symbol is one 2.17 has.
+//!    cargo-zigbuild and zig come from the pinned `fmu-build/requirements.txt` (PyPI wheels,
+//!    installed into `.venv/` by `scripts/venv`). Without them the tool builds with the host's
+//!    linker and says in one line that the library then needs the build machine's glibc.
+//! 2. **Split debug info.** `objcopy --only-keep-debug` keeps the debug info in
+//!    `<target>/binaries/<platform>/libfmus.so.debug`; the shipped copy has no `.debug_*`
+//!    sections and a `.gnu_debuglink` to that file, so a crash report can still be
+//!    symbolised (`gdb`, `addr2line -e libfmus.so.debug`) while the FMU stays small.
 
 use std::path::{Path, PathBuf};
 use std::process::Command;
@@ -7,6 +21,12 @@ use std::process::Command;
 pub const LIBRARY_PACKAGE: &str = "fmus";
 /// The file cargo writes for it.
 pub const LIBRARY_FILE: &str = "libfmus.so";
+/// The FMI 2.0 platform folder of the library this tool builds.
+pub const HOST_PLATFORM: &str = "linux64";
+/// The rust target (with cargo-zigbuild's glibc suffix) of the portable build.
+pub const PORTABLE_TARGET: &str = "x86_64-unknown-linux-gnu.2.17";
+/// The glibc version the portable build links against.
+pub const GLIBC_BASELINE: (u32, u32) = (2, 17);
 
 fn is_workspace_root(dir: &Path) -> bool {
     std::fs::read_to_string(dir.join("Cargo.toml")).is_ok_and(|toml| toml.contains("[workspace]"))
@@ -35,32 +55,133 @@ pub fn target_dir(root: &Path) -> PathBuf {
     }
 }
 
-/// The release shared library cargo builds.
-pub fn library_path(root: &Path) -> PathBuf {
-    target_dir(root).join("release").join(LIBRARY_FILE)
+/// Where the shipped (stripped) library and its debug info are kept:
+/// `<target>/binaries/linux64/libfmus.so` and `libfmus.so.debug`.
+pub fn shipped_library_path(root: &Path) -> PathBuf {
+    target_dir(root).join("binaries").join(HOST_PLATFORM).join(LIBRARY_FILE)
 }
 
-/// Runs `cargo build --release -p fmus` in `root` (cargo from `$CARGO`, else `cargo` on the
-/// PATH) and returns the path of the built library.
-pub fn build_library(root: &Path) -> Result<PathBuf, String> {
-    let cargo = std::env::var_os("CARGO").unwrap_or_else(|| "cargo".into());
-    let status = Command::new(&cargo)
-        .args(["build", "--release", "-p", LIBRARY_PACKAGE])
-        .current_dir(root)
-        .status()
-        .map_err(|e| format!("cannot run {}: {e}", Path::new(&cargo).display()))?;
-    if !status.success() {
-        return Err(format!("`cargo build --release -p {LIBRARY_PACKAGE}` failed ({status})"));
+/// The debug-info file kept beside a shipped library.
+pub fn debug_info_path(library: &Path) -> PathBuf {
+    let mut name = library.file_name().unwrap_or_default().to_os_string();
+    name.push(".debug");
+    library.with_file_name(name)
+}
+
+/// How the library was linked.
+#[derive(Clone, Copy, Debug, PartialEq, Eq)]
+pub enum Linkage {
+    /// cargo-zigbuild against glibc 2.17.
+    Portable,
+    /// The host's linker and glibc (cargo-zigbuild was not found).
+    Host,
+}
+
+/// The library [`build_library`] made.
+#[derive(Clone, Debug)]
+pub struct BuiltLibrary {
+    /// The stripped library that goes into the FMUs.
+    pub path: PathBuf,
+    /// Its debug info.
+    pub debug_info: PathBuf,
+    pub linkage: Linkage,
+}
+
+/// cargo-zigbuild: `$CARGO_ZIGBUILD`, else `<root>/.venv/bin/cargo-zigbuild`, else on the PATH.
+fn find_zigbuild(root: &Path) -> Option<PathBuf> {
+    if let Some(p) = std::env::var_os("CARGO_ZIGBUILD").filter(|p| !p.is_empty()) {
+        return Some(PathBuf::from(p));
     }
-    existing_library(root)
+    let venv = root.join(".venv").join("bin").join("cargo-zigbuild");
+    if venv.is_file() {
+        return Some(venv);
+    }
+    let path = std::env::var_os("PATH")?;
+    std::env::split_paths(&path).map(|d| d.join("cargo-zigbuild")).find(|p| p.is_file())
 }
 
-/// The path of the already built library, or an error saying how to build it.
+/// Runs `command`, or says which command failed and how.
+fn run(mut command: Command, what: &str) -> Result<(), String> {
+    let status = command.status().map_err(|e| format!("cannot run {what}: {e}"))?;
+    if status.success() {
+        Ok(())
+    } else {
+        Err(format!("`{what}` failed ({status})"))
+    }
+}
+
+/// Builds the release library, portable when cargo-zigbuild is there, then writes its stripped
+/// copy and its debug info to [`shipped_library_path`].
+pub fn build_library(root: &Path) -> Result<BuiltLibrary, String> {
+    let cargo = std::env::var_os("CARGO").unwrap_or_else(|| "cargo".into());
+    let target = target_dir(root);
+    let (built, linkage) = match find_zigbuild(root) {
+        Some(zigbuild) => {
+            let mut command = Command::new(&zigbuild);
+            command.args(["zigbuild", "--release", "-p", LIBRARY_PACKAGE, "--target", PORTABLE_TARGET]);
+            command.current_dir(root).env("CARGO", &cargo);
+            // zig itself comes from the `ziglang` package of the Python beside cargo-zigbuild.
+            if let Some(bin) = zigbuild.parent() {
+                let path = std::env::var_os("PATH").unwrap_or_default();
+                let joined =
+                    std::env::join_paths(std::iter::once(bin.to_path_buf()).chain(std::env::split_paths(&path)))
+                        .map_err(|e| format!("cannot extend PATH with {}: {e}", bin.display()))?;
+                command.env("PATH", joined);
+            }
+            let what = format!("cargo zigbuild --release -p {LIBRARY_PACKAGE} --target {PORTABLE_TARGET}");
+            run(command, &what)?;
+            let triple = PORTABLE_TARGET.split_once(".2.").map_or(PORTABLE_TARGET, |(t, _)| t);
+            (target.join(triple).join("release").join(LIBRARY_FILE), Linkage::Portable)
+        }
+        None => {
+            println!(
+                "note: cargo-zigbuild not found (scripts/venv installs it into .venv): {LIBRARY_FILE} is linked \
+                 against this machine's glibc and may not load on older systems"
+            );
+            let mut command = Command::new(&cargo);
+            command.args(["build", "--release", "-p", LIBRARY_PACKAGE]).current_dir(root);
+            run(command, &format!("cargo build --release -p {LIBRARY_PACKAGE}"))?;
+            (target.join("release").join(LIBRARY_FILE), Linkage::Host)
+        }
+    };
+    let shipped = shipped_library_path(root);
+    let debug_info = split_debug_info(&built, &shipped, "objcopy")?;
+    Ok(BuiltLibrary { path: shipped, debug_info, linkage })
+}
+
+/// Writes `built`'s debug info to `<shipped>.debug` and a copy without it, linked to that file,
+/// to `shipped`. `objcopy` is `$OBJCOPY` if set, else `default_objcopy` (binutils).
+pub fn split_debug_info(built: &Path, shipped: &Path, default_objcopy: &str) -> Result<PathBuf, String> {
+    if !built.is_file() {
+        return Err(format!("{} not found after the build", built.display()));
+    }
+    let dir = shipped.parent().ok_or_else(|| format!("{}: not a file path", shipped.display()))?;
+    std::fs::create_dir_all(dir).map_err(|e| format!("cannot create {}: {e}", dir.display()))?;
+    let objcopy = std::env::var_os("OBJCOPY").filter(|p| !p.is_empty()).unwrap_or_else(|| default_objcopy.into());
+    let objcopy_name = Path::new(&objcopy).display().to_string();
+    let debug_info = debug_info_path(shipped);
+    let mut keep = Command::new(&objcopy);
+    keep.arg("--only-keep-debug").arg(built).arg(&debug_info);
+    run(keep, &format!("{objcopy_name} --only-keep-debug {}", built.display()))
+        .map_err(|e| format!("{e}; objcopy comes with binutils (apt-get install binutils), or set OBJCOPY"))?;
+    // The debug link is resolved relative to the library's folder, so the objcopy runs there.
+    let mut strip = Command::new(&objcopy);
+    strip
+        .arg("--strip-debug")
+        .arg(format!("--add-gnu-debuglink={}", debug_info.file_name().unwrap_or_default().to_string_lossy()))
+        .arg(std::path::absolute(built).map_err(|e| format!("{}: {e}", built.display()))?)
+        .arg(shipped.file_name().unwrap_or_default())
+        .current_dir(dir);
+    run(strip, &format!("{objcopy_name} --strip-debug {}", built.display()))?;
+    Ok(debug_info)
+}
+
+/// The shipped library of an earlier build, or an error saying how to build it.
 pub fn existing_library(root: &Path) -> Result<PathBuf, String> {
-    let path = library_path(root);
+    let path = shipped_library_path(root);
     if path.is_file() {
         Ok(path)
     } else {
-        Err(format!("{} not found: build it with `cargo build --release -p {LIBRARY_PACKAGE}`", path.display()))
+        Err(format!("{} not found: build it with `cargo run --release -p fmu-build -- all`", path.display()))
     }
 }
