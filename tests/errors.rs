@@ -1,5 +1,6 @@
 //! Bad input through the C ABI: every call returns fmi2Error (or NULL) with a logged message,
 //! never crashes, and leaves the instance usable at its last good state.
+#![allow(clippy::disallowed_methods, reason = "closed-form references and test signals may use the platform's libm")]
 
 use abi_tests::*;
 use fmi2::ffi::*;

@@ -17,6 +17,7 @@
 //!
 //! Every figure is the median over `--runs` repetitions (default 5). Nothing here is a test:
 //! the targets are checked and reported, not asserted.
+#![allow(clippy::disallowed_methods, reason = "test signals and fits, not physics")]
 
 use fmi2::ffi::*;
 use powertrain::assembly::{Assembly, Description, NoOverrides};

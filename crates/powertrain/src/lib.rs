@@ -20,6 +20,7 @@ pub mod engine;
 pub mod gearbox;
 pub mod inertia;
 pub mod longitudinal;
+pub mod math;
 pub mod network;
 pub mod params;
 pub mod piston;

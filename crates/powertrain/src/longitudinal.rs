@@ -22,6 +22,7 @@
 //! one-axle body carries all of m·g·cos α on that axle. Each axle's load is shared equally by
 //! its wheels. The load transfer uses the acceleration of the previous internal step.
 
+use crate::math::{cos, sin};
 use crate::network::{ElemEval, ElemJac, ElemState, ElementPhysics, Ports};
 use crate::params::ParamSpec;
 use serde::{Deserialize, Serialize};
@@ -186,13 +187,13 @@ impl VehicleParams {
     /// Vertical load of each axle (N) at acceleration `a` (m/s²) on a slope `alpha` (rad).
     pub fn axle_loads(&self, a: f64, alpha: f64) -> [f64; 3] {
         let m = self.mass;
-        let normal = m * self.g * alpha.cos();
+        let normal = m * self.g * cos(alpha);
         let mut loads = [0.0; 3];
         match self.axles {
             1 => loads[0] = normal,
             _ => {
                 let l = if self.axles == 3 { 0.5 * (self.x_axle[1] + self.x_axle[2]) } else { self.x_axle[1] };
-                let rear = (normal * self.x_cg + m * (a + self.g * alpha.sin()) * self.h_cg) / l;
+                let rear = (normal * self.x_cg + m * (a + self.g * sin(alpha)) * self.h_cg) / l;
                 loads[0] = normal - rear;
                 if self.axles == 3 {
                     loads[1] = 0.5 * rear;
@@ -207,7 +208,7 @@ impl VehicleParams {
 
     /// Rolling resistance force magnitude (N) on a slope.
     pub fn rolling_force(&self, alpha: f64) -> f64 {
-        self.f_roll * self.mass * self.g * alpha.cos()
+        self.f_roll * self.mass * self.g * cos(alpha)
     }
 }
 
@@ -275,10 +276,10 @@ mod tests {
         // Uphill: the normal force is m·g·cos α, and the grade moves m·g·sin α·h/L to the rear.
         let alpha: f64 = 0.1;
         let up = p.axle_loads(0.0, alpha);
-        assert!((up[0] + up[1] - m * g * alpha.cos()).abs() < 1e-9 * m * g);
-        let rear = (m * g * alpha.cos() * 2.0 + m * g * alpha.sin() * h) / l;
+        assert!((up[0] + up[1] - m * g * cos(alpha)).abs() < 1e-9 * m * g);
+        let rear = (m * g * cos(alpha) * 2.0 + m * g * sin(alpha) * h) / l;
         assert!((up[1] - rear).abs() < 1e-9 * m * g);
-        assert!((p.rolling_force(alpha) - p.f_roll * m * g * alpha.cos()).abs() < 1e-9);
+        assert!((p.rolling_force(alpha) - p.f_roll * m * g * cos(alpha)).abs() < 1e-9);
     }
 
     #[test]

@@ -94,6 +94,7 @@
 //! dependence is explicit (evaluated at every substep), so keep the internal step ≲ 1° of crank
 //! angle (the default 5e-5 s is 0.6° at 2100 rpm; the cycle mean converges in h, see the tests).
 
+use crate::math::{cos, exp, powf, sin, sin_cos};
 use crate::dynamometer::DynoEngine;
 use crate::engine::{EngineMap, RPM};
 use crate::network::{
@@ -136,14 +137,14 @@ impl Geometry {
     /// Piston travel from TDC x(θ) (m).
     pub fn x(&self, theta: f64) -> f64 {
         let (r, l, lam) = (self.crank_radius(), self.rod, self.lambda());
-        let s = (1.0 - lam * lam * theta.sin().powi(2)).sqrt();
-        r * (1.0 - theta.cos()) + l * (1.0 - s)
+        let s = (1.0 - lam * lam * sin(theta).powi(2)).sqrt();
+        r * (1.0 - cos(theta)) + l * (1.0 - s)
     }
     /// dx/dθ (m/rad).
     #[inline]
     pub fn dx(&self, theta: f64) -> f64 {
         let (r, lam) = (self.crank_radius(), self.lambda());
-        let (sn, cs) = theta.sin_cos();
+        let (sn, cs) = sin_cos(theta);
         let s = (1.0 - lam * lam * sn * sn).sqrt();
         r * sn * (1.0 + lam * cs / s)
     }
@@ -151,7 +152,7 @@ impl Geometry {
     #[inline]
     pub fn ddx(&self, theta: f64) -> f64 {
         let (r, lam) = (self.crank_radius(), self.lambda());
-        let (sn, cs) = theta.sin_cos();
+        let (sn, cs) = sin_cos(theta);
         let s = (1.0 - lam * lam * sn * sn).sqrt();
         r * cs + r * lam * ((cs * cs - sn * sn) / s + lam * lam * sn * sn * cs * cs / (s * s * s))
     }
@@ -219,7 +220,7 @@ impl GasModel {
         if z <= 0.0 {
             0.0
         } else {
-            1.0 - (-self.wiebe_a * z.powf(self.wiebe_m + 1.0)).exp()
+            1.0 - exp(-self.wiebe_a * powf(z, self.wiebe_m + 1.0))
         }
     }
 
@@ -234,7 +235,7 @@ impl GasModel {
         const SUB: usize = 16;
         let mut integral = 0.0; // ∫ V^(n−1) dx_b from IVC
         let mut prev_xb = self.burnt_fraction(PI);
-        let mut prev_f = g.volume(PI).powf(np - 1.0);
+        let mut prev_f = powf(g.volume(PI), np - 1.0);
         for (i, (pm, pu)) in p_m.iter_mut().zip(p_u.iter_mut()).enumerate() {
             let th = i as f64 * dth;
             if !(PI - 1e-12..3.0 * PI - 1e-12).contains(&th) {
@@ -248,15 +249,15 @@ impl GasModel {
                 for k in 1..=SUB {
                     let t = th0 + (th - th0) * k as f64 / SUB as f64;
                     let xb = self.burnt_fraction(t);
-                    let f = g.volume(t).powf(np - 1.0);
+                    let f = powf(g.volume(t), np - 1.0);
                     integral += 0.5 * (f + prev_f) * (xb - prev_xb);
                     prev_xb = xb;
                     prev_f = f;
                 }
             }
             let v = g.volume(th);
-            *pm = self.p_intake * (v_bdc / v).powf(np);
-            *pu = (np - 1.0) * integral / v.powf(np);
+            *pm = self.p_intake * powf(v_bdc / v, np);
+            *pu = (np - 1.0) * integral / powf(v, np);
         }
         (p_m, p_u)
     }

@@ -334,7 +334,7 @@ mod tests {
             }
         }
         lu.factor().unwrap();
-        let b: Vec<f64> = (0..n).map(|i| (i as f64).sin() + 1.0).collect();
+        let b: Vec<f64> = (0..n).map(|i| crate::math::sin(i as f64) + 1.0).collect();
         let mut x = b.clone();
         lu.solve(&mut x);
         let xd = dense_solve(&a, &b);

@@ -105,6 +105,7 @@
 //! element set before each step like F_z (it has no Jacobian entry). With two ports the vehicle
 //! speed is always the second body's speed and `vx_input` is ignored.
 
+use crate::math::{atan, exp, sin, sin_cos};
 use crate::network::{BodyId, ElemEval, ElemJac, ElemState, Element, ElementPhysics, Ports};
 use serde::{Deserialize, Serialize};
 use std::fmt;
@@ -641,7 +642,7 @@ impl MfLongitudinal {
         let mux = (self.pdx1 + self.pdx2 * dfz) * (1.0 - self.pdx3 * GAMMA * GAMMA) * self.lmux;
         let dx = mux * fz;
         let ex0 = self.pex1 + self.pex2 * dfz + self.pex3 * dfz * dfz;
-        let kxs = fz * (self.pkx1 + self.pkx2 * dfz) * (self.pkx3 * dfz).exp() * self.lkx;
+        let kxs = fz * (self.pkx1 + self.pkx2 * dfz) * exp(self.pkx3 * dfz) * self.lkx;
         let bx = kxs / (cx * dx + EPS_X);
         let svx = fz * (self.pvx1 + self.pvx2 * dfz) * self.lvx * self.lmux;
         MfLoad { shx, cx, dx, ex0, bx, svx, kxs }
@@ -659,9 +660,9 @@ impl MfLongitudinal {
         let kx = kappa + shift * l.shx;
         let ex = self.ex(l, kx);
         let x = l.bx * kx;
-        let y = x - ex * (x - x.atan());
-        let th = l.cx * y.atan();
-        l.dx * th.sin() + shift * l.svx
+        let y = x - ex * (x - atan(x));
+        let th = l.cx * atan(y);
+        l.dx * sin(th) + shift * l.svx
     }
 
     /// The force and its derivatives at slip κ, with both shifts multiplied by `shift`.
@@ -670,9 +671,9 @@ impl MfLongitudinal {
         let kx = kappa + shift * l.shx;
         let ex = self.ex(l, kx);
         let x = l.bx * kx;
-        let y = x - ex * (x - x.atan());
-        let th = l.cx * y.atan();
-        let (sn, cs) = th.sin_cos();
+        let y = x - ex * (x - atan(x));
+        let th = l.cx * atan(y);
+        let (sn, cs) = sin_cos(th);
         let f = l.dx * sn + shift * l.svx;
         let dy = l.bx * (1.0 - ex * x * x / (1.0 + x * x));
         let dfdk = l.dx * cs * l.cx / (1.0 + y * y) * dy;
@@ -697,13 +698,13 @@ impl MfLongitudinal {
     /// Slip stiffness Kx = C_Fκ (N per unit slip).
     pub fn slip_stiffness(&self, fz: f64) -> f64 {
         let dfz = self.dfz(fz);
-        fz * (self.pkx1 + self.pkx2 * dfz) * (self.pkx3 * dfz).exp() * self.lkx
+        fz * (self.pkx1 + self.pkx2 * dfz) * exp(self.pkx3 * dfz) * self.lkx
     }
 
     /// Longitudinal relaxation length σκ (m).
     pub fn relaxation_length(&self, fz: f64) -> f64 {
         let dfz = self.dfz(fz);
-        fz * (self.ptx1 + self.ptx2 * dfz) * (-self.ptx3 * dfz).exp() * (self.unloaded_radius / self.fz0()) * self.lsgkp
+        fz * (self.ptx1 + self.ptx2 * dfz) * exp(-self.ptx3 * dfz) * (self.unloaded_radius / self.fz0()) * self.lsgkp
     }
 
     /// The slip κ0 at which Fx0(κ0, Fz) = 0 (≈ −SHx − SVx/Kx), by Newton's method from −SHx.
@@ -735,7 +736,7 @@ impl MfLongitudinal {
             (Some(cz), Some(d), Some(b), Some(f)) => {
                 let rho_fz0 = self.fz0() / cz;
                 let rho_d = fz / self.fz0();
-                r0 - rho_fz0 * (d * (b * rho_d).atan() + f * rho_d)
+                r0 - rho_fz0 * (d * atan(b * rho_d) + f * rho_d)
             }
             (Some(cz), ..) => r0 - fz / (3.0 * cz),
             _ => r0,
@@ -923,7 +924,7 @@ impl TireElement {
         let (mut s, mut ds, mut k, mut dk) = (1.0, 0.0, 0.0, 0.0);
         if self.v_low > 0.0 && vx.abs() < self.v_low {
             let a = std::f64::consts::PI / self.v_low;
-            let (sn, cs) = (a * vx.abs()).sin_cos();
+            let (sn, cs) = sin_cos(a * vx.abs());
             let k0 = self.low_speed_damping * l.kxs;
             s = 0.5 * (1.0 - cs);
             ds = 0.5 * a * sn * sgn(vx);

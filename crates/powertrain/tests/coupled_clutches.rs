@@ -4,6 +4,7 @@
 //! Four inertias of 1 kg·m² joined by three clutches (μ 0.5, peak 1.1, fn_max 20 N, cgeo 1):
 //! J1 starts at 10 rad/s and is driven by 10·sin(2π·5·t) N·m; clutch 1 is pressed with
 //! max(0, sin(2π·0.2·t + π/2)), clutch 2 from 0.4 s, clutch 3 from 0.9 s.
+#![allow(clippy::disallowed_methods, reason = "closed-form references and test signals may use the platform's libm")]
 
 use powertrain::coupling::{Coupling, Mode};
 use powertrain::{Method, NetworkBuilder, Ports};

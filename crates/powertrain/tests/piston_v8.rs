@@ -8,6 +8,7 @@
 //! - Dynamic: on the dynamometer the elastic V8 (damper, four throws, flywheel) delivers the
 //!   Engine block's torque within 2 % at several speeds and loads, the fundamental of the crank
 //!   torque ripple is the firing frequency, and it idles within 2 % against a drag.
+#![allow(clippy::disallowed_methods, reason = "closed-form references and test signals may use the platform's libm")]
 
 use powertrain::dynamometer::{Dynamometer, DynoParams};
 use powertrain::engine::{EngineMap, RPM};

@@ -1,5 +1,6 @@
 //! Steady-state Magic Formula against the PAC2002 formula computed here, independently, from the
 //! coefficients of the reference `.tir` file (read with the crate's parser).
+#![allow(clippy::disallowed_methods, reason = "closed-form references and test signals may use the platform's libm")]
 
 use powertrain::tire::{MfLongitudinal, Side, TirFile};
 use std::path::PathBuf;

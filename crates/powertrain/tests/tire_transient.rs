@@ -1,5 +1,6 @@
 //! The tire as a network element: transient slip, standstill, a driven wheel, the low-speed
 //! damping, the energy audit, and the analytic Jacobian against finite differences.
+#![allow(clippy::disallowed_methods, reason = "closed-form references and test signals may use the platform's libm")]
 
 use powertrain::network::{ElemEval, ElemJac, ElemState, Element, ElementPhysics};
 use powertrain::tire::{MfLongitudinal, TireElement};

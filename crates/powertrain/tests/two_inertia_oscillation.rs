@@ -3,6 +3,7 @@
 //! With J_r = J1·J2/(J1+J2) the twist θ obeys J_r·θ'' + k·θ' + c·θ = 0: natural frequency
 //! ω_n = sqrt(c/J_r) = sqrt(c·(J1+J2)/(J1·J2)), decay rate σ = k/(2·J_r), damped frequency
 //! ω_d = sqrt(ω_n² − σ²). The centre of mass moves on at constant speed (momentum conserved).
+#![allow(clippy::disallowed_methods, reason = "closed-form references and test signals may use the platform's libm")]
 
 use powertrain::{Method, NetworkBuilder, Ports};
 

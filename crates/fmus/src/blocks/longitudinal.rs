@@ -79,7 +79,7 @@ impl Sim {
     fn set_inputs(&mut self, fx: f64, alpha: f64) {
         self.net.set_torque(self.drive, fx);
         if let Element::Road(r) = self.net.element_mut(self.grade) {
-            r.force = self.p.mass * self.p.g * alpha.sin();
+            r.force = self.p.mass * self.p.g * powertrain::math::sin(alpha);
         }
         let f = self.p.rolling_force(alpha);
         if let Some(c) = self.net.coupling_mut(self.rolling) {
@@ -91,7 +91,7 @@ impl Sim {
     fn acceleration(&self, fx: f64, alpha: f64) -> f64 {
         let p = &self.p;
         let v = self.net.speed(self.body);
-        let free = fx - 0.5 * p.rho_air * p.cd_a * v * v.abs() - p.mass * p.g * alpha.sin();
+        let free = fx - 0.5 * p.rho_air * p.cd_a * v * v.abs() - p.mass * p.g * powertrain::math::sin(alpha);
         let f_roll = p.rolling_force(alpha);
         let mode = self.net.coupling(self.rolling).map(|c| c.mode).unwrap_or(Mode::Free);
         (free - friction_torque(mode, v, f_roll, f_roll, free)) / p.mass

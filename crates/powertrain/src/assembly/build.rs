@@ -882,7 +882,7 @@ impl Assembly {
                 (BlockRt::Vehicle { grade, rolling, params, .. }, "slope") => {
                     let alpha = value;
                     if let Element::Road(r) = net.element_mut(*grade) {
-                        r.force = params.mass * params.g * alpha.sin();
+                        r.force = params.mass * params.g * crate::math::sin(alpha);
                     }
                     let f = params.rolling_force(alpha);
                     if let Some(c) = net.coupling_mut(*rolling) {

@@ -31,7 +31,7 @@ impl Source {
             Source::Control => command,
             Source::Const(v) => v,
             Source::Sine { amplitude, frequency, phase, offset } => {
-                offset + amplitude * (2.0 * PI * frequency * t + phase).sin()
+                offset + amplitude * crate::math::sin(2.0 * PI * frequency * t + phase)
             }
             Source::Step { time, before, after } => {
                 if t >= time {
