@@ -3,10 +3,13 @@
 //!
 //! - linux64: only glibc's own libraries (libc, libm, libpthread, libdl, the dynamic loader)
 //!   and libgcc_s, and no versioned glibc symbol newer than 2.17 (the manylinux2014 baseline);
-//! - no `.debug_*` section in a shipped library (the debug info is kept beside the build).
+//! - win64: only DLLs every Windows since 7 has (no libgcc, libwinpthread or MSVC runtime to
+//!   ship beside it);
+//! - no debug section in a shipped library (the debug info is kept beside the build).
 
 use crate::workspace::GLIBC_BASELINE;
 use goblin::elf::Elf;
+use goblin::pe::PE;
 use std::io::Read;
 use std::path::{Path, PathBuf};
 
@@ -15,14 +18,21 @@ use std::path::{Path, PathBuf};
 pub const LINUX_SYSTEM_LIBRARIES: [&str; 6] =
     ["libc.so.6", "libm.so.6", "libpthread.so.0", "libdl.so.2", "ld-linux-x86-64.so.2", "libgcc_s.so.1"];
 
+/// The DLLs a win64 FMU binary may import: Windows' own, present since Windows 7 (compared
+/// without regard to case, as Windows does).
+pub const WINDOWS_SYSTEM_LIBRARIES: [&str; 6] =
+    ["KERNEL32.dll", "ADVAPI32.dll", "msvcrt.dll", "ntdll.dll", "USERENV.dll", "WS2_32.dll"];
+
 /// One shared library as the loader sees it.
 #[derive(Clone, Debug, Default)]
 pub struct LibraryReport {
     /// The archive entry (or file) it was read from.
     pub name: String,
     pub bytes: usize,
-    /// DT_NEEDED entries.
+    /// DT_NEEDED entries (ELF) or imported DLLs (PE).
     pub needed: Vec<String>,
+    /// Exported function names (PE only).
+    pub exports: Vec<String>,
     /// Every symbol version it requires, as `library:version`.
     pub versions: Vec<String>,
     /// The newest `GLIBC_x.y[.z]` version it requires.
@@ -92,6 +102,35 @@ pub fn inspect_linux(name: &str, bytes: &[u8]) -> Result<LibraryReport, String> 
     Ok(r)
 }
 
+/// Reads a win64 DLL and checks its imports against [`WINDOWS_SYSTEM_LIBRARIES`].
+pub fn inspect_windows(name: &str, bytes: &[u8]) -> Result<LibraryReport, String> {
+    let pe = PE::parse(bytes).map_err(|e| format!("{name}: not a PE file: {e}"))?;
+    let mut r = LibraryReport { name: name.to_string(), bytes: bytes.len(), ..Default::default() };
+    if !pe.is_64 {
+        r.problems.push("is not a 64-bit DLL".to_string());
+    }
+    r.needed = pe.libraries.iter().map(|s| s.to_string()).collect();
+    r.exports = pe.exports.iter().filter_map(|e| e.name.map(str::to_string)).collect();
+    for section in &pe.sections {
+        // Names longer than 8 bytes (.debug_info, .gnu_debuglink) are "/N" in the header, an
+        // offset into the COFF string table; goblin resolves them.
+        let short = String::from_utf8_lossy(&section.name).trim_end_matches('\0').to_string();
+        let section_name = section.real_name.clone().unwrap_or(short);
+        if section_name.starts_with(".debug") || section_name.starts_with(".zdebug") || section_name.starts_with('/') {
+            r.debug_sections.push(section_name);
+        }
+    }
+    for lib in &r.needed {
+        if !WINDOWS_SYSTEM_LIBRARIES.iter().any(|s| s.eq_ignore_ascii_case(lib)) {
+            r.problems.push(format!("imports {lib}, which is not one of {}", WINDOWS_SYSTEM_LIBRARIES.join(", ")));
+        }
+    }
+    if !r.debug_sections.is_empty() {
+        r.problems.push(format!("carries debug sections {}", r.debug_sections.join(" ")));
+    }
+    Ok(r)
+}
+
 /// One FMU archive and the libraries inside it.
 #[derive(Clone, Debug)]
 pub struct FmuReport {
@@ -107,8 +146,8 @@ impl FmuReport {
     }
 }
 
-/// Reads every `binaries/<platform>/...` entry of the FMU at `path`. linux64 libraries are
-/// checked; libraries of other platforms are listed with their size.
+/// Reads every `binaries/<platform>/...` entry of the FMU at `path`. linux64 and win64
+/// libraries are checked; libraries of other platforms are listed with their size.
 pub fn inspect_fmu(path: &Path) -> Result<FmuReport, String> {
     let file = std::fs::File::open(path).map_err(|e| format!("cannot open {}: {e}", path.display()))?;
     let archive_bytes = file.metadata().map_err(|e| format!("{}: {e}", path.display()))?.len();
@@ -127,6 +166,7 @@ pub fn inspect_fmu(path: &Path) -> Result<FmuReport, String> {
         entry.read_to_end(&mut bytes).map_err(|e| format!("{}: {name}: {e}", path.display()))?;
         libraries.push(match platform {
             "linux64" => inspect_linux(&name, &bytes)?,
+            "win64" => inspect_windows(&name, &bytes)?,
             _ => LibraryReport { name, bytes: bytes.len(), ..Default::default() },
         });
     }
@@ -151,7 +191,10 @@ pub fn describe(report: &FmuReport) -> Vec<String> {
             if let Some(v) = &l.newest_glibc {
                 line += &format!(", newest glibc symbol {}", dotted(v));
             }
-            if l.name.contains("/linux64/") {
+            if !l.exports.is_empty() {
+                line += &format!(", exports {} functions", l.exports.len());
+            }
+            if l.name.contains("/linux64/") || l.name.contains("/win64/") {
                 line += &format!(", {} debug sections", l.debug_sections.len());
             }
             line
@@ -180,6 +223,7 @@ mod tests {
     #[test]
     fn a_non_elf_file_is_refused() {
         assert!(inspect_linux("x.so", b"MZ not an ELF").unwrap_err().contains("not an ELF file"));
+        assert!(inspect_windows("x.dll", b"\x7fELF not a PE").unwrap_err().contains("not a PE file"));
     }
 
     /// The test binary itself is linked against this machine's glibc with debug info: the

@@ -103,8 +103,9 @@ fn value(opt: &str, takes: &str, args: &mut std::slice::Iter<'_, String>) -> Res
     args.next().filter(|a| !a.starts_with("--")).map(PathBuf::from).ok_or_else(|| format!("{opt} needs {takes}"))
 }
 
-/// The libraries to package: this machine's linux64 build (unless not built and replaced by a
-/// `--binary linux64=...`) and the `--binary` ones.
+/// The libraries to package: this machine's linux64 build and, where its toolchain is
+/// installed, the win64 one (each unless a `--binary` of the same platform replaces it), and
+/// the `--binary` ones.
 fn binaries(build: bool, extra: Vec<Binary>) -> Result<Vec<Binary>, String> {
     let root = workspace::root()?;
     let mut all = Vec::new();
@@ -121,6 +122,21 @@ fn binaries(build: bool, extra: Vec<Binary>) -> Result<Vec<Binary>, String> {
             workspace::existing_library(&root)?
         };
         all.push(Binary::new(workspace::HOST_PLATFORM, library)?);
+    }
+    if !extra.iter().any(|b| b.platform == "win64") {
+        let shipped = workspace::shipped_windows_library_path(&root);
+        match (build, workspace::windows_toolchain()) {
+            (true, Ok(tools)) => {
+                let built = workspace::build_windows_library(&root, &tools)?;
+                println!("built {} (win64; debug info in {})", built.path.display(), built.debug_info.display());
+                all.push(Binary::new("win64", built.path)?);
+            }
+            (true, Err(why)) => println!(
+                "note: no win64 library ({why}; scripts/install-windows-toolchain installs the toolchain): the FMUs carry linux64 only"
+            ),
+            (false, _) if shipped.is_file() => all.push(Binary::new("win64", shipped)?),
+            (false, _) => println!("note: no win64 library built ({}): the FMUs carry linux64 only", shipped.display()),
+        }
     }
     all.extend(extra);
     Ok(all)

@@ -13,6 +13,17 @@
 //!    `<target>/binaries/<platform>/libfmus.so.debug`; the shipped copy has no `.debug_*`
 //!    sections and a `.gnu_debuglink` to that file, so a crash report can still be
 //!    symbolised (`gdb`, `addr2line -e libfmus.so.debug`) while the FMU stays small.
+//!
+//! **Windows** (win64), when its toolchain is installed (`scripts/install-windows-toolchain`):
+//! Debian's rustc and cargo (`rustc-web`, `cargo-web`) with the standard library's source
+//! (`rust-web-src`) build the library for `x86_64-win7-windows-gnu` with `-Zbuild-std`, linked
+//! by mingw-w64, into `<target>/windows/`; the stripped `fmus.dll` and its debug info go to
+//! `<target>/binaries/win64/`. The win7 target rather than `x86_64-pc-windows-gnu`: it imports
+//! only KERNEL32, ADVAPI32, msvcrt, ntdll, USERENV and WS2_32, so the DLL loads on Windows 7
+//! and later (HIL rigs and test benches keep old Windows versions for years) and under Wine
+//! as it is, where the standard target's `bcryptprimitives.dll` (Windows 10) is missing. It is
+//! a tier-3 target, hence the standard library built from source; the results are the same
+//! bits as on Linux (the physics uses no platform math, see `powertrain::math`).
 
 use std::path::{Path, PathBuf};
 use std::process::Command;
@@ -27,6 +38,12 @@ pub const HOST_PLATFORM: &str = "linux64";
 pub const PORTABLE_TARGET: &str = "x86_64-unknown-linux-gnu.2.17";
 /// The glibc version the portable build links against.
 pub const GLIBC_BASELINE: (u32, u32) = (2, 17);
+/// The rust target of the win64 library.
+pub const WINDOWS_TARGET: &str = "x86_64-win7-windows-gnu";
+/// The file cargo writes for the win64 library.
+pub const WINDOWS_LIBRARY_FILE: &str = "fmus.dll";
+/// The mingw-w64 tools' prefix.
+const MINGW: &str = "x86_64-w64-mingw32";
 
 fn is_workspace_root(dir: &Path) -> bool {
     std::fs::read_to_string(dir.join("Cargo.toml")).is_ok_and(|toml| toml.contains("[workspace]"))
@@ -59,6 +76,11 @@ pub fn target_dir(root: &Path) -> PathBuf {
 /// `<target>/binaries/linux64/libfmus.so` and `libfmus.so.debug`.
 pub fn shipped_library_path(root: &Path) -> PathBuf {
     target_dir(root).join("binaries").join(HOST_PLATFORM).join(LIBRARY_FILE)
+}
+
+/// Where the shipped win64 library is kept: `<target>/binaries/win64/fmus.dll`.
+pub fn shipped_windows_library_path(root: &Path) -> PathBuf {
+    target_dir(root).join("binaries").join("win64").join(WINDOWS_LIBRARY_FILE)
 }
 
 /// The debug-info file kept beside a shipped library.
@@ -145,34 +167,107 @@ pub fn build_library(root: &Path) -> Result<BuiltLibrary, String> {
         }
     };
     let shipped = shipped_library_path(root);
-    let debug_info = split_debug_info(&built, &shipped, "objcopy")?;
+    let objcopy = std::env::var_os("OBJCOPY").filter(|p| !p.is_empty()).unwrap_or_else(|| "objcopy".into());
+    // --strip-debug keeps the ELF symbol table: a backtrace names functions even without the
+    // debug file, for 0.3 MB.
+    let debug_info = split_debug_info(&built, &shipped, Path::new(&objcopy), "--strip-debug")?;
     Ok(BuiltLibrary { path: shipped, debug_info, linkage })
 }
 
-/// Writes `built`'s debug info to `<shipped>.debug` and a copy without it, linked to that file,
-/// to `shipped`. `objcopy` is `$OBJCOPY` if set, else `default_objcopy` (binutils).
-pub fn split_debug_info(built: &Path, shipped: &Path, default_objcopy: &str) -> Result<PathBuf, String> {
+/// The tools of the win64 build.
+#[derive(Clone, Debug)]
+pub struct WindowsToolchain {
+    pub rustc: PathBuf,
+    pub cargo: PathBuf,
+    pub linker: PathBuf,
+    pub objcopy: PathBuf,
+}
+
+/// The program `name` on the PATH.
+fn on_path(name: &str) -> Option<PathBuf> {
+    let path = std::env::var_os("PATH")?;
+    std::env::split_paths(&path).map(|d| d.join(name)).find(|p| p.is_file())
+}
+
+/// The win64 toolchain, or why there is none: rustc and cargo from `$WINDOWS_RUSTC` and
+/// `$WINDOWS_CARGO` (default Debian's `/usr/bin/rustc` and `/usr/bin/cargo`) with the standard
+/// library's source in their sysroot, and mingw-w64's gcc and objcopy on the PATH.
+/// `FMU_BUILD_WINDOWS=0` turns the win64 build off.
+pub fn windows_toolchain() -> Result<WindowsToolchain, String> {
+    if std::env::var_os("FMU_BUILD_WINDOWS").is_some_and(|v| v == "0") {
+        return Err("FMU_BUILD_WINDOWS=0".to_string());
+    }
+    let var = |name: &str, default: &str| PathBuf::from(std::env::var_os(name).unwrap_or_else(|| default.into()));
+    let (rustc, cargo) = (var("WINDOWS_RUSTC", "/usr/bin/rustc"), var("WINDOWS_CARGO", "/usr/bin/cargo"));
+    for tool in [&rustc, &cargo] {
+        if !tool.is_file() {
+            return Err(format!("no {}", tool.display()));
+        }
+    }
+    let sysroot = Command::new(&rustc)
+        .args(["--print", "sysroot"])
+        .output()
+        .map_err(|e| format!("cannot run {}: {e}", rustc.display()))?;
+    let sysroot = PathBuf::from(String::from_utf8_lossy(&sysroot.stdout).trim());
+    let source = sysroot.join("lib/rustlib/src/rust/library/Cargo.lock");
+    if !source.is_file() {
+        return Err(format!("no standard-library source for {} ({} missing)", rustc.display(), source.display()));
+    }
+    let linker = on_path(&format!("{MINGW}-gcc")).ok_or(format!("no {MINGW}-gcc on the PATH"))?;
+    let objcopy = on_path(&format!("{MINGW}-objcopy")).ok_or(format!("no {MINGW}-objcopy on the PATH"))?;
+    Ok(WindowsToolchain { rustc, cargo, linker, objcopy })
+}
+
+/// Builds the win64 library with `tools` (in `<target>/windows`, apart from the Linux build,
+/// since it is another compiler) and writes its stripped copy and debug info to
+/// [`shipped_windows_library_path`].
+pub fn build_windows_library(root: &Path, tools: &WindowsToolchain) -> Result<BuiltLibrary, String> {
+    let target = target_dir(root).join("windows");
+    let mut command = Command::new(&tools.cargo);
+    command
+        .args(["build", "-Zbuild-std=std,panic_unwind", "--release", "-p", LIBRARY_PACKAGE, "--target", WINDOWS_TARGET])
+        .current_dir(root)
+        // -Zbuild-std is unstable; the compiler is a stable release, told to allow it.
+        .env("RUSTC_BOOTSTRAP", "1")
+        .env("RUSTC", &tools.rustc)
+        .env("CARGO_TARGET_DIR", &target)
+        .env("CARGO_TARGET_X86_64_WIN7_WINDOWS_GNU_LINKER", &tools.linker)
+        .env_remove("RUSTFLAGS");
+    let what = format!(
+        "{} build -Zbuild-std=std,panic_unwind --release -p {LIBRARY_PACKAGE} --target {WINDOWS_TARGET}",
+        tools.cargo.display()
+    );
+    run(command, &what)?;
+    let built = target.join(WINDOWS_TARGET).join("release").join(WINDOWS_LIBRARY_FILE);
+    let shipped = shipped_windows_library_path(root);
+    // A PE file's COFF symbol table serves no Windows tool: --strip-all.
+    let debug_info = split_debug_info(&built, &shipped, &tools.objcopy, "--strip-all")?;
+    Ok(BuiltLibrary { path: shipped, debug_info, linkage: Linkage::Portable })
+}
+
+/// Writes `built`'s debug info to `<shipped>.debug` and a copy stripped with `strip`
+/// (`--strip-debug` or `--strip-all`), linked to that file, to `shipped`.
+pub fn split_debug_info(built: &Path, shipped: &Path, objcopy: &Path, strip: &str) -> Result<PathBuf, String> {
     if !built.is_file() {
         return Err(format!("{} not found after the build", built.display()));
     }
     let dir = shipped.parent().ok_or_else(|| format!("{}: not a file path", shipped.display()))?;
     std::fs::create_dir_all(dir).map_err(|e| format!("cannot create {}: {e}", dir.display()))?;
-    let objcopy = std::env::var_os("OBJCOPY").filter(|p| !p.is_empty()).unwrap_or_else(|| default_objcopy.into());
-    let objcopy_name = Path::new(&objcopy).display().to_string();
+    let objcopy_name = objcopy.display().to_string();
     let debug_info = debug_info_path(shipped);
-    let mut keep = Command::new(&objcopy);
+    let mut keep = Command::new(objcopy);
     keep.arg("--only-keep-debug").arg(built).arg(&debug_info);
     run(keep, &format!("{objcopy_name} --only-keep-debug {}", built.display()))
         .map_err(|e| format!("{e}; objcopy comes with binutils (apt-get install binutils), or set OBJCOPY"))?;
     // The debug link is resolved relative to the library's folder, so the objcopy runs there.
-    let mut strip = Command::new(&objcopy);
-    strip
-        .arg("--strip-debug")
+    let mut stripped = Command::new(objcopy);
+    stripped
+        .arg(strip)
         .arg(format!("--add-gnu-debuglink={}", debug_info.file_name().unwrap_or_default().to_string_lossy()))
         .arg(std::path::absolute(built).map_err(|e| format!("{}: {e}", built.display()))?)
         .arg(shipped.file_name().unwrap_or_default())
         .current_dir(dir);
-    run(strip, &format!("{objcopy_name} --strip-debug {}", built.display()))?;
+    run(stripped, &format!("{objcopy_name} {strip} {}", built.display()))?;
     Ok(debug_info)
 }
 
