@@ -34,6 +34,31 @@ fn a_wrong_guid_gives_null_and_names_the_models() {
     }
 }
 
+/// With the resources of a vehicle FMU, the library knows that vehicle twice (its compiled-in
+/// preset and the description in the resources): the message names it once.
+#[test]
+fn a_wrong_guid_with_a_vehicles_resources_names_each_model_once() {
+    let dir = std::env::temp_dir().join(format!("abi-tests-guid-{}", std::process::id()));
+    let resources = dir.join("resources");
+    std::fs::create_dir_all(&resources).unwrap();
+    let vehicles = workspace_root().join("vehicles");
+    std::fs::copy(vehicles.join("vehicle6x6.toml"), resources.join("model.toml")).unwrap();
+    std::fs::copy(vehicles.join("315_80R22.5_pac2002.tir"), resources.join("315_80R22.5_pac2002.tir")).unwrap();
+    let uri = CString::new(format!("file://{}", resources.display())).unwrap();
+    take_messages();
+    let cb = callbacks();
+    let c = unsafe {
+        (api().fmi2Instantiate)(c"wrong".as_ptr(), fmi2CoSimulation, c"{deadbeef}".as_ptr(), uri.as_ptr(), &cb, 0, 0)
+    };
+    std::fs::remove_dir_all(&dir).ok();
+    assert!(c.is_null());
+    let text = take_messages().pop().expect("a message").text;
+    for name in ["vehicle6x6", "Inertia", "vehicle4x2"] {
+        let entry = format!("{name} {}", model(name).guid);
+        assert_eq!(text.matches(&entry).count(), 1, "{entry} once in: {text}");
+    }
+}
+
 #[test]
 fn model_exchange_and_null_arguments_give_null() {
     take_messages();

@@ -14,12 +14,13 @@
 //! passes, transmuted to the variadic pointer type. On x86_64 System V (and aarch64 Linux) a
 //! variadic call passes these pointer/integer arguments in the same registers as a
 //! non-variadic call, so the callee reads them correctly. The logger checks the format.
+#![allow(clippy::disallowed_methods, reason = "test signals may use the platform's libm")]
 
 use fmi2::ffi::*;
 use fmi2::ModelInfo;
 use std::cell::RefCell;
 use std::ffi::{c_char, c_void, CStr, CString};
-use std::path::PathBuf;
+use std::path::{Path, PathBuf};
 use std::process::Command;
 use std::sync::{Arc, OnceLock};
 
@@ -123,8 +124,24 @@ fn sym<T: Copy>(library: &libloading::Library, path: &std::path::Path, name: &st
     Ok(*symbol)
 }
 
+/// The library the tests load: built once per test process (or `FMUS_LIB`); panics with the
+/// reason if it cannot be built.
+pub fn library_file() -> &'static Path {
+    static PATH: OnceLock<Result<PathBuf, String>> = OnceLock::new();
+    match PATH.get_or_init(library_path) {
+        Ok(path) => path,
+        Err(e) => panic!("{e}"),
+    }
+}
+
 fn load() -> Result<Api, String> {
-    let path = library_path()?;
+    load_from(library_file())
+}
+
+/// Loads the library at `path` (dlopen) and looks up every function. Dropping the `Api`
+/// unloads it again (dlclose).
+pub fn load_from(path: &Path) -> Result<Api, String> {
+    let path = path.to_path_buf();
     // SAFETY: loading runs no initialisers of concern (a Rust cdylib).
     let library =
         unsafe { libloading::Library::new(&path) }.map_err(|e| format!("cannot load {}: {e}", path.display()))?;

@@ -408,6 +408,10 @@ pub unsafe fn instantiate(
     let outcome = catch_unwind(AssertUnwindSafe(|| {
         create(registry, instance_name, name, fmu_type, guid, resource_location, functions.as_ref(), logging_on != 0)
     }));
+    if !matches!(outcome, Ok(Ok(_))) {
+        // Whatever the failed call built and shared is not kept.
+        let _ = catch_unwind(AssertUnwindSafe(|| release(registry)));
+    }
     match outcome {
         Ok(Ok(inst)) => Box::into_raw(inst) as fmi2Component,
         Ok(Err(message)) => {
@@ -478,20 +482,38 @@ unsafe fn create(
         }
     };
 
-    let mut known = Vec::new();
-    let mut unavailable = Vec::new();
+    // A model type whose GUID is known (in static storage, from an earlier instantiation) and
+    // differs is skipped without building its interface.
     let mut found = None;
     for model_type in registry.iter().copied() {
-        match model_type.info(resources.as_deref()) {
-            Ok(info) if info.guid == guid => {
+        if model_type.known_guid(resources.as_deref()).is_some_and(|g| g != guid) {
+            continue;
+        }
+        if let Ok(info) = model_type.info(resources.as_deref()) {
+            if info.guid == guid {
                 found = Some((model_type, info));
                 break;
             }
-            Ok(info) => known.push(format!("{} {}", info.model_name, info.guid)),
-            Err(e) => unavailable.push(e),
         }
     }
+    // The interfaces built only to compare GUIDs are not kept (the matched one is in use).
+    release(registry);
     let Some((model_type, info)) = found else {
+        let mut known = Vec::new();
+        let mut unavailable = Vec::new();
+        for model_type in registry {
+            match model_type.info(resources.as_deref()) {
+                Ok(info) => {
+                    // A preset and the description in the resources can be the same model.
+                    let entry = format!("{} {}", info.model_name, info.guid);
+                    if !known.contains(&entry) {
+                        known.push(entry);
+                    }
+                }
+                Err(e) => unavailable.push(e),
+            }
+        }
+        release(registry);
         let mut message = format!(
             "instance '{shown}': GUID {guid} does not match any model in this library (models: {})",
             if known.is_empty() { "none".to_string() } else { known.join(", ") }
@@ -548,8 +570,18 @@ pub unsafe fn free_instance(c: fmi2Component) {
         true
     }));
     if matches!(freed, Ok(true) | Err(_)) {
+        let model_type = inst.model_type;
         // Dropping runs model code; a panic there is contained and the memory leaked.
         let _ = catch_unwind(AssertUnwindSafe(|| drop(Box::from_raw(c as *mut Instance))));
+        // What the model type shares with its live instances goes with the last one.
+        let _ = catch_unwind(AssertUnwindSafe(|| model_type.release()));
+    }
+}
+
+/// [`ModelType::release`] for every model type of `registry`: drops what no live instance uses.
+fn release(registry: Registry) {
+    for model_type in registry {
+        model_type.release();
     }
 }
 

@@ -8,12 +8,13 @@
 //! when an importer passes no resource location.
 
 use crate::iface;
+use fmi2::model::{GuidCell, Shared};
 use fmi2::{Log, Model, ModelInfo, ModelType, Values};
 use powertrain::assembly::{Assembly, Description, Interface, Overrides, ValueType};
 use powertrain::state::{decode, encode};
 use std::collections::HashMap;
 use std::path::Path;
-use std::sync::{Arc, OnceLock};
+use std::sync::Arc;
 
 /// The resource that holds the description inside an FMU.
 pub const DESCRIPTION_RESOURCE: &str = "model.toml";
@@ -67,9 +68,18 @@ impl Source {
 /// The FMU interface of a description. Checks that the assembly builds (so a bad description
 /// fails at packaging, not in the importer).
 pub fn info(src: &Source) -> Result<ModelInfo, String> {
+    interface(src, None)
+}
+
+/// The FMU interface of a description; with `known`, the GUID the same description's interface
+/// was built with before (checks included), neither the check that the assembly builds nor
+/// the GUID is done again.
+fn interface(src: &Source, known: Option<&str>) -> Result<ModelInfo, String> {
     let d = &src.desc;
     let itf = Interface::of(d)?;
-    Assembly::with_files(d, &powertrain::assembly::NoOverrides, &|n| src.read(n))?;
+    if known.is_none() {
+        Assembly::with_files(d, &powertrain::assembly::NoOverrides, &|n| src.read(n))?;
+    }
     let mut doc = String::new();
     doc.push_str(&format!("<h2>{}</h2>\n<p>{}</p>\n", escape(&d.name), escape(&d.description)));
     doc.push_str(
@@ -168,7 +178,10 @@ pub fn info(src: &Source) -> Result<ModelInfo, String> {
         b.resource(n, t.as_bytes().to_vec());
     }
     iface::fmu_state(&mut b);
-    b.build()
+    match known {
+        Some(guid) => b.build_with_guid(guid),
+        None => b.build(),
+    }
 }
 
 fn escape(s: &str) -> String {
@@ -183,9 +196,15 @@ type Preset = (&'static str, &'static str, &'static [(&'static str, &'static str
 type Loaded = (Arc<ModelInfo>, Arc<Source>);
 
 /// A model type for descriptions: a preset compiled in, or whatever `resources/model.toml` holds.
+///
+/// A preset's interface and parsed description are shared by its live instances and dropped
+/// with the last one (built again for the next), so that a library without live instances
+/// holds no heap memory in statics; its GUID is kept in static storage. A description from
+/// the resources is read for each instance.
 pub struct DescribedModel {
     preset: Option<Preset>,
-    cache: OnceLock<Result<Loaded, String>>,
+    cache: Shared<Loaded>,
+    guid: GuidCell,
 }
 
 impl DescribedModel {
@@ -195,24 +214,23 @@ impl DescribedModel {
         text: &'static str,
         files: &'static [(&'static str, &'static str)],
     ) -> Self {
-        DescribedModel { preset: Some((file, text, files)), cache: OnceLock::new() }
+        DescribedModel { preset: Some((file, text, files)), cache: Shared::new(), guid: GuidCell::new() }
     }
     /// Any description packaged by `fmu-build --from`: read from the FMU's resources.
     pub const fn from_resources() -> Self {
-        DescribedModel { preset: None, cache: OnceLock::new() }
+        DescribedModel { preset: None, cache: Shared::new(), guid: GuidCell::new() }
     }
 
     fn source(&self, resources: Option<&Path>) -> Result<Loaded, String> {
         match self.preset {
-            Some((file, text, files)) => self
-                .cache
-                .get_or_init(|| {
-                    let desc = Description::parse(text, file)?;
-                    let src =
-                        Source { desc, files: files.iter().map(|(n, t)| (n.to_string(), t.to_string())).collect() };
-                    Ok((Arc::new(info(&src)?), Arc::new(src)))
-                })
-                .clone(),
+            Some((file, text, files)) => self.cache.get_or_try_init(|| {
+                let desc = Description::parse(text, file)?;
+                let src = Source { desc, files: files.iter().map(|(n, t)| (n.to_string(), t.to_string())).collect() };
+                // Built before in this process (and checked then): the same interface again.
+                let info = interface(&src, self.guid.get())?;
+                self.guid.set(&info.guid);
+                Ok((Arc::new(info), Arc::new(src)))
+            }),
             None => {
                 let dir = resources.ok_or("no resource location: a described model reads resources/model.toml")?;
                 let src = Source::load(&dir.join(DESCRIPTION_RESOURCE))?;
@@ -229,6 +247,14 @@ impl ModelType for DescribedModel {
     fn instantiate(&self, info: &Arc<ModelInfo>, resources: Option<&Path>) -> Result<Box<dyn Model>, String> {
         let (_, src) = self.source(resources)?;
         AssemblyFmu::new(info, src).map(|m| Box::new(m) as Box<dyn Model>)
+    }
+    fn known_guid(&self, _resources: Option<&Path>) -> Option<&str> {
+        // A preset's GUID does not depend on the resources; a description's does.
+        self.preset.and(self.guid.get())
+    }
+    fn release(&self) {
+        // The instances hold the interface (and the source, through their models).
+        self.cache.release_if(|(info, _)| Arc::strong_count(info) == 1);
     }
 }
 
@@ -269,16 +295,19 @@ impl Overrides for ValuesOverrides<'_> {
 impl AssemblyFmu {
     fn new(info: &Arc<ModelInfo>, src: Arc<Source>) -> Result<AssemblyFmu, String> {
         let itf = Interface::of(&src.desc)?;
+        // Value references by name, looked up once each (`info.vr` searches the variables).
+        let by_name: HashMap<&str, u32> = info.variables.iter().map(|v| (v.name.as_str(), v.value_reference)).collect();
+        let vr_of = |name: &str| by_name.get(name).copied().map_or_else(|| info.vr(name), Ok);
         let mut params = HashMap::new();
         for p in &itf.params {
-            params.insert(p.name.clone(), info.vr(&p.name)?);
+            params.insert(p.name.clone(), vr_of(&p.name)?);
         }
         let mut strings = HashMap::new();
         for s in &itf.strings {
-            strings.insert(s.name.clone(), info.vr(&s.name)?);
+            strings.insert(s.name.clone(), vr_of(&s.name)?);
         }
         let (external_control, commands) = if itf.has_control {
-            let v = |n: &str| info.vr(n);
+            let v = vr_of;
             (
                 Some(v("external_control")?),
                 Some([
@@ -294,9 +323,9 @@ impl AssemblyFmu {
         } else {
             (None, None)
         };
-        let inputs = itf.inputs.iter().map(|i| info.vr(&i.name)).collect::<Result<_, _>>()?;
+        let inputs = itf.inputs.iter().map(|i| vr_of(&i.name)).collect::<Result<_, _>>()?;
         let outputs: Vec<(u32, ValueType)> =
-            itf.outputs.iter().map(|o| Ok((info.vr(&o.name)?, o.ty))).collect::<Result<_, String>>()?;
+            itf.outputs.iter().map(|o| Ok((vr_of(&o.name)?, o.ty))).collect::<Result<_, String>>()?;
         let mut output_of = vec![None; outputs.iter().map(|&(vr, _)| vr as usize + 1).max().unwrap_or(0)];
         for (k, &(vr, _)) in outputs.iter().enumerate() {
             output_of[vr as usize] = Some(k as u32);
@@ -307,9 +336,9 @@ impl AssemblyFmu {
             src,
             params: Arc::new(params),
             strings: Arc::new(strings),
-            internal_step: info.vr("solver.internal_step")?,
-            method: info.vr("solver.method")?,
-            order: info.vr("solver.order")?,
+            internal_step: vr_of("solver.internal_step")?,
+            method: vr_of("solver.method")?,
+            order: vr_of("solver.order")?,
             external_control,
             commands,
             inputs,
@@ -414,5 +443,51 @@ impl Model for AssemblyFmu {
     }
     fn box_clone(&self) -> Box<dyn Model> {
         Box::new(self.clone())
+    }
+}
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+    use fmi2::StaticModel;
+
+    /// The interface a model type shares while it is used is dropped once nobody uses it (the
+    /// runtime calls `release` after freeing an instance); the one built next is the same, GUID
+    /// included, also for a preset whose rebuild skips the assembly check and the GUID.
+    fn released_and_rebuilt(model: &dyn ModelType) {
+        assert!(model.known_guid(None).is_none());
+        let info = model.info(None).unwrap();
+        assert_eq!(model.known_guid(None), Some(info.guid.as_str()));
+        assert!(Arc::ptr_eq(&info, &model.info(None).unwrap()), "shared while used");
+        model.release();
+        assert!(Arc::ptr_eq(&info, &model.info(None).unwrap()), "kept while used");
+        let first = ModelInfo::clone(&info);
+        let weak = Arc::downgrade(&info);
+        drop(info);
+        model.release();
+        assert!(weak.upgrade().is_none(), "dropped once nobody uses it");
+        let rebuilt = model.info(None).unwrap();
+        assert_eq!(*rebuilt, first);
+        assert_eq!(rebuilt.compute_guid(), first.guid);
+        let instance = model.instantiate(&rebuilt, None).unwrap();
+        drop(rebuilt);
+        model.release();
+        drop(instance);
+    }
+
+    #[test]
+    fn a_preset_interface_is_dropped_with_its_last_user_and_rebuilt_the_same() {
+        static PRESET: DescribedModel = DescribedModel::preset(
+            "vehicle6x6.toml",
+            include_str!("../../../vehicles/vehicle6x6.toml"),
+            &[crate::TIRE_315],
+        );
+        released_and_rebuilt(&PRESET);
+    }
+
+    #[test]
+    fn a_block_interface_is_dropped_with_its_last_user_and_rebuilt_the_same() {
+        static BLOCK: StaticModel = StaticModel::new(crate::blocks::tire::info, crate::blocks::tire::make);
+        released_and_rebuilt(&BLOCK);
     }
 }

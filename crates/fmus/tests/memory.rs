@@ -1,6 +1,7 @@
 //! 1000 instantiate/free cycles of every shipped model leave memory flat, measured: a counting
 //! global allocator keeps the live heap bytes of the process, and after the cycles they are
-//! back at the baseline taken after a warm-up (which fills the models' interface caches).
+//! back at the baseline taken after a warm-up (which keeps every model's GUID in static storage;
+//! a model's interface is shared by its live instances and dropped with the last one).
 //!
 //! Each cycle goes through the whole life of an instance as an importer drives it, through the
 //! library's own exported C functions (`fmus::fmi2*`, linked in-process): instantiate, set up,

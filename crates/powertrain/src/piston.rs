@@ -94,9 +94,9 @@
 //! dependence is explicit (evaluated at every substep), so keep the internal step ≲ 1° of crank
 //! angle (the default 5e-5 s is 0.6° at 2100 rpm; the cycle mean converges in h, see the tests).
 
-use crate::math::{cos, exp, powf, sin, sin_cos};
 use crate::dynamometer::DynoEngine;
 use crate::engine::{EngineMap, RPM};
+use crate::math::{cos, exp, powf, sin, sin_cos};
 use crate::network::{
     BodyId, ElemEval, ElemJac, ElemState, Element, ElementId, ElementPhysics, Method, Network, NetworkBuilder, Ports,
 };
