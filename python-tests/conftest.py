@@ -45,3 +45,22 @@ def inertia_fmu() -> pathlib.Path:
 @pytest.fixture(scope="session")
 def shaft_fmu() -> pathlib.Path:
     return named_fmu("Shaft")
+
+
+# Constant inputs that make every block FMU move (the vehicles run their built-in control);
+# Integer inputs are ints. Used by the importer comparisons (libcosim, Wine).
+DRIVEN_INPUTS = {
+    "Inertia": {"T_1": 2.0, "T_2": 0.5},
+    "Shaft": {"phi_1": 0.01, "w_1": 1.0, "w_2": 0.5},
+    "Brake": {"T_drive": 200.0, "demand": 0.3},
+    "Clutch": {"T_in": 300.0, "T_out": 100.0, "engagement": 0.6},
+    "Control": {"w_engine": 150.0, "v_vehicle": 2.0},
+    "Differential": {"T_in": 500.0, "T_l": 100.0, "T_r": 120.0, "lock": 0.5},
+    "Engine": {"u": 0.6, "T_out": 500.0},
+    "PistonEngine": {"u": 0.6, "T_out": 300.0},
+    "Gearbox7R": {"T_in": 200.0, "T_out": 50.0, "gear": 2},
+    "Gearbox5R": {"T_in": 200.0, "T_out": 50.0, "gear": 2},
+    "Gearbox1": {"T_in": 200.0, "T_out": 50.0},
+    "LongitudinalDynamics": {"Fx_total": 20000.0, "slope": 0.02},
+    "Tire": {"T_drive": 2000.0, "vx": 1.0},
+}

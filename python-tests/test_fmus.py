@@ -3,6 +3,7 @@ exports, the GUID handshake, fmpy's validation and a simulation of the default e
 
 import ctypes
 import html
+import os
 import subprocess
 import sys
 import zipfile
@@ -46,8 +47,15 @@ def test_archive_layout(fmu_path):
     required = {"modelDescription.xml", library_entry(md), "documentation/index.html"}
     missing = required - set(names)
     assert not missing, f"missing entries: {sorted(missing)}"
-    extra = [n for n in names if n not in required and not n.startswith("resources/")]
+    # Other platforms' libraries, under their FMI 2.0 platform folders (§2.3): win64 where the
+    # Windows toolchain built one, or any given to fmu-build --binary.
+    identifier = md.coSimulation.modelIdentifier
+    other_platforms = {f"binaries/{p}/{identifier}{ext}" for p, ext in
+                       [("win64", ".dll"), ("win32", ".dll"), ("linux32", ".so"), ("darwin64", ".dylib")]}
+    extra = [n for n in names if n not in required | other_platforms and not n.startswith("resources/")]
     assert not extra, f"unexpected entries: {extra}"
+    if os.environ.get("REQUIRE_WIN64") == "1":
+        assert f"binaries/win64/{identifier}.dll" in names, "no win64 library (REQUIRE_WIN64=1)"
 
 
 def test_documentation_lists_every_variable(fmu_path):

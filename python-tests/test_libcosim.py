@@ -20,26 +20,12 @@ import fmpy
 import pytest
 from fmpy.fmi2 import FMU2Slave
 
+from conftest import DRIVEN_INPUTS
+
 HERE = pathlib.Path(__file__).resolve().parent
 STEP_NS = 1_000_000
 RTOL = 1e-12
 
-# Constant inputs per model (name: value); Integer inputs are ints.
-INPUTS = {
-    "Inertia": {"T_1": 2.0, "T_2": 0.5},
-    "Shaft": {"phi_1": 0.01, "w_1": 1.0, "w_2": 0.5},
-    "Brake": {"T_drive": 200.0, "demand": 0.3},
-    "Clutch": {"T_in": 300.0, "T_out": 100.0, "engagement": 0.6},
-    "Control": {"w_engine": 150.0, "v_vehicle": 2.0},
-    "Differential": {"T_in": 500.0, "T_l": 100.0, "T_r": 120.0, "lock": 0.5},
-    "Engine": {"u": 0.6, "T_out": 500.0},
-    "PistonEngine": {"u": 0.6, "T_out": 300.0},
-    "Gearbox7R": {"T_in": 200.0, "T_out": 50.0, "gear": 2},
-    "Gearbox5R": {"T_in": 200.0, "T_out": 50.0, "gear": 2},
-    "Gearbox1": {"T_in": 200.0, "T_out": 50.0},
-    "LongitudinalDynamics": {"Fx_total": 20000.0, "slope": 0.02},
-    "Tire": {"T_drive": 2000.0, "vx": 1.0},
-}
 
 
 def libcosim_available() -> bool:
@@ -59,7 +45,7 @@ def outputs(md):
 def inputs_of(md, name):
     by_name = {v.name: v for v in md.modelVariables}
     out = []
-    for n, x in INPUTS.get(name, {}).items():
+    for n, x in DRIVEN_INPUTS.get(name, {}).items():
         v = by_name[n]
         out.append((v.valueReference, "real" if v.type == "Real" else "integer", x))
     return out
