@@ -44,7 +44,7 @@ fn a_wrong_guid_with_a_vehicles_resources_names_each_model_once() {
     let vehicles = workspace_root().join("vehicles");
     std::fs::copy(vehicles.join("vehicle6x6.toml"), resources.join("model.toml")).unwrap();
     std::fs::copy(vehicles.join("315_80R22.5_pac2002.tir"), resources.join("315_80R22.5_pac2002.tir")).unwrap();
-    let uri = CString::new(format!("file://{}", resources.display())).unwrap();
+    let uri = test_support::fmu::file_uri(&resources);
     take_messages();
     let cb = callbacks();
     let c = unsafe {

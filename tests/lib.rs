@@ -8,18 +8,14 @@
 //! - [`Instance`] is a minimal importer: one FMU instance with a recording logger, freed on
 //!   drop.
 //!
-//! The logger: FMI's logger callback is variadic, which stable Rust cannot define. The
-//! recording logger is a non-variadic `extern "C"` function with the five fixed parameters
-//! and one `*const c_char` for the single argument of the `"%s"` format the runtime always
-//! passes, transmuted to the variadic pointer type. On x86_64 System V (and aarch64 Linux) a
-//! variadic call passes these pointer/integer arguments in the same registers as a
-//! non-variadic call, so the callee reads them correctly. The logger checks the format.
+//! The recording logger ([`logger`], [`callbacks`], [`take_messages`], [`last_error`]) is
+//! `test_support::logger`'s, re-exported here; its documentation explains how a non-variadic
+//! Rust function serves as FMI's variadic logger callback.
 #![allow(clippy::disallowed_methods, reason = "test signals may use the platform's libm")]
 
 use fmi2::ffi::*;
 use fmi2::ModelInfo;
-use std::cell::RefCell;
-use std::ffi::{c_char, c_void, CStr, CString};
+use std::ffi::{c_char, c_void, CString};
 use std::path::{Path, PathBuf};
 use std::process::Command;
 use std::sync::{Arc, OnceLock};
@@ -202,72 +198,9 @@ pub fn model(name: &str) -> Arc<ModelInfo> {
 }
 
 // ----------------------------------------------------------------------------------------
-// The recording logger.
+// The recording logger: test-support's, re-exported for the tests of this crate.
 
-#[derive(Clone, Debug, PartialEq)]
-pub struct Message {
-    pub env: usize,
-    pub instance: String,
-    pub status: Status,
-    pub category: String,
-    pub text: String,
-}
-
-thread_local! {
-    static MESSAGES: RefCell<Vec<Message>> = const { RefCell::new(Vec::new()) };
-}
-
-unsafe extern "C" fn record(
-    env: *mut c_void,
-    instance: *const c_char,
-    status: Status,
-    category: *const c_char,
-    format: *const c_char,
-    arg: *const c_char,
-) {
-    let s = |p: *const c_char| {
-        if p.is_null() {
-            "<NULL>".to_string()
-        } else {
-            CStr::from_ptr(p).to_string_lossy().into_owned()
-        }
-    };
-    let message = Message { env: env as usize, instance: s(instance), status, category: s(category), text: s(arg) };
-    assert_eq!(s(format), "%s", "the message must be an argument, not the format: {message:?}");
-    assert!(!category.is_null(), "the category must never be NULL: {message:?}");
-    MESSAGES.with(|m| m.borrow_mut().push(message));
-}
-
-/// The recording logger as the variadic callback type (see the crate documentation).
-pub fn logger() -> fmi2CallbackLogger {
-    type Fixed = unsafe extern "C" fn(*mut c_void, *const c_char, Status, *const c_char, *const c_char, *const c_char);
-    let f: Fixed = record;
-    // SAFETY: see the crate documentation.
-    unsafe { std::mem::transmute::<Fixed, fmi2CallbackLogger>(f) }
-}
-
-/// The componentEnvironment the tests pass; the logger receives it back.
-pub const ENV: usize = 0xfee1;
-
-pub fn callbacks() -> fmi2CallbackFunctions {
-    fmi2CallbackFunctions {
-        logger: Some(logger()),
-        allocateMemory: None,
-        freeMemory: None,
-        stepFinished: None,
-        componentEnvironment: ENV as *mut c_void,
-    }
-}
-
-/// Takes the messages logged on this thread so far.
-pub fn take_messages() -> Vec<Message> {
-    MESSAGES.with(|m| std::mem::take(&mut *m.borrow_mut()))
-}
-
-/// Takes the messages and returns the last error's text ("" if there was none).
-pub fn last_error() -> String {
-    take_messages().into_iter().rev().find(|m| m.status == Status::Error).map(|m| m.text).unwrap_or_default()
-}
+pub use test_support::logger::{callbacks, last_error, logger, take_messages, Message, ENV};
 
 // ----------------------------------------------------------------------------------------
 // A minimal importer.

@@ -24,6 +24,7 @@ use std::ffi::CString;
 use std::path::{Path, PathBuf};
 use std::ptr::null;
 use std::time::{Duration, Instant};
+use test_support::fmu::file_uri;
 
 const MODEL: &str = "vehicle6x6";
 const CYCLES: usize = 1000;
@@ -68,11 +69,6 @@ fn mapped(path: &Path) -> bool {
     let maps = std::fs::read_to_string("/proc/self/maps").expect("/proc/self/maps");
     let name = path.to_string_lossy();
     maps.lines().any(|l| l.ends_with(&*name))
-}
-
-/// The file URI of the directory `dir` (which has no characters that need escaping).
-fn file_uri(dir: &Path) -> CString {
-    CString::new(format!("file://{}", dir.display())).unwrap()
 }
 
 /// A fresh copy of the library laid out as an extracted FMU: `<dir>/binaries/linux64/<model>.so`

@@ -1,41 +1,15 @@
 //! The hot path does not allocate: after initialization, `fmi2DoStep`, `fmi2SetReal` and
 //! `fmi2GetReal` (and the rollback copy of the values) run without a heap allocation.
-//! A counting global allocator counts the allocations of the current thread.
+//! A counting global allocator (test-support's) counts the allocations of the current thread.
 
 mod common;
 
 use common::*;
 use fmi2::ffi::Status;
 use fmi2::model::Values;
-use std::alloc::{GlobalAlloc, Layout, System};
-use std::cell::Cell;
+use test_support::alloc::thread_allocations;
 
-struct Counting;
-
-thread_local! {
-    static ALLOCATIONS: Cell<usize> = const { Cell::new(0) };
-}
-
-unsafe impl GlobalAlloc for Counting {
-    unsafe fn alloc(&self, layout: Layout) -> *mut u8 {
-        let _ = ALLOCATIONS.try_with(|n| n.set(n.get() + 1));
-        System.alloc(layout)
-    }
-    unsafe fn dealloc(&self, ptr: *mut u8, layout: Layout) {
-        System.dealloc(ptr, layout)
-    }
-    unsafe fn realloc(&self, ptr: *mut u8, layout: Layout, new_size: usize) -> *mut u8 {
-        let _ = ALLOCATIONS.try_with(|n| n.set(n.get() + 1));
-        System.realloc(ptr, layout, new_size)
-    }
-}
-
-#[global_allocator]
-static GLOBAL: Counting = Counting;
-
-fn allocations() -> usize {
-    ALLOCATIONS.with(|n| n.get())
-}
+test_support::count_allocations!();
 
 #[test]
 fn stepping_setting_and_getting_do_not_allocate() {
@@ -44,7 +18,7 @@ fn stepping_setting_and_getting_do_not_allocate() {
     assert_eq!(f.step(0.0, 1e-3), Status::Ok);
     let vrs = [vr::X, vr::Y];
     let mut out = [0.0; 2];
-    let before = allocations();
+    let before = thread_allocations();
     for i in 1..1000 {
         let u = i as f64 * 1e-3;
         assert_eq!(f.set_real(vr::U, u), Status::Ok);
@@ -53,7 +27,7 @@ fn stepping_setting_and_getting_do_not_allocate() {
         assert_eq!(out[1], u, "direct feedthrough");
         assert_eq!(f.step(i as f64 * 1e-3, 1e-3), Status::Ok);
     }
-    assert_eq!(allocations() - before, 0, "allocations on the hot path");
+    assert_eq!(thread_allocations() - before, 0, "allocations on the hot path");
     assert!((f.time() - 1.0).abs() < 1e-15);
 }
 
@@ -68,9 +42,9 @@ fn values_copy_from_reuses_storage() {
     assert_eq!(a, b);
     b.set_real(vr::X, 4.0);
     b.set_string(vr::LABEL, "short");
-    let before = allocations();
+    let before = thread_allocations();
     a.copy_from(&b);
-    assert_eq!(allocations() - before, 0);
+    assert_eq!(thread_allocations() - before, 0);
     assert_eq!(a, b);
 }
 

@@ -8,56 +8,13 @@
 
 use fmi2::ffi::*;
 use fmi2::meta::{Causality, VarKind};
-use std::alloc::{GlobalAlloc, Layout, System};
-use std::cell::Cell;
 use std::ffi::CString;
+use test_support::alloc::allocations_in;
+use test_support::fmu::{file_uri, write_resources};
+use test_support::logger::silent_callbacks;
 
-/// Counts allocations (alloc, alloc_zeroed, realloc) made on a thread while its counter is on.
-struct Counting;
-
-thread_local! {
-    static ON: Cell<bool> = const { Cell::new(false) };
-    static COUNT: Cell<u64> = const { Cell::new(0) };
-}
-
-fn note() {
-    // `try_with`: the thread-locals may be gone while a thread shuts down.
-    let _ = ON.try_with(|on| {
-        if on.get() {
-            let _ = COUNT.try_with(|c| c.set(c.get() + 1));
-        }
-    });
-}
-
-unsafe impl GlobalAlloc for Counting {
-    unsafe fn alloc(&self, l: Layout) -> *mut u8 {
-        note();
-        System.alloc(l)
-    }
-    unsafe fn alloc_zeroed(&self, l: Layout) -> *mut u8 {
-        note();
-        System.alloc_zeroed(l)
-    }
-    unsafe fn realloc(&self, p: *mut u8, l: Layout, n: usize) -> *mut u8 {
-        note();
-        System.realloc(p, l, n)
-    }
-    unsafe fn dealloc(&self, p: *mut u8, l: Layout) {
-        System.dealloc(p, l)
-    }
-}
-
-#[global_allocator]
-static A: Counting = Counting;
-
-/// Allocations made by `f` on this thread.
-fn allocations(f: impl FnOnce()) -> u64 {
-    COUNT.with(|c| c.set(0));
-    ON.with(|on| on.set(true));
-    f();
-    ON.with(|on| on.set(false));
-    COUNT.with(|c| c.get())
-}
+// Counts the allocations (alloc, alloc_zeroed, realloc) made on each thread.
+test_support::count_allocations!();
 
 /// Rounds counted: at least this many, and enough to cover the default experiment.
 const MIN_STEPS: usize = 1000;
@@ -72,13 +29,8 @@ fn no_model_allocates_in_a_step_after_initialization() {
         let dir =
             std::env::temp_dir().join(format!("alloc_free_steps_{}_{}", std::process::id(), info.model_identifier));
         let _ = std::fs::remove_dir_all(&dir);
-        std::fs::create_dir_all(&dir).unwrap();
-        for (path, bytes) in &info.resources {
-            let p = dir.join(path);
-            std::fs::create_dir_all(p.parent().unwrap()).unwrap();
-            std::fs::write(p, bytes).unwrap();
-        }
-        let uri = CString::new(format!("file://{}", dir.display())).unwrap();
+        write_resources(info, &dir);
+        let uri = file_uri(&dir);
         let real_inputs: Vec<(u32, f64)> = info
             .variables
             .iter()
@@ -107,13 +59,7 @@ fn no_model_allocates_in_a_step_after_initialization() {
         let steps = MIN_STEPS.max((span / h).ceil() as usize).min(100_000);
         let name = CString::new("alloc").unwrap();
         let guid = CString::new(info.guid.clone()).unwrap();
-        let cb = fmi2CallbackFunctions {
-            logger: None,
-            allocateMemory: None,
-            freeMemory: None,
-            stepFinished: None,
-            componentEnvironment: std::ptr::null_mut(),
-        };
+        let cb = silent_callbacks();
         let mut reals = vec![0.0; real_out.len()];
         let mut ints = vec![0; int_out.len()];
         let mut t = 0.0;
@@ -143,7 +89,7 @@ fn no_model_allocates_in_a_step_after_initialization() {
                 assert_eq!(round(&mut t), [Status::Ok; 4], "{}: warm-up step at {t}", info.model_name);
             }
             let mut statuses = Vec::with_capacity(steps);
-            let n = allocations(|| {
+            let n = allocations_in(|| {
                 for _ in 0..steps {
                     // `statuses` has its capacity: pushing does not allocate.
                     statuses.push(round(&mut t));
@@ -162,5 +108,5 @@ fn no_model_allocates_in_a_step_after_initialization() {
     let bad: Vec<_> = report.iter().filter(|r| r.1 != 0).collect();
     assert!(bad.is_empty(), "models that allocated in a step: {bad:?}");
     // The counter itself works: an allocation in the window is seen.
-    assert_eq!(allocations(|| drop(std::hint::black_box(vec![1u8; 16]))), 1);
+    assert_eq!(allocations_in(|| drop(std::hint::black_box(vec![1u8; 16]))), 1);
 }

@@ -11,39 +11,12 @@
 //! The only test in this binary, so no other test allocates while it measures.
 
 use fmi2::ffi::*;
-use std::alloc::{GlobalAlloc, Layout, System};
 use std::ffi::{c_char, CString};
-use std::sync::atomic::{AtomicI64, AtomicU64, Ordering::Relaxed};
+use test_support::alloc::{allocated_bytes, live_bytes};
+use test_support::fmu::{file_uri, write_resources};
+use test_support::logger::silent_callbacks;
 
-struct Counting;
-
-static LIVE: AtomicI64 = AtomicI64::new(0);
-static ALLOCATED: AtomicU64 = AtomicU64::new(0);
-
-unsafe impl GlobalAlloc for Counting {
-    unsafe fn alloc(&self, l: Layout) -> *mut u8 {
-        LIVE.fetch_add(l.size() as i64, Relaxed);
-        ALLOCATED.fetch_add(l.size() as u64, Relaxed);
-        System.alloc(l)
-    }
-    unsafe fn alloc_zeroed(&self, l: Layout) -> *mut u8 {
-        LIVE.fetch_add(l.size() as i64, Relaxed);
-        ALLOCATED.fetch_add(l.size() as u64, Relaxed);
-        System.alloc_zeroed(l)
-    }
-    unsafe fn realloc(&self, p: *mut u8, l: Layout, n: usize) -> *mut u8 {
-        LIVE.fetch_add(n as i64 - l.size() as i64, Relaxed);
-        ALLOCATED.fetch_add(n as u64, Relaxed);
-        System.realloc(p, l, n)
-    }
-    unsafe fn dealloc(&self, p: *mut u8, l: Layout) {
-        LIVE.fetch_sub(l.size() as i64, Relaxed);
-        System.dealloc(p, l)
-    }
-}
-
-#[global_allocator]
-static A: Counting = Counting;
+test_support::count_allocations!();
 
 const CYCLES: usize = 1000;
 
@@ -51,13 +24,7 @@ const CYCLES: usize = 1000;
 /// status.
 unsafe fn cycle(info: &fmi2::ModelInfo, guid: &CString, uri: &CString) {
     let name = c"memory";
-    let cb = fmi2CallbackFunctions {
-        logger: None,
-        allocateMemory: None,
-        freeMemory: None,
-        stepFinished: None,
-        componentEnvironment: std::ptr::null_mut(),
-    };
+    let cb = silent_callbacks();
     let h = info.default_experiment.as_ref().and_then(|e| e.step_size).unwrap_or(1e-3);
     let c =
         fmus::fmi2Instantiate(name.as_ptr(), fmi2CoSimulation, guid.as_ptr(), uri.as_ptr(), &cb, fmi2False, fmi2False);
@@ -98,23 +65,20 @@ fn a_thousand_instantiate_free_cycles_leave_memory_flat() {
     let mut report = Vec::new();
     for info in &models {
         let res = dir.join(&info.model_identifier);
-        std::fs::create_dir_all(&res).unwrap();
-        for (path, bytes) in &info.resources {
-            std::fs::write(res.join(path), bytes).unwrap();
-        }
-        let uri = CString::new(format!("file://{}", res.display())).unwrap();
+        write_resources(info, &res);
+        let uri = file_uri(&res);
         let guid = CString::new(info.guid.clone()).unwrap();
         unsafe {
             for _ in 0..5 {
                 cycle(info, &guid, &uri);
             }
-            let baseline = LIVE.load(Relaxed);
-            let before = ALLOCATED.load(Relaxed);
+            let baseline = live_bytes();
+            let before = allocated_bytes();
             for _ in 0..CYCLES {
                 cycle(info, &guid, &uri);
             }
-            let growth = LIVE.load(Relaxed) - baseline;
-            let churn = ALLOCATED.load(Relaxed) - before;
+            let growth = live_bytes() - baseline;
+            let churn = allocated_bytes() - before;
             report.push((info.model_name.clone(), baseline, growth, churn / CYCLES as u64));
         }
     }

@@ -6,28 +6,10 @@
 //! that `update` does not allocate (a counting global allocator).
 
 use powertrain::control::{Commands, ControlParams, Controller, Phase};
-use std::alloc::{GlobalAlloc, Layout, System};
-use std::cell::Cell;
+use test_support::alloc::thread_allocations as allocs;
 
-/// Counts allocations per thread (tests run in parallel threads).
-struct Counting;
-thread_local! {
-    static ALLOCS: Cell<usize> = const { Cell::new(0) };
-}
-fn allocs() -> usize {
-    ALLOCS.with(|c| c.get())
-}
-unsafe impl GlobalAlloc for Counting {
-    unsafe fn alloc(&self, l: Layout) -> *mut u8 {
-        let _ = ALLOCS.try_with(|c| c.set(c.get() + 1));
-        System.alloc(l)
-    }
-    unsafe fn dealloc(&self, p: *mut u8, l: Layout) {
-        System.dealloc(p, l)
-    }
-}
-#[global_allocator]
-static GLOBAL: Counting = Counting;
+// Counts allocations per thread (tests run in parallel threads).
+test_support::count_allocations!();
 
 const RPM: f64 = std::f64::consts::PI / 30.0;
 const RATIOS: [f64; 7] = [7.53, 5.38, 3.84, 2.74, 1.96, 1.40, 1.00];
@@ -53,7 +35,7 @@ struct Sample {
 
 /// Runs the controller against the synthetic plant for `t_end` s; returns the samples and the
 /// number of heap allocations made inside the update loop.
-fn run(params: ControlParams, t_end: f64) -> (Vec<Sample>, usize) {
+fn run(params: ControlParams, t_end: f64) -> (Vec<Sample>, u64) {
     let n = (t_end / DT).round() as usize;
     let mut out = Vec::with_capacity(n + 1);
     let mut ctl = Controller::checked(params).unwrap();

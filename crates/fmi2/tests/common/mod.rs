@@ -1,20 +1,14 @@
 //! A tiny test model and an importer-side harness for calling the runtime directly.
 //!
-//! The logger: FMI's logger callback is variadic, and stable Rust cannot define a variadic
-//! function. The test logger is a non-variadic `extern "C"` function with the five fixed
-//! parameters plus one `*const c_char` for the single `%s` argument the runtime always
-//! passes, transmuted to the variadic pointer type. On x86_64 System V (and aarch64 Linux)
-//! a variadic call passes pointer and integer arguments in the same registers as a
-//! non-variadic one, so the callee reads them correctly; the runtime never passes another
-//! format than "%s" (checked by the logger).
+//! The logger is `test_support::logger`'s recording logger (re-exported here), which also
+//! documents how a non-variadic Rust function serves as FMI's variadic logger callback.
 
 #![allow(dead_code)]
 
 use fmi2::ffi::*;
 use fmi2::model::{Log, Model, StaticModel, Values};
 use fmi2::{ModelBuilder, ModelInfo, ModelType, Registry};
-use std::cell::RefCell;
-use std::ffi::{c_char, c_void, CStr, CString};
+use std::ffi::{CStr, CString};
 use std::sync::Arc;
 
 /// Value references of the Integrator model, in declaration order.
@@ -139,72 +133,10 @@ pub fn guid(model: &StaticModel) -> CString {
 }
 
 // ----------------------------------------------------------------------------------------
-// Logger recording into a thread-local list (tests run in parallel threads).
+// The recording logger (thread-local, as tests run in parallel threads): test-support's.
 
-#[derive(Clone, Debug, PartialEq)]
-pub struct Message {
-    pub env: usize,
-    pub instance: String,
-    pub status: Status,
-    pub category: String,
-    pub text: String,
-}
-
-thread_local! {
-    static MESSAGES: RefCell<Vec<Message>> = const { RefCell::new(Vec::new()) };
-}
-
-unsafe extern "C" fn record(
-    env: *mut c_void,
-    instance: *const c_char,
-    status: Status,
-    category: *const c_char,
-    format: *const c_char,
-    arg: *const c_char,
-) {
-    assert!(!category.is_null(), "category must never be NULL");
-    assert_eq!(CStr::from_ptr(format).to_str().unwrap(), "%s", "the message must not be the format");
-    let s = |p: *const c_char| CStr::from_ptr(p).to_string_lossy().into_owned();
-    MESSAGES.with(|m| {
-        m.borrow_mut().push(Message {
-            env: env as usize,
-            instance: s(instance),
-            status,
-            category: s(category),
-            text: s(arg),
-        })
-    });
-}
-
-/// The recording logger as the variadic callback type (see the module comment).
-pub fn logger() -> fmi2CallbackLogger {
-    type Fixed = unsafe extern "C" fn(*mut c_void, *const c_char, Status, *const c_char, *const c_char, *const c_char);
-    let f: Fixed = record;
-    // SAFETY: see the module comment.
-    unsafe { std::mem::transmute::<Fixed, fmi2CallbackLogger>(f) }
-}
-
-pub const ENV: usize = 0x5eed;
-
-pub fn callbacks() -> fmi2CallbackFunctions {
-    fmi2CallbackFunctions {
-        logger: Some(logger()),
-        allocateMemory: None,
-        freeMemory: None,
-        stepFinished: None,
-        componentEnvironment: ENV as *mut c_void,
-    }
-}
-
-/// Takes the messages logged on this thread so far.
-pub fn take_messages() -> Vec<Message> {
-    MESSAGES.with(|m| std::mem::take(&mut *m.borrow_mut()))
-}
-
-/// The text of the last message logged on this thread (and clears the list).
-pub fn last_message() -> String {
-    take_messages().pop().map(|m| m.text).unwrap_or_default()
-}
+#[allow(unused_imports, reason = "every test file includes this module and uses a part of it")]
+pub use test_support::logger::{callbacks, last_message, logger, take_messages, Message, ENV};
 
 // ----------------------------------------------------------------------------------------
 // A thin importer over the runtime functions.
