@@ -2,8 +2,8 @@
 
 /// Defines, at the invocation site, every FMI 2.0 common and co-simulation function
 /// (`fmi2GetTypesPlatform` … `fmi2GetStringStatus`, see [`crate::ffi::FUNCTION_NAMES`]) as a
-/// `#[no_mangle] extern "C"` function with the exact signature of `fmi2Functions.h`, each
-/// delegating to [`crate::runtime`]. `$registry` (a [`crate::Registry`]) is the set of models
+/// `#[unsafe(no_mangle)] unsafe extern "C"` function with the exact signature of
+/// `fmi2Functions.h`, each delegating to [`crate::runtime`]. `$registry` (a [`crate::Registry`]) is the set of models
 /// `fmi2Instantiate` chooses from by GUID. Invoke it once, at the root of the cdylib crate:
 ///
 /// ```ignore
@@ -13,25 +13,34 @@
 ///
 /// Each function is checked at compile time against its `fmi2XxxTYPE` in [`crate::ffi`].
 /// Functions whose capability is off are exported too and return `fmi2Error` with a message:
-/// importers refuse a library that lacks one.
+/// importers refuse a library that lacks one. Each is an `unsafe fn`: its caller (the importer)
+/// has the obligations of the `# Safety` section of the runtime function it delegates to.
+///
+/// The unsafe code of the expansion is written here, not at the invocation site, so an invoking
+/// crate can keep `#![forbid(unsafe_code)]` (rustc does not report that lint for tokens of
+/// another crate's macro); the generated items must not carry `#[allow(unsafe_code)]`, which
+/// `forbid` rejects (E0453).
 #[macro_export]
 macro_rules! export_fmi2 {
     ($registry:expr) => {
-        #[no_mangle]
+        // SAFETY (`no_mangle`, every function below): the names are those of `fmi2Functions.h`,
+        // defined once per library (invoke the macro once), and no other symbol of the library
+        // has them; each signature is that of the header (the `const _` checks).
+        #[unsafe(no_mangle)]
         #[allow(non_snake_case, clippy::missing_safety_doc, clippy::too_many_arguments)]
         pub unsafe extern "C" fn fmi2GetTypesPlatform() -> *const ::std::ffi::c_char {
             $crate::runtime::get_types_platform()
         }
         const _: $crate::ffi::fmi2GetTypesPlatformTYPE = fmi2GetTypesPlatform;
 
-        #[no_mangle]
+        #[unsafe(no_mangle)]
         #[allow(non_snake_case, clippy::missing_safety_doc, clippy::too_many_arguments)]
         pub unsafe extern "C" fn fmi2GetVersion() -> *const ::std::ffi::c_char {
             $crate::runtime::get_version()
         }
         const _: $crate::ffi::fmi2GetVersionTYPE = fmi2GetVersion;
 
-        #[no_mangle]
+        #[unsafe(no_mangle)]
         #[allow(non_snake_case, clippy::missing_safety_doc, clippy::too_many_arguments)]
         pub unsafe extern "C" fn fmi2SetDebugLogging(
             c: $crate::ffi::fmi2Component,
@@ -39,11 +48,13 @@ macro_rules! export_fmi2 {
             n_categories: usize,
             categories: *const $crate::ffi::fmi2String,
         ) -> $crate::ffi::fmi2Status {
-            $crate::runtime::set_debug_logging(c, logging_on, n_categories, categories)
+            // SAFETY: the arguments are passed on unchanged, so the obligations of
+            // `runtime::set_debug_logging` are those of this C function's caller.
+            unsafe { $crate::runtime::set_debug_logging(c, logging_on, n_categories, categories) }
         }
         const _: $crate::ffi::fmi2SetDebugLoggingTYPE = fmi2SetDebugLogging;
 
-        #[no_mangle]
+        #[unsafe(no_mangle)]
         #[allow(non_snake_case, clippy::missing_safety_doc, clippy::too_many_arguments)]
         pub unsafe extern "C" fn fmi2Instantiate(
             instance_name: $crate::ffi::fmi2String,
@@ -54,27 +65,33 @@ macro_rules! export_fmi2 {
             visible: $crate::ffi::fmi2Boolean,
             logging_on: $crate::ffi::fmi2Boolean,
         ) -> $crate::ffi::fmi2Component {
-            $crate::runtime::instantiate(
-                $registry,
-                instance_name,
-                fmu_type,
-                guid,
-                resource_location,
-                functions,
-                visible,
-                logging_on,
-            )
+            // SAFETY: the arguments are passed on unchanged, so the obligations of
+            // `runtime::instantiate` are those of this C function's caller.
+            unsafe {
+                $crate::runtime::instantiate(
+                    $registry,
+                    instance_name,
+                    fmu_type,
+                    guid,
+                    resource_location,
+                    functions,
+                    visible,
+                    logging_on,
+                )
+            }
         }
         const _: $crate::ffi::fmi2InstantiateTYPE = fmi2Instantiate;
 
-        #[no_mangle]
+        #[unsafe(no_mangle)]
         #[allow(non_snake_case, clippy::missing_safety_doc, clippy::too_many_arguments)]
         pub unsafe extern "C" fn fmi2FreeInstance(c: $crate::ffi::fmi2Component) {
-            $crate::runtime::free_instance(c)
+            // SAFETY: the arguments are passed on unchanged, so the obligations of
+            // `runtime::free_instance` are those of this C function's caller.
+            unsafe { $crate::runtime::free_instance(c) }
         }
         const _: $crate::ffi::fmi2FreeInstanceTYPE = fmi2FreeInstance;
 
-        #[no_mangle]
+        #[unsafe(no_mangle)]
         #[allow(non_snake_case, clippy::missing_safety_doc, clippy::too_many_arguments)]
         pub unsafe extern "C" fn fmi2SetupExperiment(
             c: $crate::ffi::fmi2Component,
@@ -84,39 +101,58 @@ macro_rules! export_fmi2 {
             stop_time_defined: $crate::ffi::fmi2Boolean,
             stop_time: $crate::ffi::fmi2Real,
         ) -> $crate::ffi::fmi2Status {
-            $crate::runtime::setup_experiment(c, tolerance_defined, tolerance, start_time, stop_time_defined, stop_time)
+            // SAFETY: the arguments are passed on unchanged, so the obligations of
+            // `runtime::setup_experiment` are those of this C function's caller.
+            unsafe {
+                $crate::runtime::setup_experiment(
+                    c,
+                    tolerance_defined,
+                    tolerance,
+                    start_time,
+                    stop_time_defined,
+                    stop_time,
+                )
+            }
         }
         const _: $crate::ffi::fmi2SetupExperimentTYPE = fmi2SetupExperiment;
 
-        #[no_mangle]
+        #[unsafe(no_mangle)]
         #[allow(non_snake_case, clippy::missing_safety_doc, clippy::too_many_arguments)]
         pub unsafe extern "C" fn fmi2EnterInitializationMode(c: $crate::ffi::fmi2Component) -> $crate::ffi::fmi2Status {
-            $crate::runtime::enter_initialization_mode(c)
+            // SAFETY: the arguments are passed on unchanged, so the obligations of
+            // `runtime::enter_initialization_mode` are those of this C function's caller.
+            unsafe { $crate::runtime::enter_initialization_mode(c) }
         }
         const _: $crate::ffi::fmi2EnterInitializationModeTYPE = fmi2EnterInitializationMode;
 
-        #[no_mangle]
+        #[unsafe(no_mangle)]
         #[allow(non_snake_case, clippy::missing_safety_doc, clippy::too_many_arguments)]
         pub unsafe extern "C" fn fmi2ExitInitializationMode(c: $crate::ffi::fmi2Component) -> $crate::ffi::fmi2Status {
-            $crate::runtime::exit_initialization_mode(c)
+            // SAFETY: the arguments are passed on unchanged, so the obligations of
+            // `runtime::exit_initialization_mode` are those of this C function's caller.
+            unsafe { $crate::runtime::exit_initialization_mode(c) }
         }
         const _: $crate::ffi::fmi2ExitInitializationModeTYPE = fmi2ExitInitializationMode;
 
-        #[no_mangle]
+        #[unsafe(no_mangle)]
         #[allow(non_snake_case, clippy::missing_safety_doc, clippy::too_many_arguments)]
         pub unsafe extern "C" fn fmi2Terminate(c: $crate::ffi::fmi2Component) -> $crate::ffi::fmi2Status {
-            $crate::runtime::terminate(c)
+            // SAFETY: the arguments are passed on unchanged, so the obligations of
+            // `runtime::terminate` are those of this C function's caller.
+            unsafe { $crate::runtime::terminate(c) }
         }
         const _: $crate::ffi::fmi2TerminateTYPE = fmi2Terminate;
 
-        #[no_mangle]
+        #[unsafe(no_mangle)]
         #[allow(non_snake_case, clippy::missing_safety_doc, clippy::too_many_arguments)]
         pub unsafe extern "C" fn fmi2Reset(c: $crate::ffi::fmi2Component) -> $crate::ffi::fmi2Status {
-            $crate::runtime::reset(c)
+            // SAFETY: the arguments are passed on unchanged, so the obligations of
+            // `runtime::reset` are those of this C function's caller.
+            unsafe { $crate::runtime::reset(c) }
         }
         const _: $crate::ffi::fmi2ResetTYPE = fmi2Reset;
 
-        #[no_mangle]
+        #[unsafe(no_mangle)]
         #[allow(non_snake_case, clippy::missing_safety_doc, clippy::too_many_arguments)]
         pub unsafe extern "C" fn fmi2GetReal(
             c: $crate::ffi::fmi2Component,
@@ -124,11 +160,13 @@ macro_rules! export_fmi2 {
             nvr: usize,
             value: *mut $crate::ffi::fmi2Real,
         ) -> $crate::ffi::fmi2Status {
-            $crate::runtime::get_real(c, vr, nvr, value)
+            // SAFETY: the arguments are passed on unchanged, so the obligations of
+            // `runtime::get_real` are those of this C function's caller.
+            unsafe { $crate::runtime::get_real(c, vr, nvr, value) }
         }
         const _: $crate::ffi::fmi2GetRealTYPE = fmi2GetReal;
 
-        #[no_mangle]
+        #[unsafe(no_mangle)]
         #[allow(non_snake_case, clippy::missing_safety_doc, clippy::too_many_arguments)]
         pub unsafe extern "C" fn fmi2GetInteger(
             c: $crate::ffi::fmi2Component,
@@ -136,11 +174,13 @@ macro_rules! export_fmi2 {
             nvr: usize,
             value: *mut $crate::ffi::fmi2Integer,
         ) -> $crate::ffi::fmi2Status {
-            $crate::runtime::get_integer(c, vr, nvr, value)
+            // SAFETY: the arguments are passed on unchanged, so the obligations of
+            // `runtime::get_integer` are those of this C function's caller.
+            unsafe { $crate::runtime::get_integer(c, vr, nvr, value) }
         }
         const _: $crate::ffi::fmi2GetIntegerTYPE = fmi2GetInteger;
 
-        #[no_mangle]
+        #[unsafe(no_mangle)]
         #[allow(non_snake_case, clippy::missing_safety_doc, clippy::too_many_arguments)]
         pub unsafe extern "C" fn fmi2GetBoolean(
             c: $crate::ffi::fmi2Component,
@@ -148,11 +188,13 @@ macro_rules! export_fmi2 {
             nvr: usize,
             value: *mut $crate::ffi::fmi2Boolean,
         ) -> $crate::ffi::fmi2Status {
-            $crate::runtime::get_boolean(c, vr, nvr, value)
+            // SAFETY: the arguments are passed on unchanged, so the obligations of
+            // `runtime::get_boolean` are those of this C function's caller.
+            unsafe { $crate::runtime::get_boolean(c, vr, nvr, value) }
         }
         const _: $crate::ffi::fmi2GetBooleanTYPE = fmi2GetBoolean;
 
-        #[no_mangle]
+        #[unsafe(no_mangle)]
         #[allow(non_snake_case, clippy::missing_safety_doc, clippy::too_many_arguments)]
         pub unsafe extern "C" fn fmi2GetString(
             c: $crate::ffi::fmi2Component,
@@ -160,11 +202,13 @@ macro_rules! export_fmi2 {
             nvr: usize,
             value: *mut $crate::ffi::fmi2String,
         ) -> $crate::ffi::fmi2Status {
-            $crate::runtime::get_string(c, vr, nvr, value)
+            // SAFETY: the arguments are passed on unchanged, so the obligations of
+            // `runtime::get_string` are those of this C function's caller.
+            unsafe { $crate::runtime::get_string(c, vr, nvr, value) }
         }
         const _: $crate::ffi::fmi2GetStringTYPE = fmi2GetString;
 
-        #[no_mangle]
+        #[unsafe(no_mangle)]
         #[allow(non_snake_case, clippy::missing_safety_doc, clippy::too_many_arguments)]
         pub unsafe extern "C" fn fmi2SetReal(
             c: $crate::ffi::fmi2Component,
@@ -172,11 +216,13 @@ macro_rules! export_fmi2 {
             nvr: usize,
             value: *const $crate::ffi::fmi2Real,
         ) -> $crate::ffi::fmi2Status {
-            $crate::runtime::set_real(c, vr, nvr, value)
+            // SAFETY: the arguments are passed on unchanged, so the obligations of
+            // `runtime::set_real` are those of this C function's caller.
+            unsafe { $crate::runtime::set_real(c, vr, nvr, value) }
         }
         const _: $crate::ffi::fmi2SetRealTYPE = fmi2SetReal;
 
-        #[no_mangle]
+        #[unsafe(no_mangle)]
         #[allow(non_snake_case, clippy::missing_safety_doc, clippy::too_many_arguments)]
         pub unsafe extern "C" fn fmi2SetInteger(
             c: $crate::ffi::fmi2Component,
@@ -184,11 +230,13 @@ macro_rules! export_fmi2 {
             nvr: usize,
             value: *const $crate::ffi::fmi2Integer,
         ) -> $crate::ffi::fmi2Status {
-            $crate::runtime::set_integer(c, vr, nvr, value)
+            // SAFETY: the arguments are passed on unchanged, so the obligations of
+            // `runtime::set_integer` are those of this C function's caller.
+            unsafe { $crate::runtime::set_integer(c, vr, nvr, value) }
         }
         const _: $crate::ffi::fmi2SetIntegerTYPE = fmi2SetInteger;
 
-        #[no_mangle]
+        #[unsafe(no_mangle)]
         #[allow(non_snake_case, clippy::missing_safety_doc, clippy::too_many_arguments)]
         pub unsafe extern "C" fn fmi2SetBoolean(
             c: $crate::ffi::fmi2Component,
@@ -196,11 +244,13 @@ macro_rules! export_fmi2 {
             nvr: usize,
             value: *const $crate::ffi::fmi2Boolean,
         ) -> $crate::ffi::fmi2Status {
-            $crate::runtime::set_boolean(c, vr, nvr, value)
+            // SAFETY: the arguments are passed on unchanged, so the obligations of
+            // `runtime::set_boolean` are those of this C function's caller.
+            unsafe { $crate::runtime::set_boolean(c, vr, nvr, value) }
         }
         const _: $crate::ffi::fmi2SetBooleanTYPE = fmi2SetBoolean;
 
-        #[no_mangle]
+        #[unsafe(no_mangle)]
         #[allow(non_snake_case, clippy::missing_safety_doc, clippy::too_many_arguments)]
         pub unsafe extern "C" fn fmi2SetString(
             c: $crate::ffi::fmi2Component,
@@ -208,52 +258,62 @@ macro_rules! export_fmi2 {
             nvr: usize,
             value: *const $crate::ffi::fmi2String,
         ) -> $crate::ffi::fmi2Status {
-            $crate::runtime::set_string(c, vr, nvr, value)
+            // SAFETY: the arguments are passed on unchanged, so the obligations of
+            // `runtime::set_string` are those of this C function's caller.
+            unsafe { $crate::runtime::set_string(c, vr, nvr, value) }
         }
         const _: $crate::ffi::fmi2SetStringTYPE = fmi2SetString;
 
-        #[no_mangle]
+        #[unsafe(no_mangle)]
         #[allow(non_snake_case, clippy::missing_safety_doc, clippy::too_many_arguments)]
         pub unsafe extern "C" fn fmi2GetFMUstate(
             c: $crate::ffi::fmi2Component,
             state: *mut $crate::ffi::fmi2FMUstate,
         ) -> $crate::ffi::fmi2Status {
-            $crate::runtime::get_fmu_state(c, state)
+            // SAFETY: the arguments are passed on unchanged, so the obligations of
+            // `runtime::get_fmu_state` are those of this C function's caller.
+            unsafe { $crate::runtime::get_fmu_state(c, state) }
         }
         const _: $crate::ffi::fmi2GetFMUstateTYPE = fmi2GetFMUstate;
 
-        #[no_mangle]
+        #[unsafe(no_mangle)]
         #[allow(non_snake_case, clippy::missing_safety_doc, clippy::too_many_arguments)]
         pub unsafe extern "C" fn fmi2SetFMUstate(
             c: $crate::ffi::fmi2Component,
             state: $crate::ffi::fmi2FMUstate,
         ) -> $crate::ffi::fmi2Status {
-            $crate::runtime::set_fmu_state(c, state)
+            // SAFETY: the arguments are passed on unchanged, so the obligations of
+            // `runtime::set_fmu_state` are those of this C function's caller.
+            unsafe { $crate::runtime::set_fmu_state(c, state) }
         }
         const _: $crate::ffi::fmi2SetFMUstateTYPE = fmi2SetFMUstate;
 
-        #[no_mangle]
+        #[unsafe(no_mangle)]
         #[allow(non_snake_case, clippy::missing_safety_doc, clippy::too_many_arguments)]
         pub unsafe extern "C" fn fmi2FreeFMUstate(
             c: $crate::ffi::fmi2Component,
             state: *mut $crate::ffi::fmi2FMUstate,
         ) -> $crate::ffi::fmi2Status {
-            $crate::runtime::free_fmu_state(c, state)
+            // SAFETY: the arguments are passed on unchanged, so the obligations of
+            // `runtime::free_fmu_state` are those of this C function's caller.
+            unsafe { $crate::runtime::free_fmu_state(c, state) }
         }
         const _: $crate::ffi::fmi2FreeFMUstateTYPE = fmi2FreeFMUstate;
 
-        #[no_mangle]
+        #[unsafe(no_mangle)]
         #[allow(non_snake_case, clippy::missing_safety_doc, clippy::too_many_arguments)]
         pub unsafe extern "C" fn fmi2SerializedFMUstateSize(
             c: $crate::ffi::fmi2Component,
             state: $crate::ffi::fmi2FMUstate,
             size: *mut usize,
         ) -> $crate::ffi::fmi2Status {
-            $crate::runtime::serialized_fmu_state_size(c, state, size)
+            // SAFETY: the arguments are passed on unchanged, so the obligations of
+            // `runtime::serialized_fmu_state_size` are those of this C function's caller.
+            unsafe { $crate::runtime::serialized_fmu_state_size(c, state, size) }
         }
         const _: $crate::ffi::fmi2SerializedFMUstateSizeTYPE = fmi2SerializedFMUstateSize;
 
-        #[no_mangle]
+        #[unsafe(no_mangle)]
         #[allow(non_snake_case, clippy::missing_safety_doc, clippy::too_many_arguments)]
         pub unsafe extern "C" fn fmi2SerializeFMUstate(
             c: $crate::ffi::fmi2Component,
@@ -261,11 +321,13 @@ macro_rules! export_fmi2 {
             bytes: *mut $crate::ffi::fmi2Byte,
             size: usize,
         ) -> $crate::ffi::fmi2Status {
-            $crate::runtime::serialize_fmu_state(c, state, bytes, size)
+            // SAFETY: the arguments are passed on unchanged, so the obligations of
+            // `runtime::serialize_fmu_state` are those of this C function's caller.
+            unsafe { $crate::runtime::serialize_fmu_state(c, state, bytes, size) }
         }
         const _: $crate::ffi::fmi2SerializeFMUstateTYPE = fmi2SerializeFMUstate;
 
-        #[no_mangle]
+        #[unsafe(no_mangle)]
         #[allow(non_snake_case, clippy::missing_safety_doc, clippy::too_many_arguments)]
         pub unsafe extern "C" fn fmi2DeSerializeFMUstate(
             c: $crate::ffi::fmi2Component,
@@ -273,11 +335,13 @@ macro_rules! export_fmi2 {
             size: usize,
             state: *mut $crate::ffi::fmi2FMUstate,
         ) -> $crate::ffi::fmi2Status {
-            $crate::runtime::deserialize_fmu_state(c, bytes, size, state)
+            // SAFETY: the arguments are passed on unchanged, so the obligations of
+            // `runtime::deserialize_fmu_state` are those of this C function's caller.
+            unsafe { $crate::runtime::deserialize_fmu_state(c, bytes, size, state) }
         }
         const _: $crate::ffi::fmi2DeSerializeFMUstateTYPE = fmi2DeSerializeFMUstate;
 
-        #[no_mangle]
+        #[unsafe(no_mangle)]
         #[allow(non_snake_case, clippy::missing_safety_doc, clippy::too_many_arguments)]
         pub unsafe extern "C" fn fmi2GetDirectionalDerivative(
             c: $crate::ffi::fmi2Component,
@@ -288,11 +352,17 @@ macro_rules! export_fmi2 {
             dv_known: *const $crate::ffi::fmi2Real,
             dv_unknown: *mut $crate::ffi::fmi2Real,
         ) -> $crate::ffi::fmi2Status {
-            $crate::runtime::get_directional_derivative(c, v_unknown, n_unknown, v_known, n_known, dv_known, dv_unknown)
+            // SAFETY: the arguments are passed on unchanged, so the obligations of
+            // `runtime::get_directional_derivative` are those of this C function's caller.
+            unsafe {
+                $crate::runtime::get_directional_derivative(
+                    c, v_unknown, n_unknown, v_known, n_known, dv_known, dv_unknown,
+                )
+            }
         }
         const _: $crate::ffi::fmi2GetDirectionalDerivativeTYPE = fmi2GetDirectionalDerivative;
 
-        #[no_mangle]
+        #[unsafe(no_mangle)]
         #[allow(non_snake_case, clippy::missing_safety_doc, clippy::too_many_arguments)]
         pub unsafe extern "C" fn fmi2SetRealInputDerivatives(
             c: $crate::ffi::fmi2Component,
@@ -301,11 +371,13 @@ macro_rules! export_fmi2 {
             order: *const $crate::ffi::fmi2Integer,
             value: *const $crate::ffi::fmi2Real,
         ) -> $crate::ffi::fmi2Status {
-            $crate::runtime::set_real_input_derivatives(c, vr, nvr, order, value)
+            // SAFETY: the arguments are passed on unchanged, so the obligations of
+            // `runtime::set_real_input_derivatives` are those of this C function's caller.
+            unsafe { $crate::runtime::set_real_input_derivatives(c, vr, nvr, order, value) }
         }
         const _: $crate::ffi::fmi2SetRealInputDerivativesTYPE = fmi2SetRealInputDerivatives;
 
-        #[no_mangle]
+        #[unsafe(no_mangle)]
         #[allow(non_snake_case, clippy::missing_safety_doc, clippy::too_many_arguments)]
         pub unsafe extern "C" fn fmi2GetRealOutputDerivatives(
             c: $crate::ffi::fmi2Component,
@@ -314,11 +386,13 @@ macro_rules! export_fmi2 {
             order: *const $crate::ffi::fmi2Integer,
             value: *mut $crate::ffi::fmi2Real,
         ) -> $crate::ffi::fmi2Status {
-            $crate::runtime::get_real_output_derivatives(c, vr, nvr, order, value)
+            // SAFETY: the arguments are passed on unchanged, so the obligations of
+            // `runtime::get_real_output_derivatives` are those of this C function's caller.
+            unsafe { $crate::runtime::get_real_output_derivatives(c, vr, nvr, order, value) }
         }
         const _: $crate::ffi::fmi2GetRealOutputDerivativesTYPE = fmi2GetRealOutputDerivatives;
 
-        #[no_mangle]
+        #[unsafe(no_mangle)]
         #[allow(non_snake_case, clippy::missing_safety_doc, clippy::too_many_arguments)]
         pub unsafe extern "C" fn fmi2DoStep(
             c: $crate::ffi::fmi2Component,
@@ -326,74 +400,90 @@ macro_rules! export_fmi2 {
             communication_step_size: $crate::ffi::fmi2Real,
             no_set_fmu_state_prior_to_current_point: $crate::ffi::fmi2Boolean,
         ) -> $crate::ffi::fmi2Status {
-            $crate::runtime::do_step(
-                c,
-                current_communication_point,
-                communication_step_size,
-                no_set_fmu_state_prior_to_current_point,
-            )
+            // SAFETY: the arguments are passed on unchanged, so the obligations of
+            // `runtime::do_step` are those of this C function's caller.
+            unsafe {
+                $crate::runtime::do_step(
+                    c,
+                    current_communication_point,
+                    communication_step_size,
+                    no_set_fmu_state_prior_to_current_point,
+                )
+            }
         }
         const _: $crate::ffi::fmi2DoStepTYPE = fmi2DoStep;
 
-        #[no_mangle]
+        #[unsafe(no_mangle)]
         #[allow(non_snake_case, clippy::missing_safety_doc, clippy::too_many_arguments)]
         pub unsafe extern "C" fn fmi2CancelStep(c: $crate::ffi::fmi2Component) -> $crate::ffi::fmi2Status {
-            $crate::runtime::cancel_step(c)
+            // SAFETY: the arguments are passed on unchanged, so the obligations of
+            // `runtime::cancel_step` are those of this C function's caller.
+            unsafe { $crate::runtime::cancel_step(c) }
         }
         const _: $crate::ffi::fmi2CancelStepTYPE = fmi2CancelStep;
 
-        #[no_mangle]
+        #[unsafe(no_mangle)]
         #[allow(non_snake_case, clippy::missing_safety_doc, clippy::too_many_arguments)]
         pub unsafe extern "C" fn fmi2GetStatus(
             c: $crate::ffi::fmi2Component,
             kind: $crate::ffi::fmi2StatusKind,
             value: *mut $crate::ffi::fmi2Status,
         ) -> $crate::ffi::fmi2Status {
-            $crate::runtime::get_status(c, kind, value)
+            // SAFETY: the arguments are passed on unchanged, so the obligations of
+            // `runtime::get_status` are those of this C function's caller.
+            unsafe { $crate::runtime::get_status(c, kind, value) }
         }
         const _: $crate::ffi::fmi2GetStatusTYPE = fmi2GetStatus;
 
-        #[no_mangle]
+        #[unsafe(no_mangle)]
         #[allow(non_snake_case, clippy::missing_safety_doc, clippy::too_many_arguments)]
         pub unsafe extern "C" fn fmi2GetRealStatus(
             c: $crate::ffi::fmi2Component,
             kind: $crate::ffi::fmi2StatusKind,
             value: *mut $crate::ffi::fmi2Real,
         ) -> $crate::ffi::fmi2Status {
-            $crate::runtime::get_real_status(c, kind, value)
+            // SAFETY: the arguments are passed on unchanged, so the obligations of
+            // `runtime::get_real_status` are those of this C function's caller.
+            unsafe { $crate::runtime::get_real_status(c, kind, value) }
         }
         const _: $crate::ffi::fmi2GetRealStatusTYPE = fmi2GetRealStatus;
 
-        #[no_mangle]
+        #[unsafe(no_mangle)]
         #[allow(non_snake_case, clippy::missing_safety_doc, clippy::too_many_arguments)]
         pub unsafe extern "C" fn fmi2GetIntegerStatus(
             c: $crate::ffi::fmi2Component,
             kind: $crate::ffi::fmi2StatusKind,
             value: *mut $crate::ffi::fmi2Integer,
         ) -> $crate::ffi::fmi2Status {
-            $crate::runtime::get_integer_status(c, kind, value)
+            // SAFETY: the arguments are passed on unchanged, so the obligations of
+            // `runtime::get_integer_status` are those of this C function's caller.
+            unsafe { $crate::runtime::get_integer_status(c, kind, value) }
         }
         const _: $crate::ffi::fmi2GetIntegerStatusTYPE = fmi2GetIntegerStatus;
 
-        #[no_mangle]
+        #[unsafe(no_mangle)]
         #[allow(non_snake_case, clippy::missing_safety_doc, clippy::too_many_arguments)]
         pub unsafe extern "C" fn fmi2GetBooleanStatus(
             c: $crate::ffi::fmi2Component,
             kind: $crate::ffi::fmi2StatusKind,
             value: *mut $crate::ffi::fmi2Boolean,
         ) -> $crate::ffi::fmi2Status {
-            $crate::runtime::get_boolean_status(c, kind, value)
+            // SAFETY: the arguments are passed on unchanged, so the obligations of
+            // `runtime::get_boolean_status` are those of this C function's caller.
+            unsafe { $crate::runtime::get_boolean_status(c, kind, value) }
         }
         const _: $crate::ffi::fmi2GetBooleanStatusTYPE = fmi2GetBooleanStatus;
 
-        #[no_mangle]
+        #[unsafe(no_mangle)]
         #[allow(non_snake_case, clippy::missing_safety_doc, clippy::too_many_arguments)]
         pub unsafe extern "C" fn fmi2GetStringStatus(
             c: $crate::ffi::fmi2Component,
             kind: $crate::ffi::fmi2StatusKind,
             value: *mut $crate::ffi::fmi2String,
         ) -> $crate::ffi::fmi2Status {
-            $crate::runtime::get_string_status(c, kind, value)
+            // SAFETY: the arguments are passed on unchanged, so the obligations of
+            // `runtime::get_string_status` are those of this C function's caller.
+            unsafe { $crate::runtime::get_string_status(c, kind, value) }
         }
         const _: $crate::ffi::fmi2GetStringStatusTYPE = fmi2GetStringStatus;
     };

@@ -11,6 +11,11 @@
 //!
 //! This crate knows nothing of vehicles.
 
+// The C ABI needs unsafe code (raw pointers from the importer, `Box::into_raw` handles, the
+// logger callback). Each unsafe operation sits in its own `unsafe {}` block with a `// SAFETY:`
+// comment, also inside an `unsafe fn`, whose `# Safety` section lists the caller's obligations.
+#![deny(unsafe_op_in_unsafe_fn)]
+
 pub mod clock;
 mod export;
 pub mod ffi;

@@ -49,7 +49,9 @@ unsafe fn call(
     message: &str,
 ) {
     let message = c_string(message);
-    logger(env, instance_name.as_ptr(), status, category.as_ptr(), c"%s".as_ptr(), message.as_ptr());
+    // SAFETY: `logger` is a valid callback (the contract above); every string is NUL-terminated
+    // and outlives the call, and the format "%s" takes exactly the one string argument passed.
+    unsafe { logger(env, instance_name.as_ptr(), status, category.as_ptr(), c"%s".as_ptr(), message.as_ptr()) };
 }
 
 /// Logs through the callbacks of an `fmi2Instantiate` call that did not produce an instance.
@@ -65,7 +67,8 @@ pub(crate) unsafe fn log_without_instance(
     if let Some(f) = functions {
         if let Some(logger) = f.logger {
             let category = c_string(if status == Status::Fatal { CATEGORY_FATAL } else { CATEGORY_ERROR });
-            call(logger, f.componentEnvironment, instance_name, status, &category, message);
+            // SAFETY: the logger of `functions` is a valid callback (the contract above).
+            unsafe { call(logger, f.componentEnvironment, instance_name, status, &category, message) };
         }
     }
 }
@@ -89,7 +92,10 @@ pub(crate) struct Logger {
 }
 
 impl Logger {
-    pub(crate) fn new(
+    /// # Safety
+    /// The logger in `functions`, if any, must stay a valid callback as long as the `Logger`
+    /// lives (the importer's `fmi2Instantiate` callbacks, until `fmi2FreeInstance`).
+    pub(crate) unsafe fn new(
         functions: Option<&fmi2CallbackFunctions>,
         instance_name: CString,
         logging_on: bool,
@@ -130,7 +136,8 @@ impl Logger {
                 &fallback
             }
         };
-        // SAFETY: the callback came from the importer's fmi2CallbackFunctions.
+        // SAFETY: `logger` is the callback given to `Logger::new`, valid while `self` lives (its
+        // contract).
         unsafe { call(logger, self.env, &self.instance_name, status, c_category, message) }
     }
 

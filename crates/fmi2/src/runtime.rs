@@ -11,6 +11,9 @@
 //!   on a best-effort basis (a dangling pointer remains undefined behaviour).
 //! - NULL array arguments with a non-zero length, NULL output pointers and NULL strings are
 //!   errors, never dereferenced.
+//! - The `# Safety` sections below say *live instance* for a pointer returned by
+//!   [`instantiate`], not yet passed to [`free_instance`] and not in use by another call at the
+//!   same time.
 //!
 //! # Error policy
 //! - A call in a state where [`crate::state::CALL_TABLE`] does not allow it returns
@@ -61,6 +64,7 @@ use crate::snapshot::Snapshot;
 use crate::state::{Func, State};
 use std::any::Any;
 use std::ffi::{c_char, CStr, CString};
+use std::mem::MaybeUninit;
 use std::panic::{catch_unwind, AssertUnwindSafe};
 use std::path::PathBuf;
 use std::sync::Arc;
@@ -108,18 +112,27 @@ fn panic_message(payload: &(dyn Any + Send)) -> String {
 }
 
 /// The instance behind `c`, or `None` for NULL or a pointer that is not an instance.
+///
+/// # Safety
+/// `c` must be NULL or a live instance. (Another pointer to readable memory is refused by the
+/// magic number on a best-effort basis.)
 unsafe fn instance<'a>(c: fmi2Component) -> Option<&'a mut Instance> {
     let ptr = c as *mut Instance;
-    if ptr.is_null() || (*ptr).magic != INSTANCE_MAGIC {
+    // SAFETY: `ptr` is non-NULL here and, by the contract, readable for an `Instance`, whose
+    // first field is the magic number (`repr(C)`); it is read without forming a reference.
+    if ptr.is_null() || unsafe { (*ptr).magic } != INSTANCE_MAGIC {
         return None;
     }
-    Some(&mut *ptr)
+    // SAFETY: `ptr` is a live instance (the contract; the magic number matched) that no other
+    // call uses, so this is the only reference to it during the call.
+    Some(unsafe { &mut *ptr })
 }
 
-/// Runs `body` for the instance `c` after the call-state check, inside `catch_unwind`, and
-/// turns its outcome into a status (logging errors, naming `func`).
-unsafe fn guarded(c: fmi2Component, func: Func, body: impl FnOnce(&mut Instance) -> Outcome) -> Status {
-    let Some(inst) = instance(c) else {
+/// Runs `body` for `inst` (the instance of the call, from [`instance`]; `None` is
+/// `fmi2Error`) after the call-state check, inside `catch_unwind`, and turns its outcome into a
+/// status (logging errors, naming `func`).
+fn guarded(inst: Option<&mut Instance>, func: Func, body: impl FnOnce(&mut Instance) -> Outcome) -> Status {
+    let Some(inst) = inst else {
         return Status::Error;
     };
     let outcome = catch_unwind(AssertUnwindSafe(|| {
@@ -145,29 +158,62 @@ unsafe fn guarded(c: fmi2Component, func: Func, body: impl FnOnce(&mut Instance)
 }
 
 /// The slice behind a C array argument; NULL is an error unless `n` is 0.
+///
+/// # Safety
+/// `ptr` must be NULL or point to `n` initialized, aligned `T`s that are not written while the
+/// slice lives (`'a`).
 unsafe fn slice<'a, T>(ptr: *const T, n: usize, what: &str) -> Result<&'a [T], String> {
     if n == 0 {
         Ok(&[])
     } else if ptr.is_null() {
         Err(format!("{what} is NULL (with {n} elements)"))
     } else {
-        Ok(std::slice::from_raw_parts(ptr, n))
+        // SAFETY: non-NULL (checked above) and valid for reading `n` elements (the contract).
+        Ok(unsafe { std::slice::from_raw_parts(ptr, n) })
     }
 }
 
-unsafe fn slice_mut<'a, T>(ptr: *mut T, n: usize, what: &str) -> Result<&'a mut [T], String> {
+/// The storage behind a C output array, which may be uninitialized (it is only written); NULL
+/// is an error unless `n` is 0.
+///
+/// # Safety
+/// `ptr` must be NULL or point to `n` aligned, writable `T`s, not accessed otherwise while the
+/// slice lives (`'a`).
+unsafe fn slice_mut<'a, T>(ptr: *mut T, n: usize, what: &str) -> Result<&'a mut [MaybeUninit<T>], String> {
     if n == 0 {
         Ok(&mut [])
     } else if ptr.is_null() {
         Err(format!("{what} is NULL (with {n} elements)"))
     } else {
-        Ok(std::slice::from_raw_parts_mut(ptr, n))
+        // SAFETY: non-NULL (checked above), valid for writing `n` elements and accessed only
+        // through this slice (the contract); `MaybeUninit<T>` has `T`'s layout and needs no
+        // initialized value.
+        Ok(unsafe { std::slice::from_raw_parts_mut(ptr.cast::<MaybeUninit<T>>(), n) })
     }
 }
 
-fn out_ptr<'a, T>(ptr: *mut T, what: &str) -> Result<&'a mut T, String> {
-    // SAFETY: the importer passes a pointer to writable storage for the result, or NULL.
-    unsafe { ptr.as_mut() }.ok_or_else(|| format!("{what} is NULL"))
+/// The storage behind a C output pointer, which may be uninitialized (it is only written); NULL
+/// is an error.
+///
+/// # Safety
+/// `ptr` must be NULL or point to an aligned, writable `T`, not accessed otherwise while the
+/// reference lives (`'a`).
+unsafe fn out_ptr<'a, T>(ptr: *mut T, what: &str) -> Result<&'a mut MaybeUninit<T>, String> {
+    // SAFETY: `as_mut` maps NULL to `None`; any other `ptr` is valid for writing one `T` (the
+    // contract), and `MaybeUninit<T>` has `T`'s layout and needs no initialized value.
+    unsafe { ptr.cast::<MaybeUninit<T>>().as_mut() }.ok_or_else(|| format!("{what} is NULL"))
+}
+
+/// The importer's `fmi2FMUstate` variable behind `state` (read, then written); NULL is an
+/// error.
+///
+/// # Safety
+/// `state` must be NULL or point to a writable `fmi2FMUstate` holding NULL or an FMU state,
+/// not accessed otherwise while the reference lives (`'a`).
+unsafe fn state_slot<'a>(state: *mut fmi2FMUstate) -> Result<&'a mut fmi2FMUstate, String> {
+    // SAFETY: `as_mut` maps NULL to `None`; any other `state` is valid for reading and writing
+    // an initialized `fmi2FMUstate` (the contract).
+    unsafe { state.as_mut() }.ok_or_else(|| "FMUstate is NULL".to_string())
 }
 
 fn type_name(t: VarType) -> &'static str {
@@ -334,7 +380,7 @@ impl Instance {
     fn get_all<T>(
         &mut self,
         vr: &[fmi2ValueReference],
-        out: &mut [T],
+        out: &mut [MaybeUninit<T>],
         ty: VarType,
         read: impl Fn(&Values, u32) -> T,
     ) -> Outcome {
@@ -343,7 +389,7 @@ impl Instance {
         }
         self.refresh_outputs(vr);
         for (r, o) in vr.iter().zip(out.iter_mut()) {
-            *o = read(&self.values, *r);
+            o.write(read(&self.values, *r));
         }
         Ok(Status::Ok)
     }
@@ -390,8 +436,9 @@ pub fn get_version() -> *const c_char {
 /// (with a message through `functions->logger` when there is one).
 ///
 /// # Safety
-/// Pointer arguments must be NULL or valid for their C types (NUL-terminated strings, a
-/// readable `fmi2CallbackFunctions`).
+/// `instance_name`, `guid` and `resource_location` must be NULL or NUL-terminated strings;
+/// `functions` must be NULL or point to a readable `fmi2CallbackFunctions` whose non-NULL
+/// `logger` stays a valid callback until the instance is freed (the struct itself is copied).
 #[allow(clippy::too_many_arguments)]
 pub unsafe fn instantiate(
     registry: Registry,
@@ -403,10 +450,25 @@ pub unsafe fn instantiate(
     _visible: fmi2Boolean,
     logging_on: fmi2Boolean,
 ) -> fmi2Component {
-    let functions: Option<fmi2CallbackFunctions> = functions.as_ref().copied();
-    let name: &CStr = if instance_name.is_null() { c"" } else { CStr::from_ptr(instance_name) };
+    // SAFETY: `functions` is NULL or points to a readable `fmi2CallbackFunctions` (the contract).
+    let functions: Option<fmi2CallbackFunctions> = unsafe { functions.as_ref() }.copied();
+    // SAFETY: non-NULL (checked) and NUL-terminated (the contract).
+    let name: &CStr = if instance_name.is_null() { c"" } else { unsafe { CStr::from_ptr(instance_name) } };
     let outcome = catch_unwind(AssertUnwindSafe(|| {
-        create(registry, instance_name, name, fmu_type, guid, resource_location, functions.as_ref(), logging_on != 0)
+        // SAFETY: `guid` and `resource_location` are NULL or NUL-terminated, and the logger in
+        // `functions` stays valid until the instance is freed (the contract).
+        unsafe {
+            create(
+                registry,
+                instance_name,
+                name,
+                fmu_type,
+                guid,
+                resource_location,
+                functions.as_ref(),
+                logging_on != 0,
+            )
+        }
     }));
     if !matches!(outcome, Ok(Ok(_))) {
         // Whatever the failed call built and shared is not kept.
@@ -415,19 +477,28 @@ pub unsafe fn instantiate(
     match outcome {
         Ok(Ok(inst)) => Box::into_raw(inst) as fmi2Component,
         Ok(Err(message)) => {
-            log_without_instance(functions.as_ref(), name, Status::Error, &format!("fmi2Instantiate: {message}"));
+            // SAFETY: the logger in `functions`, if any, is a valid callback (the contract).
+            unsafe {
+                log_without_instance(functions.as_ref(), name, Status::Error, &format!("fmi2Instantiate: {message}"))
+            };
             std::ptr::null_mut()
         }
         Err(payload) => {
             let message = format!("fmi2Instantiate: internal error (panic): {}", panic_message(&*payload));
             let _ = catch_unwind(AssertUnwindSafe(|| {
-                log_without_instance(functions.as_ref(), name, Status::Fatal, &message)
+                // SAFETY: the logger in `functions`, if any, is a valid callback (the contract).
+                unsafe { log_without_instance(functions.as_ref(), name, Status::Fatal, &message) }
             }));
             std::ptr::null_mut()
         }
     }
 }
 
+/// The instance [`instantiate`] returns, or the message of why there is none.
+///
+/// # Safety
+/// `guid` and `resource_location` must be NULL or NUL-terminated strings; the logger in
+/// `functions`, if any, must stay a valid callback as long as the instance lives.
 #[allow(clippy::too_many_arguments)]
 unsafe fn create(
     registry: Registry,
@@ -459,13 +530,15 @@ unsafe fn create(
     if guid.is_null() {
         return Err(format!("instance '{shown}': fmuGUID is NULL"));
     }
-    let guid = CStr::from_ptr(guid).to_string_lossy();
+    // SAFETY: non-NULL (checked above) and NUL-terminated (the contract).
+    let guid = unsafe { CStr::from_ptr(guid) }.to_string_lossy();
 
     let mut warnings = Vec::new();
     let resources = if resource_location.is_null() {
         None
     } else {
-        match CStr::from_ptr(resource_location).to_str() {
+        // SAFETY: non-NULL (checked above) and NUL-terminated (the contract).
+        match unsafe { CStr::from_ptr(resource_location) }.to_str() {
             Ok(uri) => match crate::uri::resource_path(uri) {
                 Ok(path) => Some(path),
                 Err(e) => {
@@ -528,7 +601,9 @@ unsafe fn create(
         .map_err(|e| format!("instance '{shown}': model {} could not be instantiated: {e}", info.model_name))?;
 
     let values = Values::from_info(&info);
-    let log = Logger::new(functions, name.to_owned(), logging_on, &info);
+    // SAFETY: the logger in `functions` stays valid as long as the instance, which owns `log`,
+    // lives (the contract).
+    let log = unsafe { Logger::new(functions, name.to_owned(), logging_on, &info) };
     for w in &warnings {
         log.debug_warning(w);
     }
@@ -558,9 +633,10 @@ unsafe fn create(
 /// `fmi2FreeInstance`. NULL is ignored.
 ///
 /// # Safety
-/// `c` must be NULL or a pointer returned by [`instantiate`] and not yet freed.
+/// `c` must be NULL or a live instance; it is not live afterwards.
 pub unsafe fn free_instance(c: fmi2Component) {
-    let Some(inst) = instance(c) else { return };
+    // SAFETY: `c` is NULL or a live instance (the contract).
+    let Some(inst) = (unsafe { instance(c) }) else { return };
     let freed = catch_unwind(AssertUnwindSafe(|| {
         if let Err(message) = Func::FreeInstance.check(inst.state) {
             inst.log.error(Status::Error, &message);
@@ -572,7 +648,9 @@ pub unsafe fn free_instance(c: fmi2Component) {
     if matches!(freed, Ok(true) | Err(_)) {
         let model_type = inst.model_type;
         // Dropping runs model code; a panic there is contained and the memory leaked.
-        let _ = catch_unwind(AssertUnwindSafe(|| drop(Box::from_raw(c as *mut Instance))));
+        // SAFETY: `c` is a live instance, which `instantiate` made with `Box::into_raw`; `inst`
+        // is not used after this, and the importer does not use `c` again (the contract).
+        let _ = catch_unwind(AssertUnwindSafe(|| drop(unsafe { Box::from_raw(c as *mut Instance) })));
         // What the model type shares with its live instances goes with the last one.
         let _ = catch_unwind(AssertUnwindSafe(|| model_type.release()));
     }
@@ -590,7 +668,8 @@ fn release(registry: Registry) {
 /// # Safety
 /// `c` must be NULL or a live instance.
 pub unsafe fn last_error(c: fmi2Component) -> Option<String> {
-    instance(c).map(|i| i.last_error().to_string())
+    // SAFETY: `c` is NULL or a live instance (the contract).
+    unsafe { instance(c) }.map(|i| i.last_error().to_string())
 }
 
 /// The call state of instance `c`.
@@ -598,31 +677,36 @@ pub unsafe fn last_error(c: fmi2Component) -> Option<String> {
 /// # Safety
 /// `c` must be NULL or a live instance.
 pub unsafe fn instance_state(c: fmi2Component) -> Option<State> {
-    instance(c).map(|i| i.state)
+    // SAFETY: `c` is NULL or a live instance (the contract).
+    unsafe { instance(c) }.map(|i| i.state)
 }
 
 // ---------------------------------------------------------------------------------------------
-// Common functions with an instance. Safety, for all: `c` must be NULL or a live instance
-// from `instantiate`; array pointers must be NULL or valid for their length.
+// Common functions with an instance. Safety, for all: `c` must be NULL or a live instance;
+// pointer arguments must be NULL or valid as each function's `# Safety` says.
 
 /// `fmi2SetDebugLogging`.
 ///
 /// # Safety
-/// See the section comment.
+/// `c` must be NULL or a live instance; `categories` must be NULL or point to `n_categories`
+/// strings, each NULL or NUL-terminated.
 pub unsafe fn set_debug_logging(
     c: fmi2Component,
     logging_on: fmi2Boolean,
     n_categories: usize,
     categories: *const fmi2String,
 ) -> Status {
-    guarded(c, Func::SetDebugLogging, |inst| {
-        let ptrs = slice(categories, n_categories, "categories")?;
+    // SAFETY: `c` is NULL or a live instance (the contract).
+    guarded(unsafe { instance(c) }, Func::SetDebugLogging, |inst| {
+        // SAFETY: `categories` is NULL or points to `n_categories` strings (the contract).
+        let ptrs = unsafe { slice(categories, n_categories, "categories") }?;
         let mut names = Vec::with_capacity(ptrs.len());
         for (i, p) in ptrs.iter().enumerate() {
             if p.is_null() {
                 return Err(format!("categories[{i}] is NULL"));
             }
-            names.push(CStr::from_ptr(*p));
+            // SAFETY: non-NULL (checked above) and NUL-terminated (the contract).
+            names.push(unsafe { CStr::from_ptr(*p) });
         }
         inst.log.set_debug_logging(logging_on != 0, &names)?;
         Ok(Status::Ok)
@@ -632,7 +716,7 @@ pub unsafe fn set_debug_logging(
 /// `fmi2SetupExperiment`: start time and optional stop time (the tolerance is not used).
 ///
 /// # Safety
-/// See the section comment.
+/// `c` must be NULL or a live instance.
 pub unsafe fn setup_experiment(
     c: fmi2Component,
     _tolerance_defined: fmi2Boolean,
@@ -641,7 +725,8 @@ pub unsafe fn setup_experiment(
     stop_time_defined: fmi2Boolean,
     stop_time: fmi2Real,
 ) -> Status {
-    guarded(c, Func::SetupExperiment, |inst| {
+    // SAFETY: `c` is NULL or a live instance (the contract).
+    guarded(unsafe { instance(c) }, Func::SetupExperiment, |inst| {
         if !start_time.is_finite() {
             return Err(format!("startTime {start_time} is not a finite number"));
         }
@@ -662,9 +747,10 @@ pub unsafe fn setup_experiment(
 /// `fmi2EnterInitializationMode`: calls `Model::enter_initialization`.
 ///
 /// # Safety
-/// See the section comment.
+/// `c` must be NULL or a live instance.
 pub unsafe fn enter_initialization_mode(c: fmi2Component) -> Status {
-    guarded(c, Func::EnterInitializationMode, |inst| {
+    // SAFETY: `c` is NULL or a live instance (the contract).
+    guarded(unsafe { instance(c) }, Func::EnterInitializationMode, |inst| {
         inst.backup.copy_from(&inst.values);
         if let Err(e) = inst.model.enter_initialization(&mut inst.values, &mut inst.log) {
             inst.values.copy_from(&inst.backup);
@@ -680,9 +766,10 @@ pub unsafe fn enter_initialization_mode(c: fmi2Component) -> Status {
 /// output; on failure the values are restored and the instance stays in initialization mode.
 ///
 /// # Safety
-/// See the section comment.
+/// `c` must be NULL or a live instance.
 pub unsafe fn exit_initialization_mode(c: fmi2Component) -> Status {
-    guarded(c, Func::ExitInitializationMode, |inst| {
+    // SAFETY: `c` is NULL or a live instance (the contract).
+    guarded(unsafe { instance(c) }, Func::ExitInitializationMode, |inst| {
         inst.backup.copy_from(&inst.values);
         if let Err(e) = inst.model.exit_initialization(&mut inst.values, &mut inst.log) {
             inst.values.copy_from(&inst.backup);
@@ -698,9 +785,10 @@ pub unsafe fn exit_initialization_mode(c: fmi2Component) -> Status {
 /// `fmi2Terminate`.
 ///
 /// # Safety
-/// See the section comment.
+/// `c` must be NULL or a live instance.
 pub unsafe fn terminate(c: fmi2Component) -> Status {
-    guarded(c, Func::Terminate, |inst| {
+    // SAFETY: `c` is NULL or a live instance (the contract).
+    guarded(unsafe { instance(c) }, Func::Terminate, |inst| {
         inst.state = State::Terminated;
         inst.log.trace(|| format!("fmi2Terminate at time {}", inst.clock.time));
         Ok(Status::Ok)
@@ -711,9 +799,10 @@ pub unsafe fn terminate(c: fmi2Component) -> Status {
 /// values, time 0, no stop time). The debug-logging settings are kept.
 ///
 /// # Safety
-/// See the section comment.
+/// `c` must be NULL or a live instance.
 pub unsafe fn reset(c: fmi2Component) -> Status {
-    guarded(c, Func::Reset, |inst| {
+    // SAFETY: `c` is NULL or a live instance (the contract).
+    guarded(unsafe { instance(c) }, Func::Reset, |inst| {
         match inst.model_type.instantiate(&inst.info, inst.resources.as_deref()) {
             Ok(model) => inst.model = model,
             Err(e) => {
@@ -738,11 +827,15 @@ pub unsafe fn reset(c: fmi2Component) -> Status {
 /// `fmi2GetReal`.
 ///
 /// # Safety
-/// See the section comment.
+/// `c` must be NULL or a live instance; `vr` must be NULL or point to `nvr` value references,
+/// and `value` NULL or to `nvr` writable values not overlapping `vr`.
 pub unsafe fn get_real(c: fmi2Component, vr: *const fmi2ValueReference, nvr: usize, value: *mut fmi2Real) -> Status {
-    guarded(c, Func::GetReal, |inst| {
-        let vr = slice(vr, nvr, "vr")?;
-        let out = slice_mut(value, nvr, "value")?;
+    // SAFETY: `c` is NULL or a live instance (the contract).
+    guarded(unsafe { instance(c) }, Func::GetReal, |inst| {
+        // SAFETY: `vr` is NULL or points to `nvr` value references (the contract).
+        let vr = unsafe { slice(vr, nvr, "vr") }?;
+        // SAFETY: `value` is NULL or points to `nvr` writable values apart from `vr` (the contract).
+        let out = unsafe { slice_mut(value, nvr, "value") }?;
         inst.get_all(vr, out, VarType::Real, |v, r| v.real(r))
     })
 }
@@ -750,16 +843,20 @@ pub unsafe fn get_real(c: fmi2Component, vr: *const fmi2ValueReference, nvr: usi
 /// `fmi2GetInteger`.
 ///
 /// # Safety
-/// See the section comment.
+/// `c` must be NULL or a live instance; `vr` must be NULL or point to `nvr` value references,
+/// and `value` NULL or to `nvr` writable values not overlapping `vr`.
 pub unsafe fn get_integer(
     c: fmi2Component,
     vr: *const fmi2ValueReference,
     nvr: usize,
     value: *mut fmi2Integer,
 ) -> Status {
-    guarded(c, Func::GetInteger, |inst| {
-        let vr = slice(vr, nvr, "vr")?;
-        let out = slice_mut(value, nvr, "value")?;
+    // SAFETY: `c` is NULL or a live instance (the contract).
+    guarded(unsafe { instance(c) }, Func::GetInteger, |inst| {
+        // SAFETY: `vr` is NULL or points to `nvr` value references (the contract).
+        let vr = unsafe { slice(vr, nvr, "vr") }?;
+        // SAFETY: `value` is NULL or points to `nvr` writable values apart from `vr` (the contract).
+        let out = unsafe { slice_mut(value, nvr, "value") }?;
         inst.get_all(vr, out, VarType::Integer, |v, r| v.integer(r))
     })
 }
@@ -767,16 +864,20 @@ pub unsafe fn get_integer(
 /// `fmi2GetBoolean`.
 ///
 /// # Safety
-/// See the section comment.
+/// `c` must be NULL or a live instance; `vr` must be NULL or point to `nvr` value references,
+/// and `value` NULL or to `nvr` writable values not overlapping `vr`.
 pub unsafe fn get_boolean(
     c: fmi2Component,
     vr: *const fmi2ValueReference,
     nvr: usize,
     value: *mut fmi2Boolean,
 ) -> Status {
-    guarded(c, Func::GetBoolean, |inst| {
-        let vr = slice(vr, nvr, "vr")?;
-        let out = slice_mut(value, nvr, "value")?;
+    // SAFETY: `c` is NULL or a live instance (the contract).
+    guarded(unsafe { instance(c) }, Func::GetBoolean, |inst| {
+        // SAFETY: `vr` is NULL or points to `nvr` value references (the contract).
+        let vr = unsafe { slice(vr, nvr, "vr") }?;
+        // SAFETY: `value` is NULL or points to `nvr` writable values apart from `vr` (the contract).
+        let out = unsafe { slice_mut(value, nvr, "value") }?;
         inst.get_all(vr, out, VarType::Boolean, |v, r| if v.boolean(r) { fmi2True } else { fmi2False })
     })
 }
@@ -785,16 +886,20 @@ pub unsafe fn get_boolean(
 /// `fmi2Reset`/`fmi2FreeInstance`) on the instance.
 ///
 /// # Safety
-/// See the section comment.
+/// `c` must be NULL or a live instance; `vr` must be NULL or point to `nvr` value references,
+/// and `value` NULL or to `nvr` writable string pointers not overlapping `vr`.
 pub unsafe fn get_string(
     c: fmi2Component,
     vr: *const fmi2ValueReference,
     nvr: usize,
     value: *mut fmi2String,
 ) -> Status {
-    guarded(c, Func::GetString, |inst| {
-        let vr = slice(vr, nvr, "vr")?;
-        let out = slice_mut(value, nvr, "value")?;
+    // SAFETY: `c` is NULL or a live instance (the contract).
+    guarded(unsafe { instance(c) }, Func::GetString, |inst| {
+        // SAFETY: `vr` is NULL or points to `nvr` value references (the contract).
+        let vr = unsafe { slice(vr, nvr, "vr") }?;
+        // SAFETY: `value` is NULL or points to `nvr` writable values apart from `vr` (the contract).
+        let out = unsafe { slice_mut(value, nvr, "value") }?;
         for r in vr {
             variable(&inst.info, *r, VarType::String)?;
         }
@@ -804,7 +909,7 @@ pub unsafe fn get_string(
             inst.strings.push(c_string(inst.values.string(*r)));
         }
         for (o, s) in out.iter_mut().zip(&inst.strings) {
-            *o = s.as_ptr();
+            o.write(s.as_ptr());
         }
         Ok(Status::Ok)
     })
@@ -813,11 +918,15 @@ pub unsafe fn get_string(
 /// `fmi2SetReal`: refuses NaN/Inf and values outside `[min, max]`; atomic.
 ///
 /// # Safety
-/// See the section comment.
+/// `c` must be NULL or a live instance; `vr` and `value` must be NULL or point to `nvr` value
+/// references and values.
 pub unsafe fn set_real(c: fmi2Component, vr: *const fmi2ValueReference, nvr: usize, value: *const fmi2Real) -> Status {
-    guarded(c, Func::SetReal, |inst| {
-        let vr = slice(vr, nvr, "vr")?;
-        let values = slice(value, nvr, "value")?;
+    // SAFETY: `c` is NULL or a live instance (the contract).
+    guarded(unsafe { instance(c) }, Func::SetReal, |inst| {
+        // SAFETY: `vr` is NULL or points to `nvr` value references (the contract).
+        let vr = unsafe { slice(vr, nvr, "vr") }?;
+        // SAFETY: `value` is NULL or points to `nvr` values (the contract).
+        let values = unsafe { slice(value, nvr, "value") }?;
         inst.set_all(vr, values, VarType::Real, check_real, |v, r, x| v.set_real(r, x))
     })
 }
@@ -825,16 +934,20 @@ pub unsafe fn set_real(c: fmi2Component, vr: *const fmi2ValueReference, nvr: usi
 /// `fmi2SetInteger`: refuses values outside `[min, max]`; atomic.
 ///
 /// # Safety
-/// See the section comment.
+/// `c` must be NULL or a live instance; `vr` and `value` must be NULL or point to `nvr` value
+/// references and values.
 pub unsafe fn set_integer(
     c: fmi2Component,
     vr: *const fmi2ValueReference,
     nvr: usize,
     value: *const fmi2Integer,
 ) -> Status {
-    guarded(c, Func::SetInteger, |inst| {
-        let vr = slice(vr, nvr, "vr")?;
-        let values = slice(value, nvr, "value")?;
+    // SAFETY: `c` is NULL or a live instance (the contract).
+    guarded(unsafe { instance(c) }, Func::SetInteger, |inst| {
+        // SAFETY: `vr` is NULL or points to `nvr` value references (the contract).
+        let vr = unsafe { slice(vr, nvr, "vr") }?;
+        // SAFETY: `value` is NULL or points to `nvr` values (the contract).
+        let values = unsafe { slice(value, nvr, "value") }?;
         inst.set_all(vr, values, VarType::Integer, check_integer, |v, r, x| v.set_integer(r, x))
     })
 }
@@ -842,16 +955,20 @@ pub unsafe fn set_integer(
 /// `fmi2SetBoolean`: any non-zero value is true; atomic.
 ///
 /// # Safety
-/// See the section comment.
+/// `c` must be NULL or a live instance; `vr` and `value` must be NULL or point to `nvr` value
+/// references and values.
 pub unsafe fn set_boolean(
     c: fmi2Component,
     vr: *const fmi2ValueReference,
     nvr: usize,
     value: *const fmi2Boolean,
 ) -> Status {
-    guarded(c, Func::SetBoolean, |inst| {
-        let vr = slice(vr, nvr, "vr")?;
-        let values = slice(value, nvr, "value")?;
+    // SAFETY: `c` is NULL or a live instance (the contract).
+    guarded(unsafe { instance(c) }, Func::SetBoolean, |inst| {
+        // SAFETY: `vr` is NULL or points to `nvr` value references (the contract).
+        let vr = unsafe { slice(vr, nvr, "vr") }?;
+        // SAFETY: `value` is NULL or points to `nvr` values (the contract).
+        let values = unsafe { slice(value, nvr, "value") }?;
         inst.set_all(vr, values, VarType::Boolean, |_, _| Ok(()), |v, r, x| v.set_boolean(r, x != 0))
     })
 }
@@ -859,28 +976,34 @@ pub unsafe fn set_boolean(
 /// `fmi2SetString`: refuses NULL and non-UTF-8 strings; copies the text; atomic.
 ///
 /// # Safety
-/// See the section comment; every non-NULL string must be NUL-terminated.
+/// `c` must be NULL or a live instance; `vr` and `value` must be NULL or point to `nvr` value
+/// references and strings, each string NULL or NUL-terminated.
 pub unsafe fn set_string(
     c: fmi2Component,
     vr: *const fmi2ValueReference,
     nvr: usize,
     value: *const fmi2String,
 ) -> Status {
-    guarded(c, Func::SetString, |inst| {
-        let vr = slice(vr, nvr, "vr")?;
-        let values = slice(value, nvr, "value")?;
+    // SAFETY: `c` is NULL or a live instance (the contract).
+    guarded(unsafe { instance(c) }, Func::SetString, |inst| {
+        // SAFETY: `vr` is NULL or points to `nvr` value references (the contract).
+        let vr = unsafe { slice(vr, nvr, "vr") }?;
+        // SAFETY: `value` is NULL or points to `nvr` values (the contract).
+        let values = unsafe { slice(value, nvr, "value") }?;
         let check = |v: &ScalarVariable, p: fmi2String| {
             if p.is_null() {
                 return Err(format!("variable '{}' (vr {}): the string is NULL", v.name, v.value_reference));
             }
-            match CStr::from_ptr(p).to_str() {
+            // SAFETY: non-NULL (checked above) and NUL-terminated (the contract).
+            match unsafe { CStr::from_ptr(p) }.to_str() {
                 Ok(_) => Ok(()),
                 Err(_) => Err(format!("variable '{}' (vr {}): the string is not UTF-8", v.name, v.value_reference)),
             }
         };
         let write = |v: &mut Values, r: u32, p: fmi2String| {
-            // Checked above: non-NULL and UTF-8.
-            if let Ok(s) = CStr::from_ptr(p).to_str() {
+            // SAFETY: `set_all` writes only after `check` accepted every value, so `p` is
+            // non-NULL (and UTF-8); NUL-terminated (the contract).
+            if let Ok(s) = unsafe { CStr::from_ptr(p) }.to_str() {
                 v.set_string(r, s)
             }
         };
@@ -894,16 +1017,21 @@ pub unsafe fn set_string(
 /// `fmi2GetFMUstate`: a new snapshot, or the snapshot `*state` overwritten when it is not NULL.
 ///
 /// # Safety
-/// See the section comment; `*state` must be NULL or an FMU state of this library.
+/// `c` must be NULL or a live instance; `state` must be NULL or point to a writable
+/// `fmi2FMUstate` that is NULL or a live FMU state of this library.
 pub unsafe fn get_fmu_state(c: fmi2Component, state: *mut fmi2FMUstate) -> Status {
-    guarded(c, Func::GetFMUstate, |inst| {
+    // SAFETY: `c` is NULL or a live instance (the contract).
+    guarded(unsafe { instance(c) }, Func::GetFMUstate, |inst| {
         inst.require_fmu_state()?;
-        let out = out_ptr(state, "FMUstate")?;
+        // SAFETY: `state` is NULL or points to a writable `fmi2FMUstate` holding NULL or an FMU
+        // state (the contract).
+        let out = unsafe { state_slot(state) }?;
         let snapshot = inst.snapshot();
         if out.is_null() {
             *out = Box::into_raw(Box::new(snapshot)) as fmi2FMUstate;
         } else {
-            *Snapshot::from_ptr(*out)? = snapshot;
+            // SAFETY: a non-NULL `*state` is a live FMU state of this library (the contract).
+            *unsafe { Snapshot::from_ptr(*out) }? = snapshot;
         }
         Ok(Status::Ok)
     })
@@ -912,11 +1040,14 @@ pub unsafe fn get_fmu_state(c: fmi2Component, state: *mut fmi2FMUstate) -> Statu
 /// `fmi2SetFMUstate`: restores a snapshot of an instance of the same model.
 ///
 /// # Safety
-/// See the section comment; `state` must be NULL or an FMU state of this library.
+/// `c` must be NULL or a live instance; `state` must be NULL or a live FMU state of this
+/// library.
 pub unsafe fn set_fmu_state(c: fmi2Component, state: fmi2FMUstate) -> Status {
-    guarded(c, Func::SetFMUstate, |inst| {
+    // SAFETY: `c` is NULL or a live instance (the contract).
+    guarded(unsafe { instance(c) }, Func::SetFMUstate, |inst| {
         inst.require_fmu_state()?;
-        let snapshot = Snapshot::from_ptr(state)?;
+        // SAFETY: `state` is NULL or a live FMU state of this library (the contract).
+        let snapshot = unsafe { Snapshot::from_ptr(state) }?;
         snapshot.check_model(&inst.info)?;
         inst.model = snapshot.model.box_clone();
         inst.values.copy_from(&snapshot.values);
@@ -930,16 +1061,25 @@ pub unsafe fn set_fmu_state(c: fmi2Component, state: fmi2FMUstate) -> Status {
 /// `fmi2FreeFMUstate`: frees `*state` and sets it to NULL (a NULL `*state` is ignored).
 ///
 /// # Safety
-/// See the section comment; `*state` must be NULL or an FMU state of this library.
+/// `c` must be NULL or a live instance; `state` must be NULL or point to a writable
+/// `fmi2FMUstate` that is NULL or a live FMU state of this library, which is not live
+/// afterwards.
 pub unsafe fn free_fmu_state(c: fmi2Component, state: *mut fmi2FMUstate) -> Status {
-    guarded(c, Func::FreeFMUstate, |inst| {
+    // SAFETY: `c` is NULL or a live instance (the contract).
+    guarded(unsafe { instance(c) }, Func::FreeFMUstate, |inst| {
         inst.require_fmu_state()?;
-        let slot = out_ptr(state, "FMUstate")?;
+        // SAFETY: `state` is NULL or points to a writable `fmi2FMUstate` holding NULL or an FMU
+        // state (the contract).
+        let slot = unsafe { state_slot(state) }?;
         if slot.is_null() {
             return Ok(Status::Ok);
         }
-        let snapshot: *mut Snapshot = Snapshot::from_ptr(*slot)?;
-        drop(Box::from_raw(snapshot));
+        // SAFETY: a non-NULL `*state` is a live FMU state of this library (the contract).
+        let snapshot: *mut Snapshot = unsafe { Snapshot::from_ptr(*slot) }?;
+        // SAFETY: a live FMU state is a `Box<Snapshot>` that `get_fmu_state` or
+        // `deserialize_fmu_state` leaked with `Box::into_raw`; it is freed once: the slot is set
+        // to NULL below and the importer does not use the state again (the contract).
+        drop(unsafe { Box::from_raw(snapshot) });
         *slot = std::ptr::null_mut();
         Ok(Status::Ok)
     })
@@ -948,14 +1088,18 @@ pub unsafe fn free_fmu_state(c: fmi2Component, state: *mut fmi2FMUstate) -> Stat
 /// `fmi2SerializedFMUstateSize`.
 ///
 /// # Safety
-/// See the section comment; `state` must be NULL or an FMU state of this library.
+/// `c` must be NULL or a live instance; `state` must be NULL or a live FMU state of this
+/// library; `size` NULL or writable.
 pub unsafe fn serialized_fmu_state_size(c: fmi2Component, state: fmi2FMUstate, size: *mut usize) -> Status {
-    guarded(c, Func::SerializedFMUstateSize, |inst| {
+    // SAFETY: `c` is NULL or a live instance (the contract).
+    guarded(unsafe { instance(c) }, Func::SerializedFMUstateSize, |inst| {
         inst.require_serialization()?;
-        let out = out_ptr(size, "size")?;
-        let snapshot = Snapshot::from_ptr(state)?;
+        // SAFETY: `size` is NULL or writable (the contract).
+        let out = unsafe { out_ptr(size, "size") }?;
+        // SAFETY: `state` is NULL or a live FMU state of this library (the contract).
+        let snapshot = unsafe { Snapshot::from_ptr(state) }?;
         snapshot.check_model(&inst.info)?;
-        *out = snapshot.to_bytes()?.len();
+        out.write(snapshot.to_bytes()?.len());
         Ok(Status::Ok)
     })
 }
@@ -964,18 +1108,25 @@ pub unsafe fn serialized_fmu_state_size(c: fmi2Component, state: fmi2FMUstate, s
 /// the size reported by `fmi2SerializedFMUstateSize`.
 ///
 /// # Safety
-/// See the section comment; `bytes` must be writable for `size` bytes.
+/// `c` must be NULL or a live instance; `state` must be NULL or a live FMU state of this
+/// library; `bytes` NULL or writable for `size` bytes.
 pub unsafe fn serialize_fmu_state(c: fmi2Component, state: fmi2FMUstate, bytes: *mut fmi2Byte, size: usize) -> Status {
-    guarded(c, Func::SerializeFMUstate, |inst| {
+    // SAFETY: `c` is NULL or a live instance (the contract).
+    guarded(unsafe { instance(c) }, Func::SerializeFMUstate, |inst| {
         inst.require_serialization()?;
-        let snapshot = Snapshot::from_ptr(state)?;
+        // SAFETY: `state` is NULL or a live FMU state of this library (the contract).
+        let snapshot = unsafe { Snapshot::from_ptr(state) }?;
         snapshot.check_model(&inst.info)?;
         let data = snapshot.to_bytes()?;
         if size < data.len() {
             return Err(format!("the buffer has {size} bytes; the FMU state needs {}", data.len()));
         }
-        let out = slice_mut(bytes as *mut u8, data.len(), "serializedState")?;
-        out.copy_from_slice(&data);
+        // SAFETY: `bytes` is NULL or writable for `size` >= `data.len()` bytes (checked above; the
+        // contract); `fmi2Byte` is `u8`'s size and alignment.
+        let out = unsafe { slice_mut(bytes as *mut u8, data.len(), "serializedState") }?;
+        for (o, b) in out.iter_mut().zip(&data) {
+            o.write(*b);
+        }
         Ok(Status::Ok)
     })
 }
@@ -985,22 +1136,30 @@ pub unsafe fn serialize_fmu_state(c: fmi2Component, state: fmi2FMUstate, bytes: 
 /// refused.
 ///
 /// # Safety
-/// See the section comment; `bytes` must be readable for `size` bytes.
+/// `c` must be NULL or a live instance; `bytes` must be NULL or readable for `size` bytes;
+/// `state` NULL or pointing to a writable `fmi2FMUstate` that is NULL or a live FMU state of
+/// this library.
 pub unsafe fn deserialize_fmu_state(
     c: fmi2Component,
     bytes: *const fmi2Byte,
     size: usize,
     state: *mut fmi2FMUstate,
 ) -> Status {
-    guarded(c, Func::DeSerializeFMUstate, |inst| {
+    // SAFETY: `c` is NULL or a live instance (the contract).
+    guarded(unsafe { instance(c) }, Func::DeSerializeFMUstate, |inst| {
         inst.require_serialization()?;
-        let out = out_ptr(state, "FMUstate")?;
-        let data = slice(bytes as *const u8, size, "serializedState")?;
+        // SAFETY: `state` is NULL or points to a writable `fmi2FMUstate` holding NULL or an FMU
+        // state (the contract).
+        let out = unsafe { state_slot(state) }?;
+        // SAFETY: `bytes` is NULL or readable for `size` bytes (the contract); `fmi2Byte` is `u8`'s
+        // size and alignment.
+        let data = unsafe { slice(bytes as *const u8, size, "serializedState") }?;
         let snapshot = Snapshot::from_bytes(data, &inst.info, inst.model.box_clone())?;
         if out.is_null() {
             *out = Box::into_raw(Box::new(snapshot)) as fmi2FMUstate;
         } else {
-            *Snapshot::from_ptr(*out)? = snapshot;
+            // SAFETY: a non-NULL `*state` is a live FMU state of this library (the contract).
+            *unsafe { Snapshot::from_ptr(*out) }? = snapshot;
         }
         Ok(Status::Ok)
     })
@@ -1009,7 +1168,7 @@ pub unsafe fn deserialize_fmu_state(
 /// `fmi2GetDirectionalDerivative`: not provided.
 ///
 /// # Safety
-/// See the section comment.
+/// `c` must be NULL or a live instance; the other arguments are not read.
 pub unsafe fn get_directional_derivative(
     c: fmi2Component,
     _v_unknown: *const fmi2ValueReference,
@@ -1019,7 +1178,8 @@ pub unsafe fn get_directional_derivative(
     _dv_known: *const fmi2Real,
     _dv_unknown: *mut fmi2Real,
 ) -> Status {
-    guarded(c, Func::GetDirectionalDerivative, |_| {
+    // SAFETY: `c` is NULL or a live instance (the contract).
+    guarded(unsafe { instance(c) }, Func::GetDirectionalDerivative, |_| {
         Err("directional derivatives are not provided by this runtime (providesDirectionalDerivative=\"false\")"
             .to_string())
     })
@@ -1031,7 +1191,7 @@ pub unsafe fn get_directional_derivative(
 /// `fmi2SetRealInputDerivatives`: inputs are not interpolated.
 ///
 /// # Safety
-/// See the section comment.
+/// `c` must be NULL or a live instance; the other arguments are not read.
 pub unsafe fn set_real_input_derivatives(
     c: fmi2Component,
     _vr: *const fmi2ValueReference,
@@ -1039,7 +1199,8 @@ pub unsafe fn set_real_input_derivatives(
     _order: *const fmi2Integer,
     _value: *const fmi2Real,
 ) -> Status {
-    guarded(c, Func::SetRealInputDerivatives, |_| {
+    // SAFETY: `c` is NULL or a live instance (the contract).
+    guarded(unsafe { instance(c) }, Func::SetRealInputDerivatives, |_| {
         Err("input derivatives are not supported by this runtime (canInterpolateInputs=\"false\")".to_string())
     })
 }
@@ -1047,7 +1208,7 @@ pub unsafe fn set_real_input_derivatives(
 /// `fmi2GetRealOutputDerivatives`: output derivatives are not provided.
 ///
 /// # Safety
-/// See the section comment.
+/// `c` must be NULL or a live instance; the other arguments are not read.
 pub unsafe fn get_real_output_derivatives(
     c: fmi2Component,
     _vr: *const fmi2ValueReference,
@@ -1055,7 +1216,8 @@ pub unsafe fn get_real_output_derivatives(
     _order: *const fmi2Integer,
     _value: *mut fmi2Real,
 ) -> Status {
-    guarded(c, Func::GetRealOutputDerivatives, |_| {
+    // SAFETY: `c` is NULL or a live instance (the contract).
+    guarded(unsafe { instance(c) }, Func::GetRealOutputDerivatives, |_| {
         Err("output derivatives are not provided by this runtime (maxOutputDerivativeOrder=\"0\")".to_string())
     })
 }
@@ -1064,14 +1226,15 @@ pub unsafe fn get_real_output_derivatives(
 /// fails or call tracing is on.
 ///
 /// # Safety
-/// See the section comment.
+/// `c` must be NULL or a live instance.
 pub unsafe fn do_step(
     c: fmi2Component,
     current_communication_point: fmi2Real,
     communication_step_size: fmi2Real,
     _no_set_fmu_state_prior_to_current_point: fmi2Boolean,
 ) -> Status {
-    guarded(c, Func::DoStep, |inst| {
+    // SAFETY: `c` is NULL or a live instance (the contract).
+    guarded(unsafe { instance(c) }, Func::DoStep, |inst| {
         let h = communication_step_size;
         let planned = inst.clock.plan(current_communication_point, h)?;
         inst.log.trace(|| format!("fmi2DoStep: from {} by {h}", planned.start));
@@ -1092,9 +1255,12 @@ pub unsafe fn do_step(
 /// `fmi2CancelStep`: never allowed, since `fmi2DoStep` is synchronous.
 ///
 /// # Safety
-/// See the section comment.
+/// `c` must be NULL or a live instance.
 pub unsafe fn cancel_step(c: fmi2Component) -> Status {
-    guarded(c, Func::CancelStep, |_| Err("fmi2DoStep is synchronous: there is no step to cancel".to_string()))
+    // SAFETY: `c` is NULL or a live instance (the contract).
+    guarded(unsafe { instance(c) }, Func::CancelStep, |_| {
+        Err("fmi2DoStep is synchronous: there is no step to cancel".to_string())
+    })
 }
 
 /// The error for a status query whose kind the called function does not provide.
@@ -1113,10 +1279,12 @@ fn no_status(kind: fmi2StatusKind) -> String {
 /// `fmi2GetStatus`: no kind applies (`fmi2DoStepStatus` is only defined after `fmi2Pending`).
 ///
 /// # Safety
-/// See the section comment.
+/// `c` must be NULL or a live instance; `value` must be NULL or writable.
 pub unsafe fn get_status(c: fmi2Component, kind: fmi2StatusKind, value: *mut fmi2Status) -> Status {
-    guarded(c, Func::GetStatus, |_| {
-        out_ptr(value, "value")?;
+    // SAFETY: `c` is NULL or a live instance (the contract).
+    guarded(unsafe { instance(c) }, Func::GetStatus, |_| {
+        // SAFETY: `value` is NULL or writable (the contract).
+        unsafe { out_ptr(value, "value") }?;
         Err(no_status(kind))
     })
 }
@@ -1124,14 +1292,16 @@ pub unsafe fn get_status(c: fmi2Component, kind: fmi2StatusKind, value: *mut fmi
 /// `fmi2GetRealStatus`: `fmi2LastSuccessfulTime` is the end of the last successful step.
 ///
 /// # Safety
-/// See the section comment.
+/// `c` must be NULL or a live instance; `value` must be NULL or writable.
 pub unsafe fn get_real_status(c: fmi2Component, kind: fmi2StatusKind, value: *mut fmi2Real) -> Status {
-    guarded(c, Func::GetRealStatus, |inst| {
-        let out = out_ptr(value, "value")?;
+    // SAFETY: `c` is NULL or a live instance (the contract).
+    guarded(unsafe { instance(c) }, Func::GetRealStatus, |inst| {
+        // SAFETY: `value` is NULL or writable (the contract).
+        let out = unsafe { out_ptr(value, "value") }?;
         if kind != fmi2LastSuccessfulTime {
             return Err(no_status(kind));
         }
-        *out = inst.clock.time;
+        out.write(inst.clock.time);
         Ok(Status::Ok)
     })
 }
@@ -1139,10 +1309,12 @@ pub unsafe fn get_real_status(c: fmi2Component, kind: fmi2StatusKind, value: *mu
 /// `fmi2GetIntegerStatus`: FMI 2.0 defines no Integer status.
 ///
 /// # Safety
-/// See the section comment.
+/// `c` must be NULL or a live instance; `value` must be NULL or writable.
 pub unsafe fn get_integer_status(c: fmi2Component, kind: fmi2StatusKind, value: *mut fmi2Integer) -> Status {
-    guarded(c, Func::GetIntegerStatus, |_| {
-        out_ptr(value, "value")?;
+    // SAFETY: `c` is NULL or a live instance (the contract).
+    guarded(unsafe { instance(c) }, Func::GetIntegerStatus, |_| {
+        // SAFETY: `value` is NULL or writable (the contract).
+        unsafe { out_ptr(value, "value") }?;
         Err(no_status(kind))
     })
 }
@@ -1151,14 +1323,16 @@ pub unsafe fn get_integer_status(c: fmi2Component, kind: fmi2StatusKind, value: 
 /// the simulation).
 ///
 /// # Safety
-/// See the section comment.
+/// `c` must be NULL or a live instance; `value` must be NULL or writable.
 pub unsafe fn get_boolean_status(c: fmi2Component, kind: fmi2StatusKind, value: *mut fmi2Boolean) -> Status {
-    guarded(c, Func::GetBooleanStatus, |_| {
-        let out = out_ptr(value, "value")?;
+    // SAFETY: `c` is NULL or a live instance (the contract).
+    guarded(unsafe { instance(c) }, Func::GetBooleanStatus, |_| {
+        // SAFETY: `value` is NULL or writable (the contract).
+        let out = unsafe { out_ptr(value, "value") }?;
         if kind != fmi2Terminated {
             return Err(no_status(kind));
         }
-        *out = fmi2False;
+        out.write(fmi2False);
         Ok(Status::Ok)
     })
 }
@@ -1167,10 +1341,12 @@ pub unsafe fn get_boolean_status(c: fmi2Component, kind: fmi2StatusKind, value: 
 /// never happens.
 ///
 /// # Safety
-/// See the section comment.
+/// `c` must be NULL or a live instance; `value` must be NULL or writable.
 pub unsafe fn get_string_status(c: fmi2Component, kind: fmi2StatusKind, value: *mut fmi2String) -> Status {
-    guarded(c, Func::GetStringStatus, |_| {
-        out_ptr(value, "value")?;
+    // SAFETY: `c` is NULL or a live instance (the contract).
+    guarded(unsafe { instance(c) }, Func::GetStringStatus, |_| {
+        // SAFETY: `value` is NULL or writable (the contract).
+        unsafe { out_ptr(value, "value") }?;
         Err(no_status(kind))
     })
 }

@@ -91,11 +91,16 @@ impl Snapshot {
         if ptr.is_null() {
             return Err("the FMU state is NULL".to_string());
         }
-        let snapshot = &mut *(ptr as *mut Snapshot);
-        if snapshot.magic != SNAPSHOT_MAGIC {
+        let ptr = ptr as *mut Snapshot;
+        // SAFETY: `ptr` is non-NULL and, by the contract, readable for a `Snapshot`, whose first
+        // field is the magic number (`repr(C)`); it is read without forming a reference.
+        if unsafe { (*ptr).magic } != SNAPSHOT_MAGIC {
             return Err("the pointer is not an FMU state of this library (or was already freed)".to_string());
         }
-        Ok(snapshot)
+        // SAFETY: the magic number matched, so `ptr` is a live snapshot (a foreign pointer whose
+        // first 8 bytes match is the best-effort limit stated above); the runtime holds no other
+        // reference to it during the importer's call.
+        Ok(unsafe { &mut *ptr })
     }
 
     /// Checks that the snapshot was taken from an instance of the model `info`.

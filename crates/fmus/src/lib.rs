@@ -3,6 +3,14 @@
 //! An FMU archive carries this library under its model's name; `fmi2Instantiate` picks the
 //! model whose GUID the importer passes.
 
+// No unsafe code is written in this crate. The C symbols come from `fmi2::export_fmi2!`, whose
+// expansion (`#[unsafe(no_mangle)] pub unsafe extern "C" fn`, with `unsafe {}` calls into
+// `fmi2::runtime`) is authored, documented and audited in crates/fmi2/src/export.rs: rustc does
+// not report `unsafe_code` for tokens that come from another crate's macro, so `forbid` holds
+// here. (The macro must therefore not carry `#[allow(unsafe_code)]`: under `forbid` that is
+// error E0453.) Unsafe code written in this crate, or pasted from the macro, is an error.
+#![forbid(unsafe_code)]
+
 pub mod assembly;
 mod blocks;
 mod iface;

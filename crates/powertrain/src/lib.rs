@@ -9,6 +9,8 @@
 //! - blocks: [`shaft`] (eq. 1), [`inertia`] (eq. 2), [`coupling`] (Karnopp friction and gear
 //!   meshes).
 
+#![forbid(unsafe_code)]
+
 pub mod assembly;
 pub mod brake;
 pub mod clutch;
