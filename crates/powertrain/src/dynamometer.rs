@@ -33,6 +33,8 @@
 
 use crate::engine::Engine;
 use crate::params::{ParamSpec, SignalSpec};
+use crate::state::{decode, encode, NetworkState};
+use serde::{Deserialize, Serialize};
 
 /// What a dynamometer needs of an engine: a flange speed, a load torque input and a step.
 pub trait DynoEngine {
@@ -206,7 +208,7 @@ impl DynoParams {
 }
 
 /// Hold a speed (PI control of the load torque) or apply a load torque.
-#[derive(Clone, Copy, Debug, PartialEq, serde::Serialize, serde::Deserialize)]
+#[derive(Clone, Copy, Debug, PartialEq, Serialize, Deserialize)]
 pub enum DynoMode {
     /// Speed set-point (rad/s).
     Speed(f64),
@@ -215,7 +217,7 @@ pub enum DynoMode {
 }
 
 /// Means over one measurement window.
-#[derive(Clone, Copy, Debug, PartialEq, Default, serde::Serialize, serde::Deserialize)]
+#[derive(Clone, Copy, Debug, PartialEq, Default, Serialize, Deserialize)]
 pub struct Measurement {
     /// Mean flange speed (rad/s).
     pub speed: f64,
@@ -230,20 +232,20 @@ pub struct Measurement {
 /// A dynamometer holding an engine.
 #[derive(Clone, Debug)]
 pub struct Dynamometer<E: DynoEngine> {
-    pub(crate) engine: E,
+    engine: E,
     params: DynoParams,
-    pub(crate) mode: DynoMode,
+    mode: DynoMode,
     kp: f64,
     ki: f64,
-    pub(crate) integral: f64,
-    pub(crate) load: f64,
-    pub(crate) time: f64,
+    integral: f64,
+    load: f64,
+    time: f64,
     // Window accumulators.
-    pub(crate) win_steps: usize,
-    pub(crate) win_target: usize,
-    pub(crate) acc_w: f64,
-    pub(crate) acc_p: f64,
-    pub(crate) last: Option<Measurement>,
+    win_steps: usize,
+    win_target: usize,
+    acc_w: f64,
+    acc_p: f64,
+    last: Option<Measurement>,
 }
 
 impl<E: DynoEngine> Dynamometer<E> {
@@ -417,4 +419,84 @@ impl<E: DynoEngine> Dynamometer<E> {
         self.set_mode(DynoMode::Load(torque), throttle);
         self.run_until_steady(throttle, None)
     }
+}
+
+// ---------------------------------------------------------------------------------------------
+// Saved states: the FMU state and undoing a failed communication step.
+
+#[derive(Serialize, Deserialize)]
+struct DynoState {
+    net: NetworkState,
+    own: DynoUndo,
+}
+
+impl Dynamometer<Engine> {
+    /// The test bed's own evolving state: speed controller, measurement window, last result.
+    fn own_state(&self) -> DynoUndo {
+        DynoUndo {
+            mode: self.mode,
+            integral: self.integral,
+            load: self.load,
+            time: self.time,
+            win_steps: self.win_steps,
+            win_target: self.win_target,
+            acc_w: self.acc_w,
+            acc_p: self.acc_p,
+            last: self.last,
+        }
+    }
+
+    fn set_own_state(&mut self, u: DynoUndo) {
+        self.mode = u.mode;
+        self.integral = u.integral;
+        self.load = u.load;
+        self.time = u.time;
+        self.win_steps = u.win_steps;
+        self.win_target = u.win_target;
+        self.acc_w = u.acc_w;
+        self.acc_p = u.acc_p;
+        self.last = u.last;
+    }
+
+    /// The engine's network and the test bed's controller and window state (tag `DYNO`).
+    pub fn save_state(&self, out: &mut Vec<u8>) -> Result<(), String> {
+        encode(b"DYNO", &DynoState { net: self.engine.network().state(), own: self.own_state() }, out)
+    }
+
+    /// Restores a payload written by `save_state` of a dynamometer with the same engine.
+    pub fn restore_state(&mut self, bytes: &[u8]) -> Result<(), String> {
+        let s: DynoState = decode(b"DYNO", bytes)?;
+        if s.own.win_target == 0 {
+            return Err("the saved dynamometer state has an empty measurement window".to_string());
+        }
+        self.engine.network_mut().set_state(s.net)?;
+        self.set_own_state(s.own);
+        Ok(())
+    }
+
+    /// Saves the state (the engine's network inside it) for [`Dynamometer::undo_to`].
+    pub fn save_undo(&mut self) -> DynoUndo {
+        self.engine.network_mut().save_undo();
+        self.own_state()
+    }
+    /// Puts the dynamometer back as it was at `save_undo`.
+    pub fn undo_to(&mut self, u: DynoUndo) {
+        self.engine.network_mut().undo();
+        self.set_own_state(u);
+    }
+}
+
+/// The dynamometer's own evolving state: kept for undoing a failed communication step (see
+/// [`crate::state::Checkpoint`]) and saved with the engine's network in an FMU state.
+#[derive(Clone, Copy, Debug, Serialize, Deserialize)]
+pub struct DynoUndo {
+    mode: DynoMode,
+    integral: f64,
+    load: f64,
+    time: f64,
+    win_steps: usize,
+    win_target: usize,
+    acc_w: f64,
+    acc_p: f64,
+    last: Option<Measurement>,
 }

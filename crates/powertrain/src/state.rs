@@ -19,8 +19,6 @@
 //! (vector lengths, element kinds and port bodies), so damaged bytes give an error, never a
 //! panic later in a step.
 
-use crate::dynamometer::{Dynamometer, DynoMode, Measurement};
-use crate::engine::Engine;
 use crate::network::{Element, FrozenJacobian, Network};
 use serde::de::DeserializeOwned;
 use serde::{Deserialize, Serialize};
@@ -189,57 +187,6 @@ impl Network {
     }
 }
 
-#[derive(Serialize, Deserialize)]
-struct DynoState {
-    net: NetworkState,
-    own: DynoUndo,
-}
-
-impl Dynamometer<Engine> {
-    /// The test bed's own evolving state: speed controller, measurement window, last result.
-    fn own_state(&self) -> DynoUndo {
-        DynoUndo {
-            mode: self.mode,
-            integral: self.integral,
-            load: self.load,
-            time: self.time,
-            win_steps: self.win_steps,
-            win_target: self.win_target,
-            acc_w: self.acc_w,
-            acc_p: self.acc_p,
-            last: self.last,
-        }
-    }
-
-    fn set_own_state(&mut self, u: DynoUndo) {
-        self.mode = u.mode;
-        self.integral = u.integral;
-        self.load = u.load;
-        self.time = u.time;
-        self.win_steps = u.win_steps;
-        self.win_target = u.win_target;
-        self.acc_w = u.acc_w;
-        self.acc_p = u.acc_p;
-        self.last = u.last;
-    }
-
-    /// The engine's network and the test bed's controller and window state (tag `DYNO`).
-    pub fn save_state(&self, out: &mut Vec<u8>) -> Result<(), String> {
-        encode(b"DYNO", &DynoState { net: self.engine.network().state(), own: self.own_state() }, out)
-    }
-
-    /// Restores a payload written by `save_state` of a dynamometer with the same engine.
-    pub fn restore_state(&mut self, bytes: &[u8]) -> Result<(), String> {
-        let s: DynoState = decode(b"DYNO", bytes)?;
-        if s.own.win_target == 0 {
-            return Err("the saved dynamometer state has an empty measurement window".to_string());
-        }
-        self.engine.network_mut().set_state(s.net)?;
-        self.set_own_state(s.own);
-        Ok(())
-    }
-}
-
 // ---------------------------------------------------------------------------------------------
 // Undoing a failed communication step.
 
@@ -382,33 +329,5 @@ impl Network {
             }
         }
         Ok(())
-    }
-}
-
-/// The dynamometer's own evolving state: kept for undoing a failed communication step (see
-/// [`Checkpoint`]) and saved with the engine's network in an FMU state.
-#[derive(Clone, Copy, Debug, Serialize, Deserialize)]
-pub struct DynoUndo {
-    mode: DynoMode,
-    integral: f64,
-    load: f64,
-    time: f64,
-    win_steps: usize,
-    win_target: usize,
-    acc_w: f64,
-    acc_p: f64,
-    last: Option<Measurement>,
-}
-
-impl Dynamometer<Engine> {
-    /// Saves the state (the engine's network inside it) for [`Dynamometer::undo_to`].
-    pub fn save_undo(&mut self) -> DynoUndo {
-        self.engine.network_mut().save_undo();
-        self.own_state()
-    }
-    /// Puts the dynamometer back as it was at `save_undo`.
-    pub fn undo_to(&mut self, u: DynoUndo) {
-        self.engine.network_mut().undo();
-        self.set_own_state(u);
     }
 }
