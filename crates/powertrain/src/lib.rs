@@ -3,11 +3,12 @@
 //!
 //! Units are SI throughout: N·m, rad, rad/s, kg·m², N, m, m/s, s.
 //!
-//! - [`network`]: bodies (mass blocks) and elements (compliances, couplings, sources) and the
-//!   fixed-step solver (extrapolated linearly implicit Euler, or RK4);
-//! - [`sparse`]: the sparse LU the implicit step uses;
-//! - blocks: [`shaft`] (eq. 1), [`inertia`] (eq. 2), [`coupling`] (Karnopp friction and gear
-//!   meshes).
+//! - [`solver`]: bodies (mass blocks) and elements (compliances, couplings, sources), the
+//!   fixed-step solver (extrapolated linearly implicit Euler, or RK4), its sparse LU and saved
+//!   states;
+//! - blocks: [`shaft`] (eq. 1), [`inertia`] (eq. 2), the other blocks of the paper each in its
+//!   module;
+//! - [`assembly`]: a whole drivetrain from a description, solved as one network.
 
 #![forbid(unsafe_code)]
 
@@ -15,7 +16,6 @@ pub mod assembly;
 pub mod brake;
 pub mod clutch;
 pub mod control;
-pub mod coupling;
 pub mod differential;
 pub mod dynamometer;
 pub mod engine;
@@ -23,12 +23,32 @@ pub mod gearbox;
 pub mod inertia;
 pub mod longitudinal;
 pub mod math;
-pub mod network;
 pub mod params;
 pub mod piston;
 pub mod shaft;
-pub mod sparse;
-pub mod state;
+pub mod solver;
 pub mod tire;
 
-pub use network::{Method, Network, NetworkBuilder, Ports};
+pub use solver::{Method, Network, NetworkBuilder, Ports};
+
+// The solver's files stood at the top of the crate; their old paths stay valid.
+
+/// Old path of [`solver`]'s network types (the element vocabulary, the builder, the network).
+pub mod network {
+    pub use crate::solver::builder::*;
+    pub use crate::solver::element::*;
+    pub use crate::solver::network::*;
+    pub use crate::solver::step::{EVENT_SUBSTEPS, JACOBIAN_REUSE, MAX_ORDER};
+}
+/// Old path of [`solver::coupling`].
+pub mod coupling {
+    pub use crate::solver::coupling::*;
+}
+/// Old path of [`solver::sparse`].
+pub mod sparse {
+    pub use crate::solver::sparse::*;
+}
+/// Old path of [`solver::state`].
+pub mod state {
+    pub use crate::solver::state::*;
+}

@@ -19,7 +19,9 @@
 //! (vector lengths, element kinds and port bodies), so damaged bytes give an error, never a
 //! panic later in a step.
 
-use crate::network::{Element, FrozenJacobian, Network};
+use super::element::Element;
+use super::network::Network;
+use super::step::{FrozenJacobian, JACOBIAN_REUSE};
 use serde::de::DeserializeOwned;
 use serde::{Deserialize, Serialize};
 
@@ -81,7 +83,7 @@ pub struct NetworkState {
     pub(crate) impulse_loss: Vec<f64>,
     power: Vec<f64>,
     pub(crate) elements: Vec<Element>,
-    /// The Jacobian the implicit method keeps over steps (network.rs).
+    /// The Jacobian the implicit method keeps over steps (step.rs).
     frozen: FrozenJacobian,
 }
 
@@ -152,11 +154,11 @@ impl Network {
                 s.frozen.h
             ));
         }
-        if s.frozen.left >= crate::network::JACOBIAN_REUSE {
+        if s.frozen.left >= JACOBIAN_REUSE {
             return Err(format!(
                 "the saved network's Jacobian may be kept {} more steps, at most {} are possible",
                 s.frozen.left,
-                crate::network::JACOBIAN_REUSE - 1
+                JACOBIAN_REUSE - 1
             ));
         }
         if s.step.is_nan() || s.step <= 0.0 || s.step.is_infinite() || !s.time.is_finite() {

@@ -25,7 +25,8 @@
 //! the output side (ports from `output_from` on), `η` when power flows from input to output and
 //! `1/η` when it flows back (losses oppose the power flow in driving and in overrun).
 
-use crate::network::{ElemEval, ElemJac, ElemState, ElementPhysics, Method, Ports};
+use super::element::{ElemEval, ElemJac, ElemState, ElementPhysics, Ports};
+use super::network::Method;
 use serde::{Deserialize, Serialize};
 
 #[derive(Clone, Copy, Debug, PartialEq, Eq, Serialize, Deserialize)]
