@@ -539,20 +539,10 @@ pub fn describe(desc: &Description, dir: &Path) {
     let n = a.network();
     eprintln!("{} bodies, {} elements", n.n_bodies(), n.n_elements());
     for e in 0..n.n_elements() {
-        let kind = match n.element(e) {
-            powertrain::network::Element::Spring(_) => "spring",
-            powertrain::network::Element::Torque(_) => "torque",
-            powertrain::network::Element::Coupling(c) => {
-                if c.ports.n == 3 {
-                    "coupling3"
-                } else {
-                    "coupling"
-                }
-            }
-            powertrain::network::Element::Engine(_) => "engine",
-            powertrain::network::Element::Cylinder(_) => "cylinder",
-            powertrain::network::Element::Tire(_) => "tire",
-            powertrain::network::Element::Road(_) => "road",
+        let el = n.element(e);
+        let kind = match el {
+            powertrain::solver::Element::Coupling(c) if c.ports.n == 3 => "coupling3",
+            _ => el.kind(),
         };
         eprintln!("  {:<28} {kind}", n.element_name(e));
     }

@@ -9,9 +9,8 @@
 //! to the same limit and never drives it backwards: it is a friction coupling of the wheel to
 //! the ground (see coupling.rs), stuck when the wheel stops and the holding torque suffices.
 
-use crate::coupling::Coupling;
-use crate::network::{BodyId, ElementId, Network, NetworkBuilder, Ports};
 use crate::params::ParamSpec;
+use crate::solver::{BlockElement, BodyId, Coupling, ElementId, Network, NetworkBuilder, Ports};
 
 pub const PARAMS: &[ParamSpec] = &[
     ParamSpec {
@@ -84,18 +83,18 @@ pub struct BrakeHandle {
 
 impl BrakeHandle {
     /// Adds the brake acting between `wheel` and the ground.
-    pub fn add(b: &mut NetworkBuilder, name: &str, p: BrakeParams, wheel: BodyId) -> BrakeHandle {
+    pub fn add<B: BlockElement>(b: &mut NetworkBuilder<B>, name: &str, p: BrakeParams, wheel: BodyId) -> BrakeHandle {
         let coupling = b.coupling(name, Coupling::friction(Ports::one(wheel, 1.0)));
         BrakeHandle { params: p, wheel, coupling }
     }
-    pub fn set_demand(&self, net: &mut Network, demand: f64) {
+    pub fn set_demand<B: BlockElement>(&self, net: &mut Network<B>, demand: f64) {
         let t = self.params.torque(demand);
         if let Some(c) = net.coupling_mut(self.coupling) {
             c.set_capacity(t, t);
         }
     }
     /// The braking torque acting on the wheel now (N·m, opposing its rotation).
-    pub fn torque(&self, net: &Network) -> f64 {
+    pub fn torque<B: BlockElement>(&self, net: &Network<B>) -> f64 {
         -net.element_eval(self.coupling).torque[0]
     }
 }

@@ -11,9 +11,8 @@
 //! N is the number of friction surfaces (2 for a single-plate clutch). Side 1 is the driving
 //! (flywheel) side, side 2 the driven (disc) side; T_c loads side 1 and drives side 2.
 
-use crate::coupling::Coupling;
-use crate::network::{BodyId, ElementId, Network, NetworkBuilder, Ports};
 use crate::params::ParamSpec;
+use crate::solver::{BlockElement, BodyId, Coupling, ElementId, Network, NetworkBuilder, Ports};
 
 #[derive(Clone, Copy, Debug, PartialEq, Eq)]
 pub enum RadiusModel {
@@ -184,20 +183,32 @@ impl ClutchHandle {
     }
 
     /// Adds the two side bodies and the coupling.
-    pub fn add(b: &mut NetworkBuilder, name: &str, p: ClutchParams, w_1: f64, w_2: f64) -> ClutchHandle {
+    pub fn add<B: BlockElement>(
+        b: &mut NetworkBuilder<B>,
+        name: &str,
+        p: ClutchParams,
+        w_1: f64,
+        w_2: f64,
+    ) -> ClutchHandle {
         let side_1 = b.body(&format!("{name}.side_1"), p.j_1, w_1, 0.0);
         let side_2 = b.body(&format!("{name}.side_2"), p.j_2, w_2, 0.0);
         Self::attach(b, name, p, side_1, side_2)
     }
 
     /// Adds the coupling between two existing bodies.
-    pub fn attach(b: &mut NetworkBuilder, name: &str, p: ClutchParams, side_1: BodyId, side_2: BodyId) -> ClutchHandle {
+    pub fn attach<B: BlockElement>(
+        b: &mut NetworkBuilder<B>,
+        name: &str,
+        p: ClutchParams,
+        side_1: BodyId,
+        side_2: BodyId,
+    ) -> ClutchHandle {
         let coupling = b.coupling(name, Coupling::friction(Ports::two(side_1, 1.0, side_2, -1.0)));
         ClutchHandle { params: p, side_1, side_2, coupling }
     }
 
     /// Sets the engagement (0 open .. 1 closed) for the next steps.
-    pub fn set_engagement(&self, net: &mut Network, engagement: f64) {
+    pub fn set_engagement<B: BlockElement>(&self, net: &mut Network<B>, engagement: f64) {
         let (s, k) = self.params.capacity(engagement);
         if let Some(c) = net.coupling_mut(self.coupling) {
             c.set_capacity(s, k);
@@ -205,16 +216,16 @@ impl ClutchHandle {
     }
 
     /// Slip speed ω_1 − ω_2.
-    pub fn slip(&self, net: &Network) -> f64 {
+    pub fn slip<B: BlockElement>(&self, net: &Network<B>) -> f64 {
         net.speed(self.side_1) - net.speed(self.side_2)
     }
 
     /// The torque the clutch transmits now (drives side 2).
-    pub fn torque(&self, net: &Network) -> f64 {
+    pub fn torque<B: BlockElement>(&self, net: &Network<B>) -> f64 {
         -net.element_eval(self.coupling).torque[0]
     }
 
-    pub fn is_stuck(&self, net: &Network) -> bool {
+    pub fn is_stuck<B: BlockElement>(&self, net: &Network<B>) -> bool {
         net.coupling(self.coupling).is_some_and(|c| c.is_stuck())
     }
 }

@@ -11,9 +11,8 @@
 //! ω_in/i − s·ω_l − (1 − s)·ω_r. The lock is a friction coupling between the two sides
 //! (capacity `lock_torque` × lock input): closed, it forces ω_l = ω_r up to its capacity.
 
-use crate::coupling::Coupling;
-use crate::network::{BodyId, ElementId, Network, NetworkBuilder, Ports};
 use crate::params::ParamSpec;
+use crate::solver::{BlockElement, BodyId, Coupling, ElementId, Network, NetworkBuilder, Ports};
 
 pub const PARAMS: &[ParamSpec] = &[
     ParamSpec {
@@ -122,7 +121,12 @@ pub struct DifferentialHandle {
 }
 
 impl DifferentialHandle {
-    pub fn add(b: &mut NetworkBuilder, name: &str, p: DifferentialParams, w_carrier: f64) -> DifferentialHandle {
+    pub fn add<B: BlockElement>(
+        b: &mut NetworkBuilder<B>,
+        name: &str,
+        p: DifferentialParams,
+        w_carrier: f64,
+    ) -> DifferentialHandle {
         let input = b.body(&format!("{name}.input"), p.j_in, w_carrier * p.ratio, 0.0);
         let left = b.body(&format!("{name}.left"), p.j_l, w_carrier, 0.0);
         let right = b.body(&format!("{name}.right"), p.j_r, w_carrier, 0.0);
@@ -135,8 +139,8 @@ impl DifferentialHandle {
     }
 
     /// Adds the mesh and the lock between three existing bodies.
-    pub fn attach(
-        b: &mut NetworkBuilder,
+    pub fn attach<B: BlockElement>(
+        b: &mut NetworkBuilder<B>,
         name: &str,
         p: DifferentialParams,
         input: BodyId,
@@ -150,7 +154,7 @@ impl DifferentialHandle {
     }
 
     /// Lock input in [0, 1] (fraction of the lock capacity).
-    pub fn set_lock(&self, net: &mut Network, lock: f64) {
+    pub fn set_lock<B: BlockElement>(&self, net: &mut Network<B>, lock: f64) {
         let t = self.params.lock_torque * lock.clamp(0.0, 1.0);
         if let Some(c) = net.coupling_mut(self.lock) {
             c.set_capacity(t, t);

@@ -31,9 +31,10 @@
 //! Sign convention: T_load > 0 absorbs power (the engine drives the dynamometer); P = T_load·ω.
 //! Units SI: N·m, rad/s, W, s.
 
+use crate::elements::NetworkState;
 use crate::engine::Engine;
 use crate::params::{ParamSpec, SignalSpec};
-use crate::state::{decode, encode, NetworkState};
+use crate::solver::state::{decode, encode};
 use serde::{Deserialize, Serialize};
 
 /// What a dynamometer needs of an engine: a flange speed, a load torque input and a step.
@@ -487,7 +488,7 @@ impl Dynamometer<Engine> {
 }
 
 /// The dynamometer's own evolving state: kept for undoing a failed communication step (see
-/// [`crate::state::Checkpoint`]) and saved with the engine's network in an FMU state.
+/// [`crate::solver::Checkpoint`]) and saved with the engine's network in an FMU state.
 #[derive(Clone, Copy, Debug, Serialize, Deserialize)]
 pub struct DynoUndo {
     mode: DynoMode,

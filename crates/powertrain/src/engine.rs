@@ -46,10 +46,9 @@
 //! torque (outside the range the end value is held anyway). [`EngineMap::from_params`] builds
 //! the map from these names (and [`PARAMS`]), [`EngineMap::from_table`] from the three arrays.
 
-use crate::network::{
-    BodyId, ElemEval, ElemJac, ElemState, Element, ElementId, ElementPhysics, Method, Network, NetworkBuilder, Ports,
-};
+use crate::elements::{Block, Network, NetworkBuilder};
 use crate::params::{ParamSpec, SignalSpec};
+use crate::solver::{BlockElement, BodyId, ElemEval, ElemJac, ElemState, ElementId, ElementPhysics, Method, Ports};
 use serde::{Deserialize, Serialize};
 
 /// rad/s per rpm.
@@ -396,6 +395,17 @@ impl ElementPhysics for EngineElement {
     }
 }
 
+impl BlockElement for EngineElement {
+    fn kind(&self) -> &'static str {
+        "engine"
+    }
+    /// The ports and the throttle (the map never changes in a running network).
+    fn copy_state_from(&mut self, src: &EngineElement) {
+        self.ports = src.ports;
+        self.throttle = src.throttle;
+    }
+}
+
 pub const PARAMS: &[ParamSpec] = &[
     ParamSpec {
         name: "J",
@@ -581,7 +591,7 @@ impl Engine {
         let phi_start = crate::params::spec(PARAMS, "phi_start").check(phi_start)?;
         let mut b = NetworkBuilder::new();
         let crank = b.body("crank", j, w_start, phi_start);
-        let engine = b.element("engine", Element::Engine(EngineElement::new(crank, map)), 0.0);
+        let engine = b.block("engine", EngineElement::new(crank, map), 0.0);
         let load = b.torque("T_out", Ports::one(crank, -1.0));
         let net = b.build(internal_step, method)?;
         Ok(Engine { net, crank, engine, load, j })
@@ -593,14 +603,14 @@ impl Engine {
     }
 
     fn element(&self) -> &EngineElement {
-        match self.net.element(self.engine) {
-            Element::Engine(e) => e,
+        match self.net.block(self.engine) {
+            Some(Block::Engine(e)) => e,
             _ => unreachable!("the engine element is an Engine"),
         }
     }
     fn element_mut(&mut self) -> &mut EngineElement {
-        match self.net.element_mut(self.engine) {
-            Element::Engine(e) => e,
+        match self.net.block_mut(self.engine) {
+            Some(Block::Engine(e)) => e,
             _ => unreachable!("the engine element is an Engine"),
         }
     }

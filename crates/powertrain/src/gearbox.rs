@@ -14,9 +14,8 @@
 //! impact of the two shafts, with the energy lost booked to the gearbox; synchronisers are not
 //! modelled. Gear: −1 reverse, 0 neutral, 1..n forward; range: 0 normal, 1 reduced.
 
-use crate::coupling::Coupling;
-use crate::network::{BodyId, ElementId, Network, NetworkBuilder, Ports};
 use crate::params::ParamSpec;
+use crate::solver::{BlockElement, BodyId, Coupling, ElementId, Network, NetworkBuilder, Ports};
 
 macro_rules! ratio {
     ($name:expr, $default:expr, $desc:expr) => {
@@ -180,7 +179,13 @@ pub struct GearboxHandle {
 
 impl GearboxHandle {
     /// Adds the two shafts and the mesh, in `gear`.
-    pub fn add(b: &mut NetworkBuilder, name: &str, p: GearboxParams, gear: i32, w_out: f64) -> GearboxHandle {
+    pub fn add<B: BlockElement>(
+        b: &mut NetworkBuilder<B>,
+        name: &str,
+        p: GearboxParams,
+        gear: i32,
+        w_out: f64,
+    ) -> GearboxHandle {
         let i0 = p.ratio(gear, 0);
         let input = b.body(&format!("{name}.input"), p.j_in, w_out * i0.unwrap_or(0.0), 0.0);
         let output = b.body(&format!("{name}.output"), p.j_out, w_out, 0.0);
@@ -193,8 +198,8 @@ impl GearboxHandle {
     }
 
     /// Adds the mesh between two existing bodies, in `gear`.
-    pub fn attach(
-        b: &mut NetworkBuilder,
+    pub fn attach<B: BlockElement>(
+        b: &mut NetworkBuilder<B>,
         name: &str,
         p: GearboxParams,
         gear: i32,
@@ -218,7 +223,7 @@ impl GearboxHandle {
     }
 
     /// Selects a gear (−1, 0 = neutral, 1..n) and range; an invalid gear selects neutral.
-    pub fn select(&mut self, net: &mut Network, gear: i32, range: i32) {
+    pub fn select<B: BlockElement>(&mut self, net: &mut Network<B>, gear: i32, range: i32) {
         if gear == self.gear && range == self.range {
             return;
         }

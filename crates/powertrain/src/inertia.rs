@@ -7,8 +7,9 @@
 //! J moment of inertia (kg·m²); T_1 the torque driving it at its input flange, T_2 the load
 //! torque at its output flange (N·m). A mass block: it takes torques and gives ω and φ.
 
-use crate::network::{BodyId, ElementId, Method, Network, NetworkBuilder, Ports};
+use crate::elements::{Network, NetworkBuilder};
 use crate::params::{ParamSpec, SignalSpec};
+use crate::solver::{BodyId, ElementId, Method, Ports};
 
 pub const PARAMS: &[ParamSpec] = &[
     ParamSpec {

@@ -3,11 +3,14 @@
 //!
 //! Units are SI throughout: N·m, rad, rad/s, kg·m², N, m, m/s, s.
 //!
+//! Layers, each using only those before it:
+//!
 //! - [`solver`]: bodies (mass blocks) and elements (compliances, couplings, sources), the
 //!   fixed-step solver (extrapolated linearly implicit Euler, or RK4), its sparse LU and saved
-//!   states;
-//! - blocks: [`shaft`] (eq. 1), [`inertia`] (eq. 2), the other blocks of the paper each in its
-//!   module;
+//!   states; generic over the element kinds the blocks add, and naming none;
+//! - blocks: [`shaft`] (eq. 1), [`inertia`] (eq. 2) and the other blocks of the paper, each in
+//!   its module with its element kinds;
+//! - [`elements`]: every block element kind in one enum, and the network types over it;
 //! - [`assembly`]: a whole drivetrain from a description, solved as one network.
 
 #![forbid(unsafe_code)]
@@ -18,6 +21,7 @@ pub mod clutch;
 pub mod control;
 pub mod differential;
 pub mod dynamometer;
+pub mod elements;
 pub mod engine;
 pub mod gearbox;
 pub mod inertia;
@@ -29,15 +33,17 @@ pub mod shaft;
 pub mod solver;
 pub mod tire;
 
-pub use solver::{Method, Network, NetworkBuilder, Ports};
+pub use elements::{Network, NetworkBuilder};
+pub use solver::{Method, Ports};
 
 // The solver's files stood at the top of the crate; their old paths stay valid.
 
-/// Old path of [`solver`]'s network types (the element vocabulary, the builder, the network).
+/// Old path of [`solver`]'s network types (the element vocabulary, the builder, the network),
+/// with the network types over the library's block elements ([`elements`]).
 pub mod network {
-    pub use crate::solver::builder::*;
+    pub use crate::elements::{Element, EnergyView, Network, NetworkBuilder};
     pub use crate::solver::element::*;
-    pub use crate::solver::network::*;
+    pub use crate::solver::network::{Body, Method};
     pub use crate::solver::step::{EVENT_SUBSTEPS, JACOBIAN_REUSE, MAX_ORDER};
 }
 /// Old path of [`solver::coupling`].
@@ -48,7 +54,9 @@ pub mod coupling {
 pub mod sparse {
     pub use crate::solver::sparse::*;
 }
-/// Old path of [`solver::state`].
+/// Old path of [`solver::state`], with the saved-state types over the library's block
+/// elements ([`elements`]).
 pub mod state {
-    pub use crate::solver::state::*;
+    pub use crate::elements::{Checkpoint, NetworkState};
+    pub use crate::solver::state::{decode, encode, VERSION};
 }

@@ -23,8 +23,8 @@
 //! its wheels. The load transfer uses the acceleration of the previous internal step.
 
 use crate::math::{cos, sin};
-use crate::network::{ElemEval, ElemJac, ElemState, ElementPhysics, Ports};
 use crate::params::ParamSpec;
+use crate::solver::{BlockElement, ElemEval, ElemJac, ElemState, ElementPhysics, Ports};
 use serde::{Deserialize, Serialize};
 
 pub const PARAMS: &[ParamSpec] = &[
@@ -236,6 +236,16 @@ impl ElementPhysics for RoadLoad {
     fn jacobian(&self, s: &ElemState, jac: &mut ElemJac) {
         let v = s.w[self.ports.body[0]];
         jac.ww[0][0] = -2.0 * self.drag * v.abs();
+    }
+}
+
+impl BlockElement for RoadLoad {
+    fn kind(&self) -> &'static str {
+        "road"
+    }
+    /// All of it (a few numbers).
+    fn copy_state_from(&mut self, src: &RoadLoad) {
+        *self = src.clone();
     }
 }
 

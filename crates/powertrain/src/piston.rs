@@ -89,18 +89,18 @@
 //! flywheel; a crank-section torque is positive when it carries torque rearwards.
 //!
 //! ## Network integration
-//! [`CylinderElement`] implements [`ElementPhysics`] and is the network's `Element::Cylinder`:
+//! [`CylinderElement`] implements [`ElementPhysics`] and [`BlockElement`] and is a network's
+//! `Block::Cylinder`:
 //! τ = T_cyl, with ∂τ/∂ω, ∂τ/∂ω_f and the filter in the Jacobian (treated implicitly); the angle
 //! dependence is explicit (evaluated at every substep), so keep the internal step ≲ 1° of crank
 //! angle (the default 5e-5 s is 0.6° at 2100 rpm; the cycle mean converges in h, see the tests).
 
 use crate::dynamometer::DynoEngine;
+use crate::elements::{Block, Network, NetworkBuilder};
 use crate::engine::{EngineMap, RPM};
 use crate::math::{cos, exp, powf, sin, sin_cos};
-use crate::network::{
-    BodyId, ElemEval, ElemJac, ElemState, Element, ElementId, ElementPhysics, Method, Network, NetworkBuilder, Ports,
-};
 use crate::params::{ParamSpec, SignalSpec};
+use crate::solver::{BlockElement, BodyId, ElemEval, ElemJac, ElemState, ElementId, ElementPhysics, Method, Ports};
 use serde::{Deserialize, Serialize};
 use std::f64::consts::PI;
 use std::sync::Arc;
@@ -536,6 +536,18 @@ impl ElementPhysics for CylinderElement {
             jac.xw[k] = p.gain[k] / tf;
         }
         jac.xx = -1.0 / tf;
+    }
+}
+
+impl BlockElement for CylinderElement {
+    fn kind(&self) -> &'static str {
+        "cylinder"
+    }
+    /// The ports, the phase and the throttle (the model is shared and never changes).
+    fn copy_state_from(&mut self, src: &CylinderElement) {
+        self.ports = src.ports;
+        self.phase = src.phase;
+        self.throttle = src.throttle;
     }
 }
 
@@ -986,7 +998,7 @@ pub struct PistonEngine {
     damper: BodyId,
     throws: Vec<BodyId>,
     flywheel: BodyId,
-    /// The `Element::Cylinder` elements, in cylinder order.
+    /// The cylinder elements, in cylinder order.
     cylinders: Vec<ElementId>,
     sections: Vec<ElementId>,
     damper_spring: ElementId,
@@ -1048,7 +1060,7 @@ impl PistonEngine {
                 throttle: 0.0,
             };
             // Own state: the fuel speed, starting at the initial speed.
-            cylinders.push(b.element(&format!("cylinder {}", c + 1), Element::Cylinder(el), w_start));
+            cylinders.push(b.block(&format!("cylinder {}", c + 1), el, w_start));
         }
         let load = b.torque("T_out", Ports::one(flywheel, -1.0));
         let net = b.build(internal_step, method)?;
@@ -1080,9 +1092,9 @@ impl PistonEngine {
     }
     /// Cylinder c (0-based) as it sits in the network.
     pub fn cylinder(&self, c: usize) -> &CylinderElement {
-        match self.net.element(self.cylinders[c]) {
-            Element::Cylinder(e) => e,
-            _ => unreachable!("cylinder elements are Element::Cylinder"),
+        match self.net.block(self.cylinders[c]) {
+            Some(Block::Cylinder(e)) => e,
+            _ => unreachable!("cylinder elements are Block::Cylinder"),
         }
     }
     /// The network ids of the cylinder elements.
@@ -1162,7 +1174,7 @@ impl PistonEngine {
     pub fn set_throttle(&mut self, u: f64) {
         self.throttle = u;
         for &e in &self.cylinders {
-            if let Element::Cylinder(c) = self.net.element_mut(e) {
+            if let Some(Block::Cylinder(c)) = self.net.block_mut(e) {
                 c.throttle = u;
             }
         }

@@ -8,7 +8,7 @@
 //! Sign convention: T is the torque the shaft transmits from end 1 to end 2: it loads end 1
 //! (acts as −T on it) and drives end 2 (+T). A compliance block: it takes the angles and speeds
 //! of both ends and gives the torque, so Inertia–Shaft–Inertia chains have no algebraic loop.
-//! In an assembly the shaft is a [`crate::network::Spring`] whose own state is the twist
+//! In an assembly the shaft is a [`crate::solver::Spring`] whose own state is the twist
 //! `φ_i + φ_1 − φ_2`.
 
 use crate::params::{ParamSpec, SignalSpec};

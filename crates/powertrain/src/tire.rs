@@ -106,7 +106,7 @@
 //! speed is always the second body's speed and `vx_input` is ignored.
 
 use crate::math::{atan, exp, sin, sin_cos};
-use crate::network::{BodyId, ElemEval, ElemJac, ElemState, Element, ElementPhysics, Ports};
+use crate::solver::{BlockElement, BodyId, ElemEval, ElemJac, ElemState, ElementPhysics, Ports};
 use serde::{Deserialize, Serialize};
 use std::fmt;
 use std::path::Path;
@@ -854,21 +854,6 @@ impl TireElement {
         self
     }
 
-    /// The tire of a network element, if it is one.
-    pub fn from_element(e: &Element) -> Option<&TireElement> {
-        match e {
-            Element::Tire(t) => Some(t),
-            _ => None,
-        }
-    }
-
-    pub fn from_element_mut(e: &mut Element) -> Option<&mut TireElement> {
-        match e {
-            Element::Tire(t) => Some(t),
-            _ => None,
-        }
-    }
-
     /// Effective rolling radius r_e (m): the wheel's port gain.
     pub fn rolling_radius(&self) -> f64 {
         self.ports.gain[0]
@@ -1096,6 +1081,22 @@ impl ElementPhysics for TireElement {
             }
         }
         op.sigma * sum * 0.5 * hw
+    }
+}
+
+impl BlockElement for TireElement {
+    fn kind(&self) -> &'static str {
+        "tire"
+    }
+    /// The ports (the rolling radius), the load, the vehicle speed input and the low-speed
+    /// settings (the coefficients never change in a running network; the load cache is no
+    /// state).
+    fn copy_state_from(&mut self, src: &TireElement) {
+        self.ports = src.ports;
+        self.fz = src.fz;
+        self.vx_input = src.vx_input;
+        self.low_speed_damping = src.low_speed_damping;
+        self.v_low = src.v_low;
     }
 }
 

@@ -2,7 +2,7 @@
 //! damping, the energy audit, and the analytic Jacobian against finite differences.
 #![allow(clippy::disallowed_methods, reason = "closed-form references and test signals may use the platform's libm")]
 
-use powertrain::network::{ElemEval, ElemJac, ElemState, Element, ElementPhysics};
+use powertrain::solver::{ElemEval, ElemJac, ElemState, ElementPhysics};
 use powertrain::tire::{MfLongitudinal, TireElement};
 use powertrain::{Method, Network, NetworkBuilder, Ports};
 use std::path::PathBuf;
@@ -41,7 +41,7 @@ fn wheel_on_vehicle(
     let wheel = b.body("wheel", j, (v0 + slip0) / r, 0.0);
     let veh = b.body("vehicle", m, v0, 0.0);
     assert_eq!((wheel, veh), (0, 1));
-    let te = b.element("tire", Element::Tire(t), 0.0);
+    let te = b.block("tire", t, 0.0);
     let drive = b.torque("drive", Ports::one(wheel, 1.0));
     (b.build(h, Method::Implicit { order: 2 }).unwrap(), wheel, veh, te, drive)
 }
@@ -100,7 +100,7 @@ fn standstill_ringing(damping: Option<f64>) -> (f64, f64, f64) {
     let mut b = NetworkBuilder::new();
     let wheel = b.body("wheel", 14.0, 0.0, 0.0);
     let veh = b.body("vehicle", 6800.0, 0.0, 0.0);
-    let te = b.element("tire", Element::Tire(t), u0);
+    let te = b.block("tire", t, u0);
     let mut net = b.build(1e-3, Method::Implicit { order: 2 }).unwrap();
     let mut late_amp: f64 = 0.0;
     for i in 0..5000 {
@@ -187,7 +187,7 @@ fn standalone_tire_on_a_speed_input_reaches_the_torque_balance() {
     let mut b = NetworkBuilder::new();
     let t = TireElement::standalone(0, 0.52, mf(), 12.0).with_load(fz);
     let wheel = b.body("wheel", 14.0, 12.0 / 0.52, 0.0);
-    let te = b.element("tire", Element::Tire(t), 0.0);
+    let te = b.block("tire", t, 0.0);
     let drive = b.torque("drive", Ports::one(wheel, 1.0));
     let mut net = b.build(1e-3, Method::Implicit { order: 2 }).unwrap();
     net.set_torque(drive, 2000.0);

@@ -4,11 +4,10 @@
 use super::{advance, friction_torque, reals, spec_vrs, METHOD, SOLVER_NOTE};
 use crate::iface;
 use fmi2::{Log, Model, ModelInfo, Values};
-use powertrain::coupling::{Coupling, Mode};
+use powertrain::elements::{Block, Network, NetworkBuilder};
 use powertrain::longitudinal::{self, RoadLoad, VehicleParams};
-use powertrain::network::{Element, ElementId};
 use powertrain::params::{spec, SOLVER_PARAMS};
-use powertrain::{Network, NetworkBuilder, Ports};
+use powertrain::solver::{Coupling, ElementId, Mode, Ports};
 use std::sync::Arc;
 
 pub const EQUATIONS: &str = "\
@@ -78,7 +77,7 @@ struct Sim {
 impl Sim {
     fn set_inputs(&mut self, fx: f64, alpha: f64) {
         self.net.set_torque(self.drive, fx);
-        if let Element::Road(r) = self.net.element_mut(self.grade) {
+        if let Some(Block::Road(r)) = self.net.block_mut(self.grade) {
             r.force = self.p.mass * self.p.g * powertrain::math::sin(alpha);
         }
         let f = self.p.rolling_force(alpha);
@@ -127,9 +126,9 @@ impl LongitudinalFmu {
         let mut b = NetworkBuilder::new();
         let body = b.body("vehicle", p.mass, p.v_start, 0.0);
         let drive = b.torque("Fx_total", Ports::one(body, 1.0));
-        let road = |drag: f64| Element::Road(RoadLoad { ports: Ports::one(body, 1.0), drag, force: 0.0 });
-        b.element("air", road(0.5 * p.rho_air * p.cd_a), 0.0);
-        let grade = b.element("grade", road(0.0), 0.0);
+        let road = |drag: f64| RoadLoad { ports: Ports::one(body, 1.0), drag, force: 0.0 };
+        b.block("air", road(0.5 * p.rho_air * p.cd_a), 0.0);
+        let grade = b.block("grade", road(0.0), 0.0);
         let rolling = b.coupling("rolling", Coupling::friction(Ports::one(body, 1.0)));
         let net = b.build(step, METHOD)?;
         let mut s = Sim { net, p, body, drive, grade, rolling };

@@ -5,11 +5,10 @@
 use super::{advance, METHOD, SOLVER_NOTE};
 use crate::iface;
 use fmi2::{Log, Model, ModelInfo, Values};
-use powertrain::coupling::Coupling;
-use powertrain::network::{ElemState, Element, ElementId};
+use powertrain::elements::{Network, NetworkBuilder};
 use powertrain::params::{spec, ParamSpec, SOLVER_PARAMS};
+use powertrain::solver::{Coupling, ElemState, ElementId, Ports};
 use powertrain::tire::{MfLongitudinal, TirFile, TireElement};
-use powertrain::{Network, NetworkBuilder, Ports};
 use std::sync::Arc;
 
 /// The tire property file this FMU carries in its resources.
@@ -190,7 +189,7 @@ impl TireFmu {
         let [_, t_brake, fz, vx] = self.inputs.map(|r| v.real(r));
         let mut b = NetworkBuilder::new();
         let wheel = b.body("wheel", j?, w0?, phi0?);
-        let tire = b.element("tire", Element::Tire(TireElement::standalone(wheel, r_e?, mf, vx).with_load(fz)), 0.0);
+        let tire = b.block("tire", TireElement::standalone(wheel, r_e?, mf, vx).with_load(fz), 0.0);
         let drive = b.torque("T_drive", Ports::one(wheel, 1.0));
         let brake = b.coupling("brake", Coupling::friction(Ports::one(wheel, 1.0)));
         let mut net = b.build(step, METHOD)?;

@@ -9,12 +9,12 @@ use super::signal::Source;
 use crate::brake::{BrakeHandle, BrakeParams};
 use crate::clutch::{ClutchHandle, ClutchParams};
 use crate::control::{ControlParams, Controller};
-use crate::coupling::Coupling;
 use crate::differential::{DifferentialHandle, DifferentialParams};
+use crate::elements::{Block, EnergyView, Network, NetworkBuilder};
 use crate::engine::{EngineElement, EngineMap};
 use crate::gearbox::{GearboxHandle, GearboxKind, GearboxParams};
 use crate::longitudinal::{RoadLoad, VehicleParams};
-use crate::network::{BodyId, Element, ElementId, EnergyView, Method, Network, NetworkBuilder, Ports};
+use crate::solver::{BodyId, Coupling, ElementId, Method, Ports};
 use crate::tire::{MfLongitudinal, TirFile, TireElement};
 use std::collections::BTreeMap;
 use std::path::{Path, PathBuf};
@@ -660,7 +660,7 @@ impl Assembly {
                 "engine" => {
                     let map = EngineMap::from_params(|p| v(p)).map_err(err)?;
                     b.set_initial_speed(body(bi, 0), v("w_start"));
-                    let element = b.element(name, Element::Engine(EngineElement::new(body(bi, 0), map)), 0.0);
+                    let element = b.block(name, EngineElement::new(body(bi, 0), map), 0.0);
                     tag(&mut categories, element, Category::Engine);
                     engine = Some(bi);
                     BlockRt::Engine { body: body(bi, 0), element }
@@ -709,7 +709,7 @@ impl Assembly {
                     let wheel = body(bi, 0);
                     let mut t = TireElement::new(wheel, *vbody, r_e, mf);
                     t.fz = vp.axle_loads(0.0, 0.0)[axle] / 2.0;
-                    let tire = b.element(name, Element::Tire(t), 0.0);
+                    let tire = b.block(name, t, 0.0);
                     tag(&mut categories, tire, Category::Tire);
                     let bp = BrakeParams::from_values(&[
                         v("brake.mu"),
@@ -724,21 +724,14 @@ impl Assembly {
                 }
                 "vehicle" => {
                     let (_, p, vbody) = vehicle_body.as_ref().unwrap();
-                    let air = b.element(
+                    let air = b.block(
                         "air",
-                        Element::Road(RoadLoad {
-                            ports: Ports::one(*vbody, 1.0),
-                            drag: 0.5 * p.rho_air * p.cd_a,
-                            force: 0.0,
-                        }),
+                        RoadLoad { ports: Ports::one(*vbody, 1.0), drag: 0.5 * p.rho_air * p.cd_a, force: 0.0 },
                         0.0,
                     );
                     tag(&mut categories, air, Category::Air);
-                    let grade = b.element(
-                        "grade",
-                        Element::Road(RoadLoad { ports: Ports::one(*vbody, 1.0), drag: 0.0, force: 0.0 }),
-                        0.0,
-                    );
+                    let grade =
+                        b.block("grade", RoadLoad { ports: Ports::one(*vbody, 1.0), drag: 0.0, force: 0.0 }, 0.0);
                     tag(&mut categories, grade, Category::Grade);
                     let rolling = b.coupling("rolling", Coupling::friction(Ports::one(*vbody, 1.0)));
                     tag(&mut categories, rolling, Category::Rolling);
@@ -863,7 +856,7 @@ impl Assembly {
             let value = s.source.value(t, commands.get(s.def.command), input);
             match (&mut blocks[s.block], s.def.name) {
                 (BlockRt::Engine { element, .. }, "throttle") => {
-                    if let Element::Engine(e) = net.element_mut(*element) {
+                    if let Some(Block::Engine(e)) = net.block_mut(*element) {
                         e.throttle = value.clamp(0.0, 1.0);
                     }
                 }
@@ -881,7 +874,7 @@ impl Assembly {
                 (BlockRt::Torque { element }, "torque") => net.set_torque(*element, value),
                 (BlockRt::Vehicle { grade, rolling, params, .. }, "slope") => {
                     let alpha = value;
-                    if let Element::Road(r) = net.element_mut(*grade) {
+                    if let Some(Block::Road(r)) = net.block_mut(*grade) {
                         r.force = params.mass * params.g * crate::math::sin(alpha);
                     }
                     let f = params.rolling_force(alpha);
@@ -902,7 +895,7 @@ impl Assembly {
         let per_axle = self.wheels_per_axle;
         for blk in &self.blocks {
             if let BlockRt::Wheel { tire, axle, .. } = blk {
-                if let Element::Tire(t) = self.net.element_mut(*tire) {
+                if let Some(Block::Tire(t)) = self.net.block_mut(*tire) {
                     t.fz = (loads[*axle] / per_axle[*axle].max(1) as f64).max(0.0);
                 }
             }
@@ -1167,8 +1160,8 @@ impl Assembly {
                 put(net.speed(*body));
                 let f = net.element_eval(*tire).torque[1];
                 put(f);
-                let (slip, fz) = match net.element(*tire) {
-                    Element::Tire(t) => (t.transient_slip(net.element_state(*tire)), t.fz),
+                let (slip, fz) = match net.block(*tire) {
+                    Some(Block::Tire(t)) => (t.transient_slip(net.element_state(*tire)), t.fz),
                     _ => (0.0, 0.0),
                 };
                 put(slip);

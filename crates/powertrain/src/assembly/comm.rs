@@ -33,7 +33,7 @@
 
 use super::build::{Assembly, BlockRt, Commands, ValueType, N_ENERGY};
 use crate::control::Controller;
-use crate::state::Checkpoint;
+use crate::elements::Checkpoint;
 
 /// The evolving state of an assembly, copied in place (no allocation once sized).
 #[derive(Clone, Debug, Default)]

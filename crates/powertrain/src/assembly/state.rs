@@ -1,7 +1,7 @@
 //! Saved states of an assembly (FMU state serialization of the vehicle FMUs).
 //!
 //! Restored into an assembly built from the same description and parameters (see
-//! [`crate::state`]): the bytes carry everything that evolves while it runs — the network's
+//! [`crate::solver::state`]): the bytes carry everything that evolves while it runs — the network's
 //! state, the control block's state machine, the gear and range of every gearbox, the vehicle
 //! acceleration (it sets the axle loads of the next step), the rates of the engine and vehicle
 //! speeds (they locate the control block's conditions), the commands of the last step, the
@@ -15,7 +15,8 @@
 use super::build::{Assembly, Commands};
 use super::comm::Snapshot;
 use crate::control::Controller;
-use crate::state::{decode, encode, Checkpoint, NetworkState};
+use crate::elements::{Checkpoint, NetworkState};
+use crate::solver::state::{decode, encode};
 use serde::{Deserialize, Serialize};
 
 const TAG: &[u8; 4] = b"ASMB";

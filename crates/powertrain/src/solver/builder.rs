@@ -2,21 +2,27 @@
 //! finds the sparsity pattern of the body matrix and allocates every buffer the solver uses.
 
 use super::coupling::Coupling;
-use super::element::{BodyId, ElemJac, Element, ElementId, Ports, Spring, Torque};
+use super::element::{BlockElement, BodyId, ElemJac, Element, ElementId, ElementPhysics, Ports, Spring, Torque};
 use super::network::{Body, Method, Network};
 use super::sparse::SparseLu;
 use super::step::{FrozenJacobian, Workspace, JACOBIAN_REUSE, MAX_ORDER};
 
-/// Builds a network; `build` checks it and allocates every buffer the solver uses.
-#[derive(Default)]
-pub struct NetworkBuilder {
+/// Builds a network over the block elements `B`; `build` checks it and allocates every buffer
+/// the solver uses.
+pub struct NetworkBuilder<B> {
     bodies: Vec<Body>,
     w0: Vec<f64>,
     phi0: Vec<f64>,
-    elements: Vec<(String, Element, f64)>,
+    elements: Vec<(String, Element<B>, f64)>,
 }
 
-impl NetworkBuilder {
+impl<B> Default for NetworkBuilder<B> {
+    fn default() -> Self {
+        NetworkBuilder { bodies: Vec::new(), w0: Vec::new(), phi0: Vec::new(), elements: Vec::new() }
+    }
+}
+
+impl<B: BlockElement> NetworkBuilder<B> {
     pub fn new() -> Self {
         Self::default()
     }
@@ -31,9 +37,13 @@ impl NetworkBuilder {
         self.w0[b] = w0;
     }
     /// Adds an element with its initial own state `x0`.
-    pub fn element(&mut self, name: &str, e: Element, x0: f64) -> ElementId {
+    pub fn element(&mut self, name: &str, e: Element<B>, x0: f64) -> ElementId {
         self.elements.push((name.to_string(), e, x0));
         self.elements.len() - 1
+    }
+    /// Adds a block element with its initial own state `x0`.
+    pub fn block(&mut self, name: &str, e: impl Into<B>, x0: f64) -> ElementId {
+        self.element(name, Element::Block(e.into()), x0)
     }
     pub fn spring(&mut self, name: &str, ports: Ports, stiffness: f64, damping: f64, twist0: f64) -> ElementId {
         self.element(name, Element::Spring(Spring { ports, stiffness, damping }), twist0)
@@ -46,7 +56,7 @@ impl NetworkBuilder {
     }
 
     #[allow(clippy::needless_range_loop, reason = "the stamp's rows and columns are indexed with the ports' bodies")]
-    pub fn build(self, step: f64, method: Method) -> Result<Network, String> {
+    pub fn build(self, step: f64, method: Method) -> Result<Network<B>, String> {
         if !(step > 0.0 && step.is_finite()) {
             return Err(format!("internal step {step} s must be positive and finite"));
         }
@@ -66,7 +76,7 @@ impl NetworkBuilder {
         }
         let mut edges = Vec::new();
         for (name, e, _) in &self.elements {
-            let p = e.physics().ports();
+            let p = e.ports();
             for k in 0..p.n {
                 if p.body[k] >= nb {
                     return Err(format!("element '{name}': port body {} does not exist", p.body[k]));
@@ -79,7 +89,7 @@ impl NetworkBuilder {
         let lu = SparseLu::new(nb, &edges);
         let mut stamp = Vec::with_capacity(self.elements.len());
         for (_, e, _) in &self.elements {
-            let p = e.physics().ports();
+            let p = e.ports();
             let mut s = [[0usize; 3]; 3];
             for k in 0..p.n {
                 for l in 0..p.n {

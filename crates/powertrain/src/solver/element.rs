@@ -1,14 +1,13 @@
 //! The element vocabulary: the ports through which an element acts on its bodies, what it gives
 //! the solver at a state (the torques on its bodies, the rate of its own state and their partial
-//! derivatives), the generic elements (springs, torques set from outside) and the enum of every
-//! element kind a network holds.
+//! derivatives), the generic elements (springs, torques set from outside), what the solver asks
+//! of the element kinds the blocks add ([`BlockElement`]) and the enum of every element kind a
+//! network holds ([`Element`]).
 
 use super::coupling::Coupling;
-use crate::engine::EngineElement;
-use crate::longitudinal::RoadLoad;
-use crate::piston::CylinderElement;
-use crate::tire::TireElement;
+use serde::de::DeserializeOwned;
 use serde::{Deserialize, Serialize};
+use std::fmt::Debug;
 
 pub type BodyId = usize;
 pub type ElementId = usize;
@@ -169,16 +168,30 @@ impl ElementPhysics for Torque {
     }
 }
 
-/// Every element kind a network can hold.
+/// What the solver asks of the element kinds a layer above it adds to a network (an engine's
+/// torque, a cylinder, a tire, a road load): their physics, and two things about their state.
+/// A network over `B` is compiled for `B` (no dynamic dispatch in the step).
+pub trait BlockElement: ElementPhysics + Clone + Debug + Serialize + DeserializeOwned {
+    /// The name of the element's kind (`"tire"`), for messages. Two elements are of one kind
+    /// exactly when their names are equal: a restored state is checked against the built
+    /// network with it.
+    fn kind(&self) -> &'static str;
+    /// Copies from `src` what changes while a network runs (inputs such as a throttle or a
+    /// load, the port gains), without allocating: what a [`Checkpoint`] keeps to undo a
+    /// failed step. What never changes in a running network (maps, coefficients, models) may
+    /// be left as it is. If `src` is of another kind, `self` becomes a copy of it.
+    ///
+    /// [`Checkpoint`]: super::state::Checkpoint
+    fn copy_state_from(&mut self, src: &Self);
+}
+
+/// Every element kind a network over `B` holds: the solver's own and the block elements `B`.
 #[derive(Clone, Debug, Serialize, Deserialize)]
-pub enum Element {
+pub enum Element<B> {
     Spring(Spring),
     Torque(Torque),
     Coupling(Coupling),
-    Engine(EngineElement),
-    Cylinder(CylinderElement),
-    Tire(TireElement),
-    Road(RoadLoad),
+    Block(B),
 }
 
 macro_rules! dispatch {
@@ -187,37 +200,76 @@ macro_rules! dispatch {
             Element::Spring($e) => $body,
             Element::Torque($e) => $body,
             Element::Coupling($e) => $body,
-            Element::Engine($e) => $body,
-            Element::Cylinder($e) => $body,
-            Element::Tire($e) => $body,
-            Element::Road($e) => $body,
+            Element::Block($e) => $body,
         }
     };
 }
 
-impl Element {
-    pub fn physics(&self) -> &dyn ElementPhysics {
-        dispatch!(self, e => e as &dyn ElementPhysics)
-    }
-    // Statically dispatched forms of the `ElementPhysics` methods, for the solver's loops.
+// Statically dispatched: the solver's loops call these for every element.
+impl<B: ElementPhysics> ElementPhysics for Element<B> {
     #[inline]
-    pub(super) fn ports(&self) -> &Ports {
+    fn ports(&self) -> &Ports {
         dispatch!(self, e => e.ports())
     }
     #[inline]
-    pub(super) fn has_state(&self) -> bool {
+    fn has_state(&self) -> bool {
         dispatch!(self, e => e.has_state())
     }
     #[inline]
-    pub(super) fn eval(&self, s: &ElemState, out: &mut ElemEval) {
+    fn eval(&self, s: &ElemState, out: &mut ElemEval) {
         dispatch!(self, e => e.eval(s, out))
     }
     #[inline]
-    pub(super) fn eval_jacobian(&self, s: &ElemState, out: &mut ElemEval, jac: &mut ElemJac) {
+    fn jacobian(&self, s: &ElemState, jac: &mut ElemJac) {
+        dispatch!(self, e => e.jacobian(s, jac))
+    }
+    #[inline]
+    fn eval_jacobian(&self, s: &ElemState, out: &mut ElemEval, jac: &mut ElemJac) {
         dispatch!(self, e => e.eval_jacobian(s, out, jac))
     }
     #[inline]
-    pub(super) fn prepare(&mut self) {
+    fn prepare(&mut self) {
         dispatch!(self, e => e.prepare())
+    }
+    #[inline]
+    fn stored_energy(&self, x: f64) -> f64 {
+        dispatch!(self, e => e.stored_energy(x))
+    }
+}
+
+impl<B: BlockElement> Element<B> {
+    /// The name of the element's kind: `"spring"`, `"torque"`, `"coupling"` or the block
+    /// element's ([`BlockElement::kind`]).
+    pub fn kind(&self) -> &'static str {
+        match self {
+            Element::Spring(_) => "spring",
+            Element::Torque(_) => "torque",
+            Element::Coupling(_) => "coupling",
+            Element::Block(b) => b.kind(),
+        }
+    }
+    /// The block element, if this is one.
+    pub fn block(&self) -> Option<&B> {
+        match self {
+            Element::Block(b) => Some(b),
+            _ => None,
+        }
+    }
+    pub fn block_mut(&mut self) -> Option<&mut B> {
+        match self {
+            Element::Block(b) => Some(b),
+            _ => None,
+        }
+    }
+    /// Copies the dynamic fields of `src` (see [`BlockElement::copy_state_from`]): the
+    /// solver's own elements are small and are copied whole.
+    pub(super) fn copy_state_from(&mut self, src: &Self) {
+        match (self, src) {
+            (Element::Spring(d), Element::Spring(s)) => *d = s.clone(),
+            (Element::Torque(d), Element::Torque(s)) => *d = s.clone(),
+            (Element::Coupling(d), Element::Coupling(s)) => *d = s.clone(),
+            (Element::Block(d), Element::Block(s)) => d.copy_state_from(s),
+            (d, s) => *d = s.clone(),
+        }
     }
 }

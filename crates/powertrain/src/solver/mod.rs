@@ -45,9 +45,20 @@
 //! How the solver fits the blocks, and every choice behind it: `docs/design.md` (sections "One
 //! system of bodies and elements", "Solver", "Friction and positive couplings").
 //!
+//! ## The solver and the blocks
+//! The solver names no block. Its own element kinds are the generic ones: [`Spring`] (a shaft,
+//! a crank section), [`Torque`] (an input) and [`Coupling`] (clutch, brake, gear mesh,
+//! differential lock, rolling resistance). The kinds a block adds (an engine's torque, a
+//! cylinder, a tire, a road load) are a type `B` the layer above supplies: a network is a
+//! [`Network<B>`] of [`Element<B>`]s, `B` implements [`BlockElement`] (its physics, its kind's
+//! name, and what of it a checkpoint keeps), and the solver is compiled for each `B` it is
+//! used with, so the step dispatches statically. The library's blocks use
+//! `crate::elements::Block`, every block element in one enum (`crate::elements::Network`).
+//!
 //! ## Files
 //! - [`element`]: the element vocabulary ([`Ports`], [`ElementPhysics`], [`ElemState`],
-//!   [`ElemEval`], [`ElemJac`]), the generic elements [`Spring`] and [`Torque`], and [`Element`];
+//!   [`ElemEval`], [`ElemJac`]), the generic elements [`Spring`] and [`Torque`],
+//!   [`BlockElement`] and [`Element`];
 //! - [`coupling`]: Karnopp friction and gear couplings;
 //! - [`builder`]: the [`NetworkBuilder`];
 //! - [`network`]: the assembled [`Network`], its accessors and energies;
@@ -66,7 +77,9 @@ pub mod step;
 
 pub use builder::NetworkBuilder;
 pub use coupling::{Coupling, Mode};
-pub use element::{BodyId, ElemEval, ElemJac, ElemState, Element, ElementId, ElementPhysics, Ports, Spring, Torque};
+pub use element::{
+    BlockElement, BodyId, ElemEval, ElemJac, ElemState, Element, ElementId, ElementPhysics, Ports, Spring, Torque,
+};
 pub use network::{Body, EnergyView, Method, Network};
 pub use state::{Checkpoint, NetworkState};
 pub use step::{EVENT_SUBSTEPS, JACOBIAN_REUSE, MAX_ORDER};

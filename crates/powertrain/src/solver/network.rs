@@ -3,7 +3,7 @@
 //! `state.rs`.
 
 use super::coupling::Coupling;
-use super::element::{BodyId, ElemEval, ElemState, Element, ElementId};
+use super::element::{BlockElement, BodyId, ElemEval, ElemState, Element, ElementId, ElementPhysics};
 use super::state::Checkpoint;
 use super::step::{Workspace, JACOBIAN_REUSE};
 use serde::{Deserialize, Serialize};
@@ -25,16 +25,22 @@ pub enum Method {
 
 /// Work, stored and kinetic energy of a network state: the network's present one or one saved
 /// in a checkpoint ([`Network::energy_view`], [`Network::checkpoint_energy_view`]).
-#[derive(Clone, Copy)]
-pub struct EnergyView<'a> {
-    elements: &'a [Element],
+pub struct EnergyView<'a, B> {
+    elements: &'a [Element<B>],
     y: &'a [f64],
     work: &'a [f64],
     impulse_loss: &'a [f64],
     inertia: &'a [f64],
 }
 
-impl EnergyView<'_> {
+impl<B> Clone for EnergyView<'_, B> {
+    fn clone(&self) -> Self {
+        *self
+    }
+}
+impl<B> Copy for EnergyView<'_, B> {}
+
+impl<B: BlockElement> EnergyView<'_, B> {
     /// Work element `e` has delivered to the bodies since the start (J); negative for losses.
     pub fn work(&self, e: ElementId) -> f64 {
         self.work[e] - self.impulse_loss[e]
@@ -42,7 +48,7 @@ impl EnergyView<'_> {
     /// Energy stored in element `e` (J).
     pub fn stored_energy(&self, e: ElementId) -> f64 {
         let nb = self.inertia.len();
-        self.elements[e].physics().stored_energy(self.y[2 * nb + e])
+        self.elements[e].stored_energy(self.y[2 * nb + e])
     }
     /// Σ ½·J·ω² over all bodies (J).
     pub fn kinetic_energy(&self) -> f64 {
@@ -50,15 +56,16 @@ impl EnergyView<'_> {
     }
 }
 
-/// An assembled network with its state and preallocated solver buffers.
-#[derive(Clone, Debug, Serialize, Deserialize)]
-pub struct Network {
+/// An assembled network over the block elements `B`, with its state and preallocated solver
+/// buffers.
+#[derive(Clone, Debug)]
+pub struct Network<B> {
     pub(super) bodies: Vec<Body>,
     pub(super) inertia: Vec<f64>,
     /// 1/J of every body (the equations of motion multiply by it).
     pub(super) inv_inertia: Vec<f64>,
     pub(super) element_names: Vec<String>,
-    pub(super) elements: Vec<Element>,
+    pub(super) elements: Vec<Element<B>>,
     pub(super) step: f64,
     pub(super) method: Method,
     pub(super) time: f64,
@@ -75,11 +82,10 @@ pub struct Network {
     /// Steps a Jacobian is kept for (1 ..= [`JACOBIAN_REUSE`]; 1: a new one every step).
     pub(super) jacobian_reuse: usize,
     /// The dynamic state saved by `save_undo`, to undo a failed communication step (state.rs).
-    #[serde(skip)]
-    pub(super) undo: Checkpoint,
+    pub(super) undo: Checkpoint<B>,
 }
 
-impl Network {
+impl<B: BlockElement> Network<B> {
     pub fn n_elements(&self) -> usize {
         self.elements.len()
     }
@@ -135,14 +141,21 @@ impl Network {
     pub fn set_speed(&mut self, b: BodyId, w: f64) {
         self.y[b] = w;
     }
-    pub fn element(&self, e: ElementId) -> &Element {
+    pub fn element(&self, e: ElementId) -> &Element<B> {
         &self.elements[e]
     }
     pub fn element_name(&self, e: ElementId) -> &str {
         &self.element_names[e]
     }
-    pub fn element_mut(&mut self, e: ElementId) -> &mut Element {
+    pub fn element_mut(&mut self, e: ElementId) -> &mut Element<B> {
         &mut self.elements[e]
+    }
+    /// Element `e` if it is a block element.
+    pub fn block(&self, e: ElementId) -> Option<&B> {
+        self.elements[e].block()
+    }
+    pub fn block_mut(&mut self, e: ElementId) -> Option<&mut B> {
+        self.elements[e].block_mut()
     }
     pub fn set_torque(&mut self, e: ElementId, value: f64) {
         if let Element::Torque(t) = &mut self.elements[e] {
@@ -167,7 +180,7 @@ impl Network {
         let nb = self.bodies.len();
         let s = ElemState { w: &self.y[..nb], phi: &self.y[nb..2 * nb], x: self.y[2 * nb + e], time: self.time };
         let mut out = ElemEval::default();
-        self.elements[e].physics().eval(&s, &mut out);
+        self.elements[e].eval(&s, &mut out);
         out
     }
 
@@ -184,7 +197,7 @@ impl Network {
         self.energy_view().kinetic_energy()
     }
     /// The energies of the present state.
-    pub fn energy_view(&self) -> EnergyView<'_> {
+    pub fn energy_view(&self) -> EnergyView<'_, B> {
         EnergyView {
             elements: &self.elements,
             y: &self.y,
@@ -195,7 +208,7 @@ impl Network {
     }
     /// The energies of a state saved in `cp` from this network (`None` if `cp` holds none or
     /// is of a network of another size).
-    pub fn checkpoint_energy_view<'a>(&'a self, cp: &'a Checkpoint) -> Option<EnergyView<'a>> {
+    pub fn checkpoint_energy_view<'a>(&'a self, cp: &'a Checkpoint<B>) -> Option<EnergyView<'a, B>> {
         let s = cp.network_state()?;
         (s.elements.len() == self.elements.len() && s.y.len() == self.y.len()).then(|| EnergyView {
             elements: &s.elements,

@@ -1,5 +1,6 @@
-//! Saved simulation states: what evolves in a [`Network`] (and in the few objects that hold
-//! more than a network), as bytes that restore it bit for bit.
+//! Saved simulation states: what evolves in a [`Network`], as bytes that restore it bit for bit,
+//! and the framing every saved payload of the library uses (the objects that hold more than a
+//! network frame their own states with [`encode`] and [`decode`]).
 //!
 //! A saved state is restored into an object *built from the same parameters* (an FMU rebuilds
 //! it from its parameter values, as at initialization): the structure — bodies, inertias,
@@ -19,14 +20,17 @@
 //! (vector lengths, element kinds and port bodies), so damaged bytes give an error, never a
 //! panic later in a step.
 
-use super::element::Element;
+use super::element::{BlockElement, Element, ElementPhysics};
 use super::network::Network;
 use super::step::{FrozenJacobian, JACOBIAN_REUSE};
 use serde::de::DeserializeOwned;
 use serde::{Deserialize, Serialize};
 
-/// Format version of every payload written here; bump it when a saved struct changes.
-pub const VERSION: u16 = 5;
+/// Format version of every payload framed by [`encode`]; bump it when a saved struct changes.
+///
+/// 6: the network's element enum holds the block elements in one variant (`Element::Block`),
+/// so an element's serialized form changed (version 5 held them as variants of their own).
+pub const VERSION: u16 = 6;
 const FRAME: usize = 4 + 2 + 4;
 
 /// Writes `value` framed with `tag`, [`VERSION`] and its length.
@@ -74,34 +78,37 @@ fn show_tag(tag: &[u8; 4]) -> String {
 }
 
 /// What evolves in a network (see the module documentation).
-#[derive(Clone, Debug, Default, Serialize, Deserialize)]
-pub struct NetworkState {
+#[derive(Clone, Debug, Serialize, Deserialize)]
+pub struct NetworkState<B> {
     time: f64,
     step: f64,
-    pub(crate) y: Vec<f64>,
-    pub(crate) work: Vec<f64>,
-    pub(crate) impulse_loss: Vec<f64>,
+    pub(super) y: Vec<f64>,
+    pub(super) work: Vec<f64>,
+    pub(super) impulse_loss: Vec<f64>,
     power: Vec<f64>,
-    pub(crate) elements: Vec<Element>,
+    pub(super) elements: Vec<Element<B>>,
     /// The Jacobian the implicit method keeps over steps (step.rs).
     frozen: FrozenJacobian,
 }
 
-fn kind(e: &Element) -> &'static str {
-    match e {
-        Element::Spring(_) => "spring",
-        Element::Torque(_) => "torque",
-        Element::Coupling(_) => "coupling",
-        Element::Engine(_) => "engine",
-        Element::Cylinder(_) => "cylinder",
-        Element::Tire(_) => "tire",
-        Element::Road(_) => "road",
+impl<B> Default for NetworkState<B> {
+    fn default() -> Self {
+        NetworkState {
+            time: 0.0,
+            step: 0.0,
+            y: Vec::new(),
+            work: Vec::new(),
+            impulse_loss: Vec::new(),
+            power: Vec::new(),
+            elements: Vec::new(),
+            frozen: FrozenJacobian::default(),
+        }
     }
 }
 
-impl Network {
+impl<B: BlockElement> Network<B> {
     /// The dynamic state (to embed in a larger saved state).
-    pub fn state(&self) -> NetworkState {
+    pub fn state(&self) -> NetworkState<B> {
         NetworkState {
             time: self.time,
             step: self.step,
@@ -116,7 +123,7 @@ impl Network {
 
     /// Restores a state taken from a network of the same structure; checks it first and changes
     /// nothing on error.
-    pub fn set_state(&mut self, s: NetworkState) -> Result<(), String> {
+    pub fn set_state(&mut self, s: NetworkState<B>) -> Result<(), String> {
         self.check_state(&s)?;
         self.time = s.time;
         self.step = s.step;
@@ -131,7 +138,7 @@ impl Network {
     }
 
     /// Checks that `s` is a state of a network of this one's structure.
-    pub fn check_state(&self, s: &NetworkState) -> Result<(), String> {
+    pub fn check_state(&self, s: &NetworkState<B>) -> Result<(), String> {
         let (nb, ne) = (self.n_bodies(), self.n_elements());
         let expect = |what: &str, got: usize, want: usize| {
             if got == want {
@@ -165,13 +172,13 @@ impl Network {
             return Err(format!("the saved network has an invalid time {} or internal step {}", s.time, s.step));
         }
         for (e, (saved, built)) in s.elements.iter().zip(&self.elements).enumerate() {
-            let (ps, pb) = (saved.physics().ports(), built.physics().ports());
-            if kind(saved) != kind(built) || ps.n != pb.n || ps.body[..ps.n.min(3)] != pb.body[..pb.n.min(3)] {
+            let (ps, pb) = (saved.ports(), built.ports());
+            if saved.kind() != built.kind() || ps.n != pb.n || ps.body[..ps.n.min(3)] != pb.body[..pb.n.min(3)] {
                 return Err(format!(
                     "element {e} ('{}') of the saved network is a {} on other bodies than this network's {}: it is of another model",
                     self.element_name(e),
-                    kind(saved),
-                    kind(built)
+                    saved.kind(),
+                    built.kind()
                 ));
             }
         }
@@ -196,12 +203,19 @@ impl Network {
 /// whose internal steps failed (a non-finite state, a singular system): the FMU contract is
 /// that a failed step leaves the model as before the call. Filled on the first
 /// [`Network::save_undo`] and copied in place afterwards, so saving and undoing do not
-/// allocate in a running simulation. Element data that never changes while a network runs
-/// (engine maps, tire coefficients, cylinder models) is not copied.
-#[derive(Clone, Debug, Default)]
-pub struct Checkpoint {
+/// allocate in a running simulation. Of a block element only what changes while a network
+/// runs is copied ([`BlockElement::copy_state_from`]: not an engine's map or a tire's
+/// coefficients).
+#[derive(Clone, Debug)]
+pub struct Checkpoint<B> {
     saved: bool,
-    state: NetworkState,
+    state: NetworkState<B>,
+}
+
+impl<B> Default for Checkpoint<B> {
+    fn default() -> Self {
+        Checkpoint { saved: false, state: NetworkState::default() }
+    }
 }
 
 /// Copies a kept Jacobian in place (no allocation once the vectors have their sizes).
@@ -212,36 +226,9 @@ fn copy_frozen(dst: &mut FrozenJacobian, src: &FrozenJacobian) {
     dst.left = src.left;
 }
 
-/// Copies the dynamic fields of `src` into `dst` (same variant) without allocating.
-fn copy_element(dst: &mut Element, src: &Element) {
-    match (dst, src) {
-        (Element::Spring(d), Element::Spring(s)) => *d = s.clone(),
-        (Element::Torque(d), Element::Torque(s)) => *d = s.clone(),
-        (Element::Coupling(d), Element::Coupling(s)) => *d = s.clone(),
-        (Element::Road(d), Element::Road(s)) => *d = s.clone(),
-        (Element::Engine(d), Element::Engine(s)) => {
-            d.ports = s.ports;
-            d.throttle = s.throttle;
-        }
-        (Element::Cylinder(d), Element::Cylinder(s)) => {
-            d.ports = s.ports;
-            d.phase = s.phase;
-            d.throttle = s.throttle;
-        }
-        (Element::Tire(d), Element::Tire(s)) => {
-            d.ports = s.ports;
-            d.fz = s.fz;
-            d.vx_input = s.vx_input;
-            d.low_speed_damping = s.low_speed_damping;
-            d.v_low = s.v_low;
-        }
-        (d, s) => *d = s.clone(),
-    }
-}
-
-impl Checkpoint {
+impl<B> Checkpoint<B> {
     /// A checkpoint holding `s` (check it with [`Network::check_state`] first).
-    pub fn from_state(s: NetworkState) -> Checkpoint {
+    pub fn from_state(s: NetworkState<B>) -> Checkpoint<B> {
         Checkpoint { saved: true, state: s }
     }
 
@@ -251,23 +238,26 @@ impl Checkpoint {
     }
 
     /// The saved state in the form of an FMU state (`None` if nothing was saved).
-    pub fn state(&self) -> Option<NetworkState> {
+    pub fn state(&self) -> Option<NetworkState<B>>
+    where
+        B: Clone,
+    {
         self.network_state().cloned()
     }
 
-    pub(crate) fn network_state(&self) -> Option<&NetworkState> {
+    pub(super) fn network_state(&self) -> Option<&NetworkState<B>> {
         self.saved.then_some(&self.state)
     }
 }
 
-impl Network {
-    fn fits(&self, cp: &Checkpoint) -> bool {
+impl<B: BlockElement> Network<B> {
+    fn fits(&self, cp: &Checkpoint<B>) -> bool {
         cp.saved && cp.state.elements.len() == self.elements.len() && cp.state.y.len() == self.y.len()
     }
 
     /// Saves the dynamic state into `cp` (allocates only the first time, or for a network of
     /// another size).
-    pub fn save_to(&self, cp: &mut Checkpoint) {
+    pub fn save_to(&self, cp: &mut Checkpoint<B>) {
         if !self.fits(cp) {
             cp.state = self.state();
             cp.saved = true;
@@ -279,7 +269,7 @@ impl Network {
         s.impulse_loss.copy_from_slice(&self.impulse_loss);
         s.power.copy_from_slice(&self.power);
         for (d, e) in s.elements.iter_mut().zip(&self.elements) {
-            copy_element(d, e);
+            d.copy_state_from(e);
         }
         s.time = self.time;
         s.step = self.step;
@@ -288,7 +278,7 @@ impl Network {
 
     /// Restores the state saved in `cp` by [`Network::save_to`] (nothing if `cp` holds none or
     /// is of a network of another size).
-    pub fn restore_from(&mut self, cp: &Checkpoint) {
+    pub fn restore_from(&mut self, cp: &Checkpoint<B>) {
         if !self.fits(cp) {
             return;
         }
@@ -298,7 +288,7 @@ impl Network {
         self.impulse_loss.copy_from_slice(&s.impulse_loss);
         self.power.copy_from_slice(&s.power);
         for (d, e) in self.elements.iter_mut().zip(&s.elements) {
-            copy_element(d, e);
+            d.copy_state_from(e);
         }
         self.time = s.time;
         self.step = s.step;

@@ -4,7 +4,7 @@
 //! module documentation of [`crate::solver`]).
 
 use super::coupling::{Coupling, Mode};
-use super::element::{ElemEval, ElemJac, ElemState, Element, ElementId};
+use super::element::{BlockElement, ElemEval, ElemJac, ElemState, Element, ElementId, ElementPhysics};
 use super::network::{Method, Network};
 use super::sparse::SparseLu;
 use serde::{Deserialize, Serialize};
@@ -62,7 +62,7 @@ pub const EVENT_SUBSTEPS: usize = 4;
 /// The largest extrapolation order offered.
 pub const MAX_ORDER: usize = 6;
 
-#[derive(Clone, Debug, Serialize, Deserialize)]
+#[derive(Clone, Debug)]
 pub(super) struct Workspace {
     pub(super) lus: Vec<SparseLu>,
     pub(super) stamp: Vec<[[usize; 3]; 3]>,
@@ -70,7 +70,6 @@ pub(super) struct Workspace {
     /// The Jacobian the implicit steps use, kept over steps (see [`JACOBIAN_REUSE`]).
     pub(super) frozen: FrozenJacobian,
     /// Whether `lus` hold the factorised matrices of `frozen` (not after a restored state).
-    #[serde(skip)]
     pub(super) factored: bool,
     pub(super) table: Vec<Vec<f64>>,
     pub(super) y0: Vec<f64>,
@@ -85,7 +84,6 @@ pub(super) struct Workspace {
     pub(super) with_state: Vec<usize>,
     /// Per extrapolation column, the elements with a state and their couplings to the bodies
     /// in the substeps, from the kept Jacobian (built with the column matrices).
-    #[serde(skip)]
     pub(super) state_couplings: Vec<Vec<StateCoupling>>,
     pub(super) rhs: Vec<f64>,
     pub(super) k1: Vec<f64>,
@@ -99,7 +97,7 @@ pub(super) struct Workspace {
     pub(super) rate: Vec<f64>,
 }
 
-impl Network {
+impl<B: BlockElement> Network<B> {
     /// Re-evaluates coupling modes and lock-up impacts after inputs changed (engagement, gear).
     /// Called automatically at every step; call it after setting couplings between steps when
     /// the new state should be visible before the next step.
@@ -173,7 +171,7 @@ impl Network {
     /// `jac`, also every element's Jacobian (from the same evaluation).
     #[inline(always)]
     fn evaluate(
-        elements: &[Element],
+        elements: &[Element<B>],
         inv_inertia: &[f64],
         time: f64,
         y: &[f64],
@@ -230,7 +228,14 @@ impl Network {
     }
 
     /// Evaluates f(y) into `f` and each element's power into `power` (no allocation).
-    fn derivatives(elements: &[Element], inv_inertia: &[f64], time: f64, y: &[f64], f: &mut [f64], power: &mut [f64]) {
+    fn derivatives(
+        elements: &[Element<B>],
+        inv_inertia: &[f64],
+        time: f64,
+        y: &[f64],
+        f: &mut [f64],
+        power: &mut [f64],
+    ) {
         Self::evaluate(elements, inv_inertia, time, y, f, Some(power), None)
     }
 
