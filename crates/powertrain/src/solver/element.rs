@@ -237,6 +237,27 @@ impl<B: ElementPhysics> ElementPhysics for Element<B> {
     }
 }
 
+impl<B: ElementPhysics> Element<B> {
+    /// `eval`, and the element's ports and whether it has a state, in one dispatch on the kind
+    /// (the solver's loop needs all three; asked one by one, each dispatches on both enums,
+    /// `Element` and the block elements').
+    #[inline]
+    pub(super) fn eval_ports(&self, s: &ElemState, out: &mut ElemEval) -> (&Ports, bool) {
+        dispatch!(self, e => {
+            e.eval(s, out);
+            (e.ports(), e.has_state())
+        })
+    }
+    /// `eval_jacobian` with the ports and whether the element has a state.
+    #[inline]
+    pub(super) fn eval_jacobian_ports(&self, s: &ElemState, out: &mut ElemEval, jac: &mut ElemJac) -> (&Ports, bool) {
+        dispatch!(self, e => {
+            e.eval_jacobian(s, out, jac);
+            (e.ports(), e.has_state())
+        })
+    }
+}
+
 impl<B: BlockElement> Element<B> {
     /// The name of the element's kind: `"spring"`, `"torque"`, `"coupling"` or the block
     /// element's ([`BlockElement::kind`]).

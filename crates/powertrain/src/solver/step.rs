@@ -202,15 +202,14 @@ impl<B: BlockElement> Network<B> {
             }
             let s = ElemState { w, phi, x: x[e], time };
             let mut out = ElemEval::default();
-            match jac.as_deref_mut() {
+            let (p, has_state) = match jac.as_deref_mut() {
                 Some(jac) => {
                     let j = &mut jac[e];
                     *j = ElemJac::default();
-                    el.eval_jacobian(&s, &mut out, j);
+                    el.eval_jacobian_ports(&s, &mut out, j)
                 }
-                None => el.eval(&s, &mut out),
-            }
-            let p = el.ports();
+                None => el.eval_ports(&s, &mut out),
+            };
             for k in 0..p.n {
                 fw[p.body[k]] += out.torque[k];
             }
@@ -221,13 +220,17 @@ impl<B: BlockElement> Network<B> {
                 }
                 power[e] = pw;
             }
-            fx[e] = if el.has_state() { out.dx } else { 0.0 };
+            fx[e] = if has_state { out.dx } else { 0.0 };
         }
         fw.iter_mut().zip(inv_inertia).for_each(|(v, inv)| *v *= inv);
         fphi.copy_from_slice(w);
     }
 
     /// Evaluates f(y) into `f` and each element's power into `power` (no allocation).
+    ///
+    /// Kept out of line: the compiler inlines it into the step of the generic network, and
+    /// there the vehicle6x6 benchmark runs 0.5 % more instructions (callgrind).
+    #[inline(never)]
     fn derivatives(
         elements: &[Element<B>],
         inv_inertia: &[f64],
