@@ -31,10 +31,9 @@
 //! Sign convention: T_load > 0 absorbs power (the engine drives the dynamometer); P = T_load·ω.
 //! Units SI: N·m, rad/s, W, s.
 
-use crate::elements::NetworkState;
-use crate::engine::Engine;
+use crate::engine::{Engine, EngineElement};
 use crate::params::{ParamSpec, SignalSpec};
-use crate::solver::state::{decode, encode};
+use crate::solver::state::{decode, encode, NetworkState};
 use serde::{Deserialize, Serialize};
 
 /// What a dynamometer needs of an engine: a flange speed, a load torque input and a step.
@@ -427,7 +426,7 @@ impl<E: DynoEngine> Dynamometer<E> {
 
 #[derive(Serialize, Deserialize)]
 struct DynoState {
-    net: NetworkState,
+    net: NetworkState<EngineElement>,
     own: DynoUndo,
 }
 

@@ -46,9 +46,11 @@
 //! torque (outside the range the end value is held anyway). [`EngineMap::from_params`] builds
 //! the map from these names (and [`PARAMS`]), [`EngineMap::from_table`] from the three arrays.
 
-use crate::elements::{Block, Network, NetworkBuilder};
 use crate::params::{ParamSpec, SignalSpec};
-use crate::solver::{BlockElement, BodyId, ElemEval, ElemJac, ElemState, ElementId, ElementPhysics, Method, Ports};
+use crate::solver::{
+    BlockElement, BodyId, ElemEval, ElemJac, ElemState, ElementId, ElementPhysics, Method, Network, NetworkBuilder,
+    Ports,
+};
 use serde::{Deserialize, Serialize};
 
 /// rad/s per rpm.
@@ -569,7 +571,8 @@ pub const OUTPUTS: &[SignalSpec] = &[
 /// A standalone engine: the crank body, the engine torque and the load torque.
 #[derive(Clone, Debug)]
 pub struct Engine {
-    net: Network,
+    /// A network of the engine element only: the block sits below `crate::elements`.
+    net: Network<EngineElement>,
     crank: BodyId,
     engine: ElementId,
     load: ElementId,
@@ -603,16 +606,10 @@ impl Engine {
     }
 
     fn element(&self) -> &EngineElement {
-        match self.net.block(self.engine) {
-            Some(Block::Engine(e)) => e,
-            _ => unreachable!("the engine element is an Engine"),
-        }
+        self.net.block(self.engine).expect("the engine element is a block element")
     }
     fn element_mut(&mut self) -> &mut EngineElement {
-        match self.net.block_mut(self.engine) {
-            Some(Block::Engine(e)) => e,
-            _ => unreachable!("the engine element is an Engine"),
-        }
+        self.net.block_mut(self.engine).expect("the engine element is a block element")
     }
 
     pub fn map(&self) -> &EngineMap {
@@ -646,10 +643,10 @@ impl Engine {
     pub fn power(&self) -> f64 {
         self.torque() * self.speed()
     }
-    pub fn network(&self) -> &Network {
+    pub fn network(&self) -> &Network<EngineElement> {
         &self.net
     }
-    pub fn network_mut(&mut self) -> &mut Network {
+    pub fn network_mut(&mut self) -> &mut Network<EngineElement> {
         &mut self.net
     }
     pub fn crank_body(&self) -> BodyId {
@@ -672,7 +669,7 @@ impl Engine {
     pub fn advance(&mut self, throttle: f64, load_torque: f64, substeps: usize) -> Result<(), String> {
         self.set_throttle(throttle);
         self.net.set_torque(self.load, load_torque);
-        // A failed step leaves the network as before it (state.rs).
+        // A failed step leaves the network as before it (solver/state.rs).
         self.net.steps_or_undo(substeps)
     }
 }

@@ -89,18 +89,20 @@
 //! flywheel; a crank-section torque is positive when it carries torque rearwards.
 //!
 //! ## Network integration
-//! [`CylinderElement`] implements [`ElementPhysics`] and [`BlockElement`] and is a network's
-//! `Block::Cylinder`:
+//! [`CylinderElement`] implements [`ElementPhysics`] and [`BlockElement`] (a network's
+//! `Block::Cylinder`, and the block element of the piston engine's own network):
 //! τ = T_cyl, with ∂τ/∂ω, ∂τ/∂ω_f and the filter in the Jacobian (treated implicitly); the angle
 //! dependence is explicit (evaluated at every substep), so keep the internal step ≲ 1° of crank
 //! angle (the default 5e-5 s is 0.6° at 2100 rpm; the cycle mean converges in h, see the tests).
 
 use crate::dynamometer::DynoEngine;
-use crate::elements::{Block, Network, NetworkBuilder};
 use crate::engine::{EngineMap, RPM};
 use crate::math::{cos, exp, powf, sin, sin_cos};
 use crate::params::{ParamSpec, SignalSpec};
-use crate::solver::{BlockElement, BodyId, ElemEval, ElemJac, ElemState, ElementId, ElementPhysics, Method, Ports};
+use crate::solver::{
+    BlockElement, BodyId, ElemEval, ElemJac, ElemState, ElementId, ElementPhysics, Method, Network, NetworkBuilder,
+    Ports,
+};
 use serde::{Deserialize, Serialize};
 use std::f64::consts::PI;
 use std::sync::Arc;
@@ -994,7 +996,8 @@ pub const OUTPUTS: &[SignalSpec] = &[
 /// A whole piston engine: damper ring, crank throws, flywheel, cylinders.
 #[derive(Clone, Debug)]
 pub struct PistonEngine {
-    net: Network,
+    /// A network of cylinder elements only: the block sits below `crate::elements`.
+    net: Network<CylinderElement>,
     damper: BodyId,
     throws: Vec<BodyId>,
     flywheel: BodyId,
@@ -1092,16 +1095,13 @@ impl PistonEngine {
     }
     /// Cylinder c (0-based) as it sits in the network.
     pub fn cylinder(&self, c: usize) -> &CylinderElement {
-        match self.net.block(self.cylinders[c]) {
-            Some(Block::Cylinder(e)) => e,
-            _ => unreachable!("cylinder elements are Block::Cylinder"),
-        }
+        self.net.block(self.cylinders[c]).expect("cylinder elements are block elements")
     }
     /// The network ids of the cylinder elements.
     pub fn cylinder_elements(&self) -> &[ElementId] {
         &self.cylinders
     }
-    pub fn network(&self) -> &Network {
+    pub fn network(&self) -> &Network<CylinderElement> {
         &self.net
     }
     pub fn throttle(&self) -> f64 {
@@ -1160,7 +1160,7 @@ impl PistonEngine {
         self.net.set_step_size(h);
     }
     /// The network, for saving and restoring its state (FMU state).
-    pub fn network_mut(&mut self) -> &mut Network {
+    pub fn network_mut(&mut self) -> &mut Network<CylinderElement> {
         &mut self.net
     }
     /// Sets every body to speed `w` (the twists are kept; the fuel speeds follow within τ_f,
@@ -1174,7 +1174,7 @@ impl PistonEngine {
     pub fn set_throttle(&mut self, u: f64) {
         self.throttle = u;
         for &e in &self.cylinders {
-            if let Some(Block::Cylinder(c)) = self.net.block_mut(e) {
+            if let Some(c) = self.net.block_mut(e) {
                 c.throttle = u;
             }
         }
@@ -1184,7 +1184,7 @@ impl PistonEngine {
     pub fn advance(&mut self, throttle: f64, load_torque: f64, substeps: usize) -> Result<(), String> {
         self.set_throttle(throttle);
         self.net.set_torque(self.load, load_torque);
-        // A failed step leaves the network as before it (state.rs).
+        // A failed step leaves the network as before it (solver/state.rs).
         self.net.steps_or_undo(substeps)
     }
 }

@@ -53,7 +53,9 @@
 //! [`Network<B>`] of [`Element<B>`]s, `B` implements [`BlockElement`] (its physics, its kind's
 //! name, and what of it a checkpoint keeps), and the solver is compiled for each `B` it is
 //! used with, so the step dispatches statically. The library's blocks use
-//! `crate::elements::Block`, every block element in one enum (`crate::elements::Network`).
+//! `crate::elements::Block`, every block element in one enum (`crate::elements::Network`); a
+//! block whose network holds only its own element uses that type (the engine block's
+//! `Network<EngineElement>`).
 //!
 //! ## Files
 //! - [`element`]: the element vocabulary ([`Ports`], [`ElementPhysics`], [`ElemState`],
