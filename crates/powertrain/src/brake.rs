@@ -7,7 +7,7 @@
 //! μ pad friction coefficient, R_m mean friction radius, N friction surfaces (2 for a disc with
 //! two pads). The torque acts against the rotation; at standstill the brake holds the wheel up
 //! to the same limit and never drives it backwards: it is a friction coupling of the wheel to
-//! the ground (see coupling.rs), stuck when the wheel stops and the holding torque suffices.
+//! the ground (see solver/coupling.rs), stuck when the wheel stops and the holding torque suffices.
 
 use crate::params::ParamSpec;
 use crate::solver::{BlockElement, BodyId, Coupling, ElementId, Network, NetworkBuilder, Ports};

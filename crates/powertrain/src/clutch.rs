@@ -5,7 +5,7 @@
 //!   r   = (r_o + r_i)/2                            uniform wear      (Shigley, article (4))
 //!   r   = (2/3)·(r_o³ − r_i³)/(r_o² − r_i²)        uniform pressure
 //!   slipping:  T_c = μ_k·F_n·r·N·sign(Δω)          Δω = ω_1 − ω_2
-//!   stuck:     |T_c| ≤ μ_s·F_n·r·N, T_c from the torque balance (see coupling.rs)
+//!   stuck:     |T_c| ≤ μ_s·F_n·r·N, T_c from the torque balance (see solver/coupling.rs)
 //! ```
 //!
 //! N is the number of friction surfaces (2 for a single-plate clutch). Side 1 is the driving

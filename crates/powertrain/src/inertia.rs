@@ -94,7 +94,7 @@ impl Inertia {
     pub fn advance(&mut self, t_1: f64, t_2: f64, substeps: usize) -> Result<(), String> {
         self.net.set_torque(self.drive, t_1);
         self.net.set_torque(self.load, t_2);
-        // A failed step leaves the network as before it (state.rs).
+        // A failed step leaves the network as before it (solver/state.rs).
         self.net.steps_or_undo(substeps)
     }
 

@@ -55,7 +55,7 @@ pub(crate) fn advance(net: &mut Network, h: f64, internal_step: f64) -> Result<(
     net.steps_or_undo(n)
 }
 
-/// The torque T a Karnopp friction coupling (coupling.rs) carries at a communication point,
+/// The torque T a Karnopp friction coupling (solver/coupling.rs) carries at a communication point,
 /// in the coupling's own sign (body k receives −g_k·T), for its current `mode`, port `rate`,
 /// static and kinetic capacities `t_s`, `t_k` at the current inputs, and `hold`: the torque that
 /// keeps the rate at zero, from the torque balance of the bodies at the current inputs.
