@@ -11,7 +11,7 @@ use crate::iface;
 use fmi2::model::{GuidCell, Shared};
 use fmi2::{Log, Model, ModelInfo, ModelType, Values};
 use powertrain::assembly::{Assembly, Description, Interface, Overrides, ValueType};
-use powertrain::state::{decode, encode};
+use powertrain::solver::state::{decode, encode};
 use std::collections::HashMap;
 use std::path::Path;
 use std::sync::Arc;
@@ -132,7 +132,7 @@ fn interface(src: &Source, known: Option<&str>) -> Result<ModelInfo, String> {
     b.integer("solver.order", "Extrapolation order of the implicit solver (substep counts 1..order)")
         .parameter()
         .start(d.solver.order as f64)
-        .range(1.0, powertrain::network::MAX_ORDER as f64);
+        .range(1.0, powertrain::solver::MAX_ORDER as f64);
     if itf.has_control {
         b.boolean(
             "external_control",
@@ -352,7 +352,7 @@ impl AssemblyFmu {
         let mut desc = self.src.desc.clone();
         desc.solver.internal_step = v.real(self.internal_step);
         desc.solver.method = if v.integer(self.method) == 2 { "rk4".into() } else { "implicit".into() };
-        desc.solver.order = v.integer(self.order).clamp(1, powertrain::network::MAX_ORDER as i32) as usize;
+        desc.solver.order = v.integer(self.order).clamp(1, powertrain::solver::MAX_ORDER as i32) as usize;
         let ov = ValuesOverrides { values: v, params: &self.params, strings: &self.strings };
         let src = self.src.clone();
         Assembly::with_files(&desc, &ov, &|n| src.read(n))

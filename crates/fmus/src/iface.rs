@@ -18,7 +18,7 @@ pub fn builder(name: &str, description: &str, documentation: &str) -> ModelBuild
 }
 
 /// FMU states: every model the project ships can get, set and serialize its state
-/// (`Model::serialize`/`deserialize`, framed by `powertrain::state`).
+/// (`Model::serialize`/`deserialize`, framed by `powertrain::solver::state`).
 pub fn fmu_state(b: &mut ModelBuilder) {
     let c = b.capabilities();
     c.can_get_and_set_fmu_state = true;

@@ -3,7 +3,7 @@
 use crate::iface;
 use fmi2::{Log, Model, ModelInfo, Values};
 use powertrain::shaft::{self, Shaft};
-use powertrain::state::{decode, encode};
+use powertrain::solver::state::{decode, encode};
 use std::sync::Arc;
 
 pub fn info() -> Result<ModelInfo, String> {

@@ -6,7 +6,7 @@
 //! max(0, sin(2π·0.2·t + π/2)), clutch 2 from 0.4 s, clutch 3 from 0.9 s.
 #![allow(clippy::disallowed_methods, reason = "closed-form references and test signals may use the platform's libm")]
 
-use powertrain::coupling::{Coupling, Mode};
+use powertrain::solver::{Coupling, Mode};
 use powertrain::{Method, NetworkBuilder, Ports};
 use std::f64::consts::PI;
 use std::path::PathBuf;

@@ -12,8 +12,8 @@
 
 use powertrain::dynamometer::{Dynamometer, DynoParams};
 use powertrain::engine::{EngineMap, RPM};
-use powertrain::network::{ElemEval, ElemJac, ElemState, ElementPhysics};
 use powertrain::piston::{CylinderMap, Layout, PistonConfig, PistonEngine};
+use powertrain::solver::{ElemEval, ElemJac, ElemState, ElementPhysics};
 use std::f64::consts::PI;
 
 fn rel(a: f64, b: f64) -> f64 {

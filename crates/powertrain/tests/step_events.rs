@@ -5,7 +5,7 @@
 
 use powertrain::assembly::{Assembly, Description, NoOverrides};
 use powertrain::control::{ControlParams, Controller, Phase};
-use powertrain::coupling::{Coupling, Mode};
+use powertrain::solver::{Coupling, Mode};
 use powertrain::{Method, NetworkBuilder, Ports};
 use std::path::PathBuf;
 

@@ -4,10 +4,9 @@ use super::{advance, friction_torque, reals, spec_vrs, METHOD, SOLVER_NOTE};
 use crate::iface;
 use fmi2::{Log, Model, ModelInfo, Values};
 use powertrain::brake::{self, BrakeHandle, BrakeParams};
-use powertrain::coupling::Mode;
-use powertrain::network::ElementId;
+use powertrain::elements::{Network, NetworkBuilder};
 use powertrain::params::{spec, ParamSpec, SignalSpec, SOLVER_PARAMS};
-use powertrain::{Network, NetworkBuilder, Ports};
+use powertrain::solver::{ElementId, Mode, Ports};
 use std::sync::Arc;
 
 pub const WHEEL_PARAMS: &[ParamSpec] = &[

@@ -4,9 +4,9 @@ use super::{advance, friction_torque, reals, spec_vrs, METHOD, SOLVER_NOTE};
 use crate::iface;
 use fmi2::{Log, Model, ModelInfo, Values};
 use powertrain::clutch::{self, ClutchHandle, ClutchParams};
-use powertrain::network::ElementId;
+use powertrain::elements::{Network, NetworkBuilder};
 use powertrain::params::{spec, ParamSpec, SignalSpec, SOLVER_PARAMS};
-use powertrain::{Network, NetworkBuilder, Ports};
+use powertrain::solver::{ElementId, Ports};
 use std::sync::Arc;
 
 pub const START_PARAMS: &[ParamSpec] = &[
@@ -170,7 +170,7 @@ impl ClutchFmu {
         let (j_1, j_2) = (c.params.j_1, c.params.j_2);
         let (t_s, t_k) = c.params.capacity(v.real(self.engagement));
         let hold = (j_2 * t_in + j_1 * t_out) / (j_1 + j_2);
-        let mode = net.coupling(c.coupling).map(|k| k.mode).unwrap_or(powertrain::coupling::Mode::Free);
+        let mode = net.coupling(c.coupling).map(|k| k.mode).unwrap_or(powertrain::solver::Mode::Free);
         let t_c = friction_torque(mode, w_1 - w_2, t_s, t_k, hold);
         let o = &self.out;
         v.set_real(o[0], w_1);

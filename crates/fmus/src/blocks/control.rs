@@ -4,7 +4,7 @@ use crate::iface;
 use fmi2::{Log, Model, ModelInfo, Values};
 use powertrain::control::{self, Commands, ControlParams, Controller};
 use powertrain::params::{checked_substeps, ParamSpec};
-use powertrain::state::{decode, encode};
+use powertrain::solver::state::{decode, encode};
 use std::sync::Arc;
 
 /// The update period of the state machine (same name as the solver step of the other blocks).

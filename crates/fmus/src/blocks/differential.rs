@@ -5,9 +5,9 @@ use super::{advance, reals, spec_vrs, METHOD, SOLVER_NOTE};
 use crate::iface;
 use fmi2::{Log, Model, ModelInfo, Values};
 use powertrain::differential::{self, DifferentialHandle, DifferentialParams};
-use powertrain::network::ElementId;
+use powertrain::elements::{Network, NetworkBuilder};
 use powertrain::params::{spec, ParamSpec, SignalSpec, SOLVER_PARAMS};
-use powertrain::{Network, NetworkBuilder, Ports};
+use powertrain::solver::{ElementId, Ports};
 use std::sync::Arc;
 
 pub const START_PARAMS: &[ParamSpec] = &[ParamSpec {

@@ -8,7 +8,7 @@ use fmi2::{Log, Model, ModelInfo, Values};
 use powertrain::dynamometer::{self, Dynamometer, DynoMode, DynoParams};
 use powertrain::engine::{self, Engine, EngineMap, RPM};
 use powertrain::params::{checked_substeps, spec, ParamSpec, SOLVER_PARAMS};
-use powertrain::state::{decode, encode};
+use powertrain::solver::state::{decode, encode};
 use std::sync::Arc;
 
 /// The dynamometer parameters an FMU uses (tolerance and max_time only steer the Rust API's

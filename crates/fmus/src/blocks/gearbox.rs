@@ -5,11 +5,11 @@
 use super::{advance, reals, spec_vrs, METHOD, SOLVER_NOTE};
 use crate::iface;
 use fmi2::{Log, Model, ModelInfo, Values};
+use powertrain::elements::{Network, NetworkBuilder, NetworkState};
 use powertrain::gearbox::{GearboxHandle, GearboxKind, GearboxParams};
-use powertrain::network::ElementId;
 use powertrain::params::{spec, ParamSpec, SignalSpec, SOLVER_PARAMS};
-use powertrain::state::{decode, encode, NetworkState};
-use powertrain::{Network, NetworkBuilder, Ports};
+use powertrain::solver::state::{decode, encode};
+use powertrain::solver::{ElementId, Ports};
 use std::sync::Arc;
 
 pub const START_PARAMS: &[ParamSpec] = &[

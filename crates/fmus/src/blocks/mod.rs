@@ -24,8 +24,8 @@ pub mod piston;
 pub mod tire;
 
 use fmi2::{ModelInfo, Values};
-use powertrain::coupling::{Mode, LOCK_RATE};
 use powertrain::params::{checked_substeps, ParamSpec};
+use powertrain::solver::coupling::{Mode, LOCK_RATE};
 use powertrain::{Method, Network};
 
 /// The solver every block FMU uses (as the Inertia FMU does).
