@@ -1,0 +1,230 @@
+//! The assembled piston engine ([`PistonEngine`]): damper ring, crank throws, flywheel and the
+//! cylinder elements as one network, its outputs, and its interface to the Dynamometer block
+//! ([`DynoEngine`]).
+
+use super::config::PistonConfig;
+use super::cylinder::{CylinderElement, CylinderModel};
+use super::params::PARAMS;
+use crate::dynamometer::DynoEngine;
+use crate::network::{BodyId, Element, ElementId, Method, Network, NetworkBuilder, Ports};
+use std::f64::consts::PI;
+use std::sync::Arc;
+
+/// A whole piston engine: damper ring, crank throws, flywheel, cylinders.
+#[derive(Clone, Debug)]
+pub struct PistonEngine {
+    net: Network,
+    damper: BodyId,
+    throws: Vec<BodyId>,
+    flywheel: BodyId,
+    /// The `Element::Cylinder` elements, in cylinder order.
+    cylinders: Vec<ElementId>,
+    sections: Vec<ElementId>,
+    damper_spring: ElementId,
+    load: ElementId,
+    throttle: f64,
+    j_total: f64,
+    model: Arc<CylinderModel>,
+}
+
+impl PistonEngine {
+    pub fn new(cfg: &PistonConfig, w_start: f64, internal_step: f64, method: Method) -> Result<PistonEngine, String> {
+        let chk = |n: &str, v: f64| crate::params::spec(PARAMS, n).check(v);
+        for (n, v) in [
+            ("m_osc", cfg.m_osc),
+            ("J_throw", cfg.j_throw),
+            ("J_damper", cfg.j_damper),
+            ("J_flywheel", cfg.j_flywheel),
+            ("c_crank", cfg.c_crank),
+            ("k_crank", cfg.k_crank),
+            ("c_flywheel", cfg.c_flywheel),
+            ("k_flywheel", cfg.k_flywheel),
+            ("c_damper", cfg.c_damper),
+            ("k_damper", cfg.k_damper),
+            ("w_start", w_start),
+        ] {
+            chk(n, v)?;
+        }
+        let delays = cfg.layout.firing_delays()?;
+        let model = Arc::new(cfg.cylinder_model()?);
+        let mut b = NetworkBuilder::new();
+        let damper = b.body("damper ring", cfg.j_damper, w_start, 0.0);
+        let throws: Vec<BodyId> = (0..cfg.layout.throw_angles.len())
+            .map(|k| b.body(&format!("throw {}", k + 1), cfg.j_throw, w_start, 0.0))
+            .collect();
+        let flywheel = b.body("flywheel", cfg.j_flywheel, w_start, 0.0);
+        let damper_spring =
+            b.spring("damper", Ports::two(damper, 1.0, throws[0], -1.0), cfg.c_damper, cfg.k_damper, 0.0);
+        let mut sections = Vec::new();
+        for k in 0..throws.len() {
+            let (next, c, d) = if k + 1 < throws.len() {
+                (throws[k + 1], cfg.c_crank, cfg.k_crank)
+            } else {
+                (flywheel, cfg.c_flywheel, cfg.k_flywheel)
+            };
+            sections.push(b.spring(
+                &format!("crank section {}", k + 1),
+                Ports::two(throws[k], 1.0, next, -1.0),
+                c,
+                d,
+                0.0,
+            ));
+        }
+        let mut cylinders = Vec::new();
+        for (c, place) in cfg.layout.cylinders.iter().enumerate() {
+            let el = CylinderElement {
+                ports: Ports::one(throws[place.throw], 1.0),
+                model: model.clone(),
+                phase: 2.0 * PI - delays[c],
+                throttle: 0.0,
+            };
+            // Own state: the fuel speed, starting at the initial speed.
+            cylinders.push(b.element(&format!("cylinder {}", c + 1), Element::Cylinder(el), w_start));
+        }
+        let load = b.torque("T_out", Ports::one(flywheel, -1.0));
+        let net = b.build(internal_step, method)?;
+        Ok(PistonEngine {
+            net,
+            damper,
+            throws,
+            flywheel,
+            cylinders,
+            sections,
+            damper_spring,
+            load,
+            throttle: 0.0,
+            j_total: cfg.total_inertia(),
+            model,
+        })
+    }
+
+    /// The default V8 diesel at `w_start` with the default internal step (5e-5 s).
+    pub fn default_v8(w_start: f64) -> Result<PistonEngine, String> {
+        PistonEngine::new(&PistonConfig::default_v8(), w_start, 5e-5, Method::Implicit { order: 2 })
+    }
+
+    pub fn model(&self) -> &CylinderModel {
+        &self.model
+    }
+    pub fn n_cylinders(&self) -> usize {
+        self.cylinders.len()
+    }
+    /// Cylinder c (0-based) as it sits in the network.
+    pub fn cylinder(&self, c: usize) -> &CylinderElement {
+        match self.net.element(self.cylinders[c]) {
+            Element::Cylinder(e) => e,
+            _ => unreachable!("cylinder elements are Element::Cylinder"),
+        }
+    }
+    /// The network ids of the cylinder elements.
+    pub fn cylinder_elements(&self) -> &[ElementId] {
+        &self.cylinders
+    }
+    pub fn network(&self) -> &Network {
+        &self.net
+    }
+    pub fn throttle(&self) -> f64 {
+        self.throttle
+    }
+    pub fn flywheel_body(&self) -> BodyId {
+        self.flywheel
+    }
+    pub fn throw_bodies(&self) -> &[BodyId] {
+        &self.throws
+    }
+    pub fn damper_body(&self) -> BodyId {
+        self.damper
+    }
+    pub fn damper_element(&self) -> ElementId {
+        self.damper_spring
+    }
+    pub fn section_elements(&self) -> &[ElementId] {
+        &self.sections
+    }
+    pub fn load_element(&self) -> ElementId {
+        self.load
+    }
+    /// Flywheel speed (rad/s).
+    pub fn speed(&self) -> f64 {
+        self.net.speed(self.flywheel)
+    }
+    /// Flywheel angle (rad).
+    pub fn angle(&self) -> f64 {
+        self.net.angle(self.flywheel)
+    }
+    /// Torque of the last crank section into the flywheel (N·m).
+    pub fn crank_torque(&self) -> f64 {
+        self.net.element_eval(*self.sections.last().unwrap()).torque[1]
+    }
+    /// Power into the flywheel (W).
+    pub fn power(&self) -> f64 {
+        self.crank_torque() * self.speed()
+    }
+    /// Sum of the cylinder torques at the current state (N·m).
+    pub fn cylinder_torque_sum(&self) -> f64 {
+        (0..self.cylinders.len()).map(|c| self.cylinder_torque(c)).sum()
+    }
+    /// Torque of cylinder c (0-based) at the current state (N·m).
+    pub fn cylinder_torque(&self, c: usize) -> f64 {
+        self.net.element_eval(self.cylinders[c]).torque[0]
+    }
+    /// The fuel speed ω_f of cylinder c (rad/s).
+    pub fn fuel_speed(&self, c: usize) -> f64 {
+        self.net.element_state(self.cylinders[c])
+    }
+    pub fn total_inertia(&self) -> f64 {
+        self.j_total
+    }
+    pub fn set_step_size(&mut self, h: f64) {
+        self.net.set_step_size(h);
+    }
+    /// The network, for saving and restoring its state (FMU state).
+    pub fn network_mut(&mut self) -> &mut Network {
+        &mut self.net
+    }
+    /// Sets every body to speed `w` (the twists are kept; the fuel speeds follow within τ_f,
+    /// the network offers no setter for an element's own state).
+    pub fn set_all_speeds(&mut self, w: f64) {
+        for b in 0..self.net.n_bodies() {
+            self.net.set_speed(b, w);
+        }
+    }
+    /// Sets the throttle of every cylinder (also done by [`Self::advance`]).
+    pub fn set_throttle(&mut self, u: f64) {
+        self.throttle = u;
+        for &e in &self.cylinders {
+            if let Element::Cylinder(c) = self.net.element_mut(e) {
+                c.throttle = u;
+            }
+        }
+    }
+
+    /// Advances by `substeps` internal steps with throttle and load torque held.
+    pub fn advance(&mut self, throttle: f64, load_torque: f64, substeps: usize) -> Result<(), String> {
+        self.set_throttle(throttle);
+        self.net.set_torque(self.load, load_torque);
+        // A failed step leaves the network as before it (state.rs).
+        self.net.steps_or_undo(substeps)
+    }
+}
+
+impl DynoEngine for PistonEngine {
+    fn flange_speed(&self) -> f64 {
+        self.speed()
+    }
+    fn advance(&mut self, throttle: f64, load_torque: f64, substeps: usize) -> Result<(), String> {
+        PistonEngine::advance(self, throttle, load_torque, substeps)
+    }
+    fn step_size(&self) -> f64 {
+        self.net.step_size()
+    }
+    fn total_inertia(&self) -> f64 {
+        self.j_total
+    }
+    fn set_all_speeds(&mut self, w: f64) {
+        PistonEngine::set_all_speeds(self, w);
+    }
+    fn torque_hint(&self, w: f64, throttle: f64) -> f64 {
+        self.model().engine.torque(w, throttle)
+    }
+}
