@@ -439,11 +439,36 @@ def test_bad_inputs_get_the_same_statuses_and_messages_on_windows(fmu_path, resu
     assert any(WRONG_GUID in e for e in errors), "the wrong GUID is not named in a message"
     assert lin == win, f"{m.name}: probes differ ({len(statuses)} calls):\n" + diff(lin, win)
     if (m.resources / "model.toml").is_file():
-        # The wrong-GUID message also lists the model described by resources/model.toml (read
-        # for models packaged by `fmu-build --from`): on Windows it was read through the
-        # file:///Z:/... resource URI, and the model it describes is this one.
+        # A vehicle's preset and the description in its resources are one model: named once.
         guid_error = next(e for e in errors if WRONG_GUID in e)
-        assert guid_error.count(m.md.guid) == 2, f"resources/model.toml was not read: {guid_error}"
+        assert guid_error.count(m.md.guid) == 1, f"the model is not named exactly once: {guid_error}"
+
+
+def test_a_description_packaged_by_fmu_build_runs_from_its_resources_on_windows(results, toolchain, tmp_path):
+    """A model that exists only as resources/model.toml (no preset compiled in): the Windows
+    library must read it through the file:///Z:/... resource URI to instantiate it at all."""
+    cargo = os.environ.get("CARGO", "cargo")
+    subprocess.run(
+        [cargo, "run", "-q", "--release", "-p", "fmu-build", "--", "--from",
+         str(REPO / "validation" / "CoupledClutches.toml"), "--out", str(tmp_path), "--no-build"],
+        check=True, cwd=REPO,
+    )
+    fmu = tmp_path / "CoupledClutches.fmu"
+    with zipfile.ZipFile(fmu) as z:
+        if "binaries/win64/CoupledClutches.dll" not in z.namelist():
+            if os.environ.get("REQUIRE_WIN64") == "1":
+                pytest.fail("fmu-build --from packaged no win64 library (REQUIRE_WIN64=1)")
+            pytest.skip("no win64 library built (target/binaries/win64)")
+    r = results(fmu)
+    assert r.lin[0] == 0, describe("Linux", r.lin)
+    assert r.win[0] == 0, describe("Windows (Wine)", r.win)
+    lin = r.model.values(r.files[("default", "linux")][0])
+    win = r.model.values(r.files[("default", "windows")][0])
+    identical, lines, _ = compare(r.model, lin, win)
+    assert identical, "CoupledClutches differs between Linux and Windows:\n" + "\n".join(lines)
+    moving = int(sum(np.unique(lin[:, j]).size > 1 for j in range(1, lin.shape[1])))
+    assert moving >= 4, f"only {moving} outputs move: the run proves little"
+    print(f"CoupledClutches (from resources/model.toml): {lin.shape[0]} steps x {lin.shape[1] - 1} outputs, identical")
 
 
 @pytest.fixture(scope="session")
