@@ -14,15 +14,13 @@
 pub mod assembly;
 mod blocks;
 mod iface;
-mod inertia;
-mod shaft;
 
 use assembly::DescribedModel;
 use fmi2::{ModelInfo, Registry, StaticModel};
 use std::sync::Arc;
 
-static INERTIA: StaticModel = StaticModel::new(inertia::info, inertia::make);
-static SHAFT: StaticModel = StaticModel::new(shaft::info, shaft::make);
+static INERTIA: StaticModel = StaticModel::new(blocks::inertia::info, blocks::inertia::make);
+static SHAFT: StaticModel = StaticModel::new(blocks::shaft::info, blocks::shaft::make);
 static ENGINE: StaticModel = StaticModel::new(blocks::engine::info, blocks::engine::make);
 static PISTON_ENGINE: StaticModel = StaticModel::new(blocks::piston::info, blocks::piston::make);
 static DYNAMOMETER: StaticModel = StaticModel::new(blocks::dynamometer::info, blocks::dynamometer::make);

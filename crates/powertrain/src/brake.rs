@@ -1,13 +1,17 @@
 //! Brake block (paper §2.7): a disc brake on a wheel.
 //!
-//! ```text
-//!   T_b = μ·F·R_m·N          F = demand·F_max,  demand ∈ [0, 1]
-//! ```
-//!
-//! μ pad friction coefficient, R_m mean friction radius, N friction surfaces (2 for a disc with
-//! two pads). The torque acts against the rotation; at standstill the brake holds the wheel up
-//! to the same limit and never drives it backwards: it is a friction coupling of the wheel to
-//! the ground (see coupling.rs), stuck when the wheel stops and the holding torque suffices.
+//! Equations (paper §2.7): see [`EQUATIONS`]; demand ∈ [0, 1]. μ pad friction coefficient, R_m
+//! mean friction radius, N friction surfaces (2 for a disc with two pads). The torque acts
+//! against the rotation; at standstill the brake holds the wheel up to the same limit and never
+//! drives it backwards: it is a friction coupling of the wheel to the ground (see coupling.rs),
+//! stuck when the wheel stops and the holding torque suffices.
+
+/// The block's equations, as its FMU's documentation shows them.
+pub const EQUATIONS: &str = "\
+J·dω/dt = T_drive − T_b,      dφ/dt = ω
+T_max = μ·F·R_m·N,            F = demand·F_max
+rotating:    T_b = T_max·sign(ω)                  (against the rotation)
+standstill:  T_b = T_drive  while |T_drive| ≤ T_max (held, never driven backwards)";
 
 use crate::coupling::Coupling;
 use crate::network::{BodyId, ElementId, Network, NetworkBuilder, Ports};

@@ -1,15 +1,22 @@
 //! Clutch block (paper §2.4): a dry friction clutch with Karnopp stick–slip (article (5)).
 //!
-//! ```text
-//!   F_n = engagement·F_max                         engagement ∈ [0, 1]
-//!   r   = (r_o + r_i)/2                            uniform wear      (Shigley, article (4))
-//!   r   = (2/3)·(r_o³ − r_i³)/(r_o² − r_i²)        uniform pressure
-//!   slipping:  T_c = μ_k·F_n·r·N·sign(Δω)          Δω = ω_1 − ω_2
-//!   stuck:     |T_c| ≤ μ_s·F_n·r·N, T_c from the torque balance (see coupling.rs)
-//! ```
+//! Equations (paper §2.4; the effective radius after Shigley, article (4)): see [`EQUATIONS`];
+//! engagement ∈ [0, 1]. Stuck, T_c is the torque the balance of the bodies needs (see
+//! coupling.rs; for the two side inertias alone [`ClutchParams::holding_torque`]).
 //!
 //! N is the number of friction surfaces (2 for a single-plate clutch). Side 1 is the driving
 //! (flywheel) side, side 2 the driven (disc) side; T_c loads side 1 and drives side 2.
+
+/// The block's equations, as its FMU's documentation shows them.
+pub const EQUATIONS: &str = "\
+J_1·dω_1/dt = T_in − T_c          dφ_1/dt = ω_1
+J_2·dω_2/dt = T_c − T_out         dφ_2/dt = ω_2
+F_n = engagement·F_max
+r   = (r_o + r_i)/2                          uniform wear      (Shigley)
+r   = (2/3)·(r_o³ − r_i³)/(r_o² − r_i²)      uniform pressure
+slipping:  T_c = μ_k·F_n·r·N·sign(ω_1 − ω_2)
+stuck:     T_c = (J_2·T_in + J_1·T_out)/(J_1 + J_2)   while |T_c| ≤ μ_s·F_n·r·N
+slip = ω_1 − ω_2";
 
 use crate::coupling::Coupling;
 use crate::network::{BodyId, ElementId, Network, NetworkBuilder, Ports};
@@ -158,6 +165,13 @@ impl ClutchParams {
         let f_n = engagement.clamp(0.0, 1.0) * self.f_max;
         let base = f_n * self.effective_radius() * self.surfaces;
         (self.mu_s * base, self.mu_k * base)
+    }
+
+    /// The torque that keeps the two sides together (stuck) when `t_in` drives side 1 and
+    /// `t_out` loads side 2 and nothing else acts on them, from the torque balance of the two
+    /// inertias at a common acceleration: (J_2·t_in + J_1·t_out)/(J_1 + J_2).
+    pub fn holding_torque(&self, t_in: f64, t_out: f64) -> f64 {
+        (self.j_2 * t_in + self.j_1 * t_out) / (self.j_1 + self.j_2)
     }
 }
 

@@ -8,21 +8,7 @@
 //! parameters ([`ControlParams`], [`PARAMS`]).
 //!
 //! Phases and commands (t_s the start of the phase; ramp(x) = clamp(x, 0, 1), and a ramp of
-//! zero duration is a step):
-//!
-//! ```text
-//!   phase        throttle          clutch engagement               gear   brake                     ends
-//!   Stand        0                 0                               1      0                         t ≥ t_start
-//!   Launch       u_launch          ramp((t − t_s)/T_launch)        1      0                         t ≥ t_s + T_launch
-//!   Drive        u_drive           1                               g      0                         ω_e ≥ ω_up (g < n) → ShiftOpen
-//!                                                                                                   top gear and (ω_e ≥ ω_brake or v ≥ v_brake) → Brake
-//!   ShiftOpen    0                 1 − ramp((t − t_s)/T_open)      g      0                         t ≥ t_s + T_open
-//!   ShiftChange  0                 0                               0      0                         t ≥ t_s + T_change, then g ← g + 1
-//!   ShiftClose   0                 ramp((t − t_s)/T_close)         g      0                         t ≥ t_s + T_close → Drive
-//!   Brake        0                 1 − ramp((t − t_s)/T_bopen)     n      min(b·ramp((t − t_s)/T_ramp),  |v| ≤ v_stand → Hold
-//!                                                                         b_s + (b − b_s)·|v|/v_rel)
-//!   Hold         0                 0                               n      b_s + (b − b_s)·ramp((t − t_h)/T_ramp)  never (held)
-//! ```
+//! zero duration is a step): see [`EQUATIONS`].
 //!
 //! Easing off at the stop (v_rel, b_s): below the release speed v_rel the brake demand falls
 //! with the speed towards b_s, as a driver eases off for a stop without a jerk. Braking at full
@@ -43,6 +29,23 @@
 //! Units: SI inside (rad/s, m/s, s); commands are dimensionless fractions (throttle, clutch
 //! engagement, brake force fraction of its maximum). `update` is deterministic and allocation
 //! free; the controller is `Clone` (an FMU state copy).
+
+/// The block's equations, as its FMU's documentation shows them.
+pub const EQUATIONS: &str = "\
+phase        throttle          clutch engagement               gear   brake                     ends
+Stand        0                 0                               1      0                         t ≥ t_start
+Launch       u_launch          ramp((t − t_s)/T_launch)        1      0                         t ≥ t_s + T_launch
+Drive        u_drive           1                               g      0                         ω_e ≥ ω_up (g < n) → ShiftOpen
+                                                                                                top gear and (ω_e ≥ ω_brake or v ≥ v_brake) → Brake
+ShiftOpen    0                 1 − ramp((t − t_s)/T_open)      g      0                         t ≥ t_s + T_open
+ShiftChange  0                 0                               0      0                         t ≥ t_s + T_change, then g ← g + 1
+ShiftClose   0                 ramp((t − t_s)/T_close)         g      0                         t ≥ t_s + T_close → Drive
+Brake        0                 1 − ramp((t − t_s)/T_bopen)     n      min(b·ramp((t − t_s)/T_ramp),  |v| ≤ v_stand → Hold
+                                                                       b_s + (b − b_s)·|v|/v_rel)
+Hold         0                 0                               n      b_s + (b − b_s)·ramp((t − t_h)/T_ramp)  never (held)
+
+t_s start of the phase, t_h start of Hold, ramp(x) = clamp(x, 0, 1); phase codes 0 Stand .. 7 Hold
+v_rel = stop_release_speed, b_s = stop_brake_level: below v_rel the brake eases off towards b_s";
 
 use crate::params::{ParamSpec, SignalSpec};
 use serde::{Deserialize, Serialize};

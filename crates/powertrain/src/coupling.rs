@@ -239,6 +239,47 @@ impl Coupling {
     }
 }
 
+/// The torque T a friction coupling carries at a communication point, in the coupling's own
+/// sign (body k receives −g_k·T), for its current `mode`, port `rate`, static and kinetic
+/// capacities `t_s`, `t_k` at the current inputs, and `hold`: the torque that keeps the rate at
+/// zero, from the torque balance of the bodies at the current inputs. (A block FMU reports it
+/// between steps, before the network has seen the new inputs.)
+///
+/// It follows the mode decision `Coupling::update_mode_at_step_start` makes at the start of
+/// the next step: no capacity → 0; a coupling free or slipping whose rate is (or has reached)
+/// zero → stuck; stuck → `hold` while |hold| ≤ t_s, else it breaks away and slips with t_k in
+/// the direction of `hold`; slipping → t_k·sign(slip).
+pub fn friction_torque(mode: Mode, rate: f64, t_s: f64, t_k: f64, hold: f64) -> f64 {
+    if t_s <= 0.0 {
+        return 0.0;
+    }
+    let stuck = |hold: f64| if hold.abs() <= t_s { hold } else { t_k * hold.signum() };
+    match mode {
+        Mode::Free => {
+            if rate.abs() <= LOCK_RATE {
+                stuck(hold)
+            } else {
+                t_k * rate.signum()
+            }
+        }
+        Mode::SlipForward => {
+            if rate <= LOCK_RATE {
+                stuck(hold)
+            } else {
+                t_k
+            }
+        }
+        Mode::SlipBackward => {
+            if -rate <= LOCK_RATE {
+                stuck(hold)
+            } else {
+                -t_k
+            }
+        }
+        Mode::Stuck => stuck(hold),
+    }
+}
+
 impl ElementPhysics for Coupling {
     #[inline]
     fn ports(&self) -> &Ports {
@@ -278,5 +319,25 @@ impl ElementPhysics for Coupling {
         } else {
             0.0
         }
+    }
+}
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+
+    #[test]
+    fn friction_torque_follows_the_karnopp_modes() {
+        // Open: nothing.
+        assert_eq!(friction_torque(Mode::Stuck, 0.0, 0.0, 0.0, 5.0), 0.0);
+        // Stuck below the static limit: the holding torque; above: kinetic in its direction.
+        assert_eq!(friction_torque(Mode::Stuck, 0.0, 10.0, 8.0, 5.0), 5.0);
+        assert_eq!(friction_torque(Mode::Stuck, 0.0, 10.0, 8.0, -15.0), -8.0);
+        // Slipping: kinetic torque with the sign of the slip.
+        assert_eq!(friction_torque(Mode::SlipForward, 3.0, 10.0, 8.0, 1.0), 8.0);
+        assert_eq!(friction_torque(Mode::SlipBackward, -3.0, 10.0, 8.0, 1.0), -8.0);
+        assert_eq!(friction_torque(Mode::Free, -3.0, 10.0, 8.0, 1.0), -8.0);
+        // A free coupling at zero rate that gets capacity locks.
+        assert_eq!(friction_torque(Mode::Free, 0.0, 10.0, 8.0, 2.0), 2.0);
     }
 }

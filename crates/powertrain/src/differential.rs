@@ -1,15 +1,19 @@
 //! Differential block (paper §2.6, eqs. 3–4), also as a transfer case with asymmetric split.
 //!
-//! ```text
-//!   T_c  = T_l + T_r,   T_l = s·T_c,  T_r = (1 − s)·T_c                          (3)
-//!   ω_c  = s·ω_l + (1 − s)·ω_r      (s = ½: ω_c = (ω_l + ω_r)/2)                 (4)
-//!   ω_in = i·ω_c                     pinion (input) side before the ratio i
-//! ```
-//!
-//! with driving torques T_l = η·s·i·T_in in driving and s·i·T_in/η in overrun. The input pinion
-//! and the two side shafts are bodies joined by one positive three-port mesh of rate
-//! ω_in/i − s·ω_l − (1 − s)·ω_r. The lock is a friction coupling between the two sides
-//! (capacity `lock_torque` × lock input): closed, it forces ω_l = ω_r up to its capacity.
+//! Equations (paper eqs. 3–4): see [`EQUATIONS`]. The side torques are T_l = η·s·i·T_in in
+//! driving and s·i·T_in/η in overrun. The input pinion and the two side shafts are bodies joined
+//! by one positive three-port mesh of rate ω_in/i − s·ω_l − (1 − s)·ω_r. The lock is a friction
+//! coupling between the two sides (capacity `lock_torque` × lock input): closed, it forces
+//! ω_l = ω_r up to its capacity.
+
+/// The block's equations, as its FMU's documentation shows them.
+pub const EQUATIONS: &str = "\
+T_c  = T_l + T_r,   T_l = s·T_c,  T_r = (1 − s)·T_c                          (3)
+ω_c  = s·ω_l + (1 − s)·ω_r      (s = ½: ω_c = (ω_l + ω_r)/2)                 (4)
+ω_in = i·ω_c                     pinion (input) side before the ratio i
+driving: T_c = η·i·T_m,  overrun: T_c = i·T_m/η   (T_m the pinion torque; losses oppose the power flow)
+J_in·dω_in/dt = T_in − T_m                 J_l·dω_l/dt = T_left − T_l        J_r·dω_r/dt = T_right − T_r
+lock: friction coupling ω_l − ω_r, capacity lock·lock_torque (Karnopp)";
 
 use crate::coupling::Coupling;
 use crate::network::{BodyId, ElementId, Network, NetworkBuilder, Ports};

@@ -2,16 +2,12 @@
 //! an engine at a speed set-point, or loads it with a given torque, and measures its torque and
 //! power.
 //!
-//! Speed mode — a PI speed controller sets the absorbed (load) torque at the engine flange:
+//! Equations (both modes and the measurement): see [`EQUATIONS`].
 //!
-//! ```text
-//!   e = ω − ω_set,     T_load = K_p·e + I,     dI/dt = K_i·e
-//!   K_p = 2·ζ·ω_c·J,   K_i = ω_c²·J
-//! ```
-//!
-//! J the engine's total inertia, ω_c (rad/s) the closed-loop bandwidth and ζ its damping ratio:
-//! with a flat torque curve the speed error then obeys J·ë + K_p·ė + K_i·e = 0 (poles at
-//! −ζω_c ± ω_c·√(ζ² − 1)). The integrator starts at the engine's own torque estimate at the
+//! Speed mode — a PI speed controller sets the absorbed (load) torque at the engine flange. J_e
+//! is the engine's total inertia, ω_c (rad/s) the closed-loop bandwidth and ζ its damping
+//! ratio: with a flat torque curve the speed error then obeys J_e·ë + K_p·ė + K_i·e = 0 (poles
+//! at −ζω_c ± ω_c·√(ζ² − 1)). The integrator starts at the engine's own torque estimate at the
 //! set point so the transient is short; I and T_load are limited to ±T_max (anti-windup). The
 //! load torque is computed from the speed at the start of each internal step and held over it.
 //!
@@ -30,6 +26,16 @@
 //!
 //! Sign convention: T_load > 0 absorbs power (the engine drives the dynamometer); P = T_load·ω.
 //! Units SI: N·m, rad/s, W, s.
+
+/// The block's equations, as its FMU's documentation shows them.
+pub const EQUATIONS: &str = "\
+J_e·dω/dt = T(ω, u) − T_load                      (the Engine block, see its equations)
+speed mode (mode = 0):
+  e = ω − ω_set,   T_load = K_p·e + I,   dI/dt = K_i·e,   |T_load|, |I| ≤ max_torque
+  K_p = 2·ζ·ω_c·J_e,   K_i = ω_c²·J_e          (ω_c bandwidth, ζ damping_ratio)
+load mode (mode = 1):  T_load = T_set
+P = T_load·ω
+window of N working cycles (N·4π/ω):  w_mean = Δφ/Δt,  P_mean = ∫T_load·ω dt/Δt,  T_mean = P_mean/w_mean";
 
 use crate::engine::Engine;
 use crate::params::{ParamSpec, SignalSpec};

@@ -1,16 +1,8 @@
 //! Engine block (paper §2.3, "Engine": the external characteristic of the engine).
 //!
 //! The engine is a mass block: the crank mechanism with flywheel is one body of inertia J_e,
-//! driven by the engine torque and loaded by the load torque at the flange (eq. 2):
-//!
-//! ```text
-//!   J_e·dω/dt = T(ω, u) − T_out,        dφ/dt = ω                                     (2)
-//!   T(ω, u)   = T_min(ω) + u_eff·(T_max(ω) − T_min(ω)) − b·ω                     (Engine)
-//!   u_eff     = min( max(u, u_idle(ω)), u_gov(ω) ),       u clamped to [0, 1]
-//!   u_idle(ω) = clamp( K·(ω_idle − ω)/ω_idle, 0, 1 )                       (idle governor)
-//!   u_gov(ω)  = clamp( (ω_cut − ω)/(ω_cut − ω_max), 0, 1 )            (max-speed governor)
-//!   P         = T·ω
-//! ```
+//! driven by the engine torque and loaded by the load torque at the flange (eq. 2). Equations
+//! (paper eq. 2 and the Engine block): see [`EQUATIONS`].
 //!
 //! - T_max(ω): full-fuel (full-load) torque curve, T_min(ω): zero-fuel (motoring, friction and
 //!   pumping) torque curve, both tables of (ω in rad/s, torque in N·m) interpolated linearly.
@@ -45,6 +37,18 @@
 //! at fewer points puts the spare points at increasing speeds beyond its range, with the end
 //! torque (outside the range the end value is held anyway). [`EngineMap::from_params`] builds
 //! the map from these names (and [`PARAMS`]), [`EngineMap::from_table`] from the three arrays.
+
+/// The block's equations, as its FMU's documentation shows them.
+pub const EQUATIONS: &str = "\
+J_e·dω/dt = T(ω, u) − T_out,        dφ/dt = ω                                  (eq. 2)
+T(ω, u)   = T_min(ω) + u_eff·(T_max(ω) − T_min(ω)) − b·ω
+u_eff     = min( max(u, u_idle(ω)), u_gov(ω) ),        u clamped to [0, 1]
+u_idle(ω) = clamp( K·(ω_idle − ω)/ω_idle, 0, 1 )                      (idle governor)
+u_gov(ω)  = clamp( (ω_cut − ω)/(ω_cut − ω_max), 0, 1 )           (max-speed governor)
+P         = T·ω
+
+T_max(ω): full-load curve  (table.speed[i], full_load.torque[i]), linear, ends held
+T_min(ω): motoring curve   (table.speed[i], motoring.torque[i]),  linear, ends held";
 
 use crate::network::{
     BodyId, ElemEval, ElemJac, ElemState, Element, ElementId, ElementPhysics, Method, Network, NetworkBuilder, Ports,

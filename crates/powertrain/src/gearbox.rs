@@ -1,11 +1,8 @@
 //! Transmission blocks (paper §2.5; article (7)): 7 forward + reverse with a normal/reduced
 //! range (14 forward ratios), 5 forward + reverse, and a single ratio.
 //!
-//! ```text
-//!   ω_in = i·ω_out,   i = i_gear·i_range   (i < 0 in reverse)
-//!   driving  (power in → out):  T_out = η·i·T_in
-//!   overrun  (power out → in):  T_out = i·T_in/η
-//! ```
+//! Equations (paper §2.5): see [`EQUATIONS`]; in steady state T_out = η·i·T_in driving (power
+//! in → out) and T_out = i·T_in/η in overrun (power out → in).
 //!
 //! The input shaft (J_in) and the output shaft (J_out) are bodies joined by a positive mesh
 //! coupling of port rate ω_in/i − ω_out, so the output inertia is reflected to the input through
@@ -13,6 +10,15 @@
 //! unsynchronised (article (7)): engaging a gear at a speed mismatch is a perfectly inelastic
 //! impact of the two shafts, with the energy lost booked to the gearbox; synchronisers are not
 //! modelled. Gear: −1 reverse, 0 neutral, 1..n forward; range: 0 normal, 1 reduced.
+
+/// The block's equations, as its FMU's documentation shows them.
+pub const EQUATIONS: &str = "\
+ω_in = i·ω_out,   i = i_gear·i_range   (i < 0 in reverse)
+J_in·dω_in/dt  = T_in − T_m/i                    dφ_in/dt  = ω_in
+J_out·dω_out/dt = e·T_m − T_out                  dφ_out/dt = ω_out
+driving  (power in → out):  e = η     (T_out = η·i·T_in in steady state)
+overrun  (power out → in):  e = 1/η   (losses always oppose the power flow)
+neutral: T_m = 0 (the shafts are disconnected)";
 
 use crate::coupling::Coupling;
 use crate::network::{BodyId, ElementId, Network, NetworkBuilder, Ports};

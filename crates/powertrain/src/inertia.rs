@@ -1,11 +1,14 @@
 //! Inertia block (paper §2.2, eq. 2): a rigid rotating mass.
 //!
-//! ```text
-//!   J·dω/dt = T_1 − T_2,      dφ/dt = ω                                              (2)
-//! ```
-//!
-//! J moment of inertia (kg·m²); T_1 the torque driving it at its input flange, T_2 the load
-//! torque at its output flange (N·m). A mass block: it takes torques and gives ω and φ.
+//! Equations (paper eq. 2): see [`EQUATIONS`]. J moment of inertia (kg·m²); T_1 the torque
+//! driving it at its input flange, T_2 the load torque at its output flange (N·m). A mass block:
+//! it takes torques and gives ω and φ.
+
+/// The block's equations, as its FMU's documentation shows them.
+pub const EQUATIONS: &str = "\
+J·dω/dt = T_1 − T_2
+dφ/dt = ω
+dw = (T_1 − T_2)/J";
 
 use crate::network::{BodyId, ElementId, Method, Network, NetworkBuilder, Ports};
 use crate::params::{ParamSpec, SignalSpec};

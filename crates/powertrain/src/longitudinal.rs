@@ -1,26 +1,27 @@
 //! Longitudinal dynamics block (paper §2.9, eq. 5) for vehicles with 1–3 axles.
 //!
-//! ```text
-//!   m·a_x = Σ F_x − F_roll − F_air − m·g·sin α                                        (5)
-//!   F_air  = ½·ρ·C_d·A·v·|v|
-//!   F_roll = f_r·m·g·cos α·sign(v)     (holds the vehicle at standstill up to that force)
-//! ```
+//! Equations (paper eq. 5, and the axle loads): see [`EQUATIONS`].
 //!
 //! The vehicle body is a translational body (speed v in m/s, position = distance travelled);
 //! the tires act on it. Air drag and grade are a [`RoadLoad`] element, rolling resistance a
 //! friction coupling to the ground (so it never pushes a standing vehicle backwards).
 //!
 //! Axle loads from the moment balance about the front axle contact, with x measured rearwards
-//! from the front axle, h the centre-of-gravity height:
-//!
-//! ```text
-//!   F_z,rear·L = m·g·cos α·x_cg + m·(a_x + g·sin α)·h,    F_z,front = m·g·cos α − F_z,rear
-//! ```
-//!
-//! For three axles the rear two form a balanced bogie (walking beam) at their midpoint that
-//! shares its load equally; L is the distance from the front axle to the bogie centre. A
-//! one-axle body carries all of m·g·cos α on that axle. Each axle's load is shared equally by
-//! its wheels. The load transfer uses the acceleration of the previous internal step.
+//! from the front axle, h_cg the centre-of-gravity height. For three axles the rear two form a
+//! balanced bogie (walking beam) at their midpoint that shares its load equally; L is the
+//! distance from the front axle to the bogie centre. A one-axle body carries all of m·g·cos α on
+//! that axle. Each axle's load is shared equally by its wheels. The load transfer uses the
+//! acceleration of the previous internal step.
+
+/// The block's equations, as its FMU's documentation shows them.
+pub const EQUATIONS: &str = "\
+m·a_x = ΣF_x − F_roll − F_air − m·g·sin α                                        (5)
+dv/dt = a_x,   ds/dt = v
+F_air  = ½·ρ·C_d·A·v·|v|
+F_roll = f_r·m·g·cos α·sign(v)     (at standstill it holds the vehicle up to f_r·m·g·cos α)
+F_z,rear·L = m·g·cos α·x_cg + m·(a_x + g·sin α)·h_cg,    F_z,front = m·g·cos α − F_z,rear
+2 axles: L = x_axle_2;  3 axles: the rear bogie at L = (x_axle_2 + x_axle_3)/2 shares F_z,rear equally
+1 axle:  F_z = m·g·cos α";
 
 use crate::math::{cos, sin};
 use crate::network::{ElemEval, ElemJac, ElemState, ElementPhysics, Ports};

@@ -1,15 +1,14 @@
 //! Shaft block (paper §2.1, eq. 1): torsional stiffness and internal damping between two ends.
 //!
-//! ```text
-//!   T = c·(φ_i + φ_1 − φ_2) + k·(ω_1 − ω_2)                                          (1)
-//! ```
-//!
-//! c torsional stiffness (N·m/rad), k internal damping (N·m·s/rad), φ_i initial twist (rad).
-//! Sign convention: T is the torque the shaft transmits from end 1 to end 2: it loads end 1
-//! (acts as −T on it) and drives end 2 (+T). A compliance block: it takes the angles and speeds
-//! of both ends and gives the torque, so Inertia–Shaft–Inertia chains have no algebraic loop.
-//! In an assembly the shaft is a [`crate::network::Spring`] whose own state is the twist
-//! `φ_i + φ_1 − φ_2`.
+//! Equation (paper eq. 1): see [`EQUATIONS`]. c torsional stiffness (N·m/rad), k internal
+//! damping (N·m·s/rad), φ_i initial twist (rad). Sign convention: T is the torque the shaft
+//! transmits from end 1 to end 2: it loads end 1 (acts as −T on it) and drives end 2 (+T). A
+//! compliance block: it takes the angles and speeds of both ends and gives the torque, so
+//! Inertia–Shaft–Inertia chains have no algebraic loop. In an assembly the shaft is a
+//! [`crate::network::Spring`] whose own state is the twist `φ_i + φ_1 − φ_2`.
+
+/// The block's equations, as its FMU's documentation shows them.
+pub const EQUATIONS: &str = "T = c·(φ_i + φ_1 − φ_2) + k·(ω_1 − ω_2)";
 
 use crate::params::{ParamSpec, SignalSpec};
 

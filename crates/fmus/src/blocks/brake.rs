@@ -1,10 +1,10 @@
 //! The Brake block (disc brake, paper §2.7) as an FMU: a wheel inertia with the brake.
 
-use super::{advance, friction_torque, reals, spec_vrs, METHOD, SOLVER_NOTE};
+use super::{reals, run, spec_vrs, Block, BlockFmu, METHOD, SOLVER_NOTE};
 use crate::iface;
-use fmi2::{Log, Model, ModelInfo, Values};
+use fmi2::{Model, ModelInfo, Values};
 use powertrain::brake::{self, BrakeHandle, BrakeParams};
-use powertrain::coupling::Mode;
+use powertrain::coupling::{friction_torque, Mode};
 use powertrain::network::ElementId;
 use powertrain::params::{spec, ParamSpec, SignalSpec, SOLVER_PARAMS};
 use powertrain::{Network, NetworkBuilder, Ports};
@@ -66,19 +66,13 @@ pub const OUTPUTS: &[SignalSpec] = &[
     },
 ];
 
-pub const EQUATIONS: &str = "\
-J·dω/dt = T_drive − T_b,      dφ/dt = ω
-T_max = μ·F·R_m·N,            F = demand·F_max
-rotating:    T_b = T_max·sign(ω)                  (against the rotation)
-standstill:  T_b = T_drive  while |T_drive| ≤ T_max (held, never driven backwards)";
-
 pub fn info() -> Result<ModelInfo, String> {
     let mut b = iface::builder(
         "Brake",
         "Disc brake on a wheel inertia: T_b = mu·F·R_m·N against the rotation, holding at standstill (Kučera & Píštěk §2.7)",
         &iface::doc(
             "Brake (disc)",
-            EQUATIONS,
+            brake::EQUATIONS,
             &format!(
                 "A mass block: the wheel inertia J with a disc brake to the ground. \
                  <code>T_drive</code> drives the wheel (positive forward), <code>demand</code> \
@@ -114,31 +108,37 @@ struct Sim {
     drive: ElementId,
 }
 
+/// The Brake FMU's value references.
 #[derive(Clone)]
-struct BrakeFmu {
+struct BrakeBlock {
     wheel: [u32; 3],
     params: Vec<u32>,
     step: u32,
     t_drive: u32,
     demand: u32,
     out: [u32; 3],
-    sim: Option<Sim>,
 }
 
 pub fn make(info: &Arc<ModelInfo>) -> Result<Box<dyn Model>, String> {
     let [step, t_drive, demand] = iface::vrs(info, ["internal_step", "T_drive", "demand"])?;
-    Ok(Box::new(BrakeFmu {
+    Ok(BlockFmu::boxed(BrakeBlock {
         wheel: iface::vrs(info, ["J", "w_start", "phi_start"])?,
         params: spec_vrs(info, brake::PARAMS)?,
         step,
         t_drive,
         demand,
         out: iface::vrs(info, ["w", "phi", "T_b"])?,
-        sim: None,
     }))
 }
 
-impl BrakeFmu {
+impl Block for BrakeBlock {
+    type Sim = Sim;
+    const TAG: [u8; 4] = *b"BRKE";
+
+    fn internal_step(&self) -> u32 {
+        self.step
+    }
+
     fn build(&self, v: &Values) -> Result<Sim, String> {
         let p = BrakeParams::from_values(&reals(v, &self.params))?;
         let [j, w0, phi0] = [0, 1, 2].map(|i| WHEEL_PARAMS[i].check(v.real(self.wheel[i])));
@@ -153,8 +153,13 @@ impl BrakeFmu {
         Ok(Sim { net, brake, drive })
     }
 
-    fn write_outputs(&self, v: &mut Values) {
-        let Some(s) = &self.sim else { return };
+    fn advance(&self, s: &mut Sim, v: &Values, h: f64, n: usize) -> Result<(), String> {
+        s.net.set_torque(s.drive, v.real(self.t_drive));
+        s.brake.set_demand(&mut s.net, v.real(self.demand));
+        run(&mut s.net, h, n)
+    }
+
+    fn write_outputs(&self, s: &mut Sim, v: &mut Values) {
         let (net, br) = (&s.net, &s.brake);
         let w = net.speed(br.wheel);
         let t_max = br.params.torque(v.real(self.demand));
@@ -164,41 +169,11 @@ impl BrakeFmu {
         v.set_real(self.out[1], net.angle(br.wheel));
         v.set_real(self.out[2], t_b);
     }
-}
 
-impl Model for BrakeFmu {
-    fn enter_initialization(&mut self, v: &mut Values, _log: &mut dyn Log) -> Result<(), String> {
-        self.sim = self.build(v).ok();
-        self.write_outputs(v);
-        Ok(())
+    fn network(s: &Sim) -> &Network {
+        &s.net
     }
-    fn exit_initialization(&mut self, v: &mut Values, _log: &mut dyn Log) -> Result<(), String> {
-        self.sim = Some(self.build(v)?);
-        self.write_outputs(v);
-        Ok(())
-    }
-    fn do_step(&mut self, v: &mut Values, _time: f64, h: f64, _log: &mut dyn Log) -> Result<(), String> {
-        let (t_drive, demand, internal) = (v.real(self.t_drive), v.real(self.demand), v.real(self.step));
-        // Refuse a step with too many substeps before changing anything.
-        powertrain::params::checked_substeps(h, internal)?;
-        let s = self.sim.as_mut().ok_or("the model is not initialized")?;
-        s.net.set_torque(s.drive, t_drive);
-        s.brake.set_demand(&mut s.net, demand);
-        advance(&mut s.net, h, internal)?;
-        self.write_outputs(v);
-        Ok(())
-    }
-    fn update_outputs(&mut self, v: &mut Values) {
-        self.write_outputs(v);
-    }
-    fn serialize(&self, out: &mut Vec<u8>) -> Result<(), String> {
-        iface::save_network(b"BRKE", self.sim.as_ref().map(|m| &m.net), out)
-    }
-    fn deserialize(&mut self, v: &Values, bytes: &[u8]) -> Result<(), String> {
-        self.sim = iface::restore_network(b"BRKE", bytes, || self.build(v), |m| &mut m.net)?;
-        Ok(())
-    }
-    fn box_clone(&self) -> Box<dyn Model> {
-        Box::new(self.clone())
+    fn network_mut(s: &mut Sim) -> &mut Network {
+        &mut s.net
     }
 }

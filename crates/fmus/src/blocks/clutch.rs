@@ -1,9 +1,10 @@
 //! The Clutch block (Karnopp stick–slip, paper §2.4) as an FMU holding both side inertias.
 
-use super::{advance, friction_torque, reals, spec_vrs, METHOD, SOLVER_NOTE};
+use super::{reals, run, spec_vrs, Block, BlockFmu, METHOD, SOLVER_NOTE};
 use crate::iface;
-use fmi2::{Log, Model, ModelInfo, Values};
+use fmi2::{Model, ModelInfo, Values};
 use powertrain::clutch::{self, ClutchHandle, ClutchParams};
+use powertrain::coupling::{friction_torque, Mode};
 use powertrain::network::ElementId;
 use powertrain::params::{spec, ParamSpec, SignalSpec, SOLVER_PARAMS};
 use powertrain::{Network, NetworkBuilder, Ports};
@@ -60,23 +61,13 @@ pub const OUTPUTS: &[SignalSpec] = &[
     SignalSpec { name: "slip", unit: "rad/s", display_unit: Some("rpm"), description: "Slip speed w_1 - w_2" },
 ];
 
-pub const EQUATIONS: &str = "\
-J_1·dω_1/dt = T_in − T_c          dφ_1/dt = ω_1
-J_2·dω_2/dt = T_c − T_out         dφ_2/dt = ω_2
-F_n = engagement·F_max
-r   = (r_o + r_i)/2                          uniform wear      (Shigley)
-r   = (2/3)·(r_o³ − r_i³)/(r_o² − r_i²)      uniform pressure
-slipping:  T_c = μ_k·F_n·r·N·sign(ω_1 − ω_2)
-stuck:     T_c = (J_2·T_in + J_1·T_out)/(J_1 + J_2)   while |T_c| ≤ μ_s·F_n·r·N
-slip = ω_1 − ω_2";
-
 pub fn info() -> Result<ModelInfo, String> {
     let mut b = iface::builder(
         "Clutch",
         "Dry friction clutch with Karnopp stick-slip between two side inertias (Kučera & Píštěk §2.4)",
         &iface::doc(
             "Clutch (Karnopp stick–slip)",
-            EQUATIONS,
+            clutch::EQUATIONS,
             &format!(
                 "A mass block with two sides: <code>T_in</code> drives side 1 (flywheel, pressure \
                  plate), <code>T_out</code> loads side 2 (disc, input shaft); it gives the speeds \
@@ -116,8 +107,9 @@ struct Sim {
     load: ElementId,
 }
 
+/// The Clutch FMU's value references.
 #[derive(Clone)]
-struct ClutchFmu {
+struct ClutchBlock {
     params: Vec<u32>,
     w_1_start: u32,
     w_2_start: u32,
@@ -126,14 +118,13 @@ struct ClutchFmu {
     t_out: u32,
     engagement: u32,
     out: [u32; 7],
-    sim: Option<Sim>,
 }
 
 pub fn make(info: &Arc<ModelInfo>) -> Result<Box<dyn Model>, String> {
     let [w_1_start, w_2_start, step, t_in, t_out, engagement] =
         iface::vrs(info, ["w_1_start", "w_2_start", "internal_step", "T_in", "T_out", "engagement"])?;
     let out = iface::vrs(info, ["w_1", "phi_1", "w_2", "phi_2", "T_c", "slip", "stuck"])?;
-    Ok(Box::new(ClutchFmu {
+    Ok(BlockFmu::boxed(ClutchBlock {
         params: spec_vrs(info, clutch::PARAMS)?,
         w_1_start,
         w_2_start,
@@ -142,11 +133,17 @@ pub fn make(info: &Arc<ModelInfo>) -> Result<Box<dyn Model>, String> {
         t_out,
         engagement,
         out,
-        sim: None,
     }))
 }
 
-impl ClutchFmu {
+impl Block for ClutchBlock {
+    type Sim = Sim;
+    const TAG: [u8; 4] = *b"CLTC";
+
+    fn internal_step(&self) -> u32 {
+        self.step
+    }
+
     fn build(&self, v: &Values) -> Result<Sim, String> {
         let p = ClutchParams::from_values(&reals(v, &self.params))?;
         let w_1 = START_PARAMS[0].check(v.real(self.w_1_start))?;
@@ -162,15 +159,19 @@ impl ClutchFmu {
         Ok(Sim { net, clutch, drive, load })
     }
 
-    fn write_outputs(&self, v: &mut Values) {
-        let Some(s) = &self.sim else { return };
+    fn advance(&self, s: &mut Sim, v: &Values, h: f64, n: usize) -> Result<(), String> {
+        s.net.set_torque(s.drive, v.real(self.t_in));
+        s.net.set_torque(s.load, v.real(self.t_out));
+        s.clutch.set_engagement(&mut s.net, v.real(self.engagement));
+        run(&mut s.net, h, n)
+    }
+
+    fn write_outputs(&self, s: &mut Sim, v: &mut Values) {
         let (net, c) = (&s.net, &s.clutch);
         let (w_1, w_2) = (net.speed(c.side_1), net.speed(c.side_2));
-        let (t_in, t_out) = (v.real(self.t_in), v.real(self.t_out));
-        let (j_1, j_2) = (c.params.j_1, c.params.j_2);
         let (t_s, t_k) = c.params.capacity(v.real(self.engagement));
-        let hold = (j_2 * t_in + j_1 * t_out) / (j_1 + j_2);
-        let mode = net.coupling(c.coupling).map(|k| k.mode).unwrap_or(powertrain::coupling::Mode::Free);
+        let hold = c.params.holding_torque(v.real(self.t_in), v.real(self.t_out));
+        let mode = net.coupling(c.coupling).map(|k| k.mode).unwrap_or(Mode::Free);
         let t_c = friction_torque(mode, w_1 - w_2, t_s, t_k, hold);
         let o = &self.out;
         v.set_real(o[0], w_1);
@@ -181,43 +182,11 @@ impl ClutchFmu {
         v.set_real(o[5], w_1 - w_2);
         v.set_boolean(o[6], c.is_stuck(net));
     }
-}
 
-impl Model for ClutchFmu {
-    fn enter_initialization(&mut self, v: &mut Values, _log: &mut dyn Log) -> Result<(), String> {
-        self.sim = self.build(v).ok();
-        self.write_outputs(v);
-        Ok(())
+    fn network(s: &Sim) -> &Network {
+        &s.net
     }
-    fn exit_initialization(&mut self, v: &mut Values, _log: &mut dyn Log) -> Result<(), String> {
-        self.sim = Some(self.build(v)?);
-        self.write_outputs(v);
-        Ok(())
-    }
-    fn do_step(&mut self, v: &mut Values, _time: f64, h: f64, _log: &mut dyn Log) -> Result<(), String> {
-        let (t_in, t_out, e) = (v.real(self.t_in), v.real(self.t_out), v.real(self.engagement));
-        let internal = v.real(self.step);
-        // Refuse a step with too many substeps before changing anything.
-        powertrain::params::checked_substeps(h, internal)?;
-        let s = self.sim.as_mut().ok_or("the model is not initialized")?;
-        s.net.set_torque(s.drive, t_in);
-        s.net.set_torque(s.load, t_out);
-        s.clutch.set_engagement(&mut s.net, e);
-        advance(&mut s.net, h, internal)?;
-        self.write_outputs(v);
-        Ok(())
-    }
-    fn update_outputs(&mut self, v: &mut Values) {
-        self.write_outputs(v);
-    }
-    fn serialize(&self, out: &mut Vec<u8>) -> Result<(), String> {
-        iface::save_network(b"CLTC", self.sim.as_ref().map(|m| &m.net), out)
-    }
-    fn deserialize(&mut self, v: &Values, bytes: &[u8]) -> Result<(), String> {
-        self.sim = iface::restore_network(b"CLTC", bytes, || self.build(v), |m| &mut m.net)?;
-        Ok(())
-    }
-    fn box_clone(&self) -> Box<dyn Model> {
-        Box::new(self.clone())
+    fn network_mut(s: &mut Sim) -> &mut Network {
+        &mut s.net
     }
 }

@@ -18,29 +18,13 @@ pub const UPDATE_PARAMS: &[ParamSpec] = &[ParamSpec {
     description: "Update period: a communication step is cut into equal substeps no longer than this and the controller is updated at the end of each",
 }];
 
-pub const EQUATIONS: &str = "\
-phase        throttle          clutch engagement               gear   brake                     ends
-Stand        0                 0                               1      0                         t ≥ t_start
-Launch       u_launch          ramp((t − t_s)/T_launch)        1      0                         t ≥ t_s + T_launch
-Drive        u_drive           1                               g      0                         ω_e ≥ ω_up (g < n) → ShiftOpen
-                                                                                                top gear and (ω_e ≥ ω_brake or v ≥ v_brake) → Brake
-ShiftOpen    0                 1 − ramp((t − t_s)/T_open)      g      0                         t ≥ t_s + T_open
-ShiftChange  0                 0                               0      0                         t ≥ t_s + T_change, then g ← g + 1
-ShiftClose   0                 ramp((t − t_s)/T_close)         g      0                         t ≥ t_s + T_close → Drive
-Brake        0                 1 − ramp((t − t_s)/T_bopen)     n      min(b·ramp((t − t_s)/T_ramp),  |v| ≤ v_stand → Hold
-                                                                       b_s + (b − b_s)·|v|/v_rel)
-Hold         0                 0                               n      b_s + (b − b_s)·ramp((t − t_h)/T_ramp)  never (held)
-
-t_s start of the phase, t_h start of Hold, ramp(x) = clamp(x, 0, 1); phase codes 0 Stand .. 7 Hold
-v_rel = stop_release_speed, b_s = stop_brake_level: below v_rel the brake eases off towards b_s";
-
 pub fn info() -> Result<ModelInfo, String> {
     let mut b = iface::builder(
         "Control",
         "Driver of the start-shift-stop run: throttle, clutch, gear and brake commands (Kučera & Píštěk §4)",
         &iface::doc(
             "Control block (§4)",
-            EQUATIONS,
+            control::EQUATIONS,
             "The paper's algorithm as a state machine: stand still with the clutch open in the \
              lowest gear; after <code>start_delay</code> engage the clutch and move off; shift up \
              each time the engine reaches <code>upshift_speed</code> (clutch open, throttle 0, \

@@ -1,9 +1,9 @@
 //! The Differential block (paper §2.6, eqs. 3–4) as an FMU: input pinion, left and right side
 //! shafts, the differential mesh and the lock.
 
-use super::{advance, reals, spec_vrs, METHOD, SOLVER_NOTE};
+use super::{reals, run, spec_vrs, Block, BlockFmu, METHOD, SOLVER_NOTE};
 use crate::iface;
-use fmi2::{Log, Model, ModelInfo, Values};
+use fmi2::{Model, ModelInfo, Values};
 use powertrain::differential::{self, DifferentialHandle, DifferentialParams};
 use powertrain::network::ElementId;
 use powertrain::params::{spec, ParamSpec, SignalSpec, SOLVER_PARAMS};
@@ -65,21 +65,13 @@ pub const OUTPUTS: &[SignalSpec] = &[
     },
 ];
 
-pub const EQUATIONS: &str = "\
-T_c  = T_l + T_r,   T_l = s·T_c,  T_r = (1 − s)·T_c                          (3)
-ω_c  = s·ω_l + (1 − s)·ω_r      (s = ½: ω_c = (ω_l + ω_r)/2)                 (4)
-ω_in = i·ω_c                     pinion (input) side before the ratio i
-driving: T_c = η·i·T_m,  overrun: T_c = i·T_m/η   (T_m the pinion torque; losses oppose the power flow)
-J_in·dω_in/dt = T_in − T_m                 J_l·dω_l/dt = T_left − T_l        J_r·dω_r/dt = T_right − T_r
-lock: friction coupling ω_l − ω_r, capacity lock·lock_torque (Karnopp)";
-
 pub fn info() -> Result<ModelInfo, String> {
     let mut b = iface::builder(
         "Differential",
         "Differential (or transfer case with asymmetric split) with a lock: pinion and two side shafts (Kučera & Píštěk eqs. 3-4)",
         &iface::doc(
             "Differential (eqs. 3–4)",
-            EQUATIONS,
+            differential::EQUATIONS,
             &format!(
                 "A mass block with three shafts: <code>T_in</code> drives the input pinion, \
                  <code>T_l</code> and <code>T_r</code> load the left and right outputs; it gives \
@@ -116,29 +108,35 @@ struct Sim {
     load_r: ElementId,
 }
 
+/// The Differential FMU's value references.
 #[derive(Clone)]
-struct DifferentialFmu {
+struct DifferentialBlock {
     params: Vec<u32>,
     w_start: u32,
     step: u32,
     inputs: [u32; 4],
     out: [u32; 8],
-    sim: Option<Sim>,
 }
 
 pub fn make(info: &Arc<ModelInfo>) -> Result<Box<dyn Model>, String> {
     let [w_start, step] = iface::vrs(info, ["w_start", "internal_step"])?;
-    Ok(Box::new(DifferentialFmu {
+    Ok(BlockFmu::boxed(DifferentialBlock {
         params: spec_vrs(info, differential::PARAMS)?,
         w_start,
         step,
         inputs: iface::vrs(info, ["T_in", "T_l", "T_r", "lock"])?,
         out: iface::vrs(info, ["w_in", "phi_in", "w_l", "phi_l", "w_r", "phi_r", "T_left", "T_right"])?,
-        sim: None,
     }))
 }
 
-impl DifferentialFmu {
+impl Block for DifferentialBlock {
+    type Sim = Sim;
+    const TAG: [u8; 4] = *b"DIFF";
+
+    fn internal_step(&self) -> u32 {
+        self.step
+    }
+
     fn build(&self, v: &Values) -> Result<Sim, String> {
         let p = DifferentialParams::from_values(&reals(v, &self.params))?;
         let w = START_PARAMS[0].check(v.real(self.w_start))?;
@@ -154,8 +152,16 @@ impl DifferentialFmu {
         Ok(Sim { net, diff, drive, load_l, load_r })
     }
 
-    fn write_outputs(&self, v: &mut Values) {
-        let Some(s) = &self.sim else { return };
+    fn advance(&self, s: &mut Sim, v: &Values, h: f64, n: usize) -> Result<(), String> {
+        let [t_in, t_l, t_r, lock] = self.inputs.map(|r| v.real(r));
+        s.net.set_torque(s.drive, t_in);
+        s.net.set_torque(s.load_l, t_l);
+        s.net.set_torque(s.load_r, t_r);
+        s.diff.set_lock(&mut s.net, lock);
+        run(&mut s.net, h, n)
+    }
+
+    fn write_outputs(&self, s: &mut Sim, v: &mut Values) {
         let (net, d) = (&s.net, &s.diff);
         // Port order: mesh (input, left, right), lock (left, right).
         let mesh = net.element_eval(d.mesh);
@@ -170,44 +176,11 @@ impl DifferentialFmu {
         v.set_real(o[6], mesh.torque[1] + lock.torque[0]);
         v.set_real(o[7], mesh.torque[2] + lock.torque[1]);
     }
-}
 
-impl Model for DifferentialFmu {
-    fn enter_initialization(&mut self, v: &mut Values, _log: &mut dyn Log) -> Result<(), String> {
-        self.sim = self.build(v).ok();
-        self.write_outputs(v);
-        Ok(())
+    fn network(s: &Sim) -> &Network {
+        &s.net
     }
-    fn exit_initialization(&mut self, v: &mut Values, _log: &mut dyn Log) -> Result<(), String> {
-        self.sim = Some(self.build(v)?);
-        self.write_outputs(v);
-        Ok(())
-    }
-    fn do_step(&mut self, v: &mut Values, _time: f64, h: f64, _log: &mut dyn Log) -> Result<(), String> {
-        let [t_in, t_l, t_r, lock] = self.inputs.map(|r| v.real(r));
-        let internal = v.real(self.step);
-        // Refuse a step with too many substeps before changing anything.
-        powertrain::params::checked_substeps(h, internal)?;
-        let s = self.sim.as_mut().ok_or("the model is not initialized")?;
-        s.net.set_torque(s.drive, t_in);
-        s.net.set_torque(s.load_l, t_l);
-        s.net.set_torque(s.load_r, t_r);
-        s.diff.set_lock(&mut s.net, lock);
-        advance(&mut s.net, h, internal)?;
-        self.write_outputs(v);
-        Ok(())
-    }
-    fn update_outputs(&mut self, v: &mut Values) {
-        self.write_outputs(v);
-    }
-    fn serialize(&self, out: &mut Vec<u8>) -> Result<(), String> {
-        iface::save_network(b"DIFF", self.sim.as_ref().map(|m| &m.net), out)
-    }
-    fn deserialize(&mut self, v: &Values, bytes: &[u8]) -> Result<(), String> {
-        self.sim = iface::restore_network(b"DIFF", bytes, || self.build(v), |m| &mut m.net)?;
-        Ok(())
-    }
-    fn box_clone(&self) -> Box<dyn Model> {
-        Box::new(self.clone())
+    fn network_mut(s: &mut Sim) -> &mut Network {
+        &mut s.net
     }
 }

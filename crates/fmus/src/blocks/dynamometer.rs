@@ -2,13 +2,14 @@
 //! held at a speed set-point by a PI-controlled load torque, or loaded with a given torque,
 //! with the cycle-mean torque and power measured over windows of working cycles.
 
-use super::{spec_vrs, METHOD};
+use super::{spec_vrs, Block, BlockFmu, METHOD};
 use crate::iface;
-use fmi2::{Log, Model, ModelInfo, Values};
+use fmi2::{Model, ModelInfo, Values};
 use powertrain::dynamometer::{self, Dynamometer, DynoMode, DynoParams};
 use powertrain::engine::{self, Engine, EngineMap, RPM};
-use powertrain::params::{checked_substeps, spec, ParamSpec, SOLVER_PARAMS};
+use powertrain::params::{spec, ParamSpec, SOLVER_PARAMS};
 use powertrain::state::{decode, encode};
+use powertrain::Network;
 use std::sync::Arc;
 
 /// The dynamometer parameters an FMU uses (tolerance and max_time only steer the Rust API's
@@ -17,22 +18,13 @@ fn dyno_params() -> impl Iterator<Item = &'static ParamSpec> {
     dynamometer::PARAMS.iter().filter(|p| !matches!(p.name, "tolerance" | "max_time"))
 }
 
-pub const EQUATIONS: &str = "\
-J_e·dω/dt = T(ω, u) − T_load                      (the Engine block, see its equations)
-speed mode (mode = 0):
-  e = ω − ω_set,   T_load = K_p·e + I,   dI/dt = K_i·e,   |T_load|, |I| ≤ max_torque
-  K_p = 2·ζ·ω_c·J_e,   K_i = ω_c²·J_e          (ω_c bandwidth, ζ damping_ratio)
-load mode (mode = 1):  T_load = T_set
-P = T_load·ω
-window of N working cycles (N·4π/ω):  w_mean = Δφ/Δt,  P_mean = ∫T_load·ω dt/Δt,  T_mean = P_mean/w_mean";
-
 pub fn info() -> Result<ModelInfo, String> {
     let mut b = iface::builder(
         "Dynamometer",
         "Engine test bed: holds the Engine block at a speed set-point (PI load torque) or loads it, and measures torque and power",
         &iface::doc(
             "Dynamometer",
-            EQUATIONS,
+            dynamometer::EQUATIONS,
             "The Engine block (all its parameters) on a dynamometer. In speed mode a PI \
              controller sets the absorbed torque so the engine holds <code>w_set</code>; the \
              integrator starts (and restarts whenever <code>w_set</code> changes) at the engine's \
@@ -75,14 +67,14 @@ pub fn info() -> Result<ModelInfo, String> {
     b.build()
 }
 
+/// The Dynamometer FMU's value references (and its interface, to read the parameters by name).
 #[derive(Clone)]
-struct DynoFmu {
+struct DynoBlock {
     info: Arc<ModelInfo>,
     engine: [u32; 4],
     mode: u32,
     inputs: [u32; 3],
     out: [u32; 6],
-    dyno: Option<Dynamometer<Engine>>,
 }
 
 pub fn make(info: &Arc<ModelInfo>) -> Result<Box<dyn Model>, String> {
@@ -91,23 +83,31 @@ pub fn make(info: &Arc<ModelInfo>) -> Result<Box<dyn Model>, String> {
     for p in dyno_params() {
         info.vr(p.name)?;
     }
-    Ok(Box::new(DynoFmu {
+    Ok(BlockFmu::boxed(DynoBlock {
         info: info.clone(),
         engine: iface::vrs(info, ["J", "w_start", "phi_start", "internal_step"])?,
         mode: info.vr("mode")?,
         inputs: iface::vrs(info, ["u", "w_set", "T_set"])?,
         out: iface::vrs(info, ["w", "T_load", "T_mean", "P_mean", "w_mean", "P"])?,
-        dyno: None,
     }))
 }
 
-impl DynoFmu {
+impl DynoBlock {
     fn demanded(&self, v: &Values) -> DynoMode {
         if v.integer(self.mode) == 1 {
             DynoMode::Load(v.real(self.inputs[2]))
         } else {
             DynoMode::Speed(v.real(self.inputs[1]))
         }
+    }
+}
+
+impl Block for DynoBlock {
+    type Sim = Dynamometer<Engine>;
+    const TAG: [u8; 4] = *b"DYNF";
+
+    fn internal_step(&self) -> u32 {
+        self.engine[3]
     }
 
     fn build(&self, v: &Values) -> Result<Dynamometer<Engine>, String> {
@@ -129,8 +129,26 @@ impl DynoFmu {
         Ok(d)
     }
 
-    fn write_outputs(&self, v: &mut Values) {
-        let Some(d) = &self.dyno else { return };
+    /// The dynamometer's own steps (its load torque is computed at each), undone together on
+    /// failure.
+    fn advance(&self, d: &mut Dynamometer<Engine>, v: &Values, h: f64, n: usize) -> Result<(), String> {
+        let u = v.real(self.inputs[0]);
+        let mode = self.demanded(v);
+        d.engine_mut().set_step_size(h);
+        if mode != d.mode() {
+            d.set_mode(mode, u);
+        }
+        let undo = d.save_undo();
+        for _ in 0..n {
+            if let Err(e) = d.step(u) {
+                d.undo_to(undo);
+                return Err(e);
+            }
+        }
+        Ok(())
+    }
+
+    fn write_outputs(&self, d: &mut Dynamometer<Engine>, v: &mut Values) {
         let w = d.engine().speed();
         let t = d.load_torque();
         let m = d.last_measurement();
@@ -142,44 +160,18 @@ impl DynoFmu {
         v.set_real(o[4], m.map_or(w, |m| m.speed));
         v.set_real(o[5], t * w);
     }
-}
 
-impl Model for DynoFmu {
-    fn enter_initialization(&mut self, v: &mut Values, _log: &mut dyn Log) -> Result<(), String> {
-        self.dyno = self.build(v).ok();
-        self.write_outputs(v);
-        Ok(())
+    /// The engine's network; the FMU state adds the controller's (see `save`).
+    fn network(d: &Dynamometer<Engine>) -> &Network {
+        d.engine().network()
     }
-    fn exit_initialization(&mut self, v: &mut Values, _log: &mut dyn Log) -> Result<(), String> {
-        self.dyno = Some(self.build(v)?);
-        self.write_outputs(v);
-        Ok(())
+    fn network_mut(d: &mut Dynamometer<Engine>) -> &mut Network {
+        d.engine_mut().network_mut()
     }
-    fn do_step(&mut self, v: &mut Values, _time: f64, h: f64, _log: &mut dyn Log) -> Result<(), String> {
-        let n = checked_substeps(h, v.real(self.engine[3]))?;
-        let u = v.real(self.inputs[0]);
-        let mode = self.demanded(v);
-        let d = self.dyno.as_mut().ok_or("the model is not initialized")?;
-        d.engine_mut().set_step_size(h / n as f64);
-        if mode != d.mode() {
-            d.set_mode(mode, u);
-        }
-        // A failed step leaves the dynamometer as before it (the Model::do_step contract).
-        let undo = d.save_undo();
-        for _ in 0..n {
-            if let Err(e) = d.step(u) {
-                d.undo_to(undo);
-                return Err(e);
-            }
-        }
-        self.write_outputs(v);
-        Ok(())
-    }
-    fn update_outputs(&mut self, v: &mut Values) {
-        self.write_outputs(v);
-    }
-    fn serialize(&self, out: &mut Vec<u8>) -> Result<(), String> {
-        let state = match &self.dyno {
+
+    /// The engine's network and the controller's state (`Dynamometer::save_state`).
+    fn save(&self, sim: Option<&Dynamometer<Engine>>, out: &mut Vec<u8>) -> Result<(), String> {
+        let state = match sim {
             Some(d) => {
                 let mut bytes = Vec::new();
                 d.save_state(&mut bytes)?;
@@ -187,20 +179,16 @@ impl Model for DynoFmu {
             }
             None => None,
         };
-        encode(b"DYNF", &state, out)
+        encode(&Self::TAG, &state, out)
     }
-    fn deserialize(&mut self, v: &Values, bytes: &[u8]) -> Result<(), String> {
-        self.dyno = match decode::<Option<Vec<u8>>>(b"DYNF", bytes)? {
+    fn restore(&self, v: &Values, bytes: &[u8]) -> Result<Option<Dynamometer<Engine>>, String> {
+        Ok(match decode::<Option<Vec<u8>>>(&Self::TAG, bytes)? {
             Some(state) => {
                 let mut d = self.build(v)?;
                 d.restore_state(&state)?;
                 Some(d)
             }
             None => None,
-        };
-        Ok(())
-    }
-    fn box_clone(&self) -> Box<dyn Model> {
-        Box::new(self.clone())
+        })
     }
 }

@@ -1,22 +1,12 @@
 //! The Engine block (external characteristic with idle and maximum-speed governors) as an FMU.
 
-use super::{spec_vrs, METHOD, SOLVER_NOTE};
+use super::{spec_vrs, Block, BlockFmu, METHOD, SOLVER_NOTE};
 use crate::iface;
-use fmi2::{Log, Model, ModelInfo, Values};
+use fmi2::{Model, ModelInfo, Values};
 use powertrain::engine::{self, Engine, EngineMap};
-use powertrain::params::{checked_substeps, spec, SOLVER_PARAMS};
+use powertrain::params::{spec, SOLVER_PARAMS};
+use powertrain::Network;
 use std::sync::Arc;
-
-pub const EQUATIONS: &str = "\
-J_e·dω/dt = T(ω, u) − T_out,        dφ/dt = ω                                  (eq. 2)
-T(ω, u)   = T_min(ω) + u_eff·(T_max(ω) − T_min(ω)) − b·ω
-u_eff     = min( max(u, u_idle(ω)), u_gov(ω) ),        u clamped to [0, 1]
-u_idle(ω) = clamp( K·(ω_idle − ω)/ω_idle, 0, 1 )                      (idle governor)
-u_gov(ω)  = clamp( (ω_cut − ω)/(ω_cut − ω_max), 0, 1 )           (max-speed governor)
-P         = T·ω
-
-T_max(ω): full-load curve  (table.speed[i], full_load.torque[i]), linear, ends held
-T_min(ω): motoring curve   (table.speed[i], motoring.torque[i]),  linear, ends held";
 
 pub fn info() -> Result<ModelInfo, String> {
     let mut b = iface::builder(
@@ -24,7 +14,7 @@ pub fn info() -> Result<ModelInfo, String> {
         "Engine external characteristic with idle and maximum-speed governors on the crank inertia (Kučera & Píštěk §2.3)",
         &iface::doc(
             "Engine (external characteristic)",
-            EQUATIONS,
+            engine::EQUATIONS,
             &format!(
                 "A mass block: the crank mechanism with flywheel is one inertia J driven by the \
                  engine torque T and loaded by the load torque <code>T_out</code> at the flange; it \
@@ -58,8 +48,9 @@ pub fn info() -> Result<ModelInfo, String> {
     b.build()
 }
 
+/// The Engine FMU's value references (and its interface, to read the map by name).
 #[derive(Clone)]
-struct EngineFmu {
+struct EngineBlock {
     info: Arc<ModelInfo>,
     j: u32,
     w_start: u32,
@@ -71,7 +62,6 @@ struct EngineFmu {
     phi: u32,
     t: u32,
     p: u32,
-    model: Option<Engine>,
 }
 
 pub fn make(info: &Arc<ModelInfo>) -> Result<Box<dyn Model>, String> {
@@ -80,10 +70,17 @@ pub fn make(info: &Arc<ModelInfo>) -> Result<Box<dyn Model>, String> {
     spec_vrs(info, engine::TABLE_PARAMS)?;
     let [j, w_start, phi_start, step, u, t_out, w, phi, t, p] =
         iface::vrs(info, ["J", "w_start", "phi_start", "internal_step", "u", "T_out", "w", "phi", "T", "P"])?;
-    Ok(Box::new(EngineFmu { info: info.clone(), j, w_start, phi_start, step, u, t_out, w, phi, t, p, model: None }))
+    Ok(BlockFmu::boxed(EngineBlock { info: info.clone(), j, w_start, phi_start, step, u, t_out, w, phi, t, p }))
 }
 
-impl EngineFmu {
+impl Block for EngineBlock {
+    type Sim = Engine;
+    const TAG: [u8; 4] = *b"ENGN";
+
+    fn internal_step(&self) -> u32 {
+        self.step
+    }
+
     fn build(&self, v: &Values) -> Result<Engine, String> {
         let info = &self.info;
         let map = EngineMap::from_params(|name| info.vr(name).map(|r| v.real(r)).unwrap_or(f64::NAN))?;
@@ -91,8 +88,12 @@ impl EngineFmu {
         Engine::new(map, v.real(self.j), v.real(self.w_start), v.real(self.phi_start), v.real(self.step), METHOD)
     }
 
-    fn write_outputs(&self, v: &mut Values) {
-        let Some(m) = &self.model else { return };
+    fn advance(&self, m: &mut Engine, v: &Values, h: f64, n: usize) -> Result<(), String> {
+        m.set_step_size(h);
+        m.advance(v.real(self.u), v.real(self.t_out), n)
+    }
+
+    fn write_outputs(&self, m: &mut Engine, v: &mut Values) {
         let (w, u) = (m.speed(), v.real(self.u));
         let t = m.map().torque(w, u);
         v.set_real(self.w, w);
@@ -100,41 +101,11 @@ impl EngineFmu {
         v.set_real(self.t, t);
         v.set_real(self.p, t * w);
     }
-}
 
-impl Model for EngineFmu {
-    fn enter_initialization(&mut self, v: &mut Values, _log: &mut dyn Log) -> Result<(), String> {
-        // Outputs readable in initialization mode when the start values are valid; errors are
-        // reported at exit_initialization, after the importer has set every parameter.
-        self.model = self.build(v).ok();
-        self.write_outputs(v);
-        Ok(())
+    fn network(m: &Engine) -> &Network {
+        m.network()
     }
-    fn exit_initialization(&mut self, v: &mut Values, _log: &mut dyn Log) -> Result<(), String> {
-        self.model = Some(self.build(v)?);
-        self.write_outputs(v);
-        Ok(())
-    }
-    fn do_step(&mut self, v: &mut Values, _time: f64, h: f64, _log: &mut dyn Log) -> Result<(), String> {
-        let n = checked_substeps(h, v.real(self.step))?;
-        let (u, load) = (v.real(self.u), v.real(self.t_out));
-        let m = self.model.as_mut().ok_or("the model is not initialized")?;
-        m.set_step_size(h / n as f64);
-        m.advance(u, load, n)?;
-        self.write_outputs(v);
-        Ok(())
-    }
-    fn update_outputs(&mut self, v: &mut Values) {
-        self.write_outputs(v);
-    }
-    fn serialize(&self, out: &mut Vec<u8>) -> Result<(), String> {
-        iface::save_network(b"ENGN", self.model.as_ref().map(|m| m.network()), out)
-    }
-    fn deserialize(&mut self, v: &Values, bytes: &[u8]) -> Result<(), String> {
-        self.model = iface::restore_network(b"ENGN", bytes, || self.build(v), |m| m.network_mut())?;
-        Ok(())
-    }
-    fn box_clone(&self) -> Box<dyn Model> {
-        Box::new(self.clone())
+    fn network_mut(m: &mut Engine) -> &mut Network {
+        m.network_mut()
     }
 }

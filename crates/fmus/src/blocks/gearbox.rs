@@ -2,10 +2,10 @@
 //! reverse, normal/reduced range), `Gearbox5R` (5 forward + reverse) and `Gearbox1` (a single
 //! ratio), each with its input and output shafts joined by the gear mesh.
 
-use super::{advance, reals, spec_vrs, METHOD, SOLVER_NOTE};
+use super::{reals, run, spec_vrs, Block, BlockFmu, METHOD, SOLVER_NOTE};
 use crate::iface;
-use fmi2::{Log, Model, ModelInfo, Values};
-use powertrain::gearbox::{GearboxHandle, GearboxKind, GearboxParams};
+use fmi2::{Model, ModelInfo, Values};
+use powertrain::gearbox::{self, GearboxHandle, GearboxKind, GearboxParams};
 use powertrain::network::ElementId;
 use powertrain::params::{spec, ParamSpec, SignalSpec, SOLVER_PARAMS};
 use powertrain::state::{decode, encode, NetworkState};
@@ -51,14 +51,6 @@ pub const OUTPUTS: &[SignalSpec] = &[
     SignalSpec { name: "phi_out", unit: "rad", display_unit: Some("deg"), description: "Angle of the output shaft" },
 ];
 
-pub const EQUATIONS: &str = "\
-ω_in = i·ω_out,   i = i_gear·i_range   (i < 0 in reverse)
-J_in·dω_in/dt  = T_in − T_m/i                    dφ_in/dt  = ω_in
-J_out·dω_out/dt = e·T_m − T_out                  dφ_out/dt = ω_out
-driving  (power in → out):  e = η     (T_out = η·i·T_in in steady state)
-overrun  (power out → in):  e = 1/η   (losses always oppose the power flow)
-neutral: T_m = 0 (the shafts are disconnected)";
-
 fn kind_of(name: &str) -> Option<GearboxKind> {
     match name {
         "Gearbox7R" => Some(GearboxKind::SevenWithRange),
@@ -92,7 +84,7 @@ fn build_info(name: &str, kind: GearboxKind) -> Result<ModelInfo, String> {
         ),
         &iface::doc(
             &format!("{name}: transmission with {what}"),
-            EQUATIONS,
+            gearbox::EQUATIONS,
             &format!(
                 "A mass block with two shafts: <code>T_in</code> drives the input shaft, \
                  <code>T_out</code> loads the output shaft; it gives both speeds and angles. The \
@@ -152,8 +144,9 @@ struct Sim {
     load: ElementId,
 }
 
+/// A gearbox FMU's kind and value references.
 #[derive(Clone)]
-struct GearboxFmu {
+struct GearboxBlock {
     kind: GearboxKind,
     params: Vec<u32>,
     w_out_start: u32,
@@ -164,7 +157,6 @@ struct GearboxFmu {
     gear: u32,
     range: Option<u32>,
     out: [u32; 6],
-    sim: Option<Sim>,
 }
 
 pub fn make(info: &Arc<ModelInfo>) -> Result<Box<dyn Model>, String> {
@@ -173,7 +165,7 @@ pub fn make(info: &Arc<ModelInfo>) -> Result<Box<dyn Model>, String> {
         iface::vrs(info, ["w_out_start", "w_in_start", "internal_step", "T_in", "T_out", "gear"])?;
     let range = if kind == GearboxKind::SevenWithRange { Some(info.vr("range")?) } else { None };
     let out = iface::vrs(info, ["w_in", "phi_in", "w_out", "phi_out", "gear_engaged", "ratio_engaged"])?;
-    Ok(Box::new(GearboxFmu {
+    Ok(BlockFmu::boxed(GearboxBlock {
         kind,
         params: spec_vrs(info, kind.params())?,
         w_out_start,
@@ -184,13 +176,21 @@ pub fn make(info: &Arc<ModelInfo>) -> Result<Box<dyn Model>, String> {
         gear,
         range,
         out,
-        sim: None,
     }))
 }
 
-impl GearboxFmu {
+impl GearboxBlock {
     fn selection(&self, v: &Values) -> (i32, i32) {
         (v.integer(self.gear), self.range.map(|r| v.integer(r)).unwrap_or(0))
+    }
+}
+
+impl Block for GearboxBlock {
+    type Sim = Sim;
+    const TAG: [u8; 4] = *b"GBOX";
+
+    fn internal_step(&self) -> u32 {
+        self.step
     }
 
     fn build(&self, v: &Values) -> Result<Sim, String> {
@@ -214,8 +214,15 @@ impl GearboxFmu {
         Ok(Sim { net, gearbox, drive, load })
     }
 
-    fn write_outputs(&self, v: &mut Values) {
-        let Some(s) = &self.sim else { return };
+    fn advance(&self, s: &mut Sim, v: &Values, h: f64, n: usize) -> Result<(), String> {
+        let (gear, range) = self.selection(v);
+        s.net.set_torque(s.drive, v.real(self.t_in));
+        s.net.set_torque(s.load, v.real(self.t_out));
+        s.gearbox.select(&mut s.net, gear, range);
+        run(&mut s.net, h, n)
+    }
+
+    fn write_outputs(&self, s: &mut Sim, v: &mut Values) {
         let (net, g) = (&s.net, &s.gearbox);
         let o = &self.out;
         v.set_real(o[0], net.speed(g.input));
@@ -225,43 +232,21 @@ impl GearboxFmu {
         v.set_integer(o[4], g.gear());
         v.set_real(o[5], g.ratio().unwrap_or(0.0));
     }
-}
 
-impl Model for GearboxFmu {
-    fn enter_initialization(&mut self, v: &mut Values, _log: &mut dyn Log) -> Result<(), String> {
-        self.sim = self.build(v).ok();
-        self.write_outputs(v);
-        Ok(())
+    fn network(s: &Sim) -> &Network {
+        &s.net
     }
-    fn exit_initialization(&mut self, v: &mut Values, _log: &mut dyn Log) -> Result<(), String> {
-        self.sim = Some(self.build(v)?);
-        self.write_outputs(v);
-        Ok(())
+    fn network_mut(s: &mut Sim) -> &mut Network {
+        &mut s.net
     }
-    fn do_step(&mut self, v: &mut Values, _time: f64, h: f64, _log: &mut dyn Log) -> Result<(), String> {
-        let (t_in, t_out) = (v.real(self.t_in), v.real(self.t_out));
-        let (gear, range) = self.selection(v);
-        let internal = v.real(self.step);
-        // Refuse a step with too many substeps before changing anything.
-        powertrain::params::checked_substeps(h, internal)?;
-        let s = self.sim.as_mut().ok_or("the model is not initialized")?;
-        s.net.set_torque(s.drive, t_in);
-        s.net.set_torque(s.load, t_out);
-        s.gearbox.select(&mut s.net, gear, range);
-        advance(&mut s.net, h, internal)?;
-        self.write_outputs(v);
-        Ok(())
+
+    /// The network's state with the selected gear and range.
+    fn save(&self, sim: Option<&Sim>, out: &mut Vec<u8>) -> Result<(), String> {
+        let state: Option<(NetworkState, i32, i32)> = sim.map(|s| (s.net.state(), s.gearbox.gear(), s.gearbox.range()));
+        encode(&Self::TAG, &state, out)
     }
-    fn update_outputs(&mut self, v: &mut Values) {
-        self.write_outputs(v);
-    }
-    fn serialize(&self, out: &mut Vec<u8>) -> Result<(), String> {
-        let state: Option<(NetworkState, i32, i32)> =
-            self.sim.as_ref().map(|s| (s.net.state(), s.gearbox.gear(), s.gearbox.range()));
-        encode(b"GBOX", &state, out)
-    }
-    fn deserialize(&mut self, v: &Values, bytes: &[u8]) -> Result<(), String> {
-        self.sim = match decode::<Option<(NetworkState, i32, i32)>>(b"GBOX", bytes)? {
+    fn restore(&self, v: &Values, bytes: &[u8]) -> Result<Option<Sim>, String> {
+        Ok(match decode::<Option<(NetworkState, i32, i32)>>(&Self::TAG, bytes)? {
             Some((state, gear, range)) => {
                 let mut s = self.build(v)?;
                 s.net.set_state(state)?;
@@ -269,10 +254,6 @@ impl Model for GearboxFmu {
                 Some(s)
             }
             None => None,
-        };
-        Ok(())
-    }
-    fn box_clone(&self) -> Box<dyn Model> {
-        Box::new(self.clone())
+        })
     }
 }

@@ -1,24 +1,15 @@
 //! The Longitudinal dynamics block (paper §2.9, eq. 5) as an FMU: the vehicle body with air
 //! drag, grade and rolling resistance, and the axle loads with load transfer.
 
-use super::{advance, friction_torque, reals, spec_vrs, METHOD, SOLVER_NOTE};
+use super::{reals, run, spec_vrs, Block, BlockFmu, METHOD, SOLVER_NOTE};
 use crate::iface;
-use fmi2::{Log, Model, ModelInfo, Values};
-use powertrain::coupling::{Coupling, Mode};
+use fmi2::{Model, ModelInfo, Values};
+use powertrain::coupling::{friction_torque, Coupling, Mode};
 use powertrain::longitudinal::{self, RoadLoad, VehicleParams};
 use powertrain::network::{Element, ElementId};
 use powertrain::params::{spec, SOLVER_PARAMS};
 use powertrain::{Network, NetworkBuilder, Ports};
 use std::sync::Arc;
-
-pub const EQUATIONS: &str = "\
-m·a_x = ΣF_x − F_roll − F_air − m·g·sin α                                        (5)
-dv/dt = a_x,   ds/dt = v
-F_air  = ½·ρ·C_d·A·v·|v|
-F_roll = f_r·m·g·cos α·sign(v)     (at standstill it holds the vehicle up to f_r·m·g·cos α)
-F_z,rear·L = m·g·cos α·x_cg + m·(a_x + g·sin α)·h_cg,    F_z,front = m·g·cos α − F_z,rear
-2 axles: L = x_axle_2;  3 axles: the rear bogie at L = (x_axle_2 + x_axle_3)/2 shares F_z,rear equally
-1 axle:  F_z = m·g·cos α";
 
 pub fn info() -> Result<ModelInfo, String> {
     let mut b = iface::builder(
@@ -26,7 +17,7 @@ pub fn info() -> Result<ModelInfo, String> {
         "Vehicle body with air drag, grade and rolling resistance, and axle loads with load transfer (Kučera & Píštěk eq. 5)",
         &iface::doc(
             "Longitudinal dynamics (eq. 5)",
-            EQUATIONS,
+            longitudinal::EQUATIONS,
             &format!(
                 "A mass block: the vehicle body of mass m (speed v, position = distance \
                  travelled) takes the sum of the tire forces <code>Fx_total</code> (positive \
@@ -98,29 +89,35 @@ impl Sim {
     }
 }
 
+/// The LongitudinalDynamics FMU's value references.
 #[derive(Clone)]
-struct LongitudinalFmu {
+struct LongitudinalBlock {
     params: Vec<u32>,
     step: u32,
     fx: u32,
     slope: u32,
     out: [u32; 6],
-    sim: Option<Sim>,
 }
 
 pub fn make(info: &Arc<ModelInfo>) -> Result<Box<dyn Model>, String> {
     let [step, fx, slope] = iface::vrs(info, ["internal_step", "Fx_total", "slope"])?;
-    Ok(Box::new(LongitudinalFmu {
+    Ok(BlockFmu::boxed(LongitudinalBlock {
         params: spec_vrs(info, longitudinal::PARAMS)?,
         step,
         fx,
         slope,
         out: iface::vrs(info, ["v", "distance", "a", "axle[1].Fz", "axle[2].Fz", "axle[3].Fz"])?,
-        sim: None,
     }))
 }
 
-impl LongitudinalFmu {
+impl Block for LongitudinalBlock {
+    type Sim = Sim;
+    const TAG: [u8; 4] = *b"LONG";
+
+    fn internal_step(&self) -> u32 {
+        self.step
+    }
+
     fn build(&self, v: &Values) -> Result<Sim, String> {
         let p = VehicleParams::from_values(&reals(v, &self.params))?;
         let step = spec(SOLVER_PARAMS, "internal_step").check(v.real(self.step))?;
@@ -138,8 +135,12 @@ impl LongitudinalFmu {
         Ok(s)
     }
 
-    fn write_outputs(&self, v: &mut Values) {
-        let Some(s) = &self.sim else { return };
+    fn advance(&self, s: &mut Sim, v: &Values, h: f64, n: usize) -> Result<(), String> {
+        s.set_inputs(v.real(self.fx), v.real(self.slope));
+        run(&mut s.net, h, n)
+    }
+
+    fn write_outputs(&self, s: &mut Sim, v: &mut Values) {
         let (fx, alpha) = (v.real(self.fx), v.real(self.slope));
         let a = s.acceleration(fx, alpha);
         let loads = s.p.axle_loads(a, alpha);
@@ -151,40 +152,11 @@ impl LongitudinalFmu {
             v.set_real(o[3 + k], loads[k]);
         }
     }
-}
 
-impl Model for LongitudinalFmu {
-    fn enter_initialization(&mut self, v: &mut Values, _log: &mut dyn Log) -> Result<(), String> {
-        self.sim = self.build(v).ok();
-        self.write_outputs(v);
-        Ok(())
+    fn network(s: &Sim) -> &Network {
+        &s.net
     }
-    fn exit_initialization(&mut self, v: &mut Values, _log: &mut dyn Log) -> Result<(), String> {
-        self.sim = Some(self.build(v)?);
-        self.write_outputs(v);
-        Ok(())
-    }
-    fn do_step(&mut self, v: &mut Values, _time: f64, h: f64, _log: &mut dyn Log) -> Result<(), String> {
-        let (fx, alpha, internal) = (v.real(self.fx), v.real(self.slope), v.real(self.step));
-        // Refuse a step with too many substeps before changing anything.
-        powertrain::params::checked_substeps(h, internal)?;
-        let s = self.sim.as_mut().ok_or("the model is not initialized")?;
-        s.set_inputs(fx, alpha);
-        advance(&mut s.net, h, internal)?;
-        self.write_outputs(v);
-        Ok(())
-    }
-    fn update_outputs(&mut self, v: &mut Values) {
-        self.write_outputs(v);
-    }
-    fn serialize(&self, out: &mut Vec<u8>) -> Result<(), String> {
-        iface::save_network(b"LONG", self.sim.as_ref().map(|m| &m.net), out)
-    }
-    fn deserialize(&mut self, v: &Values, bytes: &[u8]) -> Result<(), String> {
-        self.sim = iface::restore_network(b"LONG", bytes, || self.build(v), |m| &mut m.net)?;
-        Ok(())
-    }
-    fn box_clone(&self) -> Box<dyn Model> {
-        Box::new(self.clone())
+    fn network_mut(s: &mut Sim) -> &mut Network {
+        &mut s.net
     }
 }

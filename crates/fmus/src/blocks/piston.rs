@@ -1,14 +1,17 @@
 //! The Piston engine block (paper §2.3, article (6)) as an FMU: a V8 diesel built from cylinder
 //! torques, crank-shaft stiffness, a torsional damper and a flywheel.
 
-use super::METHOD;
+use super::{Block, BlockFmu, METHOD};
 use crate::iface;
-use fmi2::{Log, Model, ModelInfo, Values};
+use fmi2::{Model, ModelInfo, Values};
 use powertrain::engine::{self, EngineMap};
-use powertrain::params::{checked_substeps, spec, ParamSpec};
+use powertrain::params::{spec, ParamSpec};
 use powertrain::piston::{self, PistonConfig, PistonEngine};
+use powertrain::Network;
 use std::sync::Arc;
 
+/// The Piston engine's equations. They stay here until the powertrain piston module, which is
+/// being split into a folder, takes them as its `EQUATIONS` (as the other blocks' modules have).
 pub const EQUATIONS: &str = "\
 cylinder c:  T_c = T_map(θ_c, load) (720° cycle; θ_c = φ_throw − φ_TDC,c by firing order)
              T_map from a single-zone gas model: p(θ) polytropic compression/expansion with a
@@ -58,25 +61,36 @@ pub fn info() -> Result<ModelInfo, String> {
     b.build()
 }
 
+/// The PistonEngine FMU's value references (and its interface, to read the parameters by name).
 #[derive(Clone)]
-struct PistonFmu {
+struct PistonBlock {
     info: Arc<ModelInfo>,
+    step: u32,
     /// u, T_out; w, phi, T, T_cyl, P.
     io: [u32; 7],
-    model: Option<PistonEngine>,
 }
 
 pub fn make(info: &Arc<ModelInfo>) -> Result<Box<dyn Model>, String> {
     for p in piston::PARAMS.iter().chain(map_params().iter()) {
         info.vr(p.name)?;
     }
+    let step = info.vr("internal_step")?;
     let io = iface::vrs(info, ["u", "T_out", "w", "phi", "T", "T_cyl", "P"])?;
-    Ok(Box::new(PistonFmu { info: info.clone(), io, model: None }))
+    Ok(BlockFmu::boxed(PistonBlock { info: info.clone(), step, io }))
 }
 
-impl PistonFmu {
+impl PistonBlock {
     fn value(&self, v: &Values, specs: &[ParamSpec], name: &str) -> Result<f64, String> {
         spec(specs, name).check(v.real(self.info.vr(name)?))
+    }
+}
+
+impl Block for PistonBlock {
+    type Sim = PistonEngine;
+    const TAG: [u8; 4] = *b"PSTN";
+
+    fn internal_step(&self) -> u32 {
+        self.step
     }
 
     fn build(&self, v: &Values) -> Result<PistonEngine, String> {
@@ -109,8 +123,12 @@ impl PistonFmu {
         PistonEngine::new(&cfg, p("w_start")?, p("internal_step")?, METHOD)
     }
 
-    fn write_outputs(&self, v: &mut Values) {
-        let Some(m) = &self.model else { return };
+    fn advance(&self, m: &mut PistonEngine, v: &Values, h: f64, n: usize) -> Result<(), String> {
+        m.set_step_size(h);
+        m.advance(v.real(self.io[0]), v.real(self.io[1]), n)
+    }
+
+    fn write_outputs(&self, m: &mut PistonEngine, v: &mut Values) {
         let [_, _, w, phi, t, t_cyl, pw] = self.io;
         v.set_real(w, m.speed());
         v.set_real(phi, m.angle());
@@ -118,37 +136,11 @@ impl PistonFmu {
         v.set_real(t_cyl, m.cylinder_torque_sum());
         v.set_real(pw, m.power());
     }
-}
 
-impl Model for PistonFmu {
-    fn enter_initialization(&mut self, v: &mut Values, _log: &mut dyn Log) -> Result<(), String> {
-        self.model = self.build(v).ok();
-        self.write_outputs(v);
-        Ok(())
+    fn network(m: &PistonEngine) -> &Network {
+        m.network()
     }
-    fn exit_initialization(&mut self, v: &mut Values, _log: &mut dyn Log) -> Result<(), String> {
-        self.model = Some(self.build(v)?);
-        self.write_outputs(v);
-        Ok(())
-    }
-    fn do_step(&mut self, v: &mut Values, _time: f64, h: f64, _log: &mut dyn Log) -> Result<(), String> {
-        let internal = v.real(self.info.vr("internal_step")?);
-        let n = checked_substeps(h, internal)?;
-        let (u, load) = (v.real(self.io[0]), v.real(self.io[1]));
-        let m = self.model.as_mut().ok_or("the model is not initialized")?;
-        m.set_step_size(h / n as f64);
-        m.advance(u, load, n)?;
-        self.write_outputs(v);
-        Ok(())
-    }
-    fn serialize(&self, out: &mut Vec<u8>) -> Result<(), String> {
-        iface::save_network(b"PSTN", self.model.as_ref().map(|m| m.network()), out)
-    }
-    fn deserialize(&mut self, v: &Values, bytes: &[u8]) -> Result<(), String> {
-        self.model = iface::restore_network(b"PSTN", bytes, || self.build(v), |m| m.network_mut())?;
-        Ok(())
-    }
-    fn box_clone(&self) -> Box<dyn Model> {
-        Box::new(self.clone())
+    fn network_mut(m: &mut PistonEngine) -> &mut Network {
+        m.network_mut()
     }
 }

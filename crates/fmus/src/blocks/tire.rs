@@ -2,9 +2,9 @@
 //! FMU: the wheel inertia with the tire against a vehicle speed input, a drive torque and a
 //! brake.
 
-use super::{advance, METHOD, SOLVER_NOTE};
+use super::{run, Block, BlockFmu, METHOD, SOLVER_NOTE};
 use crate::iface;
-use fmi2::{Log, Model, ModelInfo, Values};
+use fmi2::{Model, ModelInfo, Values};
 use powertrain::coupling::Coupling;
 use powertrain::network::{ElemState, Element, ElementId};
 use powertrain::params::{spec, ParamSpec, SOLVER_PARAMS};
@@ -55,6 +55,8 @@ pub const WHEEL_PARAMS: &[ParamSpec] = &[
     },
 ];
 
+/// The Tire's equations. They stay here until the powertrain tire module, which is being split
+/// into a folder, takes them as its `EQUATIONS` (as the other blocks' modules have).
 pub const EQUATIONS: &str = "\
 J·dΩ/dt = T_drive − T_b − r_e·F_x,      dφ/dt = Ω
 T_b: brake torque of magnitude T_brake against the rotation, holding at standstill
@@ -160,29 +162,35 @@ impl Sim {
     }
 }
 
+/// The Tire FMU's value references.
 #[derive(Clone)]
-struct TireFmu {
+struct TireBlock {
     wheel: [u32; 4],
     step: u32,
     tir_file: u32,
     inputs: [u32; 4],
     out: [u32; 4],
-    sim: Option<Sim>,
 }
 
 pub fn make(info: &Arc<ModelInfo>) -> Result<Box<dyn Model>, String> {
     let [step, tir_file] = iface::vrs(info, ["internal_step", "tir_file"])?;
-    Ok(Box::new(TireFmu {
+    Ok(BlockFmu::boxed(TireBlock {
         wheel: iface::vrs(info, ["J", "r_e", "w_start", "phi_start"])?,
         step,
         tir_file,
         inputs: iface::vrs(info, ["T_drive", "T_brake", "Fz", "vx"])?,
         out: iface::vrs(info, ["w", "phi", "Fx", "slip"])?,
-        sim: None,
     }))
 }
 
-impl TireFmu {
+impl Block for TireBlock {
+    type Sim = Sim;
+    const TAG: [u8; 4] = *b"TIRE";
+
+    fn internal_step(&self) -> u32 {
+        self.step
+    }
+
     fn build(&self, v: &Values) -> Result<Sim, String> {
         let [j, r_e, w0, phi0] = [0, 1, 2, 3].map(|i| WHEEL_PARAMS[i].check(v.real(self.wheel[i])));
         let step = spec(SOLVER_PARAMS, "internal_step").check(v.real(self.step))?;
@@ -201,9 +209,18 @@ impl TireFmu {
         Ok(Sim { net, wheel, tire, drive, brake })
     }
 
-    fn write_outputs(&mut self, v: &mut Values) {
+    fn advance(&self, s: &mut Sim, v: &Values, h: f64, n: usize) -> Result<(), String> {
+        let [t_drive, t_brake, fz, vx] = self.inputs.map(|r| v.real(r));
+        s.set_inputs(fz, vx);
+        s.net.set_torque(s.drive, t_drive);
+        if let Some(c) = s.net.coupling_mut(s.brake) {
+            c.set_capacity(t_brake, t_brake);
+        }
+        run(&mut s.net, h, n)
+    }
+
+    fn write_outputs(&self, s: &mut Sim, v: &mut Values) {
         let [_, _, fz, vx] = self.inputs.map(|r| v.real(r));
-        let Some(s) = &mut self.sim else { return };
         // The force and slip at the current load and vehicle speed (they are set again before
         // each step, so this changes nothing the solver sees).
         s.set_inputs(fz, vx);
@@ -216,45 +233,11 @@ impl TireFmu {
         v.set_real(self.out[2], fx);
         v.set_real(self.out[3], slip);
     }
-}
 
-impl Model for TireFmu {
-    fn enter_initialization(&mut self, v: &mut Values, _log: &mut dyn Log) -> Result<(), String> {
-        self.sim = self.build(v).ok();
-        self.write_outputs(v);
-        Ok(())
+    fn network(s: &Sim) -> &Network {
+        &s.net
     }
-    fn exit_initialization(&mut self, v: &mut Values, _log: &mut dyn Log) -> Result<(), String> {
-        self.sim = Some(self.build(v)?);
-        self.write_outputs(v);
-        Ok(())
-    }
-    fn do_step(&mut self, v: &mut Values, _time: f64, h: f64, _log: &mut dyn Log) -> Result<(), String> {
-        let [t_drive, t_brake, fz, vx] = self.inputs.map(|r| v.real(r));
-        let internal = v.real(self.step);
-        // Refuse a step with too many substeps before changing anything.
-        powertrain::params::checked_substeps(h, internal)?;
-        let s = self.sim.as_mut().ok_or("the model is not initialized")?;
-        s.set_inputs(fz, vx);
-        s.net.set_torque(s.drive, t_drive);
-        if let Some(c) = s.net.coupling_mut(s.brake) {
-            c.set_capacity(t_brake, t_brake);
-        }
-        advance(&mut s.net, h, internal)?;
-        self.write_outputs(v);
-        Ok(())
-    }
-    fn update_outputs(&mut self, v: &mut Values) {
-        self.write_outputs(v);
-    }
-    fn serialize(&self, out: &mut Vec<u8>) -> Result<(), String> {
-        iface::save_network(b"TIRE", self.sim.as_ref().map(|m| &m.net), out)
-    }
-    fn deserialize(&mut self, v: &Values, bytes: &[u8]) -> Result<(), String> {
-        self.sim = iface::restore_network(b"TIRE", bytes, || self.build(v), |m| &mut m.net)?;
-        Ok(())
-    }
-    fn box_clone(&self) -> Box<dyn Model> {
-        Box::new(self.clone())
+    fn network_mut(s: &mut Sim) -> &mut Network {
+        &mut s.net
     }
 }

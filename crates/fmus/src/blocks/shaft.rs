@@ -12,7 +12,7 @@ pub fn info() -> Result<ModelInfo, String> {
         "Torsional shaft T = c·(φ_i + φ_1 − φ_2) + k·(ω_1 − ω_2) (Kučera & Píštěk eq. 1)",
         &iface::doc(
             "Shaft (eq. 1)",
-            "T = c·(φ_i + φ_1 − φ_2) + k·(ω_1 − ω_2)",
+            shaft::EQUATIONS,
             "A compliance block: it takes the angles and speeds of both ends and gives the torque \
              (direct feedthrough). T loads end 1 and drives end 2: connect T to the load input \
              (T_2) of the inertia at end 1 and to the driving input (T_1) of the inertia at end 2. \
