@@ -109,7 +109,7 @@ impl From<RoadLoad> for Block {
     }
 }
 
-// Here rather than in tire.rs: they take the tire out of this module's element enum.
+// Here rather than in tire/element.rs: they take the tire out of this module's element enum.
 impl TireElement {
     /// The tire of a network element, if it is one.
     pub fn from_element(e: &Element) -> Option<&TireElement> {
