@@ -10,7 +10,7 @@ use std::path::PathBuf;
 use std::process::Command;
 
 /// The largest FMU archive accepted with a linux64 library only (a vehicle FMU with its tire
-/// file is about 0.83 MB), and with linux64 and win64 (about 2.0 MB).
+/// file is about 0.92 MB), and with linux64 and win64 (about 2.1 MB).
 const MAX_LINUX_ARCHIVE_BYTES: u64 = 1_500_000;
 const MAX_TWO_PLATFORM_ARCHIVE_BYTES: u64 = 3_000_000;
 
