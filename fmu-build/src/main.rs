@@ -180,6 +180,12 @@ fn all(out: Option<PathBuf>, build: bool, extra: Vec<Binary>) -> Result<(), Stri
 /// before the library is built or anything is written.
 fn from(file: &std::path::Path, out: Option<PathBuf>, build: bool, extra: Vec<Binary>) -> Result<(), String> {
     let info = fmus::described_model(file)?;
+    // It builds; say where it would not behave as the real drivetrain does.
+    let text = std::fs::read_to_string(file).map_err(|e| format!("{}: {e}", file.display()))?;
+    let desc = powertrain::assembly::Description::parse(&text, &file.display().to_string())?;
+    for warning in powertrain::assembly::checks::warnings(&desc)? {
+        eprintln!("fmu-build: warning: {warning}");
+    }
     let root = workspace::root()?;
     let binaries = binaries(build, extra)?;
     let out = out.unwrap_or_else(|| workspace::target_dir(&root).join("fmu"));

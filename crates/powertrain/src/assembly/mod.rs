@@ -5,6 +5,7 @@
 //! signals that drive it (control block, constants, sines, steps, or inputs).
 
 pub mod build;
+pub mod checks;
 mod comm;
 pub mod desc;
 pub mod kinds;
