@@ -5,6 +5,7 @@
 
 use super::desc::{BlockDesc, Description};
 use super::kinds::{self, Command, KindSpec, PortKind, SignalDef};
+pub use super::kinds::{OutputDef, ValueType};
 use super::signal::Source;
 use crate::brake::{BrakeHandle, BrakeParams};
 use crate::clutch::{ClutchHandle, ClutchParams};
@@ -96,23 +97,6 @@ struct SignalRt {
     input: Option<usize>,
 }
 
-/// The type of an exposed value.
-#[derive(Clone, Copy, Debug, PartialEq, Eq)]
-pub enum ValueType {
-    Real,
-    Integer,
-}
-
-/// One value the assembly exposes (an FMU output).
-#[derive(Clone, Debug, PartialEq)]
-pub struct OutputDef {
-    pub name: String,
-    pub unit: &'static str,
-    pub display_unit: Option<&'static str>,
-    pub description: String,
-    pub ty: ValueType,
-}
-
 /// One parameter the assembly exposes, with its value in the description.
 #[derive(Clone, Debug, PartialEq)]
 pub struct ParamDef {
@@ -169,7 +153,7 @@ fn check_blocks(desc: &Description) -> Result<Vec<Checked<'_>>, String> {
                     "block '{}': unknown block type '{}' (known: {})",
                     b.name,
                     b.kind,
-                    kinds::KIND_NAMES.join(", ")
+                    kinds::kind_names().join(", ")
                 ),
             )
         })?;
@@ -271,13 +255,7 @@ fn resolve(
 
 fn local_inertias(c: &Checked) -> Vec<f64> {
     let v = |name: &str| c.values[c.spec.params.iter().position(|p| p.name == name).unwrap()];
-    match c.spec.name {
-        "inertia" | "engine" | "wheel" => vec![v("J")],
-        "clutch" => vec![v("J_1"), v("J_2")],
-        "gearbox_7r" | "gearbox_5r" | "gearbox_1" => vec![v("J_in"), v("J_out")],
-        "differential" => vec![v("J_in"), v("J_l"), v("J_r")],
-        _ => vec![],
-    }
+    c.spec.inertias.iter().map(|name| v(name)).collect()
 }
 
 impl Interface {
@@ -310,78 +288,8 @@ impl Interface {
                 }
             }
             itf.has_control |= c.spec.name == "control";
-            let real = |name: &str, unit: &'static str, du: Option<&'static str>, d: &str| OutputDef {
-                name: format!("{n}.{name}"),
-                unit,
-                display_unit: du,
-                description: d.to_string(),
-                ty: ValueType::Real,
-            };
-            let outs: Vec<OutputDef> = match c.spec.name {
-                "inertia" => vec![real("w", "rad/s", Some("rpm"), "Speed"), real("phi", "rad", Some("deg"), "Angle")],
-                "shaft" => {
-                    vec![real("T", "N.m", None, "Shaft torque (eq. 1)"), real("twist", "rad", Some("deg"), "Twist")]
-                }
-                "torque" => vec![],
-                "engine" => vec![
-                    real("speed", "rad/s", Some("rpm"), "Engine speed"),
-                    real("torque", "N.m", None, "Engine torque with the governors"),
-                    real("power", "W", Some("kW"), "Engine power"),
-                ],
-                "clutch" => vec![
-                    real("slip", "rad/s", Some("rpm"), "Slip speed, driving minus driven side"),
-                    real("torque", "N.m", None, "Transmitted torque"),
-                    OutputDef {
-                        name: format!("{n}.stuck"),
-                        unit: "1",
-                        display_unit: None,
-                        description: "1 when stuck, 0 when slipping or open".into(),
-                        ty: ValueType::Integer,
-                    },
-                ],
-                "gearbox_7r" | "gearbox_5r" | "gearbox_1" => vec![
-                    OutputDef {
-                        name: format!("{n}.gear"),
-                        unit: "1",
-                        display_unit: None,
-                        description: "Engaged gear (-1 reverse, 0 neutral)".into(),
-                        ty: ValueType::Integer,
-                    },
-                    real("speed_in", "rad/s", Some("rpm"), "Input shaft speed"),
-                    real("speed_out", "rad/s", Some("rpm"), "Output shaft speed"),
-                ],
-                "differential" => vec![
-                    real("speed_left", "rad/s", Some("rpm"), "Left output speed"),
-                    real("speed_right", "rad/s", Some("rpm"), "Right output speed"),
-                ],
-                "wheel" => vec![
-                    real("speed", "rad/s", Some("rpm"), "Wheel speed"),
-                    real("Fx", "N", Some("kN"), "Longitudinal tire force"),
-                    real("slip", "1", Some("%"), "Transient longitudinal slip"),
-                    real("Fz", "N", Some("kN"), "Vertical tire load"),
-                    real("brake_torque", "N.m", None, "Brake torque"),
-                ],
-                "vehicle" => {
-                    let mut v = vec![
-                        real("speed", "m/s", Some("km/h"), "Vehicle speed"),
-                        real("distance", "m", None, "Distance travelled"),
-                        real("acceleration", "m/s2", None, "Longitudinal acceleration"),
-                    ];
-                    let axles = c.values[1] as usize;
-                    for a in 1..=axles {
-                        v.push(real(&format!("axle[{a}].Fz"), "N", Some("kN"), &format!("Vertical load of axle {a}")));
-                    }
-                    v
-                }
-                "control" => vec![OutputDef {
-                    name: format!("{n}.phase"),
-                    unit: "1",
-                    display_unit: None,
-                    description: "Phase of the control sequence".into(),
-                    ty: ValueType::Integer,
-                }],
-                _ => vec![],
-            };
+            let value = |p: &str| c.values[c.spec.params.iter().position(|s| s.name == p).unwrap()];
+            let outs = (c.spec.outputs)(n, &value);
             itf.outputs.extend(outs);
         }
         for (name, d) in ENERGY_OUTPUTS {
