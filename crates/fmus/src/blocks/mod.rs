@@ -13,7 +13,7 @@
 //! no state and the Control block's updates follow the communication time, so those two
 //! implement `fmi2::Model` themselves. Shared here besides: value-reference lookup by
 //! parameter spec, the solver and its description. The equations each FMU documents are the
-//! `EQUATIONS` of its powertrain block (the Tire's and the Piston engine's are still here).
+//! `EQUATIONS` of its powertrain block.
 
 mod block_fmu;
 pub mod brake;

@@ -10,19 +10,6 @@ use powertrain::piston::{self, CylinderElement, PistonConfig, PistonEngine};
 use powertrain::solver::Network;
 use std::sync::Arc;
 
-/// The Piston engine's equations. They stay here until the powertrain piston module, which is
-/// being split into a folder, takes them as its `EQUATIONS` (as the other blocks' modules have).
-pub const EQUATIONS: &str = "\
-cylinder c:  T_c = T_map(θ_c, load) (720° cycle; θ_c = φ_throw − φ_TDC,c by firing order)
-             T_map from a single-zone gas model: p(θ) polytropic compression/expansion with a
-             Wiebe heat release, T = (p − p_cc)·A·dx/dθ − m_osc·ẍ·dx/dθ (slider crank)
-             load from the throttle u and the Engine map so that the cycle mean equals the
-             Engine block's T(ω, u) (idle and maximum-speed governors included)
-throw i:     J_throw·dω_i/dt = T_c,i + T_section,i−1 − T_section,i                 (eq. 2)
-sections:    T = c·(φ_i − φ_i+1) + k·(ω_i − ω_i+1)                              (eq. 1)
-damper:      ring J_damper on c_damper, k_damper at the front throw
-flywheel:    J_fly·dω/dt = T_last section − T_out";
-
 /// The Engine map parameters the piston engine takes (the speed-dependent fuel and governors).
 fn map_params() -> Vec<ParamSpec> {
     engine::PARAMS
@@ -39,7 +26,7 @@ pub fn info() -> Result<ModelInfo, String> {
         "V8 diesel from per-cylinder 720° torque, crank stiffness, torsional damper and flywheel (Kučera & Píštěk §2.3)",
         &iface::doc(
             "Piston engine",
-            EQUATIONS,
+            piston::EQUATIONS,
             "A mass block: it takes the load torque <code>T_out</code> at the flywheel and gives the \
              flywheel speed and angle. The default V8 (firing order 1-2-7-3-4-5-6-8, 90° V, \
              crossplane crank) reproduces the Engine block's curves as its cycle mean; the torque \

@@ -54,29 +54,13 @@ pub const WHEEL_PARAMS: &[ParamSpec] = &[
     },
 ];
 
-/// The Tire's equations. They stay here until the powertrain tire module, which is being split
-/// into a folder, takes them as its `EQUATIONS` (as the other blocks' modules have).
-pub const EQUATIONS: &str = "\
-J·dΩ/dt = T_drive − T_b − r_e·F_x,      dφ/dt = Ω
-T_b: brake torque of magnitude T_brake against the rotation, holding at standstill
-du/dt = (Ω·r_e − V_x) − |V_x|·u/σκ     ⇔   σκ·dκ'/dt + |V_x|·κ' = Ω·r_e − V_x,   κ' = u/σκ
-F_x   = F_x0(κ', F_z) + k_Vlow·(Ω·r_e − V_x)
-F_x0  = D·sin(C·atan(B·κx − E·(B·κx − atan(B·κx)))) + S_V,   κx = κ' + S_H     (PAC2002)
-  Fz0' = LFZO·FNOMIN,  dfz = (F_z − Fz0')/Fz0'
-  C = PCX1·LCX,  D = (PDX1 + PDX2·dfz)·LMUX·F_z
-  E = (PEX1 + PEX2·dfz + PEX3·dfz²)·(1 − PEX4·sgn(κx))·LEX
-  K = F_z·(PKX1 + PKX2·dfz)·exp(PKX3·dfz)·LKX,   B = K/(C·D)
-  S_H = (PHX1 + PHX2·dfz)·LHX,  S_V = F_z·(PVX1 + PVX2·dfz)·LVX·LMUX
-σκ = F_z·(PTX1 + PTX2·dfz)·exp(−PTX3·dfz)·(R0/Fz0')·LSGKP
-below VXLOW: k_Vlow = ½·PTX4·K·(1 + cos(π·|V_x|/VXLOW)), S_H and S_V faded by ½·(1 − cos(π·|V_x|/VXLOW))";
-
 pub fn info() -> Result<ModelInfo, String> {
     let mut b = iface::builder(
         "Tire",
         "Wheel with a PAC2002 Magic Formula tire (pure longitudinal, transient slip) against a vehicle speed input, with drive and brake torques (Kučera & Píštěk §2.8)",
         &iface::doc(
             "Tire (Pacejka Magic Formula, PAC2002, with transient slip)",
-            EQUATIONS,
+            powertrain::tire::EQUATIONS,
             &format!(
                 "A mass block: the wheel inertia J takes the drive torque <code>T_drive</code> \
                  (positive forward), the brake torque <code>T_brake</code> (a magnitude ≥ 0, \

@@ -98,6 +98,18 @@
 //! [`ElementPhysics`]: crate::solver::ElementPhysics
 //! [`BlockElement`]: crate::solver::BlockElement
 
+/// The equations of the piston engine as a standalone FMU, the short form of the model above;
+/// its documentation shows them.
+pub const EQUATIONS: &str = "\
+cylinder c:  T_c = T_map(θ_c, load) (720° cycle; θ_c = φ_throw − φ_TDC,c by firing order)
+             T_map from a single-zone gas model: p(θ) polytropic compression/expansion with a
+             Wiebe heat release, T = (p − p_cc)·A·dx/dθ − m_osc·ẍ·dx/dθ (slider crank)
+             load from the throttle u and the Engine map so that the cycle mean equals the
+             Engine block's T(ω, u) (idle and maximum-speed governors included)
+throw i:     J_throw·dω_i/dt = T_c,i + T_section,i−1 − T_section,i                 (eq. 2)
+sections:    T = c·(φ_i − φ_i+1) + k·(ω_i − ω_i+1)                              (eq. 1)
+damper:      ring J_damper on c_damper, k_damper at the front throw
+flywheel:    J_fly·dω/dt = T_last section − T_out";
 use std::f64::consts::PI;
 
 mod config;

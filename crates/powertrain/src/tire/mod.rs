@@ -105,6 +105,21 @@
 //! element set before each step like F_z (it has no Jacobian entry). With two ports the vehicle
 //! speed is always the second body's speed and `vx_input` is ignored.
 
+/// The equations of the Tire block as a standalone FMU (the wheel inertia with its brake and
+/// the tire), the short form of the derivation above; its documentation shows them.
+pub const EQUATIONS: &str = "\
+J·dΩ/dt = T_drive − T_b − r_e·F_x,      dφ/dt = Ω
+T_b: brake torque of magnitude T_brake against the rotation, holding at standstill
+du/dt = (Ω·r_e − V_x) − |V_x|·u/σκ     ⇔   σκ·dκ'/dt + |V_x|·κ' = Ω·r_e − V_x,   κ' = u/σκ
+F_x   = F_x0(κ', F_z) + k_Vlow·(Ω·r_e − V_x)
+F_x0  = D·sin(C·atan(B·κx − E·(B·κx − atan(B·κx)))) + S_V,   κx = κ' + S_H     (PAC2002)
+  Fz0' = LFZO·FNOMIN,  dfz = (F_z − Fz0')/Fz0'
+  C = PCX1·LCX,  D = (PDX1 + PDX2·dfz)·LMUX·F_z
+  E = (PEX1 + PEX2·dfz + PEX3·dfz²)·(1 − PEX4·sgn(κx))·LEX
+  K = F_z·(PKX1 + PKX2·dfz)·exp(PKX3·dfz)·LKX,   B = K/(C·D)
+  S_H = (PHX1 + PHX2·dfz)·LHX,  S_V = F_z·(PVX1 + PVX2·dfz)·LVX·LMUX
+σκ = F_z·(PTX1 + PTX2·dfz)·exp(−PTX3·dfz)·(R0/Fz0')·LSGKP
+below VXLOW: k_Vlow = ½·PTX4·K·(1 + cos(π·|V_x|/VXLOW)), S_H and S_V faded by ½·(1 − cos(π·|V_x|/VXLOW))";
 mod element;
 mod magic_formula;
 mod tir;
