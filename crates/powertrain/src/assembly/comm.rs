@@ -216,7 +216,7 @@ impl Assembly {
             // takes exactly the internal step, as a step computed ahead does, so that both
             // kinds of master see the same steps bit for bit.
             let hs = rest / n as f64;
-            self.net.set_step_size(if (hs - internal_step).abs() <= eps { internal_step } else { hs });
+            self.net.set_step_size(if (hs - internal_step).abs() <= eps { internal_step } else { substep_on_grid(hs) });
             for _ in 0..n {
                 self.step()?;
             }
@@ -461,4 +461,22 @@ fn lerp(a: f64, b: f64, theta: f64) -> f64 {
     } else {
         a + theta * (b - a)
     }
+}
+
+/// `h` rounded to 32 significant bits. A master that passes `t(n+1) − t(n)` instead of its
+/// nominal step gives communication steps that differ in their last bits (by up to
+/// ulp(t)/h relative: 10⁻¹² at t = 100 s, h = 10 ms); cut into substeps that are not the
+/// internal step, those would differ too, and every such difference changes the solver's path
+/// (a kept Jacobian is kept only for the same step size). Rounded, they are the same substep;
+/// each communication step then ends within 2⁻³²·h of its point (10⁻¹² s at 10 ms), far
+/// inside the runtime's 10⁻⁹ tolerance of communication times.
+fn substep_on_grid(h: f64) -> f64 {
+    if !(h.is_normal() && h > 0.0) {
+        return h;
+    }
+    // The 52-bit fraction rounded to its top 31 bits (32 with the leading one), half up; a carry
+    // moves into the exponent as it should. Integer arithmetic: the same bits everywhere.
+    const DROP: u32 = 21;
+    let bits = h.to_bits() + (1u64 << (DROP - 1));
+    f64::from_bits(bits & !((1u64 << DROP) - 1))
 }
