@@ -1,5 +1,5 @@
 <?xml version="1.0" encoding="UTF-8"?>
-<fmiModelDescription fmiVersion="2.0" modelName="vehicle4x4" guid="{9a7907cd-a5e5-4f5f-e7d0-c4777dd28045}" description="20 t 4x4 truck: engine, clutch, 7F+R gearbox, transfer case, two axle differentials, four braked wheels, built-in control" author="powertrain-fmu contributors" version="0.1.0" generationTool="powertrain-fmu 0.1.0" license="MIT" variableNamingConvention="structured" numberOfEventIndicators="0">
+<fmiModelDescription fmiVersion="2.0" modelName="vehicle4x4" guid="{07e2f147-bff1-efca-60d8-34bc972a0289}" description="20 t 4x4 truck: engine, clutch, 7F+R gearbox, transfer case, two axle differentials, four braked wheels, built-in control" author="powertrain-fmu contributors" version="0.1.0" generationTool="powertrain-fmu 0.1.0" license="MIT" variableNamingConvention="structured" numberOfEventIndicators="0">
   <CoSimulation modelIdentifier="vehicle4x4" needsExecutionTool="false" canHandleVariableCommunicationStepSize="true" canInterpolateInputs="false" maxOutputDerivativeOrder="0" canRunAsynchronuously="false" canBeInstantiatedOnlyOncePerProcess="false" canNotUseMemoryManagementFunctions="true" canGetAndSetFMUstate="true" canSerializeFMUstate="true" providesDirectionalDerivative="false"/>
   <UnitDefinitions>
     <Unit name="1">
@@ -701,10 +701,10 @@
     <ScalarVariable name="vehicle.acceleration" valueReference="206" description="Longitudinal acceleration" causality="output" variability="continuous" initial="calculated">
       <Real unit="m/s2"/>
     </ScalarVariable>
-    <ScalarVariable name="vehicle.axle[1].Fz" valueReference="207" description="Vertical load of axle 1" causality="output" variability="continuous" initial="calculated">
+    <ScalarVariable name="vehicle.axle[1].Fz" valueReference="207" description="Vertical load of axle 1: the sum of the loads its tires used in the last step" causality="output" variability="continuous" initial="calculated">
       <Real unit="N" displayUnit="kN"/>
     </ScalarVariable>
-    <ScalarVariable name="vehicle.axle[2].Fz" valueReference="208" description="Vertical load of axle 2" causality="output" variability="continuous" initial="calculated">
+    <ScalarVariable name="vehicle.axle[2].Fz" valueReference="208" description="Vertical load of axle 2: the sum of the loads its tires used in the last step" causality="output" variability="continuous" initial="calculated">
       <Real unit="N" displayUnit="kN"/>
     </ScalarVariable>
     <ScalarVariable name="wheel_1l.speed" valueReference="209" description="Wheel speed" causality="output" variability="continuous" initial="calculated">

@@ -1,5 +1,5 @@
 <?xml version="1.0" encoding="UTF-8"?>
-<fmiModelDescription fmiVersion="2.0" modelName="vehicle6x4" guid="{257f7070-6724-7cc6-e607-9d2f98d88d01}" description="33 t 6x4 truck: engine, clutch, 7F+R gearbox, inter-axle and two axle differentials, six braked wheels, built-in control" author="powertrain-fmu contributors" version="0.1.0" generationTool="powertrain-fmu 0.1.0" license="MIT" variableNamingConvention="structured" numberOfEventIndicators="0">
+<fmiModelDescription fmiVersion="2.0" modelName="vehicle6x4" guid="{0bb63df4-f4ee-d41e-efe3-771b603e3f24}" description="33 t 6x4 truck: engine, clutch, 7F+R gearbox, inter-axle and two axle differentials, six braked wheels, built-in control" author="powertrain-fmu contributors" version="0.1.0" generationTool="powertrain-fmu 0.1.0" license="MIT" variableNamingConvention="structured" numberOfEventIndicators="0">
   <CoSimulation modelIdentifier="vehicle6x4" needsExecutionTool="false" canHandleVariableCommunicationStepSize="true" canInterpolateInputs="false" maxOutputDerivativeOrder="0" canRunAsynchronuously="false" canBeInstantiatedOnlyOncePerProcess="false" canNotUseMemoryManagementFunctions="true" canGetAndSetFMUstate="true" canSerializeFMUstate="true" providesDirectionalDerivative="false"/>
   <UnitDefinitions>
     <Unit name="1">
@@ -749,13 +749,13 @@
     <ScalarVariable name="vehicle.acceleration" valueReference="222" description="Longitudinal acceleration" causality="output" variability="continuous" initial="calculated">
       <Real unit="m/s2"/>
     </ScalarVariable>
-    <ScalarVariable name="vehicle.axle[1].Fz" valueReference="223" description="Vertical load of axle 1" causality="output" variability="continuous" initial="calculated">
+    <ScalarVariable name="vehicle.axle[1].Fz" valueReference="223" description="Vertical load of axle 1: the sum of the loads its tires used in the last step" causality="output" variability="continuous" initial="calculated">
       <Real unit="N" displayUnit="kN"/>
     </ScalarVariable>
-    <ScalarVariable name="vehicle.axle[2].Fz" valueReference="224" description="Vertical load of axle 2" causality="output" variability="continuous" initial="calculated">
+    <ScalarVariable name="vehicle.axle[2].Fz" valueReference="224" description="Vertical load of axle 2: the sum of the loads its tires used in the last step" causality="output" variability="continuous" initial="calculated">
       <Real unit="N" displayUnit="kN"/>
     </ScalarVariable>
-    <ScalarVariable name="vehicle.axle[3].Fz" valueReference="225" description="Vertical load of axle 3" causality="output" variability="continuous" initial="calculated">
+    <ScalarVariable name="vehicle.axle[3].Fz" valueReference="225" description="Vertical load of axle 3: the sum of the loads its tires used in the last step" causality="output" variability="continuous" initial="calculated">
       <Real unit="N" displayUnit="kN"/>
     </ScalarVariable>
     <ScalarVariable name="wheel_1l.speed" valueReference="226" description="Wheel speed" causality="output" variability="continuous" initial="calculated">

@@ -1,5 +1,5 @@
 <?xml version="1.0" encoding="UTF-8"?>
-<fmiModelDescription fmiVersion="2.0" modelName="vehicle6x6" guid="{4cf760b9-3af4-6202-4483-5e73ccf12e35}" description="41 t 6x6 truck: engine, clutch, 7F+R gearbox, five differentials, six braked wheels, Magic Formula tires, built-in start/shift/brake control" author="powertrain-fmu contributors" version="0.1.0" generationTool="powertrain-fmu 0.1.0" license="MIT" variableNamingConvention="structured" numberOfEventIndicators="0">
+<fmiModelDescription fmiVersion="2.0" modelName="vehicle6x6" guid="{04f43ec7-acb3-94dd-269f-ddfa957b15d1}" description="41 t 6x6 truck: engine, clutch, 7F+R gearbox, five differentials, six braked wheels, Magic Formula tires, built-in start/shift/brake control" author="powertrain-fmu contributors" version="0.1.0" generationTool="powertrain-fmu 0.1.0" license="MIT" variableNamingConvention="structured" numberOfEventIndicators="0">
   <CoSimulation modelIdentifier="vehicle6x6" needsExecutionTool="false" canHandleVariableCommunicationStepSize="true" canInterpolateInputs="false" maxOutputDerivativeOrder="0" canRunAsynchronuously="false" canBeInstantiatedOnlyOncePerProcess="false" canNotUseMemoryManagementFunctions="true" canGetAndSetFMUstate="true" canSerializeFMUstate="true" providesDirectionalDerivative="false"/>
   <UnitDefinitions>
     <Unit name="1">
@@ -863,13 +863,13 @@
     <ScalarVariable name="vehicle.acceleration" valueReference="260" description="Longitudinal acceleration" causality="output" variability="continuous" initial="calculated">
       <Real unit="m/s2"/>
     </ScalarVariable>
-    <ScalarVariable name="vehicle.axle[1].Fz" valueReference="261" description="Vertical load of axle 1" causality="output" variability="continuous" initial="calculated">
+    <ScalarVariable name="vehicle.axle[1].Fz" valueReference="261" description="Vertical load of axle 1: the sum of the loads its tires used in the last step" causality="output" variability="continuous" initial="calculated">
       <Real unit="N" displayUnit="kN"/>
     </ScalarVariable>
-    <ScalarVariable name="vehicle.axle[2].Fz" valueReference="262" description="Vertical load of axle 2" causality="output" variability="continuous" initial="calculated">
+    <ScalarVariable name="vehicle.axle[2].Fz" valueReference="262" description="Vertical load of axle 2: the sum of the loads its tires used in the last step" causality="output" variability="continuous" initial="calculated">
       <Real unit="N" displayUnit="kN"/>
     </ScalarVariable>
-    <ScalarVariable name="vehicle.axle[3].Fz" valueReference="263" description="Vertical load of axle 3" causality="output" variability="continuous" initial="calculated">
+    <ScalarVariable name="vehicle.axle[3].Fz" valueReference="263" description="Vertical load of axle 3: the sum of the loads its tires used in the last step" causality="output" variability="continuous" initial="calculated">
       <Real unit="N" displayUnit="kN"/>
     </ScalarVariable>
     <ScalarVariable name="wheel_1l.speed" valueReference="264" description="Wheel speed" causality="output" variability="continuous" initial="calculated">

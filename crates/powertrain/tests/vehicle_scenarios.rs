@@ -216,3 +216,40 @@ fn the_other_presets_run_their_own_launch_shifts_and_stop() {
         assert!(balance.last().unwrap().abs() < 0.005 * work.last().unwrap(), "{name} energy audit");
     }
 }
+
+/// One truth for the loads: each axle's load output is the sum of the loads its tires used
+/// in the same step, at every sample of the default run (shift transients included), on every
+/// preset; and the axle loads carry the truck's weight on the flat.
+#[test]
+fn axle_loads_are_the_loads_the_tires_used() {
+    for name in ["vehicle6x6", "vehicle4x2", "vehicle4x4", "vehicle6x4"] {
+        let tr = if name == "vehicle6x6" { truck() } else { &run(name, None) };
+        let itf = powertrain::assembly::Interface::of(&tr.desc).unwrap();
+        let value = |p: &str| itf.params.iter().find(|d| d.name == p).unwrap_or_else(|| panic!("{p}")).value;
+        let axles = value("vehicle.axles") as usize;
+        let wheels: Vec<(String, usize)> = tr
+            .desc
+            .blocks
+            .iter()
+            .filter(|b| b.kind == "wheel")
+            .map(|b| (b.name.clone(), value(&format!("{}.axle", b.name)) as usize))
+            .collect();
+        for a in 1..=axles {
+            let axle = tr.col(&format!("vehicle.axle[{a}].Fz"));
+            let tires: Vec<Vec<f64>> =
+                wheels.iter().filter(|(_, w)| *w == a).map(|(n, _)| tr.col(&format!("{n}.Fz"))).collect();
+            assert!(!tires.is_empty(), "{name}: no wheel on axle {a}");
+            for (i, load) in axle.iter().enumerate() {
+                let used: f64 = tires.iter().map(|t| t[i]).sum();
+                assert!(
+                    (load - used).abs() <= 1e-9 * used.abs().max(1.0),
+                    "{name}: axle {a} at t = {}: output {load} N, its tires used {used} N",
+                    tr.t[i]
+                );
+            }
+        }
+        let weight = value("vehicle.mass") * value("vehicle.g");
+        let total: f64 = (1..=axles).map(|a| tr.col(&format!("vehicle.axle[{a}].Fz"))[0]).sum();
+        assert!((total - weight).abs() < 1e-9 * weight, "{name}: {total} N on the axles at rest, weight {weight} N");
+    }
+}

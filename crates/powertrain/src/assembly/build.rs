@@ -1080,9 +1080,27 @@ impl Assembly {
                 put(net.speed(*body));
                 put(net.angle(*body));
                 put(self.acceleration);
+                // One truth for the loads: an axle with wheels reports the sum of the loads its
+                // tires used in the step (set from the acceleration of the step before, see
+                // update_loads); an axle without wheels, the load the body puts on it.
                 let loads = params.axle_loads(self.acceleration, self.commands.slope);
-                for l in loads.iter().take(params.axles) {
-                    put(*l);
+                for (axle, load) in loads.iter().enumerate().take(params.axles) {
+                    if self.wheels_per_axle[axle] == 0 {
+                        put(*load);
+                        continue;
+                    }
+                    let used: f64 = self
+                        .blocks
+                        .iter()
+                        .filter_map(|b| match b {
+                            BlockRt::Wheel { tire, axle: a, .. } if *a == axle => match net.block(*tire) {
+                                Some(Block::Tire(t)) => Some(t.fz),
+                                _ => None,
+                            },
+                            _ => None,
+                        })
+                        .sum();
+                    put(used);
                 }
             }
             BlockRt::Control => put(self.control_phase() as f64),

@@ -428,7 +428,13 @@ fn vehicle() -> KindSpec {
                 real(n, "acceleration", "m/s2", None, "Longitudinal acceleration"),
             ];
             for a in 1..=value("axles") as usize {
-                v.push(real(n, &format!("axle[{a}].Fz"), "N", Some("kN"), &format!("Vertical load of axle {a}")));
+                v.push(real(
+                    n,
+                    &format!("axle[{a}].Fz"),
+                    "N",
+                    Some("kN"),
+                    &format!("Vertical load of axle {a}: the sum of the loads its tires used in the last step"),
+                ));
             }
             v
         },
