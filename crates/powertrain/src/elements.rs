@@ -4,12 +4,13 @@
 //!
 //! The solver ([`crate::solver`]) is generic over its block elements and names none; this
 //! module sits above the element kinds (each in its block's module, with its
-//! [`ElementPhysics`] and [`BlockElement`] impls) and below the assembly.
+//! [`ElementPhysics`](crate::solver::ElementPhysics) and [`BlockElement`] impls) and below
+//! the assembly.
 
 use crate::engine::EngineElement;
 use crate::longitudinal::RoadLoad;
 use crate::piston::CylinderElement;
-use crate::solver::{self, BlockElement, ElemEval, ElemJac, ElemState, ElementPhysics, Ports};
+use crate::solver::{self, BlockElement};
 use crate::tire::TireElement;
 use serde::{Deserialize, Serialize};
 
@@ -42,36 +43,7 @@ macro_rules! dispatch {
     };
 }
 
-impl ElementPhysics for Block {
-    #[inline]
-    fn ports(&self) -> &Ports {
-        dispatch!(self, e => e.ports())
-    }
-    #[inline]
-    fn has_state(&self) -> bool {
-        dispatch!(self, e => e.has_state())
-    }
-    #[inline]
-    fn eval(&self, s: &ElemState, out: &mut ElemEval) {
-        dispatch!(self, e => e.eval(s, out))
-    }
-    #[inline]
-    fn jacobian(&self, s: &ElemState, jac: &mut ElemJac) {
-        dispatch!(self, e => e.jacobian(s, jac))
-    }
-    #[inline]
-    fn eval_jacobian(&self, s: &ElemState, out: &mut ElemEval, jac: &mut ElemJac) {
-        dispatch!(self, e => e.eval_jacobian(s, out, jac))
-    }
-    #[inline]
-    fn prepare(&mut self) {
-        dispatch!(self, e => e.prepare())
-    }
-    #[inline]
-    fn stored_energy(&self, x: f64) -> f64 {
-        dispatch!(self, e => e.stored_energy(x))
-    }
-}
+solver::element::forward_element_physics!(impl [] Block, dispatch);
 
 impl BlockElement for Block {
     fn kind(&self) -> &'static str {

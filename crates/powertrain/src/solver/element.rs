@@ -205,37 +205,53 @@ macro_rules! dispatch {
     };
 }
 
-// Statically dispatched: the solver's loops call these for every element.
-impl<B: ElementPhysics> ElementPhysics for Element<B> {
-    #[inline]
-    fn ports(&self) -> &Ports {
-        dispatch!(self, e => e.ports())
-    }
-    #[inline]
-    fn has_state(&self) -> bool {
-        dispatch!(self, e => e.has_state())
-    }
-    #[inline]
-    fn eval(&self, s: &ElemState, out: &mut ElemEval) {
-        dispatch!(self, e => e.eval(s, out))
-    }
-    #[inline]
-    fn jacobian(&self, s: &ElemState, jac: &mut ElemJac) {
-        dispatch!(self, e => e.jacobian(s, jac))
-    }
-    #[inline]
-    fn eval_jacobian(&self, s: &ElemState, out: &mut ElemEval, jac: &mut ElemJac) {
-        dispatch!(self, e => e.eval_jacobian(s, out, jac))
-    }
-    #[inline]
-    fn prepare(&mut self) {
-        dispatch!(self, e => e.prepare())
-    }
-    #[inline]
-    fn stored_energy(&self, x: f64) -> f64 {
-        dispatch!(self, e => e.stored_energy(x))
-    }
+/// Implements [`ElementPhysics`] for an enum of elements by handing every method to the
+/// variant's element, through `$dispatch!(self, e => body)` (a `match` over the variants).
+/// One list of the trait's methods for every such enum: an enum that forwarded by hand and
+/// missed one would silently take the trait's default.
+macro_rules! forward_element_physics {
+    (impl [$($generics:tt)*] $ty:ty, $dispatch:ident) => {
+        impl<$($generics)*> $crate::solver::ElementPhysics for $ty {
+            #[inline]
+            fn ports(&self) -> &$crate::solver::Ports {
+                $dispatch!(self, e => e.ports())
+            }
+            #[inline]
+            fn has_state(&self) -> bool {
+                $dispatch!(self, e => e.has_state())
+            }
+            #[inline]
+            fn eval(&self, s: &$crate::solver::ElemState, out: &mut $crate::solver::ElemEval) {
+                $dispatch!(self, e => e.eval(s, out))
+            }
+            #[inline]
+            fn jacobian(&self, s: &$crate::solver::ElemState, jac: &mut $crate::solver::ElemJac) {
+                $dispatch!(self, e => e.jacobian(s, jac))
+            }
+            #[inline]
+            fn eval_jacobian(
+                &self,
+                s: &$crate::solver::ElemState,
+                out: &mut $crate::solver::ElemEval,
+                jac: &mut $crate::solver::ElemJac,
+            ) {
+                $dispatch!(self, e => e.eval_jacobian(s, out, jac))
+            }
+            #[inline]
+            fn prepare(&mut self) {
+                $dispatch!(self, e => e.prepare())
+            }
+            #[inline]
+            fn stored_energy(&self, x: f64) -> f64 {
+                $dispatch!(self, e => e.stored_energy(x))
+            }
+        }
+    };
 }
+pub(crate) use forward_element_physics;
+
+// Statically dispatched: the solver's loops call these for every element.
+forward_element_physics!(impl [B: ElementPhysics] Element<B>, dispatch);
 
 impl<B: ElementPhysics> Element<B> {
     /// `eval`, and the element's ports and whether it has a state, in one dispatch on the kind
