@@ -123,8 +123,9 @@ fn binaries(build: bool, extra: Vec<Binary>) -> Result<Vec<Binary>, String> {
         };
         all.push(Binary::new(workspace::HOST_PLATFORM, library)?);
     }
-    let windows_off = std::env::var_os("FMU_BUILD_WINDOWS").is_some_and(|v| v == "0");
-    if !windows_off && !extra.iter().any(|b| b.platform == "win64") {
+    if workspace::windows_off() {
+        println!("note: FMU_BUILD_WINDOWS=0: the FMUs carry linux64 only");
+    } else if !extra.iter().any(|b| b.platform == "win64") {
         let shipped = workspace::shipped_windows_library_path(&root);
         match (build, workspace::windows_toolchain()) {
             (true, Ok(tools)) => {

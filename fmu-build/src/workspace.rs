@@ -194,14 +194,16 @@ fn on_path(name: &str) -> Option<PathBuf> {
     std::env::split_paths(&path).map(|d| d.join(name)).find(|p| p.is_file())
 }
 
+/// Whether `FMU_BUILD_WINDOWS=0` asks for linux64-only FMUs: no win64 build, and no earlier
+/// one packaged.
+pub fn windows_off() -> bool {
+    std::env::var_os("FMU_BUILD_WINDOWS").is_some_and(|v| v == "0")
+}
+
 /// The win64 toolchain, or why there is none: rustc and cargo from `$WINDOWS_RUSTC` and
 /// `$WINDOWS_CARGO` (default Debian's `/usr/bin/rustc` and `/usr/bin/cargo`) with the standard
 /// library's source in their sysroot, and mingw-w64's gcc and objcopy on the PATH.
-/// `FMU_BUILD_WINDOWS=0` turns the win64 build off.
 pub fn windows_toolchain() -> Result<WindowsToolchain, String> {
-    if std::env::var_os("FMU_BUILD_WINDOWS").is_some_and(|v| v == "0") {
-        return Err("FMU_BUILD_WINDOWS=0".to_string());
-    }
     let var = |name: &str, default: &str| PathBuf::from(std::env::var_os(name).unwrap_or_else(|| default.into()));
     let (rustc, cargo) = (var("WINDOWS_RUSTC", "/usr/bin/rustc"), var("WINDOWS_CARGO", "/usr/bin/cargo"));
     for tool in [&rustc, &cargo] {
