@@ -17,7 +17,7 @@ use crate::params::Relations;
 use crate::params::{spec, ParamSpec, SignalSpec, SOLVER_PARAMS};
 use crate::solver::coupling::friction_torque;
 use crate::solver::{BlockElement, BodyId, Coupling, ElementId, Mode, Network, NetworkBuilder, Ports};
-use crate::standalone::{Face, Input, Output, Standalone};
+use crate::standalone::{Face, Input, Output, Params, Standalone};
 
 crate::params! {
     pub const PARAMS;
@@ -120,7 +120,8 @@ impl Standalone for BrakedWheel {
                       (Kučera & Píštěk §2.7)",
         title: "Brake (disc)",
         equations: EQUATIONS,
-        notes: "A mass block: the wheel inertia J with a disc brake to the ground. \
+        notes: concat!(
+            "A mass block: the wheel inertia J with a disc brake to the ground. \
                 <code>T_drive</code> drives the wheel (positive forward), <code>demand</code> \
                 sets the clamp force; it gives the wheel speed and angle. The brake is a Karnopp \
                 friction coupling to the ground: while the wheel turns it brakes with the full \
@@ -128,57 +129,65 @@ impl Standalone for BrakedWheel {
                 locks (it never drives the wheel backwards) and holds it as long as the torque \
                 needed stays below μ·F·R_m·N. <code>T_b</code> is the brake torque at the \
                 current inputs, positive against forward rotation (direct feedthrough from \
-                T_drive and demand); <code>w</code>, <code>phi</code> are states.",
+                T_drive and demand); <code>w</code>, <code>phi</code> are states. ",
+            crate::solver_note!()
+        ),
         params: &[WHEEL_PARAMS, PARAMS, SOLVER_PARAMS],
         inputs: &[
-            Input {
-                signal: SignalSpec {
+            Input::real(
+                SignalSpec {
                     name: "T_drive",
                     unit: "N.m",
                     display_unit: None,
                     description: "Net torque driving the wheel (drive minus road load), positive forward",
                 },
-                start: 0.0,
-                example: 500.0,
-            },
-            Input {
-                signal: SignalSpec {
+                0.0,
+                500.0,
+            ),
+            Input::real(
+                SignalSpec {
                     name: "demand",
                     unit: "1",
                     display_unit: Some("%"),
                     description: "Brake demand 0..1: clamp force = demand·F_max",
                 },
-                start: 0.0,
+                0.0,
                 // 202 N·m: the wheel turns against the brake.
-                example: 0.02,
-            },
+                0.02,
+            ),
         ],
         outputs: &[
-            Output {
-                signal: SignalSpec { name: "w", unit: "rad/s", display_unit: Some("rpm"), description: "Wheel speed" },
-                depends_on: &[],
-            },
-            Output {
-                signal: SignalSpec { name: "phi", unit: "rad", display_unit: Some("deg"), description: "Wheel angle" },
-                depends_on: &[],
-            },
-            Output {
-                signal: SignalSpec {
+            Output::state(SignalSpec {
+                name: "w",
+                unit: "rad/s",
+                display_unit: Some("rpm"),
+                description: "Wheel speed",
+            }),
+            Output::state(SignalSpec {
+                name: "phi",
+                unit: "rad",
+                display_unit: Some("deg"),
+                description: "Wheel angle",
+            }),
+            Output::real(
+                SignalSpec {
                     name: "T_b",
                     unit: "N.m",
                     display_unit: None,
                     description: "Brake torque acting on the wheel at the current inputs, positive against forward \
                                   rotation",
                 },
-                depends_on: &["T_drive", "demand"],
-            },
+                &["T_drive", "demand"],
+            ),
         ],
         tag: *b"BRKE",
         stop_time: 1.0,
         step: 1e-3,
+        ..Face::BASE
     };
 
-    fn build(value: &dyn Fn(&str) -> f64, inputs: &[f64]) -> Result<BrakedWheel, String> {
+    fn build(params: &dyn Params, inputs: &[f64]) -> Result<BrakedWheel, String> {
+        let value = |name: &str| params.value(name);
         let p = BrakeParams::from_lookup(value)?;
         let [j, w0, phi0] = [0, 1, 2].map(|i| WHEEL_PARAMS[i].check(value(WHEEL_PARAMS[i].name)));
         let step = spec(SOLVER_PARAMS, "internal_step").check(value("internal_step"))?;
@@ -197,7 +206,7 @@ impl Standalone for BrakedWheel {
         self.brake.set_demand(&mut self.net, inputs[DEMAND]);
     }
 
-    fn outputs(&self, inputs: &[f64], out: &mut [f64]) {
+    fn outputs(&mut self, inputs: &[f64], out: &mut [f64]) {
         let w = self.net.speed(self.brake.wheel);
         let t_max = self.brake.params.torque(inputs[DEMAND]);
         let mode = self.net.coupling(self.brake.coupling).map_or(Mode::Free, |c| c.mode);

@@ -22,7 +22,7 @@ use crate::assembly::{Assembly, Commands};
 use crate::elements::{Block, Network, NetworkBuilder};
 use crate::params::{spec, ParamSpec, Relations, SignalSpec, SOLVER_PARAMS};
 use crate::solver::{BodyId, ElementId, Ports, SpeedLaw};
-use crate::standalone::{Face, Input, Output, Standalone, METHOD};
+use crate::standalone::{Face, Input, Output, Params, Standalone, METHOD};
 
 crate::params! {
     pub const PARAMS;
@@ -203,71 +203,80 @@ impl Standalone for Retarder {
         description: "Hydrodynamic retarder on a shaft: T_r = fill·min(k·w², T_max, P_max/|w|) against the rotation",
         title: "Retarder (hydrodynamic)",
         equations: EQUATIONS,
-        notes: "A mass block: the rotor and shaft inertia J with the retarder. <code>T_drive</code> \
+        notes: concat!(
+            "A mass block: the rotor and shaft inertia J with the retarder. <code>T_drive</code> \
                 drives the shaft (positive forward), <code>fill</code> sets the fill level; it gives \
                 the shaft speed and angle. The braking torque grows as k·ω² up to the valve limit \
                 T_max and the cooling limit P_max/|ω|, scaled by the fill, always against the \
                 rotation; it vanishes at standstill, so a retarder slows a vehicle but cannot hold \
                 it. <code>T_r</code> and <code>P</code> are the torque and heat power at the \
                 present speed and fill (direct feedthrough from fill); <code>w</code>, \
-                <code>phi</code> are states.",
+                <code>phi</code> are states. ",
+            crate::solver_note!()
+        ),
         params: &[PARAMS, START_PARAMS, SOLVER_PARAMS],
         inputs: &[
-            Input {
-                signal: SignalSpec {
+            Input::real(
+                SignalSpec {
                     name: "T_drive",
                     unit: "N.m",
                     display_unit: None,
                     description: "Net torque driving the shaft, positive forward",
                 },
-                start: 0.0,
-                example: 500.0,
-            },
-            Input {
-                signal: SignalSpec {
+                0.0,
+                500.0,
+            ),
+            Input::real(
+                SignalSpec {
                     name: "fill",
                     unit: "1",
                     display_unit: Some("%"),
                     description: "Fill level 0 (empty) .. 1 (full)",
                 },
-                start: 0.0,
-                example: 0.5,
-            },
+                0.0,
+                0.5,
+            ),
         ],
         outputs: &[
-            Output {
-                signal: SignalSpec { name: "w", unit: "rad/s", display_unit: Some("rpm"), description: "Shaft speed" },
-                depends_on: &[],
-            },
-            Output {
-                signal: SignalSpec { name: "phi", unit: "rad", display_unit: Some("deg"), description: "Shaft angle" },
-                depends_on: &[],
-            },
-            Output {
-                signal: SignalSpec {
+            Output::state(SignalSpec {
+                name: "w",
+                unit: "rad/s",
+                display_unit: Some("rpm"),
+                description: "Shaft speed",
+            }),
+            Output::state(SignalSpec {
+                name: "phi",
+                unit: "rad",
+                display_unit: Some("deg"),
+                description: "Shaft angle",
+            }),
+            Output::real(
+                SignalSpec {
                     name: "T_r",
                     unit: "N.m",
                     display_unit: None,
                     description: "Braking torque, positive against forward rotation",
                 },
-                depends_on: &["fill"],
-            },
-            Output {
-                signal: SignalSpec {
+                &["fill"],
+            ),
+            Output::real(
+                SignalSpec {
                     name: "P",
                     unit: "W",
                     display_unit: Some("kW"),
                     description: "Braking power (heat into the oil)",
                 },
-                depends_on: &["fill"],
-            },
+                &["fill"],
+            ),
         ],
         tag: *b"RTDR",
         stop_time: 10.0,
         step: 1e-3,
+        ..Face::BASE
     };
 
-    fn build(value: &dyn Fn(&str) -> f64, inputs: &[f64]) -> Result<Retarder, String> {
+    fn build(params: &dyn Params, inputs: &[f64]) -> Result<Retarder, String> {
+        let value = |name: &str| params.value(name);
         let p = RetarderParams::from_lookup(value)?;
         let w0 = spec(START_PARAMS, "w_start").check(value("w_start"))?;
         let phi0 = spec(START_PARAMS, "phi_start").check(value("phi_start"))?;
@@ -286,7 +295,7 @@ impl Standalone for Retarder {
         self.retarder.set_fill(&mut self.net, inputs[FILL]);
     }
 
-    fn outputs(&self, inputs: &[f64], out: &mut [f64]) {
+    fn outputs(&mut self, inputs: &[f64], out: &mut [f64]) {
         let w = self.net.speed(self.retarder.shaft);
         let c = match self.net.block(self.retarder.element) {
             Some(Block::Law(l)) => l.coefficients,

@@ -41,10 +41,7 @@ use powertrain::Method;
 pub(crate) const METHOD: Method = powertrain::standalone::METHOD;
 
 /// How the solver is described in every block's documentation.
-pub(crate) const SOLVER_NOTE: &str = "Inputs are held over a communication step, which is cut into equal \
-     internal steps no longer than <code>internal_step</code> and integrated by extrapolated \
-     linearly implicit Euler steps (order 2); friction couplings switch between slip and stick \
-     (Karnopp) at internal-step boundaries.";
+pub(crate) const SOLVER_NOTE: &str = powertrain::standalone::SOLVER_NOTE;
 
 /// Checks that every variable `specs` names exists (a block reads them by name when it is built).
 pub(crate) fn require(info: &ModelInfo, specs: &[ParamSpec]) -> Result<(), String> {

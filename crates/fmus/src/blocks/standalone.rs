@@ -2,31 +2,63 @@
 //! interface, documentation page and life cycle come from the block's [`Face`], so such a
 //! block needs no file here. [`info`] and [`make`] are what the registry binds for each block
 //! of `powertrain::standalone_blocks!`.
+//!
+//! The life cycle: the block is built from the parameter values at initialization (already at
+//! entering it if the face says so, to give outputs in initialization mode), a communication
+//! step is cut into equal internal steps no longer than the `internal_step` parameter and the
+//! inputs are held over it, the outputs are written after each step, and the FMU state is the
+//! block's saved state.
 
-use super::{Block, BlockFmu, SOLVER_NOTE};
 use crate::iface;
-use fmi2::{Model, ModelInfo, Values};
-use powertrain::solver::Network;
-use powertrain::standalone::{Face, Standalone};
+use fmi2::{Log, Model, ModelInfo, Values};
+use powertrain::params::checked_substeps;
+use powertrain::standalone::{Face, Params, Standalone, ValueType};
 use std::marker::PhantomData;
 use std::sync::Arc;
 
 /// The interface of block `S`.
 pub fn info<S: Standalone>() -> Result<ModelInfo, String> {
     let f: &Face = &S::FACE;
-    let mut b = iface::builder(
-        f.model_name,
-        f.description,
-        &iface::doc(f.title, f.equations, &format!("{} {SOLVER_NOTE}", f.notes)),
-    );
+    let mut b = iface::builder(f.model_name, f.description, &iface::doc(f.title, f.equations, f.notes));
     for group in f.params {
         iface::params(&mut b, group);
     }
+    for s in f.strings {
+        b.string(s.name, s.description).parameter().start_str(s.default);
+    }
     for i in f.inputs {
-        iface::input(&mut b, &i.signal, i.start);
+        let mut v = match i.kind {
+            ValueType::Real => {
+                let v = b.real(i.signal.name, i.signal.description).input().unit(i.signal.unit).start(i.start);
+                match i.signal.display_unit {
+                    Some(d) => v.display_unit(d),
+                    None => v,
+                }
+            }
+            ValueType::Integer => b.integer(i.signal.name, i.signal.description).input().start(i.start),
+            ValueType::Boolean => b.boolean(i.signal.name, i.signal.description).input().start(i.start),
+        };
+        if let Some(lo) = i.min {
+            v = v.min(lo);
+        }
+        if let Some(hi) = i.max {
+            v = v.max(hi);
+        }
+        let _ = v;
     }
     for o in f.outputs {
-        iface::output(&mut b, &o.signal, o.depends_on);
+        match o.kind {
+            ValueType::Real => iface::output(&mut b, &o.signal, o.depends_on),
+            ValueType::Integer => {
+                b.integer(o.signal.name, o.signal.description).output().depends_on(o.depends_on);
+            }
+            ValueType::Boolean => {
+                b.boolean(o.signal.name, o.signal.description).output().depends_on(o.depends_on);
+            }
+        }
+    }
+    for (path, text) in f.resources {
+        b.resource(path, text.as_bytes().to_vec());
     }
     b.default_experiment(0.0, f.stop_time, Some(f.step));
     iface::fmu_state(&mut b);
@@ -36,87 +68,149 @@ pub fn info<S: Standalone>() -> Result<ModelInfo, String> {
 /// A new instance of block `S` for `info` (as given by [`info`]).
 pub fn make<S: Standalone>(info: &Arc<ModelInfo>) -> Result<Box<dyn Model>, String> {
     let f = &S::FACE;
-    let vrs = |names: &mut dyn Iterator<Item = &str>| names.map(|n| info.vr(n)).collect::<Result<Vec<u32>, String>>();
-    Ok(BlockFmu::boxed(FaceFmu::<S> {
-        params: f.all_params().map(|p| Ok((p.name, info.vr(p.name)?))).collect::<Result<_, String>>()?,
+    let named = |name: &'static str| Ok((name, info.vr(name)?));
+    let vrs = FaceVrs {
+        params: f.all_params().map(|p| named(p.name)).collect::<Result<_, String>>()?,
+        strings: f.strings.iter().map(|s| named(s.name)).collect::<Result<_, String>>()?,
         step: info.vr("internal_step")?,
-        inputs: vrs(&mut f.inputs.iter().map(|i| i.signal.name))?,
-        outputs: vrs(&mut f.outputs.iter().map(|o| o.signal.name))?,
-        block: PhantomData,
-    }))
+        inputs: f.inputs.iter().map(|i| Ok((info.vr(i.signal.name)?, i.kind))).collect::<Result<_, String>>()?,
+        outputs: f.outputs.iter().map(|o| Ok((info.vr(o.signal.name)?, o.kind))).collect::<Result<_, String>>()?,
+    };
+    Ok(Box::new(FaceFmu::<S> { vrs: Arc::new(vrs), sim: None, block: PhantomData }))
 }
 
 /// Block `S`'s value references.
-struct FaceFmu<S> {
+struct FaceVrs {
     params: Vec<(&'static str, u32)>,
+    strings: Vec<(&'static str, u32)>,
     step: u32,
-    inputs: Vec<u32>,
-    outputs: Vec<u32>,
-    block: PhantomData<fn() -> S>,
+    inputs: Vec<(u32, ValueType)>,
+    outputs: Vec<(u32, ValueType)>,
 }
 
-impl<S> Clone for FaceFmu<S> {
-    fn clone(&self) -> Self {
-        FaceFmu {
-            params: self.params.clone(),
-            step: self.step,
-            inputs: self.inputs.clone(),
-            outputs: self.outputs.clone(),
-            block: PhantomData,
+impl FaceVrs {
+    fn read_inputs(&self, v: &Values, inputs: &mut [f64]) {
+        for (x, &(vr, kind)) in inputs.iter_mut().zip(&self.inputs) {
+            *x = match kind {
+                ValueType::Real => v.real(vr),
+                ValueType::Integer => v.integer(vr) as f64,
+                ValueType::Boolean => f64::from(u8::from(v.boolean(vr))),
+            };
         }
+    }
+
+    fn write_outputs(&self, out: &[f64], v: &mut Values) {
+        for (&x, &(vr, kind)) in out.iter().zip(&self.outputs) {
+            match kind {
+                ValueType::Real => v.set_real(vr, x),
+                ValueType::Integer => v.set_integer(vr, x as i32),
+                ValueType::Boolean => v.set_boolean(vr, x != 0.0),
+            }
+        }
+    }
+}
+
+/// The parameter values in `values`, by name.
+struct ByName<'a> {
+    vrs: &'a FaceVrs,
+    values: &'a Values,
+}
+
+impl Params for ByName<'_> {
+    fn value(&self, name: &str) -> f64 {
+        self.vrs.params.iter().find(|(p, _)| *p == name).map_or(f64::NAN, |&(_, vr)| self.values.number(vr))
+    }
+    fn string(&self, name: &str) -> &str {
+        self.vrs.strings.iter().find(|(p, _)| *p == name).map_or("", |&(_, vr)| self.values.string(vr))
     }
 }
 
 /// The block and buffers for its inputs and outputs (filled in place in every step).
 #[derive(Clone)]
-pub(crate) struct Sim<S> {
+struct Sim<S> {
     block: S,
     inputs: Vec<f64>,
     outputs: Vec<f64>,
 }
 
-impl<S> FaceFmu<S> {
-    fn read_inputs(&self, v: &Values, inputs: &mut [f64]) {
-        for (x, &vr) in inputs.iter_mut().zip(&self.inputs) {
-            *x = v.real(vr);
+/// Block `S` as an FMI model: its value references and the block, once built.
+struct FaceFmu<S> {
+    vrs: Arc<FaceVrs>,
+    sim: Option<Sim<S>>,
+    block: PhantomData<fn() -> S>,
+}
+
+impl<S: Clone> Clone for FaceFmu<S> {
+    fn clone(&self) -> Self {
+        FaceFmu { vrs: self.vrs.clone(), sim: self.sim.clone(), block: PhantomData }
+    }
+}
+
+impl<S: Standalone> FaceFmu<S> {
+    fn build(&self, v: &Values) -> Result<Sim<S>, String> {
+        let mut inputs = vec![0.0; self.vrs.inputs.len()];
+        self.vrs.read_inputs(v, &mut inputs);
+        let block = S::build(&ByName { vrs: &self.vrs, values: v }, &inputs)?;
+        Ok(Sim { block, inputs, outputs: vec![0.0; self.vrs.outputs.len()] })
+    }
+
+    fn write_outputs(&mut self, v: &mut Values) {
+        match &mut self.sim {
+            Some(s) => {
+                self.vrs.read_inputs(v, &mut s.inputs);
+                s.block.outputs(&s.inputs, &mut s.outputs);
+                self.vrs.write_outputs(&s.outputs, v);
+            }
+            None => {
+                let mut inputs = vec![0.0; self.vrs.inputs.len()];
+                self.vrs.read_inputs(v, &mut inputs);
+                let mut out = vec![0.0; self.vrs.outputs.len()];
+                if S::unbuilt_outputs(&ByName { vrs: &self.vrs, values: v }, &inputs, &mut out) {
+                    self.vrs.write_outputs(&out, v);
+                }
+            }
         }
     }
 }
 
-impl<S: Standalone> Block for FaceFmu<S> {
-    type Sim = Sim<S>;
-    type Elem = S::Elem;
-    const TAG: [u8; 4] = S::FACE.tag;
-
-    fn internal_step(&self) -> u32 {
-        self.step
-    }
-
-    fn build(&self, v: &Values) -> Result<Sim<S>, String> {
-        let value = |name: &str| self.params.iter().find(|(p, _)| *p == name).map_or(f64::NAN, |&(_, vr)| v.number(vr));
-        let mut inputs = vec![0.0; self.inputs.len()];
-        self.read_inputs(v, &mut inputs);
-        let block = S::build(&value, &inputs)?;
-        Ok(Sim { block, inputs, outputs: vec![0.0; self.outputs.len()] })
-    }
-
-    fn advance(&self, s: &mut Sim<S>, v: &Values, h: f64, n: usize) -> Result<(), String> {
-        self.read_inputs(v, &mut s.inputs);
-        s.block.advance(&s.inputs, h, n)
-    }
-
-    fn write_outputs(&self, s: &mut Sim<S>, v: &mut Values) {
-        self.read_inputs(v, &mut s.inputs);
-        s.block.outputs(&s.inputs, &mut s.outputs);
-        for (&x, &vr) in s.outputs.iter().zip(&self.outputs) {
-            v.set_real(vr, x);
+impl<S: Standalone> Model for FaceFmu<S> {
+    fn enter_initialization(&mut self, v: &mut Values, _log: &mut dyn Log) -> Result<(), String> {
+        if S::BUILD_AT_ENTER {
+            self.sim = self.build(v).ok();
         }
+        self.write_outputs(v);
+        Ok(())
     }
-
-    fn network(s: &Sim<S>) -> &Network<S::Elem> {
-        s.block.network()
+    fn exit_initialization(&mut self, v: &mut Values, _log: &mut dyn Log) -> Result<(), String> {
+        self.sim = Some(self.build(v)?);
+        self.write_outputs(v);
+        Ok(())
     }
-    fn network_mut(s: &mut Sim<S>) -> &mut Network<S::Elem> {
-        s.block.network_mut()
+    fn do_step(&mut self, v: &mut Values, _time: f64, h: f64, _log: &mut dyn Log) -> Result<(), String> {
+        // Refuse a step with too many substeps before changing anything.
+        let n = checked_substeps(h, v.real(self.vrs.step))?;
+        let s = self.sim.as_mut().ok_or("the model is not initialized")?;
+        self.vrs.read_inputs(v, &mut s.inputs);
+        s.block.advance(&s.inputs, h / n as f64, n)?;
+        self.write_outputs(v);
+        Ok(())
+    }
+    fn update_outputs(&mut self, v: &mut Values) {
+        self.write_outputs(v);
+    }
+    fn serialize(&self, out: &mut Vec<u8>) -> Result<(), String> {
+        S::save(self.sim.as_ref().map(|s| &s.block), out)
+    }
+    fn deserialize(&mut self, v: &Values, bytes: &[u8]) -> Result<(), String> {
+        let sim = S::restore(bytes, &|| self.build(v).map(|s| s.block))?;
+        self.sim = sim.map(|block| Sim {
+            block,
+            inputs: vec![0.0; self.vrs.inputs.len()],
+            outputs: vec![0.0; self.vrs.outputs.len()],
+        });
+        Ok(())
+    }
+    fn box_clone(&self) -> Box<dyn Model> {
+        Box::new(self.clone())
     }
 }
