@@ -326,12 +326,25 @@ pub enum In {
 }
 
 /// Input values at time `t` that make `model` move (torques, throttles, gear changes); the
-/// vehicles run their built-in control, which needs none. A block with a standalone face is
-/// driven with the example values its face declares.
+/// vehicles run their built-in control, which needs none. The blocks listed here are driven
+/// with inputs that vary in time (their recorded runs were made with them); any other block
+/// with a standalone face is driven with the example values its face declares.
 pub fn drive(model: &str, t: f64) -> Vec<(&'static str, In)> {
-    if let Some((_, examples)) = fmus::standalone_examples().into_iter().find(|(m, _)| *m == model) {
-        return examples.into_iter().map(|(name, x)| (name, In::R(x))).collect();
+    let listed = drive_listed(model, t);
+    if !listed.is_empty() {
+        return listed;
     }
+    match fmus::standalone_examples().into_iter().find(|(m, _)| *m == model) {
+        Some((_, examples)) => examples
+            .into_iter()
+            .map(|(name, x, integer)| (name, if integer { In::I(x as i32) } else { In::R(x) }))
+            .collect(),
+        None => vec![],
+    }
+}
+
+/// The time-varying inputs of [`drive`], for the blocks that have them.
+fn drive_listed(model: &str, t: f64) -> Vec<(&'static str, In)> {
     use In::*;
     let s = |w: f64| (w * t).sin();
     match model {

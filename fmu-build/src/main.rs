@@ -207,13 +207,19 @@ fn all(out: Option<PathBuf>, build: bool, extra: Vec<Binary>) -> Result<(), Stri
 }
 
 /// The example input values of every block with a standalone face, as JSON
-/// (`{"Model": {"input": value, ...}, ...}`), for the Python tests and examples that drive
+/// (`{"Model": {"input": value, ...}, ...}`; Integer inputs as integers), for the Python tests and examples that drive
 /// each FMU without a list of their own.
 fn example_inputs_json() -> String {
     let models: Vec<String> = fmus::standalone_examples()
         .iter()
         .map(|(model, inputs)| {
-            let values: Vec<String> = inputs.iter().map(|(name, x)| format!("\"{name}\": {x:?}")).collect();
+            let values: Vec<String> = inputs
+                .iter()
+                .map(|&(name, x, integer)| match integer {
+                    true => format!("\"{name}\": {}", x as i64),
+                    false => format!("\"{name}\": {x:?}"),
+                })
+                .collect();
             format!("  \"{model}\": {{{}}}", values.join(", "))
         })
         .collect();

@@ -20,7 +20,6 @@ use assembly::DescribedModel;
 use fmi2::{ModelInfo, Registry, StaticModel};
 use std::sync::Arc;
 
-static INERTIA: StaticModel = StaticModel::new(blocks::inertia::info, blocks::inertia::make);
 static SHAFT: StaticModel = StaticModel::new(blocks::shaft::info, blocks::shaft::make);
 static ENGINE: StaticModel = StaticModel::new(blocks::engine::info, blocks::engine::make);
 static PISTON_ENGINE: StaticModel = StaticModel::new(blocks::piston::info, blocks::piston::make);
@@ -53,8 +52,12 @@ static DESCRIBED: DescribedModel = DescribedModel::from_resources();
 macro_rules! registry {
     ($($standalone:ty),* $(,)?) => {
 pub static REGISTRY: Registry = &[
-    // blocks
-    &INERTIA,
+    // blocks: those with a standalone face, then the others
+    $({
+        static MODEL: StaticModel =
+            StaticModel::new(blocks::standalone::info::<$standalone>, blocks::standalone::make::<$standalone>);
+        &MODEL
+    },)*
     &SHAFT,
     &ENGINE,
     &PISTON_ENGINE,
@@ -67,11 +70,6 @@ pub static REGISTRY: Registry = &[
     &TIRE,
     &LONGITUDINAL,
     &CONTROL,
-    $({
-        static MODEL: StaticModel =
-            StaticModel::new(blocks::standalone::info::<$standalone>, blocks::standalone::make::<$standalone>);
-        &MODEL
-    },)*
     // vehicle presets
     &VEHICLE6X6,
     &VEHICLE4X2,
@@ -82,12 +80,13 @@ pub static REGISTRY: Registry = &[
 ];
 
 /// Every block with a standalone face: its model name and the example value of each input
-/// (what tests and examples drive it with).
-pub fn standalone_examples() -> Vec<(&'static str, Vec<(&'static str, f64)>)> {
-    use powertrain::standalone::Standalone;
+/// (what tests and examples drive it with), with whether the input is an Integer.
+pub fn standalone_examples() -> Vec<(&'static str, Vec<(&'static str, f64, bool)>)> {
+    use powertrain::standalone::{Standalone, ValueType};
     vec![$({
         let face = &<$standalone as Standalone>::FACE;
-        (face.model_name, face.inputs.iter().map(|i| (i.signal.name, i.example)).collect())
+        let inputs = face.inputs.iter().map(|i| (i.signal.name, i.example, i.kind == ValueType::Integer));
+        (face.model_name, inputs.collect())
     }),*]
 }
     };

@@ -12,9 +12,10 @@ dw = (T_1 − T_2)/J";
 
 use crate::assembly::kinds::{mass, real, BlockRuntime, KindSpec, PortKind, PortSpec};
 use crate::assembly::Assembly;
-use crate::elements::{Network, NetworkBuilder};
-use crate::params::{spec, ParamSpec, SignalSpec};
+use crate::elements::{Block, Network, NetworkBuilder};
+use crate::params::{spec, ParamSpec, SignalSpec, SOLVER_PARAMS};
 use crate::solver::{BodyId, ElementId, Method, Ports};
+use crate::standalone::{Face, Input, Output, Params, Standalone, METHOD};
 
 pub const PARAMS: &[ParamSpec] = &[
     ParamSpec {
@@ -110,6 +111,62 @@ impl Inertia {
     /// Sets the internal step (a communication step is cut into equal substeps of this size).
     pub fn set_step_size(&mut self, h: f64) {
         self.net.set_step_size(h);
+    }
+
+    /// Holds the driving torque `t_1` and the load torque `t_2` for the next steps.
+    pub fn set_torques(&mut self, t_1: f64, t_2: f64) {
+        self.net.set_torque(self.drive, t_1);
+        self.net.set_torque(self.load, t_2);
+    }
+}
+
+/// The Inertia FMU: a mass block driven by [`INPUTS`], giving [`OUTPUTS`] (`dw` at the current
+/// torques). Built when initialization ends; before, the outputs are the start values.
+impl Standalone for Inertia {
+    type Elem = Block;
+
+    const FACE: Face = Face {
+        model_name: "Inertia",
+        description: "Rigid rotating mass J·dω/dt = T_1 − T_2 (Kučera & Píštěk eq. 2)",
+        title: "Inertia (eq. 2)",
+        equations: EQUATIONS,
+        notes: "A mass block: it takes the driving torque T_1 at its input flange and the load torque \
+                T_2 at its output flange and gives its speed and angle. Inputs are held over a \
+                communication step, which is cut into equal internal steps no longer than \
+                internal_step and integrated by extrapolated linearly implicit Euler steps \
+                (exact for constant torque).",
+        params: &[PARAMS, SOLVER_PARAMS],
+        inputs: &[Input::real(INPUTS[0], 0.0, 2.0), Input::real(INPUTS[1], 0.0, 0.5)],
+        outputs: &[Output::state(OUTPUTS[0]), Output::state(OUTPUTS[1]), Output::real(OUTPUTS[2], &["T_1", "T_2"])],
+        tag: *b"INRT",
+        ..Face::BASE
+    };
+    const BUILD_AT_ENTER: bool = false;
+
+    fn build(p: &dyn Params, _inputs: &[f64]) -> Result<Inertia, String> {
+        Inertia::new(p.value("J"), p.value("w_start"), p.value("phi_start"), p.value("internal_step"), METHOD)
+    }
+
+    fn unbuilt_outputs(p: &dyn Params, inputs: &[f64], out: &mut [f64]) -> bool {
+        out.copy_from_slice(&[p.value("w_start"), p.value("phi_start"), (inputs[0] - inputs[1]) / p.value("J")]);
+        true
+    }
+
+    fn set_inputs(&mut self, inputs: &[f64]) {
+        self.set_torques(inputs[0], inputs[1]);
+    }
+
+    fn outputs(&mut self, inputs: &[f64], out: &mut [f64]) {
+        out[0] = self.speed();
+        out[1] = self.angle();
+        out[2] = (inputs[0] - inputs[1]) / self.j;
+    }
+
+    fn network(&self) -> &Network {
+        &self.net
+    }
+    fn network_mut(&mut self) -> &mut Network {
+        &mut self.net
     }
 }
 

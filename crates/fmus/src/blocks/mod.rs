@@ -24,7 +24,6 @@ pub mod differential;
 pub mod dynamometer;
 pub mod engine;
 pub mod gearbox;
-pub mod inertia;
 pub mod longitudinal;
 pub mod piston;
 pub mod shaft;
