@@ -24,7 +24,6 @@ static SHAFT: StaticModel = StaticModel::new(blocks::shaft::info, blocks::shaft:
 static ENGINE: StaticModel = StaticModel::new(blocks::engine::info, blocks::engine::make);
 static PISTON_ENGINE: StaticModel = StaticModel::new(blocks::piston::info, blocks::piston::make);
 static DYNAMOMETER: StaticModel = StaticModel::new(blocks::dynamometer::info, blocks::dynamometer::make);
-static CLUTCH: StaticModel = StaticModel::new(blocks::clutch::info, blocks::clutch::make);
 static GEARBOX_7R: StaticModel = StaticModel::new(blocks::gearbox::info_7r, blocks::gearbox::make);
 static GEARBOX_5R: StaticModel = StaticModel::new(blocks::gearbox::info_5r, blocks::gearbox::make);
 static GEARBOX_1: StaticModel = StaticModel::new(blocks::gearbox::info_1, blocks::gearbox::make);
@@ -62,7 +61,6 @@ pub static REGISTRY: Registry = &[
     &ENGINE,
     &PISTON_ENGINE,
     &DYNAMOMETER,
-    &CLUTCH,
     &GEARBOX_7R,
     &GEARBOX_5R,
     &GEARBOX_1,

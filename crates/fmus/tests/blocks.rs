@@ -16,7 +16,6 @@ impl Log for NoLog {
 const BLOCKS: &[&str] = &[
     "Engine",
     "Dynamometer",
-    "Clutch",
     "Gearbox7R",
     "Gearbox5R",
     "Gearbox1",

@@ -20,8 +20,10 @@ slip = ω_1 − ω_2";
 
 use crate::assembly::kinds::{integer, mass, real, BlockRuntime, Category, Change, Command, KindSpec, Role, SignalDef};
 use crate::assembly::{Assembly, Commands};
-use crate::params::{readable, Relations};
-use crate::solver::{BlockElement, BodyId, Coupling, ElementId, Network, NetworkBuilder, Ports};
+use crate::params::{readable, spec, ParamSpec, Relations, SignalSpec, SOLVER_PARAMS};
+use crate::solver::coupling::friction_torque;
+use crate::solver::{BlockElement, BodyId, Coupling, ElementId, Mode, Network, NetworkBuilder, Ports};
+use crate::standalone::{Face, Input, Output, Params, Standalone, ValueType, METHOD};
 
 #[derive(Clone, Copy, Debug, PartialEq, Eq)]
 pub enum RadiusModel {
@@ -222,5 +224,175 @@ impl BlockRuntime for ClutchHandle {
     }
     fn box_clone(&self) -> Box<dyn BlockRuntime> {
         Box::new(*self)
+    }
+}
+
+/// The Clutch's own FMU: both side inertias with the clutch between them, side 1 driven by
+/// `T_in`, side 2 loaded by `T_out`.
+#[derive(Clone, Debug)]
+pub struct StandaloneClutch {
+    net: crate::elements::Network,
+    clutch: ClutchHandle,
+    drive: ElementId,
+    load: ElementId,
+}
+
+/// The start values of the Clutch FMU's two sides.
+pub const START_PARAMS: &[ParamSpec] = &[
+    ParamSpec { description: "Initial speed of side 1 (driving side)", ..W_START },
+    ParamSpec { name: "w_2_start", description: "Initial speed of side 2 (driven side)", ..W_START },
+];
+const W_START: ParamSpec = ParamSpec { name: "w_1_start", ..crate::params::W_START };
+
+const T_IN: usize = 0;
+const T_OUT: usize = 1;
+const ENGAGEMENT: usize = 2;
+
+impl Standalone for StandaloneClutch {
+    type Elem = crate::elements::Block;
+
+    const FACE: Face = Face {
+        model_name: "Clutch",
+        description: "Dry friction clutch with Karnopp stick-slip between two side inertias (Kučera & Píštěk §2.4)",
+        title: "Clutch (Karnopp stick–slip)",
+        equations: EQUATIONS,
+        notes: concat!(
+            "A mass block with two sides: <code>T_in</code> drives side 1 (flywheel, pressure \
+             plate), <code>T_out</code> loads side 2 (disc, input shaft); it gives the speeds \
+             and angles of both. The friction torque T_c loads side 1 and drives side 2. \
+             Slipping, T_c is the kinetic torque against the slip; when the slip reaches zero \
+             the sides lock with a perfectly inelastic impact (momentum J_1·ω_1 + J_2·ω_2 \
+             conserved) and then T_c is the torque that keeps them together, from the torque \
+             balance, up to the static limit; above it they break away. μ_k ≤ μ_s, so there \
+             is no chatter and no torque jump at engagement. Outputs: speeds, angles, \
+             <code>slip</code> and <code>stuck</code> are states (no direct feedthrough); \
+             <code>T_c</code> is the torque at the current inputs (direct feedthrough from \
+             T_in, T_out and engagement). ",
+            crate::solver_note!()
+        ),
+        params: &[PARAMS, START_PARAMS, SOLVER_PARAMS],
+        inputs: &[
+            Input::real(
+                SignalSpec {
+                    name: "T_in",
+                    unit: "N.m",
+                    display_unit: None,
+                    description: "Torque driving side 1 (flywheel side)",
+                },
+                0.0,
+                300.0,
+            ),
+            Input::real(
+                SignalSpec {
+                    name: "T_out",
+                    unit: "N.m",
+                    display_unit: None,
+                    description: "Load torque resisting side 2 (disc side)",
+                },
+                0.0,
+                100.0,
+            ),
+            Input::real(
+                SignalSpec {
+                    name: "engagement",
+                    unit: "1",
+                    display_unit: Some("%"),
+                    description: "Engagement 0 (open) .. 1 (closed): clamp force = engagement·F_max",
+                },
+                0.0,
+                0.6,
+            ),
+        ],
+        outputs: &[
+            Output::state(SignalSpec {
+                name: "w_1",
+                unit: "rad/s",
+                display_unit: Some("rpm"),
+                description: "Speed of side 1",
+            }),
+            Output::state(SignalSpec {
+                name: "phi_1",
+                unit: "rad",
+                display_unit: Some("deg"),
+                description: "Angle of side 1",
+            }),
+            Output::state(SignalSpec {
+                name: "w_2",
+                unit: "rad/s",
+                display_unit: Some("rpm"),
+                description: "Speed of side 2",
+            }),
+            Output::state(SignalSpec {
+                name: "phi_2",
+                unit: "rad",
+                display_unit: Some("deg"),
+                description: "Angle of side 2",
+            }),
+            Output::real(
+                SignalSpec {
+                    name: "T_c",
+                    unit: "N.m",
+                    display_unit: None,
+                    description: "Torque the clutch transmits (loads side 1, drives side 2) at the current inputs",
+                },
+                &["T_in", "T_out", "engagement"],
+            ),
+            Output::state(SignalSpec {
+                name: "slip",
+                unit: "rad/s",
+                display_unit: Some("rpm"),
+                description: "Slip speed w_1 - w_2",
+            }),
+            Output::discrete(
+                ValueType::Boolean,
+                "stuck",
+                "true while the two sides are locked together (Karnopp stick)",
+            ),
+        ],
+        tag: *b"CLTC",
+        ..Face::BASE
+    };
+
+    fn build(params: &dyn Params, inputs: &[f64]) -> Result<StandaloneClutch, String> {
+        let p = ClutchParams::from_lookup(|n| params.value(n))?;
+        let w_1 = spec(START_PARAMS, "w_1_start").check(params.value("w_1_start"))?;
+        let w_2 = spec(START_PARAMS, "w_2_start").check(params.value("w_2_start"))?;
+        let step = spec(SOLVER_PARAMS, "internal_step").check(params.value("internal_step"))?;
+        let mut b = crate::elements::NetworkBuilder::new();
+        let clutch = ClutchHandle::add(&mut b, "clutch", p, w_1, w_2);
+        let drive = b.torque("T_in", Ports::one(clutch.side_1, 1.0));
+        let load = b.torque("T_out", Ports::one(clutch.side_2, -1.0));
+        let mut net = b.build(step, METHOD)?;
+        clutch.set_engagement(&mut net, inputs[ENGAGEMENT]);
+        net.settle_modes();
+        Ok(StandaloneClutch { net, clutch, drive, load })
+    }
+
+    fn set_inputs(&mut self, inputs: &[f64]) {
+        self.net.set_torque(self.drive, inputs[T_IN]);
+        self.net.set_torque(self.load, inputs[T_OUT]);
+        self.clutch.set_engagement(&mut self.net, inputs[ENGAGEMENT]);
+    }
+
+    fn outputs(&mut self, inputs: &[f64], out: &mut [f64]) {
+        let (net, c) = (&self.net, &self.clutch);
+        let (w_1, w_2) = (net.speed(c.side_1), net.speed(c.side_2));
+        let (t_s, t_k) = c.params.capacity(inputs[ENGAGEMENT]);
+        let hold = c.params.holding_torque(inputs[T_IN], inputs[T_OUT]);
+        let mode = net.coupling(c.coupling).map(|k| k.mode).unwrap_or(Mode::Free);
+        out[0] = w_1;
+        out[1] = net.angle(c.side_1);
+        out[2] = w_2;
+        out[3] = net.angle(c.side_2);
+        out[4] = friction_torque(mode, w_1 - w_2, t_s, t_k, hold);
+        out[5] = w_1 - w_2;
+        out[6] = f64::from(u8::from(c.is_stuck(net)));
+    }
+
+    fn network(&self) -> &crate::elements::Network {
+        &self.net
+    }
+    fn network_mut(&mut self) -> &mut crate::elements::Network {
+        &mut self.net
     }
 }

@@ -64,7 +64,12 @@ pub const CATALOG: &[fn() -> KindSpec] = &[
 #[macro_export]
 macro_rules! standalone_blocks {
     ($callback:ident) => {
-        $callback! { $crate::inertia::Inertia, $crate::brake::BrakedWheel, $crate::retarder::Retarder }
+        $callback! {
+            $crate::inertia::Inertia,
+            $crate::clutch::StandaloneClutch,
+            $crate::brake::BrakedWheel,
+            $crate::retarder::Retarder,
+        }
     };
 }
 pub use solver::{Method, Ports};

@@ -196,6 +196,31 @@ pub const SOLVER_PARAMS: &[ParamSpec] = &[ParamSpec {
     description: "Internal integration step; a communication step is cut into equal substeps no longer than this",
 }];
 
+/// The initial speed of a body, for a block's start parameters to take by struct update
+/// (`ParamSpec { description: "Initial wheel speed", ..W_START }`).
+pub const W_START: ParamSpec = ParamSpec {
+    name: "w_start",
+    unit: "rad/s",
+    display_unit: Some("rpm"),
+    default: 0.0,
+    min: -1e5,
+    max: 1e5,
+    integer: false,
+    description: "Initial speed",
+};
+
+/// The initial angle of a body (see [`W_START`]).
+pub const PHI_START: ParamSpec = ParamSpec {
+    name: "phi_start",
+    unit: "rad",
+    display_unit: Some("deg"),
+    default: 0.0,
+    min: -1e9,
+    max: 1e9,
+    integer: false,
+    description: "Initial angle",
+};
+
 /// The most internal steps one communication step may take (see [`checked_substeps`]).
 pub const MAX_SUBSTEPS: usize = 10_000_000;
 

@@ -18,7 +18,6 @@
 //! `EQUATIONS` of its powertrain block.
 
 mod block_fmu;
-pub mod clutch;
 pub mod control;
 pub mod differential;
 pub mod dynamometer;
