@@ -27,7 +27,6 @@ static DYNAMOMETER: StaticModel = StaticModel::new(blocks::dynamometer::info, bl
 static GEARBOX_7R: StaticModel = StaticModel::new(blocks::gearbox::info_7r, blocks::gearbox::make);
 static GEARBOX_5R: StaticModel = StaticModel::new(blocks::gearbox::info_5r, blocks::gearbox::make);
 static GEARBOX_1: StaticModel = StaticModel::new(blocks::gearbox::info_1, blocks::gearbox::make);
-static DIFFERENTIAL: StaticModel = StaticModel::new(blocks::differential::info, blocks::differential::make);
 static TIRE: StaticModel = StaticModel::new(blocks::tire::info, blocks::tire::make);
 static LONGITUDINAL: StaticModel = StaticModel::new(blocks::longitudinal::info, blocks::longitudinal::make);
 static CONTROL: StaticModel = StaticModel::new(blocks::control::info, blocks::control::make);
@@ -64,7 +63,6 @@ pub static REGISTRY: Registry = &[
     &GEARBOX_7R,
     &GEARBOX_5R,
     &GEARBOX_1,
-    &DIFFERENTIAL,
     &TIRE,
     &LONGITUDINAL,
     &CONTROL,

@@ -13,17 +13,8 @@ impl Log for NoLog {
 
 /// The block FMUs without a standalone face (those with one are added from
 /// `fmus::standalone_examples`).
-const BLOCKS: &[&str] = &[
-    "Engine",
-    "Dynamometer",
-    "Gearbox7R",
-    "Gearbox5R",
-    "Gearbox1",
-    "Differential",
-    "Tire",
-    "LongitudinalDynamics",
-    "Control",
-];
+const BLOCKS: &[&str] =
+    &["Engine", "Dynamometer", "Gearbox7R", "Gearbox5R", "Gearbox1", "Tire", "LongitudinalDynamics", "Control"];
 
 fn model(name: &str) -> (Arc<ModelInfo>, Box<dyn Model>, Values) {
     for m in fmus::REGISTRY {

@@ -17,8 +17,9 @@ lock: friction coupling ω_l − ω_r, capacity lock·lock_torque (Karnopp)";
 
 use crate::assembly::kinds::{mass, real, BlockRuntime, Category, Command, KindSpec, SignalDef};
 use crate::assembly::{Assembly, Commands};
-use crate::params::Relations;
+use crate::params::{spec, ParamSpec, Relations, SignalSpec, SOLVER_PARAMS};
 use crate::solver::{BlockElement, BodyId, Coupling, ElementId, Network, NetworkBuilder, Ports};
+use crate::standalone::{angle, speed, torque, Face, Input, Output, Params, Standalone, METHOD};
 
 crate::params! {
     pub const PARAMS;
@@ -134,5 +135,124 @@ impl BlockRuntime for DifferentialHandle {
     }
     fn box_clone(&self) -> Box<dyn BlockRuntime> {
         Box::new(*self)
+    }
+}
+
+/// The Differential's own FMU: the input pinion and both side shafts with the mesh and the
+/// lock, the pinion driven by `T_in`, the sides loaded by `T_l` and `T_r`.
+#[derive(Clone, Debug)]
+pub struct StandaloneDifferential {
+    net: crate::elements::Network,
+    diff: DifferentialHandle,
+    drive: ElementId,
+    load_l: ElementId,
+    load_r: ElementId,
+}
+
+/// The start speed of the Differential FMU.
+pub const START_PARAMS: &[ParamSpec] = &[ParamSpec {
+    description: "Initial speed of both side shafts (the pinion starts at ratio times this)",
+    ..crate::params::W_START
+}];
+
+impl Standalone for StandaloneDifferential {
+    type Elem = crate::elements::Block;
+
+    const FACE: Face = Face {
+        model_name: "Differential",
+        description: "Differential (or transfer case with asymmetric split) with a lock: pinion and two side shafts \
+                      (Kučera & Píštěk eqs. 3-4)",
+        title: "Differential (eqs. 3–4)",
+        equations: EQUATIONS,
+        notes: concat!(
+            "A mass block with three shafts: <code>T_in</code> drives the input pinion, \
+             <code>T_l</code> and <code>T_r</code> load the left and right outputs; it gives \
+             the three speeds and angles. The pinion and both sides are joined by one positive \
+             three-port mesh of rate ω_in/i − s·ω_l − (1 − s)·ω_r, so the torque split s holds \
+             whatever the speeds; <code>split</code> ≠ 0.5 makes it a transfer case. The lock \
+             is a friction coupling between the two sides: closed, it forces ω_l = ω_r up to \
+             its capacity. <code>T_left</code>, <code>T_right</code>: the torques the mesh and \
+             the lock apply to the side shafts at the end of the last internal step (states, \
+             no direct feedthrough); all other outputs are states too. ",
+            crate::solver_note!()
+        ),
+        params: &[PARAMS, START_PARAMS, SOLVER_PARAMS],
+        inputs: &[
+            Input::real(torque("T_in", "Torque driving the input pinion"), 0.0, 500.0),
+            Input::real(torque("T_l", "Load torque resisting at the left output"), 0.0, 100.0),
+            Input::real(torque("T_r", "Load torque resisting at the right output"), 0.0, 120.0),
+            Input::real(
+                SignalSpec {
+                    name: "lock",
+                    unit: "1",
+                    display_unit: Some("%"),
+                    description: "Lock 0 (open) .. 1 (closed): fraction of lock_torque coupling the two sides",
+                },
+                0.0,
+                0.5,
+            ),
+        ],
+        outputs: &[
+            speed("w_in", "Speed of the input pinion"),
+            angle("phi_in", "Angle of the input pinion"),
+            speed("w_l", "Speed of the left output"),
+            angle("phi_l", "Angle of the left output"),
+            speed("w_r", "Speed of the right output"),
+            angle("phi_r", "Angle of the right output"),
+            Output::state(torque(
+                "T_left",
+                "Torque the differential (mesh and lock) transmits to the left output, at the end of the last step",
+            )),
+            Output::state(torque(
+                "T_right",
+                "Torque the differential (mesh and lock) transmits to the right output, at the end of the last step",
+            )),
+        ],
+        tag: *b"DIFF",
+        ..Face::BASE
+    };
+
+    fn build(params: &dyn Params, inputs: &[f64]) -> Result<StandaloneDifferential, String> {
+        let p = DifferentialParams::from_lookup(|n| params.value(n))?;
+        let w = spec(START_PARAMS, "w_start").check(params.value("w_start"))?;
+        let step = spec(SOLVER_PARAMS, "internal_step").check(params.value("internal_step"))?;
+        let mut b = crate::elements::NetworkBuilder::new();
+        let diff = DifferentialHandle::add(&mut b, "differential", p, w);
+        let drive = b.torque("T_in", Ports::one(diff.input, 1.0));
+        let load_l = b.torque("T_l", Ports::one(diff.left, -1.0));
+        let load_r = b.torque("T_r", Ports::one(diff.right, -1.0));
+        let mut net = b.build(step, METHOD)?;
+        diff.set_lock(&mut net, inputs[3]);
+        net.settle_modes();
+        Ok(StandaloneDifferential { net, diff, drive, load_l, load_r })
+    }
+
+    fn set_inputs(&mut self, inputs: &[f64]) {
+        self.net.set_torque(self.drive, inputs[0]);
+        self.net.set_torque(self.load_l, inputs[1]);
+        self.net.set_torque(self.load_r, inputs[2]);
+        self.diff.set_lock(&mut self.net, inputs[3]);
+    }
+
+    fn outputs(&mut self, _inputs: &[f64], out: &mut [f64]) {
+        let (net, d) = (&self.net, &self.diff);
+        // Port order: mesh (input, left, right), lock (left, right).
+        let mesh = net.element_eval(d.mesh);
+        let lock = net.element_eval(d.lock);
+        out[0] = net.speed(d.input);
+        out[1] = net.angle(d.input);
+        out[2] = net.speed(d.left);
+        out[3] = net.angle(d.left);
+        out[4] = net.speed(d.right);
+        out[5] = net.angle(d.right);
+        out[6] = mesh.torque[1] + lock.torque[0];
+        out[7] = mesh.torque[2] + lock.torque[1];
+    }
+
+    fn network(&self) -> &crate::elements::Network {
+        &self.net
+    }
+    fn network_mut(&mut self) -> &mut crate::elements::Network {
+        &mut self.net
     }
 }

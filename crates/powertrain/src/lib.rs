@@ -67,6 +67,7 @@ macro_rules! standalone_blocks {
         $callback! {
             $crate::inertia::Inertia,
             $crate::clutch::StandaloneClutch,
+            $crate::differential::StandaloneDifferential,
             $crate::brake::BrakedWheel,
             $crate::retarder::Retarder,
         }

@@ -100,6 +100,21 @@ impl Output {
     }
 }
 
+/// A torque signal (N·m).
+pub const fn torque(name: &'static str, description: &'static str) -> SignalSpec {
+    SignalSpec { name, unit: "N.m", display_unit: None, description }
+}
+
+/// A speed state output (rad/s, shown in rpm).
+pub const fn speed(name: &'static str, description: &'static str) -> Output {
+    Output::state(SignalSpec { name, unit: "rad/s", display_unit: Some("rpm"), description })
+}
+
+/// An angle state output (rad, shown in deg).
+pub const fn angle(name: &'static str, description: &'static str) -> Output {
+    Output::state(SignalSpec { name, unit: "rad", display_unit: Some("deg"), description })
+}
+
 /// A String parameter (the name of a file in the FMU's resources).
 #[derive(Clone, Copy, Debug)]
 pub struct StringParam {

@@ -19,7 +19,6 @@
 
 mod block_fmu;
 pub mod control;
-pub mod differential;
 pub mod dynamometer;
 pub mod engine;
 pub mod gearbox;
