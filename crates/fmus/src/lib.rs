@@ -24,9 +24,6 @@ static SHAFT: StaticModel = StaticModel::new(blocks::shaft::info, blocks::shaft:
 static ENGINE: StaticModel = StaticModel::new(blocks::engine::info, blocks::engine::make);
 static PISTON_ENGINE: StaticModel = StaticModel::new(blocks::piston::info, blocks::piston::make);
 static DYNAMOMETER: StaticModel = StaticModel::new(blocks::dynamometer::info, blocks::dynamometer::make);
-static GEARBOX_7R: StaticModel = StaticModel::new(blocks::gearbox::info_7r, blocks::gearbox::make);
-static GEARBOX_5R: StaticModel = StaticModel::new(blocks::gearbox::info_5r, blocks::gearbox::make);
-static GEARBOX_1: StaticModel = StaticModel::new(blocks::gearbox::info_1, blocks::gearbox::make);
 static TIRE: StaticModel = StaticModel::new(blocks::tire::info, blocks::tire::make);
 static LONGITUDINAL: StaticModel = StaticModel::new(blocks::longitudinal::info, blocks::longitudinal::make);
 static CONTROL: StaticModel = StaticModel::new(blocks::control::info, blocks::control::make);
@@ -60,9 +57,6 @@ pub static REGISTRY: Registry = &[
     &ENGINE,
     &PISTON_ENGINE,
     &DYNAMOMETER,
-    &GEARBOX_7R,
-    &GEARBOX_5R,
-    &GEARBOX_1,
     &TIRE,
     &LONGITUDINAL,
     &CONTROL,

@@ -24,8 +24,11 @@ use crate::assembly::kinds::{
     integer, mass, real, BlockRuntime, Category, Change, Command, KindSpec, Place, Role, SignalDef,
 };
 use crate::assembly::{Assembly, Commands};
-use crate::params::ParamSpec;
+use crate::params::{spec, ParamSpec, SignalSpec, SOLVER_PARAMS};
+use crate::solver::state::{decode, encode, NetworkState};
 use crate::solver::{BlockElement, BodyId, Coupling, ElementId, Network, NetworkBuilder, Ports};
+use crate::standalone::{angle, speed, torque, Face, Input, Output, Params, Standalone, ValueType, METHOD};
+use std::marker::PhantomData;
 
 macro_rules! ratio {
     ($name:expr, $default:expr, $desc:expr) => {
@@ -402,5 +405,231 @@ impl BlockRuntime for GearboxHandle {
     }
     fn box_clone(&self) -> Box<dyn BlockRuntime> {
         Box::new(self.clone())
+    }
+}
+
+/// A gearbox's own FMU: the input and output shafts joined by the engaged gear mesh, the input
+/// driven by `T_in`, the output loaded by `T_out`, the gear (and range) selected by Integer
+/// inputs. One type for the three boxes: `M` says which ([`Box7R`], [`Box5R`], [`Box1`]).
+#[derive(Debug)]
+pub struct StandaloneGearbox<M> {
+    net: crate::elements::Network,
+    gearbox: GearboxHandle,
+    drive: ElementId,
+    load: ElementId,
+    model: PhantomData<fn() -> M>,
+}
+
+impl<M> Clone for StandaloneGearbox<M> {
+    fn clone(&self) -> Self {
+        StandaloneGearbox {
+            net: self.net.clone(),
+            gearbox: self.gearbox.clone(),
+            drive: self.drive,
+            load: self.load,
+            model: PhantomData,
+        }
+    }
+}
+
+/// Which gearbox a [`StandaloneGearbox`] is: its kind and its face.
+pub trait GearboxModel: 'static {
+    const KIND: GearboxKind;
+    const FACE: Face;
+}
+
+/// The 7-speed box with reverse and two ranges (`Gearbox7R`).
+pub struct Box7R;
+/// The 5-speed box with reverse (`Gearbox5R`).
+pub struct Box5R;
+/// The single ratio (`Gearbox1`).
+pub struct Box1;
+
+/// The start speeds of a gearbox FMU's shafts.
+pub const START_PARAMS: &[ParamSpec] = &[
+    ParamSpec { name: "w_out_start", description: "Initial speed of the output shaft", ..crate::params::W_START },
+    ParamSpec {
+        name: "w_in_start",
+        description: "Initial speed of the input shaft when the box starts in neutral (in gear it starts at \
+                      ratio·w_out_start)",
+        ..crate::params::W_START
+    },
+];
+
+const T_IN: SignalSpec = torque("T_in", "Torque driving the input shaft");
+const T_OUT: SignalSpec = torque("T_out", "Load torque resisting at the output shaft");
+const GEAR_DESCRIPTION: &str = "Selected gear: -1 reverse, 0 neutral, 1..n forward";
+const OUTPUTS: [Output; 6] = [
+    speed("w_in", "Speed of the input shaft"),
+    angle("phi_in", "Angle of the input shaft"),
+    speed("w_out", "Speed of the output shaft"),
+    angle("phi_out", "Angle of the output shaft"),
+    Output::discrete(ValueType::Integer, "gear_engaged", "Engaged gear: -1 reverse, 0 neutral, 1..n forward"),
+    Output::state(SignalSpec {
+        name: "ratio_engaged",
+        unit: "1",
+        display_unit: None,
+        description: "Engaged total ratio w_in/w_out (negative in reverse, 0 in neutral)",
+    }),
+];
+
+/// The face of one gearbox model: its name, what it is, its gear (and range) documentation,
+/// its parameters and inputs.
+macro_rules! gearbox_face {
+    ($name:literal, $what:literal, $gear_doc:literal, $range_doc:literal, $params:expr, $inputs:expr) => {
+        Face {
+            model_name: $name,
+            description: concat!(
+                "Transmission with ",
+                $what,
+                ": input and output shafts joined by the engaged gear mesh (Kučera & Píštěk §2.5)"
+            ),
+            title: concat!($name, ": transmission with ", $what),
+            equations: EQUATIONS,
+            notes: concat!(
+                "A mass block with two shafts: <code>T_in</code> drives the input shaft, \
+                 <code>T_out</code> loads the output shaft; it gives both speeds and angles. The \
+                 engaged gear is a positive mesh coupling of rate ω_in/i − ω_out, so the output \
+                 inertia is reflected to the input through the engaged ratio. ",
+                $gear_doc,
+                ";",
+                $range_doc,
+                " a gear or range change takes effect at the start of the next communication step; \
+                 an invalid gear selects neutral. The box is unsynchronised (article (7)): \
+                 engaging at a speed mismatch is a perfectly inelastic impact of the two shafts \
+                 (momentum through the ratio conserved). Outputs <code>gear_engaged</code> and \
+                 <code>ratio_engaged</code> (total ratio, 0 in neutral) are those of the last step; all \
+                 outputs are states (no direct feedthrough). ",
+                crate::solver_note!()
+            ),
+            params: &[$params, START_PARAMS, SOLVER_PARAMS],
+            inputs: $inputs,
+            outputs: &OUTPUTS,
+            tag: *b"GBOX",
+            ..Face::BASE
+        }
+    };
+}
+
+impl GearboxModel for Box7R {
+    const KIND: GearboxKind = GearboxKind::SevenWithRange;
+    const FACE: Face = gearbox_face!(
+        "Gearbox7R",
+        "7 forward gears and reverse with a normal and a reduced range (14 forward ratios)",
+        "<code>gear</code>: −1 reverse, 0 neutral, 1..7 forward",
+        " <code>range</code>: 0 normal, 1 reduced (i_range = range_normal or range_reduced);",
+        PARAMS_7R,
+        &[
+            Input::real(T_IN, 0.0, 200.0),
+            Input::real(T_OUT, 0.0, 50.0),
+            Input::integer("gear", GEAR_DESCRIPTION, 1.0, [-1.0, 7.0], 2.0),
+            Input::integer("range", "Selected range: 0 normal, 1 reduced", 0.0, [0.0, 1.0], 0.0),
+        ]
+    );
+}
+
+impl GearboxModel for Box5R {
+    const KIND: GearboxKind = GearboxKind::Five;
+    const FACE: Face = gearbox_face!(
+        "Gearbox5R",
+        "5 forward gears and reverse",
+        "<code>gear</code>: −1 reverse, 0 neutral, 1..5 forward",
+        "",
+        PARAMS_5R,
+        &[
+            Input::real(T_IN, 0.0, 200.0),
+            Input::real(T_OUT, 0.0, 50.0),
+            Input::integer("gear", GEAR_DESCRIPTION, 1.0, [-1.0, 5.0], 2.0),
+        ]
+    );
+}
+
+impl GearboxModel for Box1 {
+    const KIND: GearboxKind = GearboxKind::Single;
+    const FACE: Face = gearbox_face!(
+        "Gearbox1",
+        "a single ratio",
+        "<code>gear</code>: 0 neutral, 1 engaged",
+        "",
+        PARAMS_1,
+        &[
+            Input::real(T_IN, 0.0, 200.0),
+            Input::real(T_OUT, 0.0, 50.0),
+            Input::integer("gear", GEAR_DESCRIPTION, 1.0, [0.0, 1.0], 1.0),
+        ]
+    );
+}
+
+/// The selected gear and range of inputs `[T_in, T_out, gear, (range)]`.
+fn selection(inputs: &[f64]) -> (i32, i32) {
+    (inputs[2] as i32, inputs.get(3).map_or(0, |&r| r as i32))
+}
+
+impl<M: GearboxModel> Standalone for StandaloneGearbox<M> {
+    type Elem = crate::elements::Block;
+
+    const FACE: Face = M::FACE;
+
+    fn build(params: &dyn Params, inputs: &[f64]) -> Result<Self, String> {
+        let p = GearboxParams::from_lookup(M::KIND, |n| params.value(n))?;
+        let w_out = spec(START_PARAMS, "w_out_start").check(params.value("w_out_start"))?;
+        let w_in_neutral = spec(START_PARAMS, "w_in_start").check(params.value("w_in_start"))?;
+        let step = spec(SOLVER_PARAMS, "internal_step").check(params.value("internal_step"))?;
+        let (gear, range) = selection(inputs);
+        let w_in = p.ratio(gear, range).map_or(w_in_neutral, |i| i * w_out);
+        let mut b = crate::elements::NetworkBuilder::new();
+        let input = b.body("gearbox.input", p.j_in, w_in, 0.0);
+        let output = b.body("gearbox.output", p.j_out, w_out, 0.0);
+        // Attached in neutral, so that building does not lock the mesh at the normal range's
+        // ratio; the selection (gear and range) is engaged below at matching speeds.
+        let mut gearbox = GearboxHandle::attach(&mut b, "gearbox", p, 0, input, output);
+        let drive = b.torque("T_in", Ports::one(input, 1.0));
+        let load = b.torque("T_out", Ports::one(output, -1.0));
+        let mut net = b.build(step, METHOD)?;
+        gearbox.select(&mut net, gear, range);
+        net.settle_modes();
+        Ok(StandaloneGearbox { net, gearbox, drive, load, model: PhantomData })
+    }
+
+    fn set_inputs(&mut self, inputs: &[f64]) {
+        let (gear, range) = selection(inputs);
+        self.net.set_torque(self.drive, inputs[0]);
+        self.net.set_torque(self.load, inputs[1]);
+        self.gearbox.select(&mut self.net, gear, range);
+    }
+
+    fn outputs(&mut self, _inputs: &[f64], out: &mut [f64]) {
+        let (net, g) = (&self.net, &self.gearbox);
+        out[0] = net.speed(g.input);
+        out[1] = net.angle(g.input);
+        out[2] = net.speed(g.output);
+        out[3] = net.angle(g.output);
+        out[4] = f64::from(g.gear());
+        out[5] = g.ratio().unwrap_or(0.0);
+    }
+
+    fn network(&self) -> &crate::elements::Network {
+        &self.net
+    }
+    fn network_mut(&mut self) -> &mut crate::elements::Network {
+        &mut self.net
+    }
+
+    /// The network's state with the selected gear and range.
+    fn save(block: Option<&Self>, out: &mut Vec<u8>) -> Result<(), String> {
+        let state = block.map(|s| (s.net.state(), s.gearbox.gear(), s.gearbox.range()));
+        encode(&M::FACE.tag, &state, out)
+    }
+    fn restore(bytes: &[u8], build: &dyn Fn() -> Result<Self, String>) -> Result<Option<Self>, String> {
+        type Saved = Option<(NetworkState<crate::elements::Block>, i32, i32)>;
+        Ok(match decode::<Saved>(&M::FACE.tag, bytes)? {
+            Some((state, gear, range)) => {
+                let mut s = build()?;
+                s.net.set_state(state)?;
+                s.gearbox.restore_selection(gear, range);
+                Some(s)
+            }
+            None => None,
+        })
     }
 }

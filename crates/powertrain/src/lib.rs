@@ -67,6 +67,9 @@ macro_rules! standalone_blocks {
         $callback! {
             $crate::inertia::Inertia,
             $crate::clutch::StandaloneClutch,
+            $crate::gearbox::StandaloneGearbox<$crate::gearbox::Box7R>,
+            $crate::gearbox::StandaloneGearbox<$crate::gearbox::Box5R>,
+            $crate::gearbox::StandaloneGearbox<$crate::gearbox::Box1>,
             $crate::differential::StandaloneDifferential,
             $crate::brake::BrakedWheel,
             $crate::retarder::Retarder,
