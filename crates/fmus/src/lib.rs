@@ -25,7 +25,6 @@ static ENGINE: StaticModel = StaticModel::new(blocks::engine::info, blocks::engi
 static PISTON_ENGINE: StaticModel = StaticModel::new(blocks::piston::info, blocks::piston::make);
 static DYNAMOMETER: StaticModel = StaticModel::new(blocks::dynamometer::info, blocks::dynamometer::make);
 static TIRE: StaticModel = StaticModel::new(blocks::tire::info, blocks::tire::make);
-static LONGITUDINAL: StaticModel = StaticModel::new(blocks::longitudinal::info, blocks::longitudinal::make);
 static CONTROL: StaticModel = StaticModel::new(blocks::control::info, blocks::control::make);
 
 const TIRE_315: (&str, &str) = ("315_80R22.5_pac2002.tir", include_str!("../../../vehicles/315_80R22.5_pac2002.tir"));
@@ -58,7 +57,6 @@ pub static REGISTRY: Registry = &[
     &PISTON_ENGINE,
     &DYNAMOMETER,
     &TIRE,
-    &LONGITUDINAL,
     &CONTROL,
     // vehicle presets
     &VEHICLE6X6,

@@ -24,8 +24,12 @@ F_z,rear·L = m·g·cos α·x_cg + m·(a_x + g·sin α)·h_cg,    F_z,front = m�
 1 axle:  F_z = m·g·cos α";
 
 use crate::math::{cos, sin};
-use crate::params::Relations;
-use crate::solver::{BlockElement, ElemEval, ElemJac, ElemState, ElementPhysics, Ports};
+use crate::params::{spec, Relations, SignalSpec, SOLVER_PARAMS};
+use crate::solver::coupling::friction_torque;
+use crate::solver::{
+    BlockElement, BodyId, Coupling, ElemEval, ElemJac, ElemState, ElementId, ElementPhysics, Mode, Ports,
+};
+use crate::standalone::{Face, Input, Output, Params, Standalone, METHOD};
 use serde::{Deserialize, Serialize};
 
 crate::params! {
@@ -240,5 +244,161 @@ mod tests {
         let p = VehicleParams { x_axle_3: 3.0, ..VehicleParams::defaults() }; // ahead of x_axle_2 = 3.70
         let e = p.validate().unwrap_err();
         assert!(e.contains("'x_axle_3'") && e.contains("'x_axle_2'"), "{e}");
+    }
+}
+
+/// The Longitudinal dynamics block's own FMU: the vehicle body with air drag, grade and
+/// rolling resistance, driven by the sum of the tire forces on a road slope.
+#[derive(Clone, Debug)]
+pub struct StandaloneVehicle {
+    net: crate::elements::Network,
+    p: VehicleParams,
+    body: BodyId,
+    drive: ElementId,
+    grade: ElementId,
+    rolling: ElementId,
+}
+
+const FX_TOTAL: usize = 0;
+const SLOPE: usize = 1;
+const DIRECT: &[&str] = &["Fx_total", "slope"];
+
+const fn axle_load(name: &'static str, description: &'static str) -> Output {
+    Output::real(SignalSpec { name, unit: "N", display_unit: Some("kN"), description }, DIRECT)
+}
+
+impl StandaloneVehicle {
+    /// Acceleration (m/s²) at the current state with the inputs `fx`, `alpha`.
+    fn acceleration(&self, fx: f64, alpha: f64) -> f64 {
+        let p = &self.p;
+        let v = self.net.speed(self.body);
+        let free = fx - 0.5 * p.rho_air * p.cd_a * v * v.abs() - p.mass * p.g * sin(alpha);
+        let f_roll = p.rolling_force(alpha);
+        let mode = self.net.coupling(self.rolling).map(|c| c.mode).unwrap_or(Mode::Free);
+        (free - friction_torque(mode, v, f_roll, f_roll, free)) / p.mass
+    }
+}
+
+impl Standalone for StandaloneVehicle {
+    type Elem = crate::elements::Block;
+
+    const FACE: Face = Face {
+        model_name: "LongitudinalDynamics",
+        description: "Vehicle body with air drag, grade and rolling resistance, and axle loads with load transfer \
+                      (Kučera & Píštěk eq. 5)",
+        title: "Longitudinal dynamics (eq. 5)",
+        equations: EQUATIONS,
+        notes: concat!(
+            "A mass block: the vehicle body of mass m (speed v, position = distance \
+             travelled) takes the sum of the tire forces <code>Fx_total</code> (positive \
+             forward) and the road slope α (<code>slope</code>, positive uphill) and gives \
+             speed, distance, acceleration and the vertical load of each axle. Rolling \
+             resistance is a friction coupling to the ground, so it never pushes a standing \
+             vehicle backwards. <code>axle[k].Fz</code> is the load of the whole axle k \
+             (share it among its wheels); axles beyond <code>axles</code> carry 0. \
+             <code>v</code>, <code>distance</code> are states; <code>a</code> and the axle \
+             loads are computed at the current inputs (direct feedthrough from Fx_total and \
+             slope). ",
+            crate::solver_note!()
+        ),
+        params: &[PARAMS, SOLVER_PARAMS],
+        inputs: &[
+            Input::real(
+                SignalSpec {
+                    name: "Fx_total",
+                    unit: "N",
+                    display_unit: Some("kN"),
+                    description: "Sum of the longitudinal tire forces on the vehicle, positive forward",
+                },
+                0.0,
+                20000.0,
+            ),
+            Input::real(
+                SignalSpec {
+                    name: "slope",
+                    unit: "rad",
+                    display_unit: Some("deg"),
+                    description: "Road slope angle, positive uphill",
+                },
+                0.0,
+                0.02,
+            ),
+        ],
+        outputs: &[
+            Output::state(SignalSpec {
+                name: "v",
+                unit: "m/s",
+                display_unit: Some("km/h"),
+                description: "Vehicle speed",
+            }),
+            Output::state(SignalSpec {
+                name: "distance",
+                unit: "m",
+                display_unit: None,
+                description: "Distance travelled",
+            }),
+            Output::real(
+                SignalSpec {
+                    name: "a",
+                    unit: "m/s2",
+                    display_unit: None,
+                    description: "Vehicle acceleration at the current inputs",
+                },
+                DIRECT,
+            ),
+            axle_load("axle[1].Fz", "Vertical load of axle 1 (0 if the vehicle has fewer axles)"),
+            axle_load("axle[2].Fz", "Vertical load of axle 2 (0 if the vehicle has fewer axles)"),
+            axle_load("axle[3].Fz", "Vertical load of axle 3 (0 if the vehicle has fewer axles)"),
+        ],
+        tag: *b"LONG",
+        stop_time: 10.0,
+        step: 1e-2,
+        ..Face::BASE
+    };
+
+    fn build(params: &dyn Params, inputs: &[f64]) -> Result<StandaloneVehicle, String> {
+        let p = VehicleParams::from_lookup(|n| params.value(n))?;
+        let step = spec(SOLVER_PARAMS, "internal_step").check(params.value("internal_step"))?;
+        let mut b = crate::elements::NetworkBuilder::new();
+        let body = b.body("vehicle", p.mass, p.v_start, 0.0);
+        let drive = b.torque("Fx_total", Ports::one(body, 1.0));
+        let road = |drag: f64| RoadLoad { ports: Ports::one(body, 1.0), drag, force: 0.0 };
+        b.block("air", road(0.5 * p.rho_air * p.cd_a), 0.0);
+        let grade = b.block("grade", road(0.0), 0.0);
+        let rolling = b.coupling("rolling", Coupling::friction(Ports::one(body, 1.0)));
+        let net = b.build(step, METHOD)?;
+        let mut s = StandaloneVehicle { net, p, body, drive, grade, rolling };
+        s.set_inputs(inputs);
+        s.net.settle_modes();
+        Ok(s)
+    }
+
+    fn set_inputs(&mut self, inputs: &[f64]) {
+        let alpha = inputs[SLOPE];
+        self.net.set_torque(self.drive, inputs[FX_TOTAL]);
+        if let Some(crate::elements::Block::Road(r)) = self.net.block_mut(self.grade) {
+            r.force = self.p.mass * self.p.g * sin(alpha);
+        }
+        let f = self.p.rolling_force(alpha);
+        if let Some(c) = self.net.coupling_mut(self.rolling) {
+            c.set_capacity(f, f);
+        }
+    }
+
+    fn outputs(&mut self, inputs: &[f64], out: &mut [f64]) {
+        let (fx, alpha) = (inputs[FX_TOTAL], inputs[SLOPE]);
+        let a = self.acceleration(fx, alpha);
+        let loads = self.p.axle_loads(a, alpha);
+        out[0] = self.net.speed(self.body);
+        out[1] = self.net.angle(self.body);
+        out[2] = a;
+        out[3..6].copy_from_slice(&loads);
+    }
+
+    fn network(&self) -> &crate::elements::Network {
+        &self.net
+    }
+    fn network_mut(&mut self) -> &mut crate::elements::Network {
+        &mut self.net
     }
 }

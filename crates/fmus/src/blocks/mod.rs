@@ -21,7 +21,6 @@ mod block_fmu;
 pub mod control;
 pub mod dynamometer;
 pub mod engine;
-pub mod longitudinal;
 pub mod piston;
 pub mod shaft;
 pub mod standalone;
