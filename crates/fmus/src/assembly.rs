@@ -646,7 +646,10 @@ mod tests {
 
     #[test]
     fn a_block_interface_is_dropped_with_its_last_user_and_rebuilt_the_same() {
-        static BLOCK: StaticModel = StaticModel::new(crate::blocks::tire::info, crate::blocks::tire::make);
+        static BLOCK: StaticModel = StaticModel::new(
+            crate::blocks::standalone::info::<powertrain::tire::face::StandaloneTire>,
+            crate::blocks::standalone::make::<powertrain::tire::face::StandaloneTire>,
+        );
         released_and_rebuilt(&BLOCK);
     }
 }

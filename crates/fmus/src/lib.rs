@@ -24,7 +24,6 @@ static SHAFT: StaticModel = StaticModel::new(blocks::shaft::info, blocks::shaft:
 static ENGINE: StaticModel = StaticModel::new(blocks::engine::info, blocks::engine::make);
 static PISTON_ENGINE: StaticModel = StaticModel::new(blocks::piston::info, blocks::piston::make);
 static DYNAMOMETER: StaticModel = StaticModel::new(blocks::dynamometer::info, blocks::dynamometer::make);
-static TIRE: StaticModel = StaticModel::new(blocks::tire::info, blocks::tire::make);
 static CONTROL: StaticModel = StaticModel::new(blocks::control::info, blocks::control::make);
 
 const TIRE_315: (&str, &str) = ("315_80R22.5_pac2002.tir", include_str!("../../../vehicles/315_80R22.5_pac2002.tir"));
@@ -56,7 +55,6 @@ pub static REGISTRY: Registry = &[
     &ENGINE,
     &PISTON_ENGINE,
     &DYNAMOMETER,
-    &TIRE,
     &CONTROL,
     // vehicle presets
     &VEHICLE6X6,

@@ -71,6 +71,7 @@ macro_rules! standalone_blocks {
             $crate::gearbox::StandaloneGearbox<$crate::gearbox::Box5R>,
             $crate::gearbox::StandaloneGearbox<$crate::gearbox::Box1>,
             $crate::differential::StandaloneDifferential,
+            $crate::tire::face::StandaloneTire,
             $crate::longitudinal::StandaloneVehicle,
             $crate::brake::BrakedWheel,
             $crate::retarder::Retarder,

@@ -40,7 +40,7 @@ pub(crate) trait Block: Clone + Send + 'static {
     fn build(&self, v: &Values) -> Result<Self::Sim, String>;
 
     /// Holds the inputs in `v` and advances `sim` by `n` internal steps of `h`. On `Err` the
-    /// sim's evolving state must be as before (`Network::steps_or_undo`, see [`run`]).
+    /// sim's evolving state must be as before (`Network::steps_or_undo`).
     fn advance(&self, sim: &mut Self::Sim, v: &Values, h: f64, n: usize) -> Result<(), String>;
 
     /// Writes the outputs of `sim` (and those with direct feedthrough from the inputs in `v`).
@@ -67,13 +67,6 @@ pub(crate) trait Block: Clone + Send + 'static {
     fn restore(&self, v: &Values, bytes: &[u8]) -> Result<Option<Self::Sim>, String> {
         iface::restore_network(&Self::TAG, bytes, || self.build(v), Self::network_mut)
     }
-}
-
-/// Advances `net` by `n` internal steps of `h` with its inputs as set; a failed step leaves it
-/// as before (the `Model::do_step` contract).
-pub(crate) fn run<E: BlockElement>(net: &mut Network<E>, h: f64, n: usize) -> Result<(), String> {
-    net.set_step_size(h);
-    net.steps_or_undo(n)
 }
 
 /// A block as an FMI model: the block's value references and its sim, once built.

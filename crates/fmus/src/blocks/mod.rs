@@ -24,9 +24,8 @@ pub mod engine;
 pub mod piston;
 pub mod shaft;
 pub mod standalone;
-pub mod tire;
 
-pub(crate) use block_fmu::{run, Block, BlockFmu};
+pub(crate) use block_fmu::{Block, BlockFmu};
 
 use fmi2::{ModelInfo, Values};
 use powertrain::params::ParamSpec;

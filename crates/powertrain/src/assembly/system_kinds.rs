@@ -17,27 +17,33 @@ use crate::params::ParamSpec;
 use crate::solver::{BodyId, Coupling, ElementId, Mode, Ports};
 use crate::tire::{MfLongitudinal, TirFile, TireElement};
 
+/// The inertia of a wheel (a description's and the Tire FMU's).
+pub const WHEEL_J: ParamSpec = ParamSpec {
+    name: "J",
+    unit: "kg.m2",
+    display_unit: None,
+    default: 14.0,
+    min: 1e-6,
+    max: 1e4,
+    integer: false,
+    description: "Inertia of wheel, tire and brake disc",
+};
+
+/// The effective rolling radius of a wheel (a description's and the Tire FMU's).
+pub const WHEEL_R_E: ParamSpec = ParamSpec {
+    name: "r_e",
+    unit: "m",
+    display_unit: Some("mm"),
+    default: 0.52,
+    min: 0.05,
+    max: 3.0,
+    integer: false,
+    description: "Effective rolling radius",
+};
+
 pub const WHEEL_PARAMS: &[ParamSpec] = &[
-    ParamSpec {
-        name: "J",
-        unit: "kg.m2",
-        display_unit: None,
-        default: 14.0,
-        min: 1e-6,
-        max: 1e4,
-        integer: false,
-        description: "Inertia of wheel, tire and brake disc",
-    },
-    ParamSpec {
-        name: "r_e",
-        unit: "m",
-        display_unit: Some("mm"),
-        default: 0.52,
-        min: 0.05,
-        max: 3.0,
-        integer: false,
-        description: "Effective rolling radius",
-    },
+    WHEEL_J,
+    WHEEL_R_E,
     ParamSpec {
         name: "axle",
         unit: "1",

@@ -121,6 +121,7 @@ F_x0  = D·sin(C·atan(B·κx − E·(B·κx − atan(B·κx)))) + S_V,   κx = 
 σκ = F_z·(PTX1 + PTX2·dfz)·exp(−PTX3·dfz)·(R0/Fz0')·LSGKP
 below VXLOW: k_Vlow = ½·PTX4·K·(1 + cos(π·|V_x|/VXLOW)), S_H and S_V faded by ½·(1 − cos(π·|V_x|/VXLOW))";
 mod element;
+pub mod face;
 mod magic_formula;
 mod tir;
 
