@@ -21,7 +21,6 @@ use fmi2::{ModelInfo, Registry, StaticModel};
 use std::sync::Arc;
 
 static SHAFT: StaticModel = StaticModel::new(blocks::shaft::info, blocks::shaft::make);
-static ENGINE: StaticModel = StaticModel::new(blocks::engine::info, blocks::engine::make);
 static PISTON_ENGINE: StaticModel = StaticModel::new(blocks::piston::info, blocks::piston::make);
 static DYNAMOMETER: StaticModel = StaticModel::new(blocks::dynamometer::info, blocks::dynamometer::make);
 static CONTROL: StaticModel = StaticModel::new(blocks::control::info, blocks::control::make);
@@ -52,7 +51,6 @@ pub static REGISTRY: Registry = &[
         &MODEL
     },)*
     &SHAFT,
-    &ENGINE,
     &PISTON_ENGINE,
     &DYNAMOMETER,
     &CONTROL,

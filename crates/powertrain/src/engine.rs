@@ -65,11 +65,12 @@ T_s(ω)    = T_starter·clamp(1 − ω/ω_starter, 0, 1);  fires (runs) at ω �
 
 use crate::assembly::kinds::{integer, mass, real, BlockRuntime, Category, Change, Command, KindSpec, Role, SignalDef};
 use crate::assembly::{Assembly, Commands};
-use crate::params::{readable, ParamSpec, Relations, SignalSpec};
+use crate::params::{readable, ParamSpec, Relations, SignalSpec, SOLVER_PARAMS};
 use crate::solver::{
     BlockElement, BodyId, Coupling, ElemEval, ElemJac, ElemState, ElementId, ElementPhysics, Method, Network,
     NetworkBuilder, Ports,
 };
+use crate::standalone::{Face, Input, Output, Params, Standalone, METHOD};
 use serde::{Deserialize, Serialize};
 
 /// rad/s per rpm.
@@ -1118,6 +1119,98 @@ impl BlockRuntime for PlacedEngine {
     }
     fn box_clone(&self) -> Box<dyn BlockRuntime> {
         Box::new(*self)
+    }
+}
+
+/// The Engine FMU: the crank inertia driven by the engine torque and loaded at the flange, with
+/// stall and start.
+impl Standalone for Engine {
+    type Elem = EngineElement;
+
+    const FACE: Face = Face {
+        model_name: "Engine",
+        description: "Engine external characteristic with idle and maximum-speed governors on the crank inertia \
+                      (Kučera & Píštěk §2.3)",
+        title: "Engine (external characteristic)",
+        equations: EQUATIONS,
+        notes: concat!(
+            "A mass block: the crank mechanism with flywheel is one inertia J driven by the \
+             engine torque T and loaded by the load torque <code>T_out</code> at the flange; it \
+             gives the crank speed and angle. Sign convention: T drives the crank, T_out \
+             resists at the flange, speeds are positive in the driving direction. The curves \
+             are brake (net flange) torques; the default map is the truck engine fitted to \
+             the paper's 2100 N·m at 1100 rpm and 325 kW at 1800 rpm. Below idle the idle \
+             governor adds fuel; from ω_max the fuel droops to zero at ω_cut. Stall and \
+             start: once it has run above <code>w_stall</code>, the engine stalls when it \
+             falls below it (or whenever it turns backwards); a stopped engine gives no \
+             torque and is held and braked by its friction and compression, \
+             <code>T_drag</code> either way (a Karnopp friction to the ground), so it never \
+             turns under its own torque; <code>start</code> ≥ 0.5 engages the starter on a \
+             stopped engine, and it fires at <code>w_fire</code> and runs up to idle. \
+             <code>running</code> is 1 while it runs. Outputs <code>w</code>, \
+             <code>phi</code>, <code>running</code> are states (no direct feedthrough); \
+             <code>T</code> and <code>P</code> are the engine torque (the map's while running, \
+             the starter's and the drag otherwise) and power at the current speed and the \
+             current throttle <code>u</code> (direct feedthrough from u). ",
+            crate::solver_note!()
+        ),
+        params: &[PARAMS, TABLE_PARAMS, STALL_PARAMS, SOLVER_PARAMS],
+        inputs: &[
+            Input::real(INPUTS[0], 0.0, 0.6),
+            Input::real(INPUTS[1], 0.0, 500.0),
+            Input::real(INPUTS[2], 0.0, 0.0),
+        ],
+        outputs: &[
+            Output::state(OUTPUTS[0]),
+            Output::state(OUTPUTS[1]),
+            Output::real(OUTPUTS[2], &["u"]),
+            Output::real(OUTPUTS[3], &["u"]),
+            Output::state(OUTPUTS[4]),
+        ],
+        tag: *b"ENGN",
+        stop_time: 2.0,
+        ..Face::BASE
+    };
+
+    fn build(p: &dyn Params, _inputs: &[f64]) -> Result<Engine, String> {
+        let map = EngineMap::from_params(|n| p.value(n))?;
+        let stall = StallParams::from_lookup(|n| p.value(n))?;
+        let step = crate::params::spec(SOLVER_PARAMS, "internal_step").check(p.value("internal_step"))?;
+        Engine::with_stall(map, stall, p.value("J"), p.value("w_start"), p.value("phi_start"), step, METHOD)
+    }
+
+    fn set_inputs(&mut self, inputs: &[f64]) {
+        self.set_start(inputs[2] >= 0.5);
+        self.set_throttle(inputs[0]);
+        self.net.set_torque(self.load, inputs[1]);
+    }
+
+    /// The engine's own steps (its stall and start are updated after each).
+    fn advance(&mut self, inputs: &[f64], h: f64, n: usize) -> Result<(), String> {
+        self.set_step_size(h);
+        self.set_start(inputs[2] >= 0.5);
+        Engine::advance(self, inputs[0], inputs[1], n)
+    }
+
+    fn outputs(&mut self, inputs: &[f64], out: &mut [f64]) {
+        let w = self.speed();
+        // The torque at the current throttle (feedthrough), from the element's running state.
+        let u = self.throttle();
+        self.set_throttle(inputs[0]);
+        let t = self.torque() + self.drag_torque();
+        self.set_throttle(u);
+        out[0] = w;
+        out[1] = self.angle();
+        out[2] = t;
+        out[3] = t * w;
+        out[4] = if self.running() { 1.0 } else { 0.0 };
+    }
+
+    fn network(&self) -> &Network<EngineElement> {
+        &self.net
+    }
+    fn network_mut(&mut self) -> &mut Network<EngineElement> {
+        &mut self.net
     }
 }
 

@@ -20,7 +20,6 @@
 mod block_fmu;
 pub mod control;
 pub mod dynamometer;
-pub mod engine;
 pub mod piston;
 pub mod shaft;
 pub mod standalone;
@@ -33,9 +32,6 @@ use powertrain::Method;
 
 /// The solver every block FMU uses.
 pub(crate) const METHOD: Method = powertrain::standalone::METHOD;
-
-/// How the solver is described in every block's documentation.
-pub(crate) const SOLVER_NOTE: &str = powertrain::standalone::SOLVER_NOTE;
 
 /// Checks that every variable `specs` names exists (a block reads them by name when it is built).
 pub(crate) fn require(info: &ModelInfo, specs: &[ParamSpec]) -> Result<(), String> {
