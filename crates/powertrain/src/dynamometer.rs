@@ -37,9 +37,11 @@ load mode (mode = 1):  T_load = T_set
 P = T_load·ω
 window of N working cycles (N·4π/ω):  w_mean = Δφ/Δt,  P_mean = ∫T_load·ω dt/Δt,  T_mean = P_mean/w_mean";
 
-use crate::engine::{Engine, EngineElement};
-use crate::params::{Relations, SignalSpec};
+use crate::engine::{self, Engine, EngineElement, EngineMap, RPM};
+use crate::params::{spec, ParamSpec, Relations, SignalSpec, SOLVER_PARAMS};
 use crate::solver::state::{decode, encode, NetworkState};
+use crate::solver::Network;
+use crate::standalone::{Face, Input, Output, Params, Standalone, METHOD};
 use serde::{Deserialize, Serialize};
 
 /// What a dynamometer needs of an engine: a flange speed, a load torque input and a step.
@@ -436,4 +438,168 @@ pub struct DynoUndo {
     acc_w: f64,
     acc_p: f64,
     last: Option<Measurement>,
+}
+
+/// The dynamometer parameters of the Dynamometer FMU (`tolerance` and `max_time` only steer
+/// the Rust API's run-to-steady loops).
+pub const FMU_PARAMS: &[ParamSpec] = &[PARAMS[0], PARAMS[1], PARAMS[2], PARAMS[5]];
+
+/// The Dynamometer FMU's mode: a fixed Integer parameter.
+pub const MODE_PARAMS: &[ParamSpec] = &[ParamSpec {
+    name: "mode",
+    unit: "1",
+    display_unit: None,
+    default: 0.0,
+    min: 0.0,
+    max: 1.0,
+    integer: true,
+    description: "0: hold the speed set-point w_set; 1: apply the load torque T_set",
+}];
+
+const U: usize = 0;
+const W_SET: usize = 1;
+const T_SET: usize = 2;
+
+impl Dynamometer<Engine> {
+    /// The demand of the FMU inputs, in speed or load mode as the dynamometer is.
+    fn demanded(&self, load: bool, inputs: &[f64]) -> DynoMode {
+        if load {
+            DynoMode::Load(inputs[T_SET])
+        } else {
+            DynoMode::Speed(inputs[W_SET])
+        }
+    }
+}
+
+/// The Dynamometer FMU: the Engine block on the test bed.
+impl Standalone for Dynamometer<Engine> {
+    type Elem = EngineElement;
+
+    const FACE: Face = Face {
+        model_name: "Dynamometer",
+        description: "Engine test bed: holds the Engine block at a speed set-point (PI load torque) or loads it, \
+                      and measures torque and power",
+        title: "Dynamometer",
+        equations: EQUATIONS,
+        notes: "The Engine block (all its parameters) on a dynamometer. In speed mode a PI \
+                controller sets the absorbed torque so the engine holds <code>w_set</code>; the \
+                integrator starts (and restarts whenever <code>w_set</code> changes) at the engine's \
+                own torque at the set point and throttle, so the transient is short. In load mode \
+                the absorbed torque is <code>T_set</code> and the engine finds its own speed. The \
+                load torque is computed from the speed at the start of each internal step and held \
+                over it. Sign convention: T_load &gt; 0 absorbs power (the engine drives the \
+                dynamometer), P = T_load·ω. <code>T_mean</code>, <code>P_mean</code>, \
+                <code>w_mean</code> are the means of the last completed window of \
+                <code>window_cycles</code> working cycles (until the first window completes: the \
+                instantaneous values). All outputs are states (no direct feedthrough). A \
+                communication step is cut into equal internal steps no longer than \
+                <code>internal_step</code>.",
+        params: &[engine::PARAMS, engine::TABLE_PARAMS, FMU_PARAMS, SOLVER_PARAMS, MODE_PARAMS],
+        // The examples are the start values: the test bed runs the engine at full throttle at
+        // the set point.
+        inputs: &[
+            Input::real(INPUTS[0], 1.0, 1.0),
+            Input::real(INPUTS[1], 1100.0 * RPM, 1100.0 * RPM),
+            Input::real(INPUTS[2], 0.0, 0.0),
+        ],
+        outputs: &[
+            Output::state(OUTPUTS[0]),
+            Output::state(OUTPUTS[1]),
+            Output::state(OUTPUTS[2]),
+            Output::state(OUTPUTS[3]),
+            Output::state(OUTPUTS[4]),
+            Output::state(SignalSpec {
+                name: "P",
+                unit: "W",
+                display_unit: Some("kW"),
+                description: "Power absorbed now, T_load·w",
+            }),
+        ],
+        tag: *b"DYNF",
+        stop_time: 2.0,
+        ..Face::BASE
+    };
+
+    fn build(p: &dyn Params, inputs: &[f64]) -> Result<Self, String> {
+        let map = EngineMap::from_params(|n| p.value(n))?;
+        let step = spec(SOLVER_PARAMS, "internal_step").check(p.value("internal_step"))?;
+        let engine = Engine::new(map, p.value("J"), p.value("w_start"), p.value("phi_start"), step, METHOD)?;
+        let params = DynoParams {
+            bandwidth: p.value("bandwidth"),
+            damping_ratio: p.value("damping_ratio"),
+            window_cycles: p.value("window_cycles"),
+            max_torque: p.value("max_torque"),
+            ..DynoParams::default()
+        };
+        let mut d = Dynamometer::new(engine, params)?;
+        let mode = d.demanded(p.value("mode") == 1.0, inputs);
+        d.set_mode(mode, inputs[U]);
+        Ok(d)
+    }
+
+    /// A change of the set-point (re)starts the controller at it.
+    fn set_inputs(&mut self, inputs: &[f64]) {
+        let mode = self.demanded(matches!(self.mode(), DynoMode::Load(_)), inputs);
+        if mode != self.mode() {
+            self.set_mode(mode, inputs[U]);
+        }
+    }
+
+    /// The dynamometer's own steps (its load torque is computed at each), undone together on
+    /// failure.
+    fn advance(&mut self, inputs: &[f64], h: f64, n: usize) -> Result<(), String> {
+        self.engine_mut().set_step_size(h);
+        self.set_inputs(inputs);
+        let undo = self.save_undo();
+        for _ in 0..n {
+            if let Err(e) = self.step(inputs[U]) {
+                self.undo_to(undo);
+                return Err(e);
+            }
+        }
+        Ok(())
+    }
+
+    fn outputs(&mut self, _inputs: &[f64], out: &mut [f64]) {
+        let w = self.engine().speed();
+        let t = self.load_torque();
+        let m = self.last_measurement();
+        out[0] = w;
+        out[1] = t;
+        out[2] = m.map_or(t, |m| m.torque);
+        out[3] = m.map_or(t * w, |m| m.power);
+        out[4] = m.map_or(w, |m| m.speed);
+        out[5] = t * w;
+    }
+
+    /// The engine's network; the saved state adds the controller's (see `save`).
+    fn network(&self) -> &Network<EngineElement> {
+        self.engine().network()
+    }
+    fn network_mut(&mut self) -> &mut Network<EngineElement> {
+        self.engine_mut().network_mut()
+    }
+
+    /// The engine's network and the controller's state ([`Dynamometer::save_state`]).
+    fn save(block: Option<&Self>, out: &mut Vec<u8>) -> Result<(), String> {
+        let state = match block {
+            Some(d) => {
+                let mut bytes = Vec::new();
+                d.save_state(&mut bytes)?;
+                Some(bytes)
+            }
+            None => None,
+        };
+        encode(&Self::FACE.tag, &state, out)
+    }
+    fn restore(bytes: &[u8], build: &dyn Fn() -> Result<Self, String>) -> Result<Option<Self>, String> {
+        Ok(match decode::<Option<Vec<u8>>>(&Self::FACE.tag, bytes)? {
+            Some(state) => {
+                let mut d = build()?;
+                d.restore_state(&state)?;
+                Some(d)
+            }
+            None => None,
+        })
+    }
 }

@@ -67,6 +67,7 @@ macro_rules! standalone_blocks {
         $callback! {
             $crate::inertia::Inertia,
             $crate::engine::Engine,
+            $crate::dynamometer::Dynamometer<$crate::engine::Engine>,
             $crate::clutch::StandaloneClutch,
             $crate::gearbox::StandaloneGearbox<$crate::gearbox::Box7R>,
             $crate::gearbox::StandaloneGearbox<$crate::gearbox::Box5R>,

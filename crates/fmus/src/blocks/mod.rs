@@ -19,7 +19,6 @@
 
 mod block_fmu;
 pub mod control;
-pub mod dynamometer;
 pub mod piston;
 pub mod shaft;
 pub mod standalone;
