@@ -22,7 +22,6 @@ use std::sync::Arc;
 
 static SHAFT: StaticModel = StaticModel::new(blocks::shaft::info, blocks::shaft::make);
 static PISTON_ENGINE: StaticModel = StaticModel::new(blocks::piston::info, blocks::piston::make);
-static CONTROL: StaticModel = StaticModel::new(blocks::control::info, blocks::control::make);
 
 const TIRE_315: (&str, &str) = ("315_80R22.5_pac2002.tir", include_str!("../../../vehicles/315_80R22.5_pac2002.tir"));
 
@@ -51,7 +50,6 @@ pub static REGISTRY: Registry = &[
     },)*
     &SHAFT,
     &PISTON_ENGINE,
-    &CONTROL,
     // vehicle presets
     &VEHICLE6X6,
     &VEHICLE4X2,

@@ -215,10 +215,10 @@ impl Standalone for BrakedWheel {
         out[2] = friction_torque(mode, w, t_max, t_max, inputs[T_DRIVE]);
     }
 
-    fn network(&self) -> &crate::elements::Network {
-        &self.net
+    fn network(&self) -> Option<&crate::elements::Network> {
+        Some(&self.net)
     }
-    fn network_mut(&mut self) -> &mut crate::elements::Network {
-        &mut self.net
+    fn network_mut(&mut self) -> Option<&mut crate::elements::Network> {
+        Some(&mut self.net)
     }
 }

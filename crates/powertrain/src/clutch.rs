@@ -389,10 +389,10 @@ impl Standalone for StandaloneClutch {
         out[6] = f64::from(u8::from(c.is_stuck(net)));
     }
 
-    fn network(&self) -> &crate::elements::Network {
-        &self.net
+    fn network(&self) -> Option<&crate::elements::Network> {
+        Some(&self.net)
     }
-    fn network_mut(&mut self) -> &mut crate::elements::Network {
-        &mut self.net
+    fn network_mut(&mut self) -> Option<&mut crate::elements::Network> {
+        Some(&mut self.net)
     }
 }

@@ -92,7 +92,9 @@ ShiftOpen: t_o the first instant with T_c ≤ 0 (the transmitted torque has reve
   then the clutch opens), at the latest T_unload after the throttle reached 0
 v_rel = stop_release_speed, b_s = stop_brake_level: below v_rel the brake eases off towards b_s";
 
-use crate::params::{Relations, SignalSpec};
+use crate::params::{spec, ParamSpec, Relations, SignalSpec};
+use crate::solver::state::{decode, encode};
+use crate::standalone::{Face, Input, Output, Params, Standalone, ValueType};
 use serde::{Deserialize, Serialize};
 
 const RPM: f64 = std::f64::consts::PI / 30.0;
@@ -636,6 +638,147 @@ impl Controller {
             }
         };
         Commands { throttle, clutch, gear, brake, phase: self.phase }
+    }
+}
+
+/// The update period of the Control FMU's state machine (same name as the solver step of the
+/// other blocks).
+pub const UPDATE_PARAMS: &[ParamSpec] = &[ParamSpec {
+    name: "internal_step",
+    unit: "s",
+    display_unit: Some("ms"),
+    default: 1e-3,
+    min: 1e-7,
+    max: 1.0,
+    integer: false,
+    description: "Update period: a communication step is cut into equal substeps no longer than this and the \
+                  controller is updated at the end of each",
+}];
+
+/// The Control block's own FMU: the controller, the communication time of its first step (it
+/// counts time from it) and the commands of its last update (its outputs).
+#[derive(Clone, Debug)]
+pub struct StandaloneControl {
+    ctrl: Controller,
+    start: Option<f64>,
+    commands: Commands,
+}
+
+fn measured(inputs: &[f64]) -> Measured {
+    Measured {
+        engine_speed: inputs[0],
+        vehicle_speed: inputs[1],
+        clutch_slip: inputs[2],
+        clutch_torque: inputs[3],
+        brake_torque: inputs[4],
+    }
+}
+
+impl Standalone for StandaloneControl {
+    type Elem = crate::elements::Block;
+
+    const FACE: Face = Face {
+        model_name: "Control",
+        description: "Driver of the start-shift-stop run: throttle, clutch, gear and brake commands (Kučera & Píštěk §4)",
+        title: "Control block (§4)",
+        equations: EQUATIONS,
+        notes: "The paper's algorithm as a state machine, driven as a driver does: stand still with \
+                the clutch open in the lowest gear and the brakes on; after <code>start_delay</code> \
+                engage the clutch and move off, the brakes held until the clutch carries the load \
+                (<code>brake_torque</code> has risen to 0: no roll-back on a slope); shift up once \
+                the clutch has been locked (<code>clutch_slip</code>) at the drive throttle for \
+                <code>upshift_pull_time</code> and the engine reaches <code>upshift_speed</code> \
+                (throttle off with the clutch closed until <code>clutch_torque</code> reverses, then \
+                neutral and the clutch opens, next gear, clutch close, throttle up at \
+                <code>throttle_rise_time</code>) until the top gear <code>n_gears</code>; in the top \
+                gear at <code>brake_engine_speed</code> or <code>brake_vehicle_speed</code> open the \
+                clutch, brake until the vehicle stops (easing off below \
+                <code>stop_release_speed</code> so the wound-up tires do not spring the vehicle back) \
+                and hold. Unconnected, the clutch and brake inputs are 0: the clutch counts as locked \
+                and unloaded, the brakes as holding nothing. Time is counted from the start of the simulation. A communication step is cut \
+                into equal substeps no longer than <code>internal_step</code>; the controller is \
+                updated at the end of each with the inputs held, so phase changes are seen within \
+                one substep and the ramps follow the ideal timeline. The outputs are the commands \
+                for the time from the last update on: they depend on the inputs of the previous \
+                communication step, not directly on the current ones (no direct feedthrough); at \
+                initialization the controller is updated once at t = 0 with the initial inputs.",
+        params: &[PARAMS, UPDATE_PARAMS],
+        inputs: &[
+            Input::real(INPUTS[0], 0.0, 150.0),
+            Input::real(INPUTS[1], 0.0, 2.0),
+            Input::real(INPUTS[2], 0.0, 0.0),
+            Input::real(INPUTS[3], 0.0, 0.0),
+            Input::real(INPUTS[4], 0.0, 0.0),
+        ],
+        outputs: &[
+            Output::state(OUTPUTS[0]),
+            Output::state(OUTPUTS[1]),
+            Output::discrete(ValueType::Integer, OUTPUTS[2].name, OUTPUTS[2].description),
+            Output::state(OUTPUTS[3]),
+            Output::discrete(ValueType::Integer, OUTPUTS[4].name, OUTPUTS[4].description),
+        ],
+        tag: *b"CTRL",
+        stop_time: 10.0,
+        step: 1e-2,
+        ..Face::BASE
+    };
+
+    /// The controller, updated once at t = 0 with the initial inputs.
+    fn build(p: &dyn Params, inputs: &[f64]) -> Result<StandaloneControl, String> {
+        let params = ControlParams::from_lookup(|n| p.value(n))?;
+        spec(UPDATE_PARAMS, "internal_step").check(p.value("internal_step"))?;
+        let mut ctrl = Controller::new(params);
+        ctrl.update(0.0, &measured(inputs));
+        let commands = ctrl.commands(0.0);
+        Ok(StandaloneControl { ctrl, start: None, commands })
+    }
+
+    /// The controller reads its inputs at its updates (see [`Standalone::advance`]).
+    fn set_inputs(&mut self, _inputs: &[f64]) {}
+
+    /// Updates the controller at the end of each of the `n` substeps, with the inputs held,
+    /// counting time from the first step's communication time.
+    fn advance(&mut self, inputs: &[f64], time: f64, h: f64, n: usize) -> Result<(), String> {
+        let m = measured(inputs);
+        let base = time - *self.start.get_or_insert(time);
+        let hs = h / n as f64;
+        let mut cmd = self.ctrl.commands(base);
+        for k in 1..=n {
+            let t = if k == n { base + h } else { base + k as f64 * hs };
+            cmd = self.ctrl.update(t, &m);
+        }
+        self.commands = cmd;
+        Ok(())
+    }
+
+    fn outputs(&mut self, _inputs: &[f64], out: &mut [f64]) {
+        let c = &self.commands;
+        out.copy_from_slice(&[c.throttle, c.clutch, f64::from(c.gear), c.brake, f64::from(c.phase.code())]);
+    }
+
+    fn network(&self) -> Option<&crate::elements::Network> {
+        None
+    }
+    fn network_mut(&mut self) -> Option<&mut crate::elements::Network> {
+        None
+    }
+
+    /// The controller and the time of the first step.
+    fn save(block: Option<&Self>, out: &mut Vec<u8>) -> Result<(), String> {
+        encode(&Self::FACE.tag, &(block.map(|b| &b.ctrl), block.and_then(|b| b.start)), out)
+    }
+    fn restore(bytes: &[u8], build: &dyn Fn() -> Result<Self, String>) -> Result<Option<Self>, String> {
+        let (ctrl, start): (Option<Controller>, Option<f64>) = decode(&Self::FACE.tag, bytes)?;
+        match ctrl {
+            Some(ctrl) => {
+                // The FMU keeps the restored outputs (they have no direct feedthrough, so nothing
+                // rewrites them before the next step, which writes its own commands): the
+                // commands held here until then are not read.
+                let commands = build()?.commands;
+                Ok(Some(StandaloneControl { ctrl, start, commands }))
+            }
+            None => Ok(None),
+        }
     }
 }
 

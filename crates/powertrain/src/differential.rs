@@ -249,10 +249,10 @@ impl Standalone for StandaloneDifferential {
         out[7] = mesh.torque[2] + lock.torque[1];
     }
 
-    fn network(&self) -> &crate::elements::Network {
-        &self.net
+    fn network(&self) -> Option<&crate::elements::Network> {
+        Some(&self.net)
     }
-    fn network_mut(&mut self) -> &mut crate::elements::Network {
-        &mut self.net
+    fn network_mut(&mut self) -> Option<&mut crate::elements::Network> {
+        Some(&mut self.net)
     }
 }

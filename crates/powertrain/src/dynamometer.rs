@@ -547,8 +547,8 @@ impl Standalone for Dynamometer<Engine> {
 
     /// The dynamometer's own steps (its load torque is computed at each), undone together on
     /// failure.
-    fn advance(&mut self, inputs: &[f64], h: f64, n: usize) -> Result<(), String> {
-        self.engine_mut().set_step_size(h);
+    fn advance(&mut self, inputs: &[f64], _time: f64, h: f64, n: usize) -> Result<(), String> {
+        self.engine_mut().set_step_size(h / n as f64);
         self.set_inputs(inputs);
         let undo = self.save_undo();
         for _ in 0..n {
@@ -573,11 +573,11 @@ impl Standalone for Dynamometer<Engine> {
     }
 
     /// The engine's network; the saved state adds the controller's (see `save`).
-    fn network(&self) -> &Network<EngineElement> {
-        self.engine().network()
+    fn network(&self) -> Option<&Network<EngineElement>> {
+        Some(self.engine().network())
     }
-    fn network_mut(&mut self) -> &mut Network<EngineElement> {
-        self.engine_mut().network_mut()
+    fn network_mut(&mut self) -> Option<&mut Network<EngineElement>> {
+        Some(self.engine_mut().network_mut())
     }
 
     /// The engine's network and the controller's state ([`Dynamometer::save_state`]).

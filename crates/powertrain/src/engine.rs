@@ -1186,8 +1186,8 @@ impl Standalone for Engine {
     }
 
     /// The engine's own steps (its stall and start are updated after each).
-    fn advance(&mut self, inputs: &[f64], h: f64, n: usize) -> Result<(), String> {
-        self.set_step_size(h);
+    fn advance(&mut self, inputs: &[f64], _time: f64, h: f64, n: usize) -> Result<(), String> {
+        self.set_step_size(h / n as f64);
         self.set_start(inputs[2] >= 0.5);
         Engine::advance(self, inputs[0], inputs[1], n)
     }
@@ -1206,11 +1206,11 @@ impl Standalone for Engine {
         out[4] = if self.running() { 1.0 } else { 0.0 };
     }
 
-    fn network(&self) -> &Network<EngineElement> {
-        &self.net
+    fn network(&self) -> Option<&Network<EngineElement>> {
+        Some(&self.net)
     }
-    fn network_mut(&mut self) -> &mut Network<EngineElement> {
-        &mut self.net
+    fn network_mut(&mut self) -> Option<&mut Network<EngineElement>> {
+        Some(&mut self.net)
     }
 }
 

@@ -608,11 +608,11 @@ impl<M: GearboxModel> Standalone for StandaloneGearbox<M> {
         out[5] = g.ratio().unwrap_or(0.0);
     }
 
-    fn network(&self) -> &crate::elements::Network {
-        &self.net
+    fn network(&self) -> Option<&crate::elements::Network> {
+        Some(&self.net)
     }
-    fn network_mut(&mut self) -> &mut crate::elements::Network {
-        &mut self.net
+    fn network_mut(&mut self) -> Option<&mut crate::elements::Network> {
+        Some(&mut self.net)
     }
 
     /// The network's state with the selected gear and range.

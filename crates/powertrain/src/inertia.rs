@@ -162,11 +162,11 @@ impl Standalone for Inertia {
         out[2] = (inputs[0] - inputs[1]) / self.j;
     }
 
-    fn network(&self) -> &Network {
-        &self.net
+    fn network(&self) -> Option<&Network> {
+        Some(&self.net)
     }
-    fn network_mut(&mut self) -> &mut Network {
-        &mut self.net
+    fn network_mut(&mut self) -> Option<&mut Network> {
+        Some(&mut self.net)
     }
 }
 

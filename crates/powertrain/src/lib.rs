@@ -75,6 +75,7 @@ macro_rules! standalone_blocks {
             $crate::differential::StandaloneDifferential,
             $crate::tire::face::StandaloneTire,
             $crate::longitudinal::StandaloneVehicle,
+            $crate::control::StandaloneControl,
             $crate::brake::BrakedWheel,
             $crate::retarder::Retarder,
         }

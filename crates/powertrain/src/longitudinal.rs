@@ -395,10 +395,10 @@ impl Standalone for StandaloneVehicle {
         out[3..6].copy_from_slice(&loads);
     }
 
-    fn network(&self) -> &crate::elements::Network {
-        &self.net
+    fn network(&self) -> Option<&crate::elements::Network> {
+        Some(&self.net)
     }
-    fn network_mut(&mut self) -> &mut crate::elements::Network {
-        &mut self.net
+    fn network_mut(&mut self) -> Option<&mut crate::elements::Network> {
+        Some(&mut self.net)
     }
 }

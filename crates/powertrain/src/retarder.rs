@@ -308,10 +308,10 @@ impl Standalone for Retarder {
         out[3] = t_r * w;
     }
 
-    fn network(&self) -> &Network {
-        &self.net
+    fn network(&self) -> Option<&Network> {
+        Some(&self.net)
     }
-    fn network_mut(&mut self) -> &mut Network {
-        &mut self.net
+    fn network_mut(&mut self) -> Option<&mut Network> {
+        Some(&mut self.net)
     }
 }

@@ -226,22 +226,29 @@ pub trait Standalone: Clone + Send + Sync + 'static {
     /// are computed from (the tire's load), not what the next step sees.
     fn outputs(&mut self, inputs: &[f64], out: &mut [f64]);
 
-    fn network(&self) -> &Network<Self::Elem>;
-    fn network_mut(&mut self) -> &mut Network<Self::Elem>;
+    /// The network that holds the block's evolving state, if it has one; a block without
+    /// (the Control block) gives its own [`Standalone::advance`], [`Standalone::save`] and
+    /// [`Standalone::restore`].
+    fn network(&self) -> Option<&Network<Self::Elem>>;
+    fn network_mut(&mut self) -> Option<&mut Network<Self::Elem>>;
 
-    /// Holds `inputs` and advances by `n` internal steps of `h`; a failed step leaves the
-    /// block as before.
-    fn advance(&mut self, inputs: &[f64], h: f64, n: usize) -> Result<(), String> {
+    /// Holds `inputs` and advances over the communication step from `time` to `time + h` in
+    /// `n` equal internal steps; a failed step leaves the block as before.
+    fn advance(&mut self, inputs: &[f64], _time: f64, h: f64, n: usize) -> Result<(), String> {
         self.set_inputs(inputs);
-        let net = self.network_mut();
-        net.set_step_size(h);
-        net.steps_or_undo(n)
+        match self.network_mut() {
+            Some(net) => {
+                net.set_step_size(h / n as f64);
+                net.steps_or_undo(n)
+            }
+            None => Ok(()),
+        }
     }
 
     /// The saved-state bytes of `block` (`None` before it is built): by default its network's
     /// state under [`Face::tag`].
     fn save(block: Option<&Self>, out: &mut Vec<u8>) -> Result<(), String> {
-        encode(&Self::FACE.tag, &block.map(|b| b.network().state()), out)
+        encode(&Self::FACE.tag, &block.and_then(|b| b.network()).map(|n| n.state()), out)
     }
 
     /// The block of bytes written by [`Standalone::save`]: built by `build` (from the
@@ -250,7 +257,9 @@ pub trait Standalone: Clone + Send + Sync + 'static {
         match decode::<Option<NetworkState<Self::Elem>>>(&Self::FACE.tag, bytes)? {
             Some(state) => {
                 let mut block = build()?;
-                block.network_mut().set_state(state)?;
+                if let Some(net) = block.network_mut() {
+                    net.set_state(state)?;
+                }
                 Ok(Some(block))
             }
             None => Ok(None),

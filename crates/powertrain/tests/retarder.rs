@@ -24,7 +24,8 @@ fn retarder(changes: &[(&str, f64)], w_start: f64, fill: f64) -> Result<Retarder
 fn spin_down(changes: &[(&str, f64)], w_start: f64, fill: f64, t: f64) -> f64 {
     let mut r = retarder(changes, w_start, fill).unwrap();
     let h = spec(SOLVER_PARAMS, "internal_step").default;
-    r.advance(&[0.0, fill], h, (t / h).round() as usize).unwrap();
+    let n = (t / h).round() as usize;
+    r.advance(&[0.0, fill], 0.0, n as f64 * h, n).unwrap();
     let mut out = [0.0; 4];
     r.outputs(&[0.0, fill], &mut out);
     out[0]
@@ -87,7 +88,7 @@ fn an_empty_retarder_does_not_brake_and_a_full_one_cannot_hold() {
     assert_eq!(spin_down(&[], 100.0, 0.0, 1.0), 100.0, "fill 0: no torque");
     // At standstill the torque is zero: 10 N·m on 0.5 kg·m² turns the shaft whatever the fill.
     let mut r = retarder(&[], 0.0, 1.0).unwrap();
-    r.advance(&[10.0, 1.0], 1e-3, 100).unwrap();
+    r.advance(&[10.0, 1.0], 0.0, 0.1, 100).unwrap();
     let mut out = [0.0; 4];
     r.outputs(&[10.0, 1.0], &mut out);
     assert!(out[0] > 1.0 && out[0] < 10.0 * 0.1 / 0.5, "ω after 0.1 s = {}", out[0]);

@@ -18,7 +18,6 @@
 //! `EQUATIONS` of its powertrain block.
 
 mod block_fmu;
-pub mod control;
 pub mod piston;
 pub mod shaft;
 pub mod standalone;
@@ -26,16 +25,10 @@ pub mod standalone;
 pub(crate) use block_fmu::{Block, BlockFmu};
 
 use fmi2::{ModelInfo, Values};
-use powertrain::params::ParamSpec;
 use powertrain::Method;
 
 /// The solver every block FMU uses.
 pub(crate) const METHOD: Method = powertrain::standalone::METHOD;
-
-/// Checks that every variable `specs` names exists (a block reads them by name when it is built).
-pub(crate) fn require(info: &ModelInfo, specs: &[ParamSpec]) -> Result<(), String> {
-    specs.iter().try_for_each(|s| info.vr(s.name).map(|_| ()))
-}
 
 /// The Real value of the variable called `name` (NaN if there is none, which the parameter
 /// check refuses by name). For building a block: `info.vr` searches the variables, so the

@@ -186,17 +186,22 @@ impl<S: Standalone> Model for FaceFmu<S> {
         self.write_outputs(v);
         Ok(())
     }
-    fn do_step(&mut self, v: &mut Values, _time: f64, h: f64, _log: &mut dyn Log) -> Result<(), String> {
+    fn do_step(&mut self, v: &mut Values, time: f64, h: f64, _log: &mut dyn Log) -> Result<(), String> {
         // Refuse a step with too many substeps before changing anything.
         let n = checked_substeps(h, v.real(self.vrs.step))?;
         let s = self.sim.as_mut().ok_or("the model is not initialized")?;
         self.vrs.read_inputs(v, &mut s.inputs);
-        s.block.advance(&s.inputs, h / n as f64, n)?;
+        s.block.advance(&s.inputs, time, h, n)?;
         self.write_outputs(v);
         Ok(())
     }
+    /// Outputs without direct feedthrough change only at initialization and in steps: a
+    /// block without such outputs keeps them (the Control block's are the commands of its
+    /// last update).
     fn update_outputs(&mut self, v: &mut Values) {
-        self.write_outputs(v);
+        if S::FACE.outputs.iter().any(|o| !o.depends_on.is_empty()) {
+            self.write_outputs(v);
+        }
     }
     fn serialize(&self, out: &mut Vec<u8>) -> Result<(), String> {
         S::save(self.sim.as_ref().map(|s| &s.block), out)

@@ -239,10 +239,10 @@ impl Standalone for StandaloneTire {
         }
     }
 
-    fn network(&self) -> &Network {
-        &self.net
+    fn network(&self) -> Option<&Network> {
+        Some(&self.net)
     }
-    fn network_mut(&mut self) -> &mut Network {
-        &mut self.net
+    fn network_mut(&mut self) -> Option<&mut Network> {
+        Some(&mut self.net)
     }
 }
