@@ -13,8 +13,9 @@ T_max = μ·F·R_m·N,            F = demand·F_max
 rotating:    T_b = T_max·sign(ω)                  (against the rotation)
 standstill:  T_b = T_drive  while |T_drive| ≤ T_max (held, never driven backwards)";
 
+use crate::assembly::system_kinds::WHEEL_J;
 use crate::params::Relations;
-use crate::params::{spec, ParamSpec, SignalSpec, SOLVER_PARAMS};
+use crate::params::{spec, ParamSpec, SignalSpec, PHI_START, SOLVER_PARAMS, W_START};
 use crate::solver::coupling::friction_torque;
 use crate::solver::{BlockElement, BodyId, Coupling, ElementId, Mode, Network, NetworkBuilder, Ports};
 use crate::standalone::{Face, Input, Output, Params, Standalone};
@@ -75,36 +76,9 @@ pub struct BrakedWheel {
 
 /// The braked wheel's own parameters (the brake's are [`PARAMS`]).
 pub const WHEEL_PARAMS: &[ParamSpec] = &[
-    ParamSpec {
-        name: "J",
-        unit: "kg.m2",
-        display_unit: None,
-        default: 14.0,
-        min: 1e-6,
-        max: 1e4,
-        integer: false,
-        description: "Inertia of the braked wheel (wheel, tire and brake disc)",
-    },
-    ParamSpec {
-        name: "w_start",
-        unit: "rad/s",
-        display_unit: Some("rpm"),
-        default: 0.0,
-        min: -1e5,
-        max: 1e5,
-        integer: false,
-        description: "Initial wheel speed",
-    },
-    ParamSpec {
-        name: "phi_start",
-        unit: "rad",
-        display_unit: Some("deg"),
-        default: 0.0,
-        min: -1e9,
-        max: 1e9,
-        integer: false,
-        description: "Initial wheel angle",
-    },
+    ParamSpec { description: "Inertia of the braked wheel (wheel, tire and brake disc)", ..WHEEL_J },
+    ParamSpec { description: "Initial wheel speed", ..W_START },
+    ParamSpec { description: "Initial wheel angle", ..PHI_START },
 ];
 
 /// Inputs of the Brake FMU.

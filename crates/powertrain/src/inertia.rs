@@ -13,7 +13,7 @@ dw = (T_1 − T_2)/J";
 use crate::assembly::kinds::{mass, real, BlockRuntime, KindSpec, PortKind, PortSpec};
 use crate::assembly::Assembly;
 use crate::elements::{Block, Network, NetworkBuilder};
-use crate::params::{spec, ParamSpec, SignalSpec, SOLVER_PARAMS};
+use crate::params::{spec, ParamSpec, SignalSpec, PHI_START, SOLVER_PARAMS, W_START};
 use crate::solver::{BodyId, ElementId, Method, Ports};
 use crate::standalone::{Face, Input, Output, Params, Standalone, METHOD};
 
@@ -28,26 +28,8 @@ pub const PARAMS: &[ParamSpec] = &[
         integer: false,
         description: "Moment of inertia",
     },
-    ParamSpec {
-        name: "w_start",
-        unit: "rad/s",
-        display_unit: Some("rpm"),
-        default: 0.0,
-        min: -1e5,
-        max: 1e5,
-        integer: false,
-        description: "Initial angular speed",
-    },
-    ParamSpec {
-        name: "phi_start",
-        unit: "rad",
-        display_unit: Some("deg"),
-        default: 0.0,
-        min: -1e9,
-        max: 1e9,
-        integer: false,
-        description: "Initial angle",
-    },
+    ParamSpec { description: "Initial angular speed", ..W_START },
+    PHI_START,
 ];
 
 pub const INPUTS: &[SignalSpec] = &[

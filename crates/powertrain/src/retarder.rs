@@ -20,7 +20,7 @@ P   = T_r·ω                                           heat into the oil (≥ 0
 use crate::assembly::kinds::{mass, real, BlockRuntime, Category, Command, KindSpec, SignalDef};
 use crate::assembly::{Assembly, Commands};
 use crate::elements::{Block, Network, NetworkBuilder};
-use crate::params::{spec, ParamSpec, Relations, SignalSpec, SOLVER_PARAMS};
+use crate::params::{spec, ParamSpec, Relations, SignalSpec, PHI_START, SOLVER_PARAMS, W_START};
 use crate::solver::{BodyId, ElementId, Ports, SpeedLaw};
 use crate::standalone::{Face, Input, Output, Params, Standalone, METHOD};
 
@@ -170,26 +170,8 @@ pub struct Retarder {
 
 /// The start values of the Retarder FMU's shaft.
 pub const START_PARAMS: &[ParamSpec] = &[
-    ParamSpec {
-        name: "w_start",
-        unit: "rad/s",
-        display_unit: Some("rpm"),
-        default: 0.0,
-        min: -1e5,
-        max: 1e5,
-        integer: false,
-        description: "Initial shaft speed",
-    },
-    ParamSpec {
-        name: "phi_start",
-        unit: "rad",
-        display_unit: Some("deg"),
-        default: 0.0,
-        min: -1e9,
-        max: 1e9,
-        integer: false,
-        description: "Initial shaft angle",
-    },
+    ParamSpec { description: "Initial shaft speed", ..W_START },
+    ParamSpec { description: "Initial shaft angle", ..PHI_START },
 ];
 
 const T_DRIVE: usize = 0;
