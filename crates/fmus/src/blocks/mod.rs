@@ -1,4 +1,4 @@
-//! Standalone co-simulation FMUs of the powertrain blocks (blocks.md), one file per block.
+//! Standalone co-simulation FMUs of the powertrain blocks (blocks.md).
 //!
 //! Every FMU follows the co-simulation face of blocks.md: *mass* blocks (engine, clutch halves,
 //! gearbox shafts, differential, wheel, vehicle body) take torques (forces) as inputs and give
@@ -9,13 +9,13 @@
 //! algebraic outputs (a friction torque at the current inputs, an acceleration) depend on the
 //! inputs they are computed from, and their `depends_on` says which.
 //!
-//! A block with a standalone face in the powertrain crate (`powertrain::standalone`, listed in
-//! `powertrain::standalone_blocks!`) needs no file here: standalone.rs serves every such block.
-//! Every other block with a state is a [`Block`] served by [`BlockFmu`] (block_fmu.rs); the Shaft's
-//! state is its co-simulation coupling's history, not a network, and the Control block's updates
-//! follow the communication time, so those two implement `fmi2::Model` themselves. Shared here besides: parameter values looked up
-//! by name, the solver and its description. The equations each FMU documents are the
-//! `EQUATIONS` of its powertrain block.
+//! Every block FMU is declared by its block's standalone face in the powertrain crate
+//! (`powertrain::standalone`, listed in `powertrain::standalone_blocks!`) and served by
+//! standalone.rs, with two exceptions that have files here: the Shaft, whose state is its
+//! co-simulation coupling's history (no internal step, and a torque that follows the inputs
+//! until the first step although it has no direct feedthrough), implements `fmi2::Model`
+//! itself; the Piston engine is a [`Block`] served by [`BlockFmu`] (block_fmu.rs). Shared here
+//! besides: parameter values looked up by name and the solver.
 
 mod block_fmu;
 pub mod piston;
