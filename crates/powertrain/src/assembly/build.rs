@@ -6,6 +6,7 @@
 use super::desc::{BlockDesc, Description};
 use super::kinds::{self, BlockRuntime, Category, Command, KindSpec, Place, PortKind, Role, SignalDef};
 pub use super::kinds::{OutputDef, ValueType};
+use super::links::Links;
 use super::signal::Source;
 use crate::control::{Controller, Measured};
 use crate::elements::{Block, EnergyView, Network, NetworkBuilder};
@@ -424,12 +425,10 @@ pub struct Assembly {
     pub external: Commands,
     pub external_control: bool,
     pub(super) commands: Commands,
-    engine: Option<usize>,
     gearbox: Option<usize>,
-    pub(super) vehicle: Option<usize>,
-    /// The first clutch (the control block measures its slip and torque).
-    clutch: Option<usize>,
     wheels_per_axle: [usize; 3],
+    /// The blocks' fixed roles, found once (links.rs).
+    pub(super) links: Links,
     pub(super) acceleration: f64,
     /// Rates of what the control block measures over the last step (per second: the engine
     /// speed's and the vehicle speed's from `Network::step_rate`, the clutch and brake torques'
@@ -657,10 +656,7 @@ impl Assembly {
             blocks.push((c.spec.place)(&mut place)?);
         }
         let role = |r: fn(Role) -> bool| blocks.iter().position(|b| r(b.role()));
-        let engine = role(|r| matches!(r, Role::Engine { .. }));
         let gearbox = role(|r| matches!(r, Role::Gearbox { .. }));
-        let vehicle = role(|r| matches!(r, Role::Vehicle { .. }));
-        let clutch = role(|r| matches!(r, Role::Clutch { .. }));
         let control = controller;
         let method = match desc.solver.method.as_str() {
             "implicit" => Method::Implicit { order: desc.solver.order },
@@ -695,11 +691,9 @@ impl Assembly {
             external: Commands::default(),
             external_control: false,
             commands: Commands::default(),
-            engine,
             gearbox,
-            vehicle,
-            clutch,
             wheels_per_axle,
+            links: Links::default(),
             acceleration: 0.0,
             rates: Measured::default(),
             comm: super::comm::Comm::default(),
@@ -713,6 +707,7 @@ impl Assembly {
             kinetic0: 0.0,
             interface,
         };
+        a.links = Links::of(&a.blocks);
         (a.out_blocks, a.output_block) = a.output_layout();
         if a.output_block.len() + N_ENERGY != a.interface.outputs.len() {
             return Err(format!(
@@ -801,14 +796,12 @@ impl Assembly {
     /// Sets every tire's load from the vehicle's axle loads (at the acceleration of the step
     /// before), shared equally between the wheels of an axle.
     pub(super) fn update_loads(&mut self) {
-        let Some(Role::Vehicle { params, .. }) = self.vehicle.map(|i| self.blocks[i].role()) else { return };
+        let Some((_, params)) = &self.links.vehicle else { return };
         let loads = params.axle_loads(self.acceleration, self.commands.slope);
         let per_axle = self.wheels_per_axle;
-        for blk in &self.blocks {
-            if let Role::Wheel { tire, axle, .. } = blk.role() {
-                if let Some(Block::Tire(t)) = self.net.block_mut(tire) {
-                    t.fz = (loads[axle] / per_axle[axle].max(1) as f64).max(0.0);
-                }
+        for w in &self.links.wheels {
+            if let Some(Block::Tire(t)) = self.net.block_mut(w.tire) {
+                t.fz = (loads[w.axle] / per_axle[w.axle].max(1) as f64).max(0.0);
             }
         }
     }
@@ -819,13 +812,12 @@ impl Assembly {
             return None;
         }
         let used = self
-            .blocks
+            .links
+            .wheels
             .iter()
-            .filter_map(|b| match b.role() {
-                Role::Wheel { tire, axle: a, .. } if a == axle => match self.net.block(tire) {
-                    Some(Block::Tire(t)) => Some(t.fz),
-                    _ => None,
-                },
+            .filter(|w| w.axle == axle)
+            .filter_map(|w| match self.net.block(w.tire) {
+                Some(Block::Tire(t)) => Some(t.fz),
                 _ => None,
             })
             .sum();
@@ -887,7 +879,7 @@ impl Assembly {
     fn phase_event(&mut self, t: f64, before: i32) {
         let now = self.control_phase();
         if now != before {
-            if let Some(block) = self.blocks.iter().position(|b| matches!(b.role(), Role::Control)) {
+            if let Some(block) = self.links.control_block {
                 self.events.push(Event { time: t, block, what: "phase", value: now as f64, warning: false });
             }
         }
@@ -896,18 +888,20 @@ impl Assembly {
     /// Updates the commands at `t` and gives the length of the next piece, no longer than
     /// `rest`: up to the control block's next scheduled change or its predicted condition.
     fn update_commands(&mut self, t: f64, rest: f64, h: f64) -> f64 {
-        self.commands_at(t, false);
         let active = !self.external_control && self.control.is_some();
         if !active {
+            self.commands = self.external;
             return rest;
         }
+        // What the control block measures: the state does not change until the next piece.
         let m = self.measure();
+        self.commands_from(t, false, &m);
         let mut piece = self.to_scheduled_change(t, rest, h);
         let control = self.control.as_ref().expect("active control");
         match control.predict_condition(&m, &self.rates, piece) {
             Some(dt) if dt <= LOCATE_TOLERANCE * h => {
                 // The condition is met now (within the location's tolerance).
-                self.commands_at(t, true);
+                self.commands_from(t, true, &m);
                 piece = self.to_scheduled_change(t, rest, h);
             }
             Some(dt) if dt < piece => piece = dt,
@@ -929,9 +923,14 @@ impl Assembly {
     /// its condition taken as met when `located`) or the external ones.
     fn commands_at(&mut self, t: f64, located: bool) {
         let m = self.measure();
+        self.commands_from(t, located, &m);
+    }
+
+    /// [`Self::commands_at`] with what the control block measures now, `m`.
+    fn commands_from(&mut self, t: f64, located: bool, m: &Measured) {
         self.commands = match self.control.as_mut() {
             Some(control) if !self.external_control => {
-                let c = if located { control.update_located(t, &m) } else { control.update(t, &m) };
+                let c = if located { control.update_located(t, m) } else { control.update(t, m) };
                 Commands::from_control(c, self.external.slope)
             }
             _ => self.external,
@@ -982,8 +981,8 @@ impl Assembly {
         self.acceleration = (self.vehicle_speed() - v0) / h;
         let (clutch0, brake0) = torques0.unwrap_or_default();
         self.rates = Measured {
-            engine_speed: self.engine.map_or(0.0, |_| self.net.step_rate(self.engine_body())),
-            vehicle_speed: self.vehicle.map_or(0.0, |_| self.net.step_rate(self.vehicle_body())),
+            engine_speed: self.links.engine_body.map_or(0.0, |b| self.net.step_rate(b)),
+            vehicle_speed: self.links.vehicle.as_ref().map_or(0.0, |(b, _)| self.net.step_rate(*b)),
             clutch_slip: 0.0,
             clutch_torque: torques0.map_or(0.0, |_| (self.clutch_torque() - clutch0) / h),
             brake_torque: torques0.map_or(0.0, |_| (self.brake_torque() - brake0) / h),
@@ -994,9 +993,9 @@ impl Assembly {
     /// What the control block measures now: the engine and vehicle speeds, the first clutch's
     /// slip and torque, and the sum of the wheels' brake torques.
     pub fn measure(&self) -> Measured {
-        let slip = match self.clutch.map(|i| self.blocks[i].role()) {
-            Some(Role::Clutch { side_1, side_2, .. }) => self.net.speed(side_1) - self.net.speed(side_2),
-            _ => 0.0,
+        let slip = match &self.links.clutch {
+            Some(c) => self.net.speed(c.side_1) - self.net.speed(c.side_2),
+            None => 0.0,
         };
         Measured {
             engine_speed: self.engine_speed(),
@@ -1009,56 +1008,25 @@ impl Assembly {
 
     /// The torque the first clutch transmits to its driven side now (N·m).
     fn clutch_torque(&self) -> f64 {
-        match self.clutch.map(|i| self.blocks[i].role()) {
-            Some(Role::Clutch { coupling, .. }) => -self.net.element_eval(coupling).torque[0],
-            _ => 0.0,
+        match &self.links.clutch {
+            Some(c) => -self.net.port_torque(c.coupling, 0),
+            None => 0.0,
         }
     }
 
     /// The sum of the wheels' brake torques now, positive against forward rotation (N·m).
     fn brake_torque(&self) -> f64 {
-        self.blocks
-            .iter()
-            .map(|b| match b.role() {
-                Role::Wheel { brake, .. } => -self.net.element_eval(brake).torque[0],
-                _ => 0.0,
-            })
-            .sum()
+        self.links.wheels.iter().map(|w| -self.net.port_torque(w.brake, 0)).sum()
     }
 
-    /// The engine's body (the first body without an engine block).
-    fn engine_body(&self) -> BodyId {
-        match self.engine.map(|i| self.blocks[i].role()) {
-            Some(Role::Engine { body }) => body,
-            _ => 0,
-        }
-    }
-    /// The vehicle's body (the first body without a vehicle block).
-    fn vehicle_body(&self) -> BodyId {
-        match self.vehicle.map(|i| self.blocks[i].role()) {
-            Some(Role::Vehicle { body, .. }) => body,
-            _ => 0,
-        }
-    }
     pub fn engine_speed(&self) -> f64 {
-        if self.engine.is_some() {
-            self.net.speed(self.engine_body())
-        } else {
-            0.0
-        }
+        self.links.engine_body.map_or(0.0, |b| self.net.speed(b))
     }
     pub fn vehicle_speed(&self) -> f64 {
-        if self.vehicle.is_some() {
-            self.net.speed(self.vehicle_body())
-        } else {
-            0.0
-        }
+        self.links.vehicle.as_ref().map_or(0.0, |(b, _)| self.net.speed(*b))
     }
     pub fn distance(&self) -> f64 {
-        match self.vehicle.map(|i| self.blocks[i].role()) {
-            Some(Role::Vehicle { body, .. }) => self.net.angle(body),
-            _ => 0.0,
-        }
+        self.links.vehicle.as_ref().map_or(0.0, |(b, _)| self.net.angle(*b))
     }
     pub fn gear(&self) -> i32 {
         match self.gearbox.map(|i| self.blocks[i].role()) {

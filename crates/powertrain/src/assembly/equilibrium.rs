@@ -30,7 +30,6 @@
 //! in the run); the references are part of the saved FMU state.
 
 use super::build::{Assembly, Commands};
-use super::kinds::Role;
 use crate::elements::Block;
 use crate::solver::ElementId;
 use crate::tire::TireElement;
@@ -53,17 +52,11 @@ impl Assembly {
         if self.net.time() != 0.0 {
             return false;
         }
-        let Some(Role::Vehicle { body, params }) = self.vehicle.map(|i| self.blocks[i].role()) else {
+        let Some((body, params)) = self.links.vehicle else {
             return false;
         };
-        let wheels: Vec<(ElementId, ElementId, f64)> = self
-            .blocks
-            .iter()
-            .filter_map(|b| match b.role() {
-                Role::Wheel { tire, body, brake, .. } => Some((tire, brake, self.net.speed(body))),
-                _ => None,
-            })
-            .collect();
+        let wheels: Vec<(ElementId, ElementId, f64)> =
+            self.links.wheels.iter().map(|w| (w.tire, w.brake, self.net.speed(w.body))).collect();
         if wheels.is_empty() || self.net.speed(body) != 0.0 || wheels.iter().any(|w| w.2 != 0.0) {
             return false;
         }

@@ -10,6 +10,7 @@ mod comm;
 pub mod desc;
 mod equilibrium;
 pub mod kinds;
+mod links;
 pub mod reference;
 pub mod signal;
 pub mod state;

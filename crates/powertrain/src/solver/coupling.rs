@@ -148,6 +148,18 @@ impl Coupling {
         }
     }
 
+    /// The torque the coupling applies to port `k` when it transmits `t`.
+    #[inline]
+    fn on_port(&self, k: usize, t: f64) -> f64 {
+        -self.ports.gain[k] * self.side_factor(k) * t
+    }
+
+    /// The torque the coupling applies to port `k` at body speeds `w` and anchor twist `x`: what
+    /// its evaluation gives there, without the other ports.
+    pub fn port_torque(&self, w: &[f64], x: f64, k: usize) -> f64 {
+        self.on_port(k, self.torque(self.ports.rate(w), x))
+    }
+
     /// Mode decision at the start of a step. Returns true when the coupling locks now (the
     /// caller applies the lock impact and resets the anchor). A coupling that stays stuck while
     /// the step changes (and with it the anchor stiffness ∝ 1/h²) keeps the torque it holds:
@@ -295,7 +307,7 @@ impl ElementPhysics for Coupling {
         let v = self.ports.rate(s.w);
         let t = self.torque(v, s.x);
         for k in 0..self.ports.n {
-            out.torque[k] = -self.ports.gain[k] * self.side_factor(k) * t;
+            out.torque[k] = self.on_port(k, t);
         }
         out.dx = if self.mode == Mode::Stuck { v } else { 0.0 };
     }

@@ -190,6 +190,19 @@ impl<B: BlockElement> Network<B> {
         out
     }
 
+    /// The torque element `e` applies to its port `k` now: [`Self::element_eval`]'s, computed
+    /// for that port alone when the element is a coupling (the control block reads the clutch
+    /// and brake torques every step).
+    pub fn port_torque(&self, e: ElementId, k: usize) -> f64 {
+        match &self.elements[e] {
+            Element::Coupling(c) => {
+                let nb = self.bodies.len();
+                c.port_torque(&self.y[..nb], self.y[2 * nb + e], k)
+            }
+            _ => self.element_eval(e).torque[k],
+        }
+    }
+
     /// Work element `e` has delivered to the bodies since the start (J); negative for losses.
     pub fn work(&self, e: ElementId) -> f64 {
         self.energy_view().work(e)
