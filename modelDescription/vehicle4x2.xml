@@ -1,5 +1,5 @@
 <?xml version="1.0" encoding="UTF-8"?>
-<fmiModelDescription fmiVersion="2.0" modelName="vehicle4x2" guid="{8d0c5b2c-a5ee-6754-8f56-062519f047e8}" description="18 t 4x2 truck: engine, clutch, 5F+R gearbox, rear axle differential, four braked wheels, built-in start/shift/brake control" author="powertrain-fmu contributors" version="0.1.0" generationTool="powertrain-fmu 0.1.0" license="MIT" generationDateAndTime="1970-01-01T00:00:00Z" variableNamingConvention="structured" numberOfEventIndicators="0">
+<fmiModelDescription fmiVersion="2.0" modelName="vehicle4x2" guid="{87b91ef1-35e5-f3d0-8f7e-dcd3b73585dc}" description="18 t 4x2 truck: engine, clutch, 5F+R gearbox, rear axle differential, four braked wheels, built-in start/shift/brake control" author="powertrain-fmu contributors" version="0.1.0" generationTool="powertrain-fmu 0.1.0" license="MIT" generationDateAndTime="1970-01-01T00:00:00Z" variableNamingConvention="structured" numberOfEventIndicators="0">
   <CoSimulation modelIdentifier="vehicle4x2" needsExecutionTool="false" canHandleVariableCommunicationStepSize="true" canInterpolateInputs="false" maxOutputDerivativeOrder="0" canRunAsynchronuously="false" canBeInstantiatedOnlyOncePerProcess="false" canNotUseMemoryManagementFunctions="true" canGetAndSetFMUstate="true" canSerializeFMUstate="true" providesDirectionalDerivative="false"/>
   <UnitDefinitions>
     <Unit name="1">
@@ -623,103 +623,106 @@
     <ScalarVariable name="vehicle.axle[2].Fz" valueReference="180" description="Vertical load of axle 2: the sum of the loads its tires used in the last step" causality="output" variability="continuous" initial="calculated">
       <Real unit="N" displayUnit="kN"/>
     </ScalarVariable>
-    <ScalarVariable name="wheel_1l.speed" valueReference="181" description="Wheel speed" causality="output" variability="continuous" initial="calculated">
-      <Real unit="rad/s" displayUnit="rpm"/>
-    </ScalarVariable>
-    <ScalarVariable name="wheel_1l.Fx" valueReference="182" description="Longitudinal tire force" causality="output" variability="continuous" initial="calculated">
-      <Real unit="N" displayUnit="kN"/>
-    </ScalarVariable>
-    <ScalarVariable name="wheel_1l.slip" valueReference="183" description="Transient longitudinal slip" causality="output" variability="continuous" initial="calculated">
-      <Real unit="1" displayUnit="%"/>
-    </ScalarVariable>
-    <ScalarVariable name="wheel_1l.Fz" valueReference="184" description="Vertical tire load" causality="output" variability="continuous" initial="calculated">
-      <Real unit="N" displayUnit="kN"/>
-    </ScalarVariable>
-    <ScalarVariable name="wheel_1l.brake_torque" valueReference="185" description="Brake torque" causality="output" variability="continuous" initial="calculated">
+    <ScalarVariable name="vehicle.brake_torque" valueReference="181" description="Sum of the wheels&apos; brake torques, positive against forward rotation (negative while the brakes hold the vehicle against rolling back): the control block&apos;s brake_torque input" causality="output" variability="continuous" initial="calculated">
       <Real unit="N.m"/>
     </ScalarVariable>
-    <ScalarVariable name="wheel_1r.speed" valueReference="186" description="Wheel speed" causality="output" variability="continuous" initial="calculated">
+    <ScalarVariable name="wheel_1l.speed" valueReference="182" description="Wheel speed" causality="output" variability="continuous" initial="calculated">
       <Real unit="rad/s" displayUnit="rpm"/>
     </ScalarVariable>
-    <ScalarVariable name="wheel_1r.Fx" valueReference="187" description="Longitudinal tire force" causality="output" variability="continuous" initial="calculated">
+    <ScalarVariable name="wheel_1l.Fx" valueReference="183" description="Longitudinal tire force" causality="output" variability="continuous" initial="calculated">
       <Real unit="N" displayUnit="kN"/>
     </ScalarVariable>
-    <ScalarVariable name="wheel_1r.slip" valueReference="188" description="Transient longitudinal slip" causality="output" variability="continuous" initial="calculated">
+    <ScalarVariable name="wheel_1l.slip" valueReference="184" description="Transient longitudinal slip" causality="output" variability="continuous" initial="calculated">
       <Real unit="1" displayUnit="%"/>
     </ScalarVariable>
-    <ScalarVariable name="wheel_1r.Fz" valueReference="189" description="Vertical tire load" causality="output" variability="continuous" initial="calculated">
+    <ScalarVariable name="wheel_1l.Fz" valueReference="185" description="Vertical tire load" causality="output" variability="continuous" initial="calculated">
       <Real unit="N" displayUnit="kN"/>
     </ScalarVariable>
-    <ScalarVariable name="wheel_1r.brake_torque" valueReference="190" description="Brake torque" causality="output" variability="continuous" initial="calculated">
+    <ScalarVariable name="wheel_1l.brake_torque" valueReference="186" description="Brake torque" causality="output" variability="continuous" initial="calculated">
       <Real unit="N.m"/>
     </ScalarVariable>
-    <ScalarVariable name="wheel_2l.speed" valueReference="191" description="Wheel speed" causality="output" variability="continuous" initial="calculated">
+    <ScalarVariable name="wheel_1r.speed" valueReference="187" description="Wheel speed" causality="output" variability="continuous" initial="calculated">
       <Real unit="rad/s" displayUnit="rpm"/>
     </ScalarVariable>
-    <ScalarVariable name="wheel_2l.Fx" valueReference="192" description="Longitudinal tire force" causality="output" variability="continuous" initial="calculated">
+    <ScalarVariable name="wheel_1r.Fx" valueReference="188" description="Longitudinal tire force" causality="output" variability="continuous" initial="calculated">
       <Real unit="N" displayUnit="kN"/>
     </ScalarVariable>
-    <ScalarVariable name="wheel_2l.slip" valueReference="193" description="Transient longitudinal slip" causality="output" variability="continuous" initial="calculated">
+    <ScalarVariable name="wheel_1r.slip" valueReference="189" description="Transient longitudinal slip" causality="output" variability="continuous" initial="calculated">
       <Real unit="1" displayUnit="%"/>
     </ScalarVariable>
-    <ScalarVariable name="wheel_2l.Fz" valueReference="194" description="Vertical tire load" causality="output" variability="continuous" initial="calculated">
+    <ScalarVariable name="wheel_1r.Fz" valueReference="190" description="Vertical tire load" causality="output" variability="continuous" initial="calculated">
       <Real unit="N" displayUnit="kN"/>
     </ScalarVariable>
-    <ScalarVariable name="wheel_2l.brake_torque" valueReference="195" description="Brake torque" causality="output" variability="continuous" initial="calculated">
+    <ScalarVariable name="wheel_1r.brake_torque" valueReference="191" description="Brake torque" causality="output" variability="continuous" initial="calculated">
       <Real unit="N.m"/>
     </ScalarVariable>
-    <ScalarVariable name="wheel_2r.speed" valueReference="196" description="Wheel speed" causality="output" variability="continuous" initial="calculated">
+    <ScalarVariable name="wheel_2l.speed" valueReference="192" description="Wheel speed" causality="output" variability="continuous" initial="calculated">
       <Real unit="rad/s" displayUnit="rpm"/>
     </ScalarVariable>
-    <ScalarVariable name="wheel_2r.Fx" valueReference="197" description="Longitudinal tire force" causality="output" variability="continuous" initial="calculated">
+    <ScalarVariable name="wheel_2l.Fx" valueReference="193" description="Longitudinal tire force" causality="output" variability="continuous" initial="calculated">
       <Real unit="N" displayUnit="kN"/>
     </ScalarVariable>
-    <ScalarVariable name="wheel_2r.slip" valueReference="198" description="Transient longitudinal slip" causality="output" variability="continuous" initial="calculated">
+    <ScalarVariable name="wheel_2l.slip" valueReference="194" description="Transient longitudinal slip" causality="output" variability="continuous" initial="calculated">
       <Real unit="1" displayUnit="%"/>
     </ScalarVariable>
-    <ScalarVariable name="wheel_2r.Fz" valueReference="199" description="Vertical tire load" causality="output" variability="continuous" initial="calculated">
+    <ScalarVariable name="wheel_2l.Fz" valueReference="195" description="Vertical tire load" causality="output" variability="continuous" initial="calculated">
       <Real unit="N" displayUnit="kN"/>
     </ScalarVariable>
-    <ScalarVariable name="wheel_2r.brake_torque" valueReference="200" description="Brake torque" causality="output" variability="continuous" initial="calculated">
+    <ScalarVariable name="wheel_2l.brake_torque" valueReference="196" description="Brake torque" causality="output" variability="continuous" initial="calculated">
       <Real unit="N.m"/>
     </ScalarVariable>
-    <ScalarVariable name="energy.engine_work" valueReference="201" description="Work the engine delivered to the crank since the start" causality="output" variability="continuous" initial="calculated">
+    <ScalarVariable name="wheel_2r.speed" valueReference="197" description="Wheel speed" causality="output" variability="continuous" initial="calculated">
+      <Real unit="rad/s" displayUnit="rpm"/>
+    </ScalarVariable>
+    <ScalarVariable name="wheel_2r.Fx" valueReference="198" description="Longitudinal tire force" causality="output" variability="continuous" initial="calculated">
+      <Real unit="N" displayUnit="kN"/>
+    </ScalarVariable>
+    <ScalarVariable name="wheel_2r.slip" valueReference="199" description="Transient longitudinal slip" causality="output" variability="continuous" initial="calculated">
+      <Real unit="1" displayUnit="%"/>
+    </ScalarVariable>
+    <ScalarVariable name="wheel_2r.Fz" valueReference="200" description="Vertical tire load" causality="output" variability="continuous" initial="calculated">
+      <Real unit="N" displayUnit="kN"/>
+    </ScalarVariable>
+    <ScalarVariable name="wheel_2r.brake_torque" valueReference="201" description="Brake torque" causality="output" variability="continuous" initial="calculated">
+      <Real unit="N.m"/>
+    </ScalarVariable>
+    <ScalarVariable name="energy.engine_work" valueReference="202" description="Work the engine delivered to the crank since the start" causality="output" variability="continuous" initial="calculated">
       <Real unit="J" displayUnit="kJ"/>
     </ScalarVariable>
-    <ScalarVariable name="energy.external_work" valueReference="202" description="Work of external torque sources since the start" causality="output" variability="continuous" initial="calculated">
+    <ScalarVariable name="energy.external_work" valueReference="203" description="Work of external torque sources since the start" causality="output" variability="continuous" initial="calculated">
       <Real unit="J" displayUnit="kJ"/>
     </ScalarVariable>
-    <ScalarVariable name="energy.kinetic" valueReference="203" description="Kinetic energy gained since the start" causality="output" variability="continuous" initial="calculated">
+    <ScalarVariable name="energy.kinetic" valueReference="204" description="Kinetic energy gained since the start" causality="output" variability="continuous" initial="calculated">
       <Real unit="J" displayUnit="kJ"/>
     </ScalarVariable>
-    <ScalarVariable name="energy.clutch" valueReference="204" description="Energy dissipated in clutch slip and lock-up" causality="output" variability="continuous" initial="calculated">
+    <ScalarVariable name="energy.clutch" valueReference="205" description="Energy dissipated in clutch slip and lock-up" causality="output" variability="continuous" initial="calculated">
       <Real unit="J" displayUnit="kJ"/>
     </ScalarVariable>
-    <ScalarVariable name="energy.gears" valueReference="205" description="Energy lost in gear meshes, differentials and their locks" causality="output" variability="continuous" initial="calculated">
+    <ScalarVariable name="energy.gears" valueReference="206" description="Energy lost in gear meshes, differentials and their locks" causality="output" variability="continuous" initial="calculated">
       <Real unit="J" displayUnit="kJ"/>
     </ScalarVariable>
-    <ScalarVariable name="energy.tire_slip" valueReference="206" description="Energy dissipated in tire slip" causality="output" variability="continuous" initial="calculated">
+    <ScalarVariable name="energy.tire_slip" valueReference="207" description="Energy dissipated in tire slip" causality="output" variability="continuous" initial="calculated">
       <Real unit="J" displayUnit="kJ"/>
     </ScalarVariable>
-    <ScalarVariable name="energy.rolling" valueReference="207" description="Energy lost to rolling resistance" causality="output" variability="continuous" initial="calculated">
+    <ScalarVariable name="energy.rolling" valueReference="208" description="Energy lost to rolling resistance" causality="output" variability="continuous" initial="calculated">
       <Real unit="J" displayUnit="kJ"/>
     </ScalarVariable>
-    <ScalarVariable name="energy.air" valueReference="208" description="Energy lost to air drag" causality="output" variability="continuous" initial="calculated">
+    <ScalarVariable name="energy.air" valueReference="209" description="Energy lost to air drag" causality="output" variability="continuous" initial="calculated">
       <Real unit="J" displayUnit="kJ"/>
     </ScalarVariable>
-    <ScalarVariable name="energy.brakes" valueReference="209" description="Energy dissipated in the brakes" causality="output" variability="continuous" initial="calculated">
+    <ScalarVariable name="energy.brakes" valueReference="210" description="Energy dissipated in the brakes" causality="output" variability="continuous" initial="calculated">
       <Real unit="J" displayUnit="kJ"/>
     </ScalarVariable>
-    <ScalarVariable name="energy.shafts" valueReference="210" description="Energy dissipated in shaft damping" causality="output" variability="continuous" initial="calculated">
+    <ScalarVariable name="energy.shafts" valueReference="211" description="Energy dissipated in shaft damping" causality="output" variability="continuous" initial="calculated">
       <Real unit="J" displayUnit="kJ"/>
     </ScalarVariable>
-    <ScalarVariable name="energy.grade" valueReference="211" description="Potential energy gained on the slope" causality="output" variability="continuous" initial="calculated">
+    <ScalarVariable name="energy.grade" valueReference="212" description="Potential energy gained on the slope" causality="output" variability="continuous" initial="calculated">
       <Real unit="J" displayUnit="kJ"/>
     </ScalarVariable>
-    <ScalarVariable name="energy.stored" valueReference="212" description="Elastic energy stored in shafts, tires and stuck couplings (change since the start)" causality="output" variability="continuous" initial="calculated">
+    <ScalarVariable name="energy.stored" valueReference="213" description="Elastic energy stored in shafts, tires and stuck couplings (change since the start)" causality="output" variability="continuous" initial="calculated">
       <Real unit="J" displayUnit="kJ"/>
     </ScalarVariable>
-    <ScalarVariable name="energy.balance" valueReference="213" description="Residual of the energy audit (engine + external work minus everything above)" causality="output" variability="continuous" initial="calculated">
+    <ScalarVariable name="energy.balance" valueReference="214" description="Residual of the energy audit (engine + external work minus everything above)" causality="output" variability="continuous" initial="calculated">
       <Real unit="J" displayUnit="kJ"/>
     </ScalarVariable>
   </ModelVariables>
@@ -786,6 +789,7 @@
       <Unknown index="212" dependencies=""/>
       <Unknown index="213" dependencies=""/>
       <Unknown index="214" dependencies=""/>
+      <Unknown index="215" dependencies=""/>
     </Outputs>
     <InitialUnknowns>
       <Unknown index="154"/>
@@ -849,6 +853,7 @@
       <Unknown index="212"/>
       <Unknown index="213"/>
       <Unknown index="214"/>
+      <Unknown index="215"/>
     </InitialUnknowns>
   </ModelStructure>
 </fmiModelDescription>

@@ -1,5 +1,5 @@
 <?xml version="1.0" encoding="UTF-8"?>
-<fmiModelDescription fmiVersion="2.0" modelName="vehicle4x4" guid="{1f46f241-81ed-543d-20f8-addad59d2362}" description="20 t 4x4 truck: engine, clutch, 7F+R gearbox, transfer case, two axle differentials, four braked wheels, built-in control" author="powertrain-fmu contributors" version="0.1.0" generationTool="powertrain-fmu 0.1.0" license="MIT" generationDateAndTime="1970-01-01T00:00:00Z" variableNamingConvention="structured" numberOfEventIndicators="0">
+<fmiModelDescription fmiVersion="2.0" modelName="vehicle4x4" guid="{31a7c6d7-7af4-997a-1705-e2502ecc4e60}" description="20 t 4x4 truck: engine, clutch, 7F+R gearbox, transfer case, two axle differentials, four braked wheels, built-in control" author="powertrain-fmu contributors" version="0.1.0" generationTool="powertrain-fmu 0.1.0" license="MIT" generationDateAndTime="1970-01-01T00:00:00Z" variableNamingConvention="structured" numberOfEventIndicators="0">
   <CoSimulation modelIdentifier="vehicle4x4" needsExecutionTool="false" canHandleVariableCommunicationStepSize="true" canInterpolateInputs="false" maxOutputDerivativeOrder="0" canRunAsynchronuously="false" canBeInstantiatedOnlyOncePerProcess="false" canNotUseMemoryManagementFunctions="true" canGetAndSetFMUstate="true" canSerializeFMUstate="true" providesDirectionalDerivative="false"/>
   <UnitDefinitions>
     <Unit name="1">
@@ -752,103 +752,106 @@
     <ScalarVariable name="vehicle.axle[2].Fz" valueReference="223" description="Vertical load of axle 2: the sum of the loads its tires used in the last step" causality="output" variability="continuous" initial="calculated">
       <Real unit="N" displayUnit="kN"/>
     </ScalarVariable>
-    <ScalarVariable name="wheel_1l.speed" valueReference="224" description="Wheel speed" causality="output" variability="continuous" initial="calculated">
-      <Real unit="rad/s" displayUnit="rpm"/>
-    </ScalarVariable>
-    <ScalarVariable name="wheel_1l.Fx" valueReference="225" description="Longitudinal tire force" causality="output" variability="continuous" initial="calculated">
-      <Real unit="N" displayUnit="kN"/>
-    </ScalarVariable>
-    <ScalarVariable name="wheel_1l.slip" valueReference="226" description="Transient longitudinal slip" causality="output" variability="continuous" initial="calculated">
-      <Real unit="1" displayUnit="%"/>
-    </ScalarVariable>
-    <ScalarVariable name="wheel_1l.Fz" valueReference="227" description="Vertical tire load" causality="output" variability="continuous" initial="calculated">
-      <Real unit="N" displayUnit="kN"/>
-    </ScalarVariable>
-    <ScalarVariable name="wheel_1l.brake_torque" valueReference="228" description="Brake torque" causality="output" variability="continuous" initial="calculated">
+    <ScalarVariable name="vehicle.brake_torque" valueReference="224" description="Sum of the wheels&apos; brake torques, positive against forward rotation (negative while the brakes hold the vehicle against rolling back): the control block&apos;s brake_torque input" causality="output" variability="continuous" initial="calculated">
       <Real unit="N.m"/>
     </ScalarVariable>
-    <ScalarVariable name="wheel_1r.speed" valueReference="229" description="Wheel speed" causality="output" variability="continuous" initial="calculated">
+    <ScalarVariable name="wheel_1l.speed" valueReference="225" description="Wheel speed" causality="output" variability="continuous" initial="calculated">
       <Real unit="rad/s" displayUnit="rpm"/>
     </ScalarVariable>
-    <ScalarVariable name="wheel_1r.Fx" valueReference="230" description="Longitudinal tire force" causality="output" variability="continuous" initial="calculated">
+    <ScalarVariable name="wheel_1l.Fx" valueReference="226" description="Longitudinal tire force" causality="output" variability="continuous" initial="calculated">
       <Real unit="N" displayUnit="kN"/>
     </ScalarVariable>
-    <ScalarVariable name="wheel_1r.slip" valueReference="231" description="Transient longitudinal slip" causality="output" variability="continuous" initial="calculated">
+    <ScalarVariable name="wheel_1l.slip" valueReference="227" description="Transient longitudinal slip" causality="output" variability="continuous" initial="calculated">
       <Real unit="1" displayUnit="%"/>
     </ScalarVariable>
-    <ScalarVariable name="wheel_1r.Fz" valueReference="232" description="Vertical tire load" causality="output" variability="continuous" initial="calculated">
+    <ScalarVariable name="wheel_1l.Fz" valueReference="228" description="Vertical tire load" causality="output" variability="continuous" initial="calculated">
       <Real unit="N" displayUnit="kN"/>
     </ScalarVariable>
-    <ScalarVariable name="wheel_1r.brake_torque" valueReference="233" description="Brake torque" causality="output" variability="continuous" initial="calculated">
+    <ScalarVariable name="wheel_1l.brake_torque" valueReference="229" description="Brake torque" causality="output" variability="continuous" initial="calculated">
       <Real unit="N.m"/>
     </ScalarVariable>
-    <ScalarVariable name="wheel_2l.speed" valueReference="234" description="Wheel speed" causality="output" variability="continuous" initial="calculated">
+    <ScalarVariable name="wheel_1r.speed" valueReference="230" description="Wheel speed" causality="output" variability="continuous" initial="calculated">
       <Real unit="rad/s" displayUnit="rpm"/>
     </ScalarVariable>
-    <ScalarVariable name="wheel_2l.Fx" valueReference="235" description="Longitudinal tire force" causality="output" variability="continuous" initial="calculated">
+    <ScalarVariable name="wheel_1r.Fx" valueReference="231" description="Longitudinal tire force" causality="output" variability="continuous" initial="calculated">
       <Real unit="N" displayUnit="kN"/>
     </ScalarVariable>
-    <ScalarVariable name="wheel_2l.slip" valueReference="236" description="Transient longitudinal slip" causality="output" variability="continuous" initial="calculated">
+    <ScalarVariable name="wheel_1r.slip" valueReference="232" description="Transient longitudinal slip" causality="output" variability="continuous" initial="calculated">
       <Real unit="1" displayUnit="%"/>
     </ScalarVariable>
-    <ScalarVariable name="wheel_2l.Fz" valueReference="237" description="Vertical tire load" causality="output" variability="continuous" initial="calculated">
+    <ScalarVariable name="wheel_1r.Fz" valueReference="233" description="Vertical tire load" causality="output" variability="continuous" initial="calculated">
       <Real unit="N" displayUnit="kN"/>
     </ScalarVariable>
-    <ScalarVariable name="wheel_2l.brake_torque" valueReference="238" description="Brake torque" causality="output" variability="continuous" initial="calculated">
+    <ScalarVariable name="wheel_1r.brake_torque" valueReference="234" description="Brake torque" causality="output" variability="continuous" initial="calculated">
       <Real unit="N.m"/>
     </ScalarVariable>
-    <ScalarVariable name="wheel_2r.speed" valueReference="239" description="Wheel speed" causality="output" variability="continuous" initial="calculated">
+    <ScalarVariable name="wheel_2l.speed" valueReference="235" description="Wheel speed" causality="output" variability="continuous" initial="calculated">
       <Real unit="rad/s" displayUnit="rpm"/>
     </ScalarVariable>
-    <ScalarVariable name="wheel_2r.Fx" valueReference="240" description="Longitudinal tire force" causality="output" variability="continuous" initial="calculated">
+    <ScalarVariable name="wheel_2l.Fx" valueReference="236" description="Longitudinal tire force" causality="output" variability="continuous" initial="calculated">
       <Real unit="N" displayUnit="kN"/>
     </ScalarVariable>
-    <ScalarVariable name="wheel_2r.slip" valueReference="241" description="Transient longitudinal slip" causality="output" variability="continuous" initial="calculated">
+    <ScalarVariable name="wheel_2l.slip" valueReference="237" description="Transient longitudinal slip" causality="output" variability="continuous" initial="calculated">
       <Real unit="1" displayUnit="%"/>
     </ScalarVariable>
-    <ScalarVariable name="wheel_2r.Fz" valueReference="242" description="Vertical tire load" causality="output" variability="continuous" initial="calculated">
+    <ScalarVariable name="wheel_2l.Fz" valueReference="238" description="Vertical tire load" causality="output" variability="continuous" initial="calculated">
       <Real unit="N" displayUnit="kN"/>
     </ScalarVariable>
-    <ScalarVariable name="wheel_2r.brake_torque" valueReference="243" description="Brake torque" causality="output" variability="continuous" initial="calculated">
+    <ScalarVariable name="wheel_2l.brake_torque" valueReference="239" description="Brake torque" causality="output" variability="continuous" initial="calculated">
       <Real unit="N.m"/>
     </ScalarVariable>
-    <ScalarVariable name="energy.engine_work" valueReference="244" description="Work the engine delivered to the crank since the start" causality="output" variability="continuous" initial="calculated">
+    <ScalarVariable name="wheel_2r.speed" valueReference="240" description="Wheel speed" causality="output" variability="continuous" initial="calculated">
+      <Real unit="rad/s" displayUnit="rpm"/>
+    </ScalarVariable>
+    <ScalarVariable name="wheel_2r.Fx" valueReference="241" description="Longitudinal tire force" causality="output" variability="continuous" initial="calculated">
+      <Real unit="N" displayUnit="kN"/>
+    </ScalarVariable>
+    <ScalarVariable name="wheel_2r.slip" valueReference="242" description="Transient longitudinal slip" causality="output" variability="continuous" initial="calculated">
+      <Real unit="1" displayUnit="%"/>
+    </ScalarVariable>
+    <ScalarVariable name="wheel_2r.Fz" valueReference="243" description="Vertical tire load" causality="output" variability="continuous" initial="calculated">
+      <Real unit="N" displayUnit="kN"/>
+    </ScalarVariable>
+    <ScalarVariable name="wheel_2r.brake_torque" valueReference="244" description="Brake torque" causality="output" variability="continuous" initial="calculated">
+      <Real unit="N.m"/>
+    </ScalarVariable>
+    <ScalarVariable name="energy.engine_work" valueReference="245" description="Work the engine delivered to the crank since the start" causality="output" variability="continuous" initial="calculated">
       <Real unit="J" displayUnit="kJ"/>
     </ScalarVariable>
-    <ScalarVariable name="energy.external_work" valueReference="245" description="Work of external torque sources since the start" causality="output" variability="continuous" initial="calculated">
+    <ScalarVariable name="energy.external_work" valueReference="246" description="Work of external torque sources since the start" causality="output" variability="continuous" initial="calculated">
       <Real unit="J" displayUnit="kJ"/>
     </ScalarVariable>
-    <ScalarVariable name="energy.kinetic" valueReference="246" description="Kinetic energy gained since the start" causality="output" variability="continuous" initial="calculated">
+    <ScalarVariable name="energy.kinetic" valueReference="247" description="Kinetic energy gained since the start" causality="output" variability="continuous" initial="calculated">
       <Real unit="J" displayUnit="kJ"/>
     </ScalarVariable>
-    <ScalarVariable name="energy.clutch" valueReference="247" description="Energy dissipated in clutch slip and lock-up" causality="output" variability="continuous" initial="calculated">
+    <ScalarVariable name="energy.clutch" valueReference="248" description="Energy dissipated in clutch slip and lock-up" causality="output" variability="continuous" initial="calculated">
       <Real unit="J" displayUnit="kJ"/>
     </ScalarVariable>
-    <ScalarVariable name="energy.gears" valueReference="248" description="Energy lost in gear meshes, differentials and their locks" causality="output" variability="continuous" initial="calculated">
+    <ScalarVariable name="energy.gears" valueReference="249" description="Energy lost in gear meshes, differentials and their locks" causality="output" variability="continuous" initial="calculated">
       <Real unit="J" displayUnit="kJ"/>
     </ScalarVariable>
-    <ScalarVariable name="energy.tire_slip" valueReference="249" description="Energy dissipated in tire slip" causality="output" variability="continuous" initial="calculated">
+    <ScalarVariable name="energy.tire_slip" valueReference="250" description="Energy dissipated in tire slip" causality="output" variability="continuous" initial="calculated">
       <Real unit="J" displayUnit="kJ"/>
     </ScalarVariable>
-    <ScalarVariable name="energy.rolling" valueReference="250" description="Energy lost to rolling resistance" causality="output" variability="continuous" initial="calculated">
+    <ScalarVariable name="energy.rolling" valueReference="251" description="Energy lost to rolling resistance" causality="output" variability="continuous" initial="calculated">
       <Real unit="J" displayUnit="kJ"/>
     </ScalarVariable>
-    <ScalarVariable name="energy.air" valueReference="251" description="Energy lost to air drag" causality="output" variability="continuous" initial="calculated">
+    <ScalarVariable name="energy.air" valueReference="252" description="Energy lost to air drag" causality="output" variability="continuous" initial="calculated">
       <Real unit="J" displayUnit="kJ"/>
     </ScalarVariable>
-    <ScalarVariable name="energy.brakes" valueReference="252" description="Energy dissipated in the brakes" causality="output" variability="continuous" initial="calculated">
+    <ScalarVariable name="energy.brakes" valueReference="253" description="Energy dissipated in the brakes" causality="output" variability="continuous" initial="calculated">
       <Real unit="J" displayUnit="kJ"/>
     </ScalarVariable>
-    <ScalarVariable name="energy.shafts" valueReference="253" description="Energy dissipated in shaft damping" causality="output" variability="continuous" initial="calculated">
+    <ScalarVariable name="energy.shafts" valueReference="254" description="Energy dissipated in shaft damping" causality="output" variability="continuous" initial="calculated">
       <Real unit="J" displayUnit="kJ"/>
     </ScalarVariable>
-    <ScalarVariable name="energy.grade" valueReference="254" description="Potential energy gained on the slope" causality="output" variability="continuous" initial="calculated">
+    <ScalarVariable name="energy.grade" valueReference="255" description="Potential energy gained on the slope" causality="output" variability="continuous" initial="calculated">
       <Real unit="J" displayUnit="kJ"/>
     </ScalarVariable>
-    <ScalarVariable name="energy.stored" valueReference="255" description="Elastic energy stored in shafts, tires and stuck couplings (change since the start)" causality="output" variability="continuous" initial="calculated">
+    <ScalarVariable name="energy.stored" valueReference="256" description="Elastic energy stored in shafts, tires and stuck couplings (change since the start)" causality="output" variability="continuous" initial="calculated">
       <Real unit="J" displayUnit="kJ"/>
     </ScalarVariable>
-    <ScalarVariable name="energy.balance" valueReference="256" description="Residual of the energy audit (engine + external work minus everything above)" causality="output" variability="continuous" initial="calculated">
+    <ScalarVariable name="energy.balance" valueReference="257" description="Residual of the energy audit (engine + external work minus everything above)" causality="output" variability="continuous" initial="calculated">
       <Real unit="J" displayUnit="kJ"/>
     </ScalarVariable>
   </ModelVariables>
@@ -927,6 +930,7 @@
       <Unknown index="255" dependencies=""/>
       <Unknown index="256" dependencies=""/>
       <Unknown index="257" dependencies=""/>
+      <Unknown index="258" dependencies=""/>
     </Outputs>
     <InitialUnknowns>
       <Unknown index="185"/>
@@ -1002,6 +1006,7 @@
       <Unknown index="255"/>
       <Unknown index="256"/>
       <Unknown index="257"/>
+      <Unknown index="258"/>
     </InitialUnknowns>
   </ModelStructure>
 </fmiModelDescription>

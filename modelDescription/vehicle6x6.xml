@@ -1,5 +1,5 @@
 <?xml version="1.0" encoding="UTF-8"?>
-<fmiModelDescription fmiVersion="2.0" modelName="vehicle6x6" guid="{2c29dde3-de71-60fa-156b-2074f7a22429}" description="41 t 6x6 truck: engine, clutch, 7F+R gearbox, five differentials, six braked wheels, Magic Formula tires, built-in start/shift/brake control" author="powertrain-fmu contributors" version="0.1.0" generationTool="powertrain-fmu 0.1.0" license="MIT" generationDateAndTime="1970-01-01T00:00:00Z" variableNamingConvention="structured" numberOfEventIndicators="0">
+<fmiModelDescription fmiVersion="2.0" modelName="vehicle6x6" guid="{4a3a1b51-97fc-c6ca-6e4e-51ecd40f98c0}" description="41 t 6x6 truck: engine, clutch, 7F+R gearbox, five differentials, six braked wheels, Magic Formula tires, built-in start/shift/brake control" author="powertrain-fmu contributors" version="0.1.0" generationTool="powertrain-fmu 0.1.0" license="MIT" generationDateAndTime="1970-01-01T00:00:00Z" variableNamingConvention="structured" numberOfEventIndicators="0">
   <CoSimulation modelIdentifier="vehicle6x6" needsExecutionTool="false" canHandleVariableCommunicationStepSize="true" canInterpolateInputs="false" maxOutputDerivativeOrder="0" canRunAsynchronuously="false" canBeInstantiatedOnlyOncePerProcess="false" canNotUseMemoryManagementFunctions="true" canGetAndSetFMUstate="true" canSerializeFMUstate="true" providesDirectionalDerivative="false"/>
   <UnitDefinitions>
     <Unit name="1">
@@ -917,133 +917,136 @@
     <ScalarVariable name="vehicle.axle[3].Fz" valueReference="278" description="Vertical load of axle 3: the sum of the loads its tires used in the last step" causality="output" variability="continuous" initial="calculated">
       <Real unit="N" displayUnit="kN"/>
     </ScalarVariable>
-    <ScalarVariable name="wheel_1l.speed" valueReference="279" description="Wheel speed" causality="output" variability="continuous" initial="calculated">
-      <Real unit="rad/s" displayUnit="rpm"/>
-    </ScalarVariable>
-    <ScalarVariable name="wheel_1l.Fx" valueReference="280" description="Longitudinal tire force" causality="output" variability="continuous" initial="calculated">
-      <Real unit="N" displayUnit="kN"/>
-    </ScalarVariable>
-    <ScalarVariable name="wheel_1l.slip" valueReference="281" description="Transient longitudinal slip" causality="output" variability="continuous" initial="calculated">
-      <Real unit="1" displayUnit="%"/>
-    </ScalarVariable>
-    <ScalarVariable name="wheel_1l.Fz" valueReference="282" description="Vertical tire load" causality="output" variability="continuous" initial="calculated">
-      <Real unit="N" displayUnit="kN"/>
-    </ScalarVariable>
-    <ScalarVariable name="wheel_1l.brake_torque" valueReference="283" description="Brake torque" causality="output" variability="continuous" initial="calculated">
+    <ScalarVariable name="vehicle.brake_torque" valueReference="279" description="Sum of the wheels&apos; brake torques, positive against forward rotation (negative while the brakes hold the vehicle against rolling back): the control block&apos;s brake_torque input" causality="output" variability="continuous" initial="calculated">
       <Real unit="N.m"/>
     </ScalarVariable>
-    <ScalarVariable name="wheel_1r.speed" valueReference="284" description="Wheel speed" causality="output" variability="continuous" initial="calculated">
+    <ScalarVariable name="wheel_1l.speed" valueReference="280" description="Wheel speed" causality="output" variability="continuous" initial="calculated">
       <Real unit="rad/s" displayUnit="rpm"/>
     </ScalarVariable>
-    <ScalarVariable name="wheel_1r.Fx" valueReference="285" description="Longitudinal tire force" causality="output" variability="continuous" initial="calculated">
+    <ScalarVariable name="wheel_1l.Fx" valueReference="281" description="Longitudinal tire force" causality="output" variability="continuous" initial="calculated">
       <Real unit="N" displayUnit="kN"/>
     </ScalarVariable>
-    <ScalarVariable name="wheel_1r.slip" valueReference="286" description="Transient longitudinal slip" causality="output" variability="continuous" initial="calculated">
+    <ScalarVariable name="wheel_1l.slip" valueReference="282" description="Transient longitudinal slip" causality="output" variability="continuous" initial="calculated">
       <Real unit="1" displayUnit="%"/>
     </ScalarVariable>
-    <ScalarVariable name="wheel_1r.Fz" valueReference="287" description="Vertical tire load" causality="output" variability="continuous" initial="calculated">
+    <ScalarVariable name="wheel_1l.Fz" valueReference="283" description="Vertical tire load" causality="output" variability="continuous" initial="calculated">
       <Real unit="N" displayUnit="kN"/>
     </ScalarVariable>
-    <ScalarVariable name="wheel_1r.brake_torque" valueReference="288" description="Brake torque" causality="output" variability="continuous" initial="calculated">
+    <ScalarVariable name="wheel_1l.brake_torque" valueReference="284" description="Brake torque" causality="output" variability="continuous" initial="calculated">
       <Real unit="N.m"/>
     </ScalarVariable>
-    <ScalarVariable name="wheel_2l.speed" valueReference="289" description="Wheel speed" causality="output" variability="continuous" initial="calculated">
+    <ScalarVariable name="wheel_1r.speed" valueReference="285" description="Wheel speed" causality="output" variability="continuous" initial="calculated">
       <Real unit="rad/s" displayUnit="rpm"/>
     </ScalarVariable>
-    <ScalarVariable name="wheel_2l.Fx" valueReference="290" description="Longitudinal tire force" causality="output" variability="continuous" initial="calculated">
+    <ScalarVariable name="wheel_1r.Fx" valueReference="286" description="Longitudinal tire force" causality="output" variability="continuous" initial="calculated">
       <Real unit="N" displayUnit="kN"/>
     </ScalarVariable>
-    <ScalarVariable name="wheel_2l.slip" valueReference="291" description="Transient longitudinal slip" causality="output" variability="continuous" initial="calculated">
+    <ScalarVariable name="wheel_1r.slip" valueReference="287" description="Transient longitudinal slip" causality="output" variability="continuous" initial="calculated">
       <Real unit="1" displayUnit="%"/>
     </ScalarVariable>
-    <ScalarVariable name="wheel_2l.Fz" valueReference="292" description="Vertical tire load" causality="output" variability="continuous" initial="calculated">
+    <ScalarVariable name="wheel_1r.Fz" valueReference="288" description="Vertical tire load" causality="output" variability="continuous" initial="calculated">
       <Real unit="N" displayUnit="kN"/>
     </ScalarVariable>
-    <ScalarVariable name="wheel_2l.brake_torque" valueReference="293" description="Brake torque" causality="output" variability="continuous" initial="calculated">
+    <ScalarVariable name="wheel_1r.brake_torque" valueReference="289" description="Brake torque" causality="output" variability="continuous" initial="calculated">
       <Real unit="N.m"/>
     </ScalarVariable>
-    <ScalarVariable name="wheel_2r.speed" valueReference="294" description="Wheel speed" causality="output" variability="continuous" initial="calculated">
+    <ScalarVariable name="wheel_2l.speed" valueReference="290" description="Wheel speed" causality="output" variability="continuous" initial="calculated">
       <Real unit="rad/s" displayUnit="rpm"/>
     </ScalarVariable>
-    <ScalarVariable name="wheel_2r.Fx" valueReference="295" description="Longitudinal tire force" causality="output" variability="continuous" initial="calculated">
+    <ScalarVariable name="wheel_2l.Fx" valueReference="291" description="Longitudinal tire force" causality="output" variability="continuous" initial="calculated">
       <Real unit="N" displayUnit="kN"/>
     </ScalarVariable>
-    <ScalarVariable name="wheel_2r.slip" valueReference="296" description="Transient longitudinal slip" causality="output" variability="continuous" initial="calculated">
+    <ScalarVariable name="wheel_2l.slip" valueReference="292" description="Transient longitudinal slip" causality="output" variability="continuous" initial="calculated">
       <Real unit="1" displayUnit="%"/>
     </ScalarVariable>
-    <ScalarVariable name="wheel_2r.Fz" valueReference="297" description="Vertical tire load" causality="output" variability="continuous" initial="calculated">
+    <ScalarVariable name="wheel_2l.Fz" valueReference="293" description="Vertical tire load" causality="output" variability="continuous" initial="calculated">
       <Real unit="N" displayUnit="kN"/>
     </ScalarVariable>
-    <ScalarVariable name="wheel_2r.brake_torque" valueReference="298" description="Brake torque" causality="output" variability="continuous" initial="calculated">
+    <ScalarVariable name="wheel_2l.brake_torque" valueReference="294" description="Brake torque" causality="output" variability="continuous" initial="calculated">
       <Real unit="N.m"/>
     </ScalarVariable>
-    <ScalarVariable name="wheel_3l.speed" valueReference="299" description="Wheel speed" causality="output" variability="continuous" initial="calculated">
+    <ScalarVariable name="wheel_2r.speed" valueReference="295" description="Wheel speed" causality="output" variability="continuous" initial="calculated">
       <Real unit="rad/s" displayUnit="rpm"/>
     </ScalarVariable>
-    <ScalarVariable name="wheel_3l.Fx" valueReference="300" description="Longitudinal tire force" causality="output" variability="continuous" initial="calculated">
+    <ScalarVariable name="wheel_2r.Fx" valueReference="296" description="Longitudinal tire force" causality="output" variability="continuous" initial="calculated">
       <Real unit="N" displayUnit="kN"/>
     </ScalarVariable>
-    <ScalarVariable name="wheel_3l.slip" valueReference="301" description="Transient longitudinal slip" causality="output" variability="continuous" initial="calculated">
+    <ScalarVariable name="wheel_2r.slip" valueReference="297" description="Transient longitudinal slip" causality="output" variability="continuous" initial="calculated">
       <Real unit="1" displayUnit="%"/>
     </ScalarVariable>
-    <ScalarVariable name="wheel_3l.Fz" valueReference="302" description="Vertical tire load" causality="output" variability="continuous" initial="calculated">
+    <ScalarVariable name="wheel_2r.Fz" valueReference="298" description="Vertical tire load" causality="output" variability="continuous" initial="calculated">
       <Real unit="N" displayUnit="kN"/>
     </ScalarVariable>
-    <ScalarVariable name="wheel_3l.brake_torque" valueReference="303" description="Brake torque" causality="output" variability="continuous" initial="calculated">
+    <ScalarVariable name="wheel_2r.brake_torque" valueReference="299" description="Brake torque" causality="output" variability="continuous" initial="calculated">
       <Real unit="N.m"/>
     </ScalarVariable>
-    <ScalarVariable name="wheel_3r.speed" valueReference="304" description="Wheel speed" causality="output" variability="continuous" initial="calculated">
+    <ScalarVariable name="wheel_3l.speed" valueReference="300" description="Wheel speed" causality="output" variability="continuous" initial="calculated">
       <Real unit="rad/s" displayUnit="rpm"/>
     </ScalarVariable>
-    <ScalarVariable name="wheel_3r.Fx" valueReference="305" description="Longitudinal tire force" causality="output" variability="continuous" initial="calculated">
+    <ScalarVariable name="wheel_3l.Fx" valueReference="301" description="Longitudinal tire force" causality="output" variability="continuous" initial="calculated">
       <Real unit="N" displayUnit="kN"/>
     </ScalarVariable>
-    <ScalarVariable name="wheel_3r.slip" valueReference="306" description="Transient longitudinal slip" causality="output" variability="continuous" initial="calculated">
+    <ScalarVariable name="wheel_3l.slip" valueReference="302" description="Transient longitudinal slip" causality="output" variability="continuous" initial="calculated">
       <Real unit="1" displayUnit="%"/>
     </ScalarVariable>
-    <ScalarVariable name="wheel_3r.Fz" valueReference="307" description="Vertical tire load" causality="output" variability="continuous" initial="calculated">
+    <ScalarVariable name="wheel_3l.Fz" valueReference="303" description="Vertical tire load" causality="output" variability="continuous" initial="calculated">
       <Real unit="N" displayUnit="kN"/>
     </ScalarVariable>
-    <ScalarVariable name="wheel_3r.brake_torque" valueReference="308" description="Brake torque" causality="output" variability="continuous" initial="calculated">
+    <ScalarVariable name="wheel_3l.brake_torque" valueReference="304" description="Brake torque" causality="output" variability="continuous" initial="calculated">
       <Real unit="N.m"/>
     </ScalarVariable>
-    <ScalarVariable name="energy.engine_work" valueReference="309" description="Work the engine delivered to the crank since the start" causality="output" variability="continuous" initial="calculated">
+    <ScalarVariable name="wheel_3r.speed" valueReference="305" description="Wheel speed" causality="output" variability="continuous" initial="calculated">
+      <Real unit="rad/s" displayUnit="rpm"/>
+    </ScalarVariable>
+    <ScalarVariable name="wheel_3r.Fx" valueReference="306" description="Longitudinal tire force" causality="output" variability="continuous" initial="calculated">
+      <Real unit="N" displayUnit="kN"/>
+    </ScalarVariable>
+    <ScalarVariable name="wheel_3r.slip" valueReference="307" description="Transient longitudinal slip" causality="output" variability="continuous" initial="calculated">
+      <Real unit="1" displayUnit="%"/>
+    </ScalarVariable>
+    <ScalarVariable name="wheel_3r.Fz" valueReference="308" description="Vertical tire load" causality="output" variability="continuous" initial="calculated">
+      <Real unit="N" displayUnit="kN"/>
+    </ScalarVariable>
+    <ScalarVariable name="wheel_3r.brake_torque" valueReference="309" description="Brake torque" causality="output" variability="continuous" initial="calculated">
+      <Real unit="N.m"/>
+    </ScalarVariable>
+    <ScalarVariable name="energy.engine_work" valueReference="310" description="Work the engine delivered to the crank since the start" causality="output" variability="continuous" initial="calculated">
       <Real unit="J" displayUnit="kJ"/>
     </ScalarVariable>
-    <ScalarVariable name="energy.external_work" valueReference="310" description="Work of external torque sources since the start" causality="output" variability="continuous" initial="calculated">
+    <ScalarVariable name="energy.external_work" valueReference="311" description="Work of external torque sources since the start" causality="output" variability="continuous" initial="calculated">
       <Real unit="J" displayUnit="kJ"/>
     </ScalarVariable>
-    <ScalarVariable name="energy.kinetic" valueReference="311" description="Kinetic energy gained since the start" causality="output" variability="continuous" initial="calculated">
+    <ScalarVariable name="energy.kinetic" valueReference="312" description="Kinetic energy gained since the start" causality="output" variability="continuous" initial="calculated">
       <Real unit="J" displayUnit="kJ"/>
     </ScalarVariable>
-    <ScalarVariable name="energy.clutch" valueReference="312" description="Energy dissipated in clutch slip and lock-up" causality="output" variability="continuous" initial="calculated">
+    <ScalarVariable name="energy.clutch" valueReference="313" description="Energy dissipated in clutch slip and lock-up" causality="output" variability="continuous" initial="calculated">
       <Real unit="J" displayUnit="kJ"/>
     </ScalarVariable>
-    <ScalarVariable name="energy.gears" valueReference="313" description="Energy lost in gear meshes, differentials and their locks" causality="output" variability="continuous" initial="calculated">
+    <ScalarVariable name="energy.gears" valueReference="314" description="Energy lost in gear meshes, differentials and their locks" causality="output" variability="continuous" initial="calculated">
       <Real unit="J" displayUnit="kJ"/>
     </ScalarVariable>
-    <ScalarVariable name="energy.tire_slip" valueReference="314" description="Energy dissipated in tire slip" causality="output" variability="continuous" initial="calculated">
+    <ScalarVariable name="energy.tire_slip" valueReference="315" description="Energy dissipated in tire slip" causality="output" variability="continuous" initial="calculated">
       <Real unit="J" displayUnit="kJ"/>
     </ScalarVariable>
-    <ScalarVariable name="energy.rolling" valueReference="315" description="Energy lost to rolling resistance" causality="output" variability="continuous" initial="calculated">
+    <ScalarVariable name="energy.rolling" valueReference="316" description="Energy lost to rolling resistance" causality="output" variability="continuous" initial="calculated">
       <Real unit="J" displayUnit="kJ"/>
     </ScalarVariable>
-    <ScalarVariable name="energy.air" valueReference="316" description="Energy lost to air drag" causality="output" variability="continuous" initial="calculated">
+    <ScalarVariable name="energy.air" valueReference="317" description="Energy lost to air drag" causality="output" variability="continuous" initial="calculated">
       <Real unit="J" displayUnit="kJ"/>
     </ScalarVariable>
-    <ScalarVariable name="energy.brakes" valueReference="317" description="Energy dissipated in the brakes" causality="output" variability="continuous" initial="calculated">
+    <ScalarVariable name="energy.brakes" valueReference="318" description="Energy dissipated in the brakes" causality="output" variability="continuous" initial="calculated">
       <Real unit="J" displayUnit="kJ"/>
     </ScalarVariable>
-    <ScalarVariable name="energy.shafts" valueReference="318" description="Energy dissipated in shaft damping" causality="output" variability="continuous" initial="calculated">
+    <ScalarVariable name="energy.shafts" valueReference="319" description="Energy dissipated in shaft damping" causality="output" variability="continuous" initial="calculated">
       <Real unit="J" displayUnit="kJ"/>
     </ScalarVariable>
-    <ScalarVariable name="energy.grade" valueReference="319" description="Potential energy gained on the slope" causality="output" variability="continuous" initial="calculated">
+    <ScalarVariable name="energy.grade" valueReference="320" description="Potential energy gained on the slope" causality="output" variability="continuous" initial="calculated">
       <Real unit="J" displayUnit="kJ"/>
     </ScalarVariable>
-    <ScalarVariable name="energy.stored" valueReference="320" description="Elastic energy stored in shafts, tires and stuck couplings (change since the start)" causality="output" variability="continuous" initial="calculated">
+    <ScalarVariable name="energy.stored" valueReference="321" description="Elastic energy stored in shafts, tires and stuck couplings (change since the start)" causality="output" variability="continuous" initial="calculated">
       <Real unit="J" displayUnit="kJ"/>
     </ScalarVariable>
-    <ScalarVariable name="energy.balance" valueReference="321" description="Residual of the energy audit (engine + external work minus everything above)" causality="output" variability="continuous" initial="calculated">
+    <ScalarVariable name="energy.balance" valueReference="322" description="Residual of the energy audit (engine + external work minus everything above)" causality="output" variability="continuous" initial="calculated">
       <Real unit="J" displayUnit="kJ"/>
     </ScalarVariable>
   </ModelVariables>
@@ -1145,6 +1148,7 @@
       <Unknown index="320" dependencies=""/>
       <Unknown index="321" dependencies=""/>
       <Unknown index="322" dependencies=""/>
+      <Unknown index="323" dependencies=""/>
     </Outputs>
     <InitialUnknowns>
       <Unknown index="227"/>
@@ -1243,6 +1247,7 @@
       <Unknown index="320"/>
       <Unknown index="321"/>
       <Unknown index="322"/>
+      <Unknown index="323"/>
     </InitialUnknowns>
   </ModelStructure>
 </fmiModelDescription>

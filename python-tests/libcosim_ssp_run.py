@@ -4,7 +4,8 @@ default experiment's fixed-step annotation) and prints the observed values as JS
 test_ssp.py in a subprocess, so that a crash in libcosim cannot take pytest down.
 
 Usage: python libcosim_ssp_run.py SPEC.json, SPEC having ssp (the .ssp file), steps, and observe
-([[component, variable], ...], Real variables). Prints {"values": [[...] after each step],
+([[component, variable], ...] for Real variables, [component, variable, "integer"] for Integer
+ones). Prints {"values": [[...] after each step],
 "time_ns": [...]}. Exits non-zero with a message when the SSP does not load or a step fails.
 """
 
@@ -36,15 +37,16 @@ def main() -> None:
     if not execution.add_observer(observer=observer):
         sys.exit("add_observer failed")
     refs = []
-    for component, variable in spec["observe"]:
+    for component, variable, *kind in spec["observe"]:
         if component not in slaves or variable not in variables[component]:
             sys.exit(f"no variable {component}.{variable} in the loaded system")
-        refs.append((slaves[component], variables[component][variable]))
+        read = observer.last_integer_values if kind == ["integer"] else observer.last_real_values
+        refs.append((slaves[component], variables[component][variable], read))
     values, times = [], []
     for k in range(spec["steps"]):
         if not execution.step():
             sys.exit(f"step {k + 1} failed")
-        values.append([observer.last_real_values(slave_index=i, variable_references=[r])[0] for i, r in refs])
+        values.append([read(slave_index=i, variable_references=[r])[0] for i, r, read in refs])
         times.append(execution.status().current_time)
     json.dump({"values": values, "time_ns": times}, sys.stdout)
 

@@ -322,3 +322,84 @@ def test_libcosim_refuses_an_ssp_with_a_missing_fmu_or_a_connection_to_no_port(o
         print(f"{name}: exit {proc.returncode}: {proc.stderr.strip()[-300:]}")
         assert proc.returncode != 0
         assert expected in proc.stderr + proc.stdout, proc.stderr
+
+
+# ------------------------------------------------------------------------------------------
+# ECU in the loop: the vehicle FMU driven by the Control FMU (fmu-build --ssp ... --ecu)
+
+
+TRUCK = REPO / "vehicles" / "vehicle6x6.toml"
+ECU_OBSERVED = [
+    ["vehicle6x6", "vehicle.speed"],
+    ["vehicle6x6", "engine.speed"],
+    ["vehicle6x6", "gearbox.gear", "integer"],
+    ["vehicle6x6", "vehicle.brake_torque"],
+]
+
+
+@pytest.fixture(scope="module")
+def ecu_ssp(work):
+    out = work / "ecu"
+    proc = fmu_build("--ssp", TRUCK, "--ecu", "--no-build", "--out", out)
+    assert proc.returncode == 0, f"fmu-build --ssp --ecu failed:\n{proc.stdout}\n{proc.stderr}"
+    return out / "vehicle6x6_ecu.ssp"
+
+
+def gear_changes(times, gears):
+    """(time, new gear) at every change of the engaged gear."""
+    return [(times[k], int(gears[k])) for k in range(1, len(gears)) if gears[k] != gears[k - 1]]
+
+
+def test_ecu_ssp_validates_and_binds_external_control_and_the_control_parameters(ecu_ssp):
+    ssd_schema, ssv_schema = schema("SystemStructureDescription.xsd"), schema("SystemStructureParameterValues.xsd")
+    ns = {
+        "ssd": "http://ssp-standard.org/SSP1/SystemStructureDescription",
+        "ssv": "http://ssp-standard.org/SSP1/SystemStructureParameterValues",
+    }
+    with zipfile.ZipFile(ecu_ssp) as z:
+        ssd = etree.fromstring(z.read("SystemStructure.ssd"))
+        assert ssd_schema.validate(ssd), ssd_schema.error_log
+        components = {c.get("name"): c.get("source") for c in ssd.iterfind(".//ssd:Component", ns)}
+        assert components == {"vehicle6x6": "resources/vehicle6x6.fmu", "control": "resources/Control.fmu"}
+        params = {}
+        for n in (n for n in z.namelist() if n.endswith(".ssv")):
+            doc = etree.fromstring(z.read(n))
+            assert ssv_schema.validate(doc), f"{n}: {ssv_schema.error_log}"
+            for p in doc.iterfind(".//ssv:Parameter", ns):
+                params[(doc.get("name"), p.get("name"))] = p[0].get("value")
+    assert params[("vehicle6x6", "external_control")] == "true"
+    assert params[("control", "n_gears")] == "7"
+    connections = {(c.get("startElement"), c.get("startConnector"), c.get("endElement"), c.get("endConnector"))
+                   for c in ssd.iterfind(".//ssd:Connection", ns)}
+    assert ("vehicle6x6", "vehicle.brake_torque", "control", "brake_torque") in connections
+    assert ("control", "gear", "vehicle6x6", "gear") in connections
+    assert len(connections) == 9
+
+
+def test_ecu_in_the_loop_reproduces_the_built_in_control_run(ecu_ssp, tmp_path):
+    """The truck driven by the Control FMU through libcosim at the SSP's 1 ms step against the
+    monolithic FMU's built-in control at the same communication step: the same gears, each
+    engaged within 0.1 s, the vehicle speed within 0.5 % of its range at every point."""
+    h, stop = 0.001, 100.0
+    steps = int(round(stop / h))
+    cosim, times_ns = libcosim_values(ecu_ssp, steps, ECU_OBSERVED, tmp_path)
+    t = np.array(times_ns) * 1e-9
+    names = [v for _, v, *_ in ECU_OBSERVED]
+    mono = fmpy.simulate_fmu(str(fmu_dir() / "vehicle6x6.fmu"), stop_time=stop, output_interval=h, output=names)
+    ref = np.column_stack([mono[n][1 : steps + 1] for n in names])
+    np.testing.assert_allclose(t, mono["time"][1 : steps + 1], rtol=0, atol=1e-9)
+    ecu_gears, ref_gears = gear_changes(t, cosim[:, 2]), gear_changes(t, ref[:, 2])
+    print("gear changes, ECU loop:", [(round(a, 3), g) for a, g in ecu_gears])
+    print("gear changes, built-in:", [(round(a, 3), g) for a, g in ref_gears])
+    assert [g for _, g in ecu_gears] == [g for _, g in ref_gears]
+    engaged = [int(ref[0, 2])] * int(ref[0, 2] > 0) + [g for _, g in ref_gears if g > 0]
+    assert engaged == [1, 2, 3, 4, 5, 6, 7]
+    worst_shift = max(abs(a - b) for (a, _), (b, _) in zip(ecu_gears, ref_gears))
+    span = np.ptp(ref[:, 0])
+    worst_speed = np.max(np.abs(cosim[:, 0] - ref[:, 0])) / span
+    print(f"ECU loop against the built-in control: gears within {worst_shift * 1e3:.0f} ms, "
+          f"vehicle speed within {100 * worst_speed:.3f} % of its range {span * 3.6:.1f} km/h; "
+          f"final speed {cosim[-1, 0]:.2e} m/s; peak brake torque {cosim[:, 3].max():.0f} N.m")
+    assert worst_shift <= 0.1
+    assert worst_speed < 0.005
+    assert abs(cosim[-1, 0]) < 0.01 and cosim[:, 3].max() > 1e4, "it brakes to a stop"

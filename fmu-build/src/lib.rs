@@ -5,11 +5,13 @@
 //! - [`golden`]: the committed `modelDescription/*.xml` files, written and checked;
 //! - [`inspect`]: what a packaged library needs from the system (ELF headers);
 //! - [`ssp`]: a description as an SSP of block FMUs (`--ssp`);
+//! - [`ecu`]: a vehicle FMU with its control block as an ECU in the loop (`--ssp --ecu`);
 //! - [`workspace`]: finding the workspace and building the portable, stripped `libfmus.so`.
 //!
 //! Nothing here knows a particular model: everything is driven by `ModelInfo`.
 
 pub mod docs;
+pub mod ecu;
 pub mod golden;
 pub mod inspect;
 pub mod package;

@@ -31,6 +31,11 @@ usage:
       mass flange; the step is [ssp] step_size (default: the experiment's), checked against
       the shafts' stability limit at every mass they meet; block types without a block FMU of their own (wheel,
       vehicle, control, torque) and flanges joined directly are refused with file and line
+  fmu-build --ssp FILE.toml --ecu [--out DIR] [--no-build] [--binary PLATFORM=PATH]...
+      write DIR/<name>_ecu.ssp: the vehicle FMU of FILE.toml with external_control = true,
+      driven by the Control FMU (with the description's control parameters) as an ECU in the
+      loop: engine speed, vehicle speed, clutch slip and torque and the brake torque to the
+      control; throttle, clutch, gear and brake back; step [ssp] step_size (default 1 ms)
   fmu-build inspect FMU...
       list each FMU's libraries: size, needed system libraries, newest glibc symbol version,
       debug sections; exit non-zero if a linux64 library needs more than glibc 2.17 or
@@ -45,7 +50,7 @@ usage:
 enum Cmd {
     All { out: Option<PathBuf>, build: bool, binaries: Vec<Binary> },
     From { file: PathBuf, out: Option<PathBuf>, build: bool, binaries: Vec<Binary> },
-    Ssp { file: PathBuf, out: Option<PathBuf>, build: bool, binaries: Vec<Binary> },
+    Ssp { file: PathBuf, out: Option<PathBuf>, build: bool, binaries: Vec<Binary>, ecu: bool },
     Inspect { fmus: Vec<PathBuf> },
     Golden { write: bool, dir: Option<PathBuf> },
     Help,
@@ -61,11 +66,12 @@ fn parse(args: &[String]) -> Result<Cmd, String> {
     match command {
         "all" => {
             let (mut out, mut build, mut from, mut binaries) = (None, true, None, Vec::new());
-            let mut ssp = None;
+            let (mut ssp, mut ecu) = (None, false);
             while let Some(arg) = rest.next() {
                 match arg.as_str() {
                     "--out" => out = Some(value("--out", "a folder", &mut rest)?),
                     "--no-build" => build = false,
+                    "--ecu" => ecu = true,
                     "--from" => {
                         let takes = "a description FILE (.toml), e.g. --from vehicles/vehicle4x2.toml";
                         from = Some(value("--from", takes, &mut rest)?)
@@ -81,10 +87,13 @@ fn parse(args: &[String]) -> Result<Cmd, String> {
                     other => return Err(format!("`all`: unknown argument '{other}'")),
                 }
             }
+            if ecu && ssp.is_none() {
+                return Err("--ecu goes with --ssp FILE".to_string());
+            }
             Ok(match (from, ssp) {
                 (Some(_), Some(_)) => return Err("give one of --from and --ssp".to_string()),
                 (Some(file), None) => Cmd::From { file, out, build, binaries },
-                (None, Some(file)) => Cmd::Ssp { file, out, build, binaries },
+                (None, Some(file)) => Cmd::Ssp { file, out, build, binaries, ecu },
                 (None, None) => Cmd::All { out, build, binaries },
             })
         }
@@ -241,12 +250,24 @@ fn from(file: &std::path::Path, out: Option<PathBuf>, build: bool, extra: Vec<Bi
 
 /// Writes the SSP of one description. The description is checked as an assembly and as a
 /// system of block FMUs before the library is built or anything is written.
-fn ssp(file: &std::path::Path, out: Option<PathBuf>, build: bool, extra: Vec<Binary>) -> Result<(), String> {
-    fmus::described_model(file)?;
+///
+/// With `ecu`, the SSP is the description's own vehicle FMU driven by the Control FMU
+/// ([`fmu_build::ecu`]) instead of its blocks.
+fn ssp(file: &std::path::Path, out: Option<PathBuf>, build: bool, extra: Vec<Binary>, ecu: bool) -> Result<(), String> {
+    let vehicle = fmus::described_model(file)?;
     let text = powertrain::assembly::desc::read_text(file, "description")?;
     let desc = powertrain::assembly::Description::parse(&text, &file.display().to_string())?;
-    let models = models()?;
-    let plan = ssp::plan(&desc, &models)?;
+    let mut models = models()?;
+    let plan = if ecu {
+        let plan = fmu_build::ecu::plan(&desc, &vehicle, &models)?;
+        // The vehicle is the description's model (its resources carry the description), which
+        // for a shipped preset replaces the shipped one of the same name.
+        models.retain(|m| m.model_name != vehicle.model_name);
+        models.push(std::sync::Arc::new(vehicle));
+        plan
+    } else {
+        ssp::plan(&desc, &models)?
+    };
     for warning in powertrain::assembly::checks::warnings(&desc)? {
         eprintln!("fmu-build: warning: {warning}");
     }
@@ -342,7 +363,7 @@ fn main() -> ExitCode {
     let result = match cmd {
         Cmd::All { out, build, binaries } => all(out, build, binaries).map(|()| true),
         Cmd::From { file, out, build, binaries } => from(&file, out, build, binaries).map(|()| true),
-        Cmd::Ssp { file, out, build, binaries } => ssp(&file, out, build, binaries).map(|()| true),
+        Cmd::Ssp { file, out, build, binaries, ecu } => ssp(&file, out, build, binaries, ecu).map(|()| true),
         Cmd::Inspect { fmus } => inspect(&fmus),
         Cmd::Golden { write, dir } => golden(write, dir),
         Cmd::Help => {

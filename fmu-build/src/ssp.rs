@@ -19,7 +19,7 @@
 
 use fmi2::meta::{Causality, VarKind};
 use fmi2::ModelInfo;
-use powertrain::assembly::desc::{line_of, Description};
+use powertrain::assembly::desc::{line_of, BlockDesc, Description};
 use powertrain::assembly::kinds::{self, PortKind};
 use powertrain::assembly::Interface;
 use std::collections::BTreeMap;
@@ -147,6 +147,7 @@ const NO_FMU: &[(&str, &str)] = &[
 pub enum Value {
     Real { value: f64, unit: Option<String> },
     Integer(i32),
+    Boolean(bool),
 }
 
 /// One component of the system: a block and its FMU.
@@ -242,36 +243,8 @@ pub fn plan(desc: &Description, models: &[Arc<ModelInfo>]) -> Result<Plan, Strin
         };
         let info = model(models, fmu.model)?;
         let kind = kinds::kind(&b.kind).ok_or_else(|| format!("block type '{}' is not in the catalog", b.kind))?;
-        let mut values = Vec::new();
-        let unit_of = |name: &str| {
-            info.variables.iter().find(|v| v.name == name).and_then(|v| match &v.kind {
-                VarKind::Real { unit, .. } => unit.clone(),
-                _ => None,
-            })
-        };
-        // The block's parameters: those of the description (given or default), by name.
-        let prefix = format!("{}.", b.name);
-        for p in interface.params.iter().filter(|p| p.name.starts_with(&prefix)) {
-            let name = &p.name[prefix.len()..];
-            if fmu.assembly_only.contains(&name) {
-                // A check of the whole vehicle (the engine's overspeed limit), not of the block:
-                // its FMU has no such parameter.
-                continue;
-            }
-            let var = info.variables.iter().find(|v| v.name == name && v.causality == Causality::Parameter);
-            if var.is_none() {
-                return Err(desc.error_at(
-                    b.span.clone(),
-                    &format!("block '{}': parameter '{name}' is not a parameter of the {} FMU", b.name, fmu.model),
-                ));
-            }
-            let value = if p.spec.integer {
-                Value::Integer(p.value as i32)
-            } else {
-                Value::Real { value: p.value, unit: unit_of(name) }
-            };
-            values.push((name.to_string(), value));
-        }
+        let mut values = block_values(desc, &interface, b, info, fmu.assembly_only)?;
+        let unit_of = |name: &str| var_unit(info, name);
         // Its signals: constants become the start values of the FMU's inputs.
         for s in kind.signals {
             let Some(&(_, input)) = fmu.signals.iter().find(|(n, _)| *n == s.name) else {
@@ -410,6 +383,40 @@ pub fn plan(desc: &Description, models: &[Arc<ModelInfo>]) -> Result<Plan, Strin
         stop_time: desc.experiment.stop_time,
         step,
     })
+}
+
+/// The parameter values of block `b` of `desc` (given or default) bound to the parameters of its
+/// FMU `info`, by name, leaving out `assembly_only` (checks of the whole vehicle, which the
+/// block's FMU does not have).
+pub fn block_values(
+    desc: &Description,
+    interface: &Interface,
+    b: &BlockDesc,
+    info: &ModelInfo,
+    assembly_only: &[&str],
+) -> Result<Vec<(String, Value)>, String> {
+    let mut values = Vec::new();
+    let prefix = format!("{}.", b.name);
+    for p in interface.params.iter().filter(|p| p.name.starts_with(&prefix)) {
+        let name = &p.name[prefix.len()..];
+        if assembly_only.contains(&name) {
+            continue;
+        }
+        let var = info.variables.iter().find(|v| v.name == name && v.causality == Causality::Parameter);
+        if var.is_none() {
+            return Err(desc.error_at(
+                b.span.clone(),
+                &format!("block '{}': parameter '{name}' is not a parameter of the {} FMU", b.name, info.model_name),
+            ));
+        }
+        let value = if p.spec.integer {
+            Value::Integer(p.value as i32)
+        } else {
+            Value::Real { value: p.value, unit: var_unit(info, name) }
+        };
+        values.push((name.to_string(), value));
+    }
+    Ok(values)
 }
 
 /// The step against the stability of every mass the shafts meet. For one shaft between two
@@ -674,6 +681,7 @@ pub fn ssv(component: &Component, models: &[Arc<ModelInfo>]) -> String {
             }
             Value::Real { value, unit: None } => format!("<ssv:Real value=\"{}\"/>", fmi2::xml::real(*value)),
             Value::Integer(i) => format!("<ssv:Integer value=\"{i}\"/>"),
+            Value::Boolean(b) => format!("<ssv:Boolean value=\"{b}\"/>"),
         };
         let _ = writeln!(out, "    <ssv:Parameter name=\"{}\">{v}</ssv:Parameter>", esc(name));
     }

@@ -282,3 +282,43 @@ fn a_constant_signal_is_the_start_value_of_the_fmu_input_and_an_integer_stays_on
     assert!(values("c").contains(&("engagement".to_string(), Value::Real { value: 0.5, unit: Some("1".to_string()) })));
     assert!(ssp::check(&plan, &models()).is_empty(), "{:?}", ssp::check(&plan, &models()));
 }
+
+/// `--ssp --ecu`: the truck's own FMU with external control and the Control FMU with the
+/// description's control parameters, joined by the nine signals the built-in control measures
+/// and commands, each an output of one and an input of the other with the same unit.
+#[test]
+fn the_ecu_loop_joins_the_vehicle_and_the_control_fmu_by_what_the_control_measures_and_commands() {
+    let file = repo().join("vehicles/vehicle6x6.toml");
+    let desc = Description::parse(&std::fs::read_to_string(&file).unwrap(), "vehicle6x6.toml").unwrap();
+    let vehicle = fmus::described_model(&file).unwrap();
+    let mut all = models();
+    let plan = fmu_build::ecu::plan(&desc, &vehicle, &all).unwrap();
+    assert_eq!((plan.name.as_str(), plan.step, plan.stop_time), ("vehicle6x6_ecu", 1e-3, 100.0));
+    assert_eq!(plan.models(), ["vehicle6x6", "Control"]);
+    assert_eq!(plan.components[0].values, [("external_control".to_string(), Value::Boolean(true))]);
+    assert!(plan.components[1].values.contains(&("n_gears".to_string(), Value::Integer(7))));
+    all.retain(|m| m.model_name != "vehicle6x6");
+    all.push(Arc::new(vehicle));
+    assert_eq!(ssp::check(&plan, &all), Vec::<String>::new());
+    let unit = |comp: &str, var: &str| {
+        let model = &plan.components.iter().find(|c| c.name == comp).unwrap().model;
+        let info = all.iter().find(|m| &m.model_name == model).unwrap();
+        match &info.variables.iter().find(|v| v.name == var).unwrap().kind {
+            VarKind::Real { unit, .. } => unit.clone(),
+            _ => None,
+        }
+    };
+    assert_eq!(plan.links.len(), 9);
+    for l in &plan.links {
+        assert_eq!(l.factor, 1.0);
+        assert_eq!(unit(&l.from.0, &l.from.1), unit(&l.to.0, &l.to.1), "{l:?}");
+    }
+    let ssv = ssp::ssv(&plan.components[0], &all);
+    assert!(ssv.contains("<ssv:Parameter name=\"external_control\"><ssv:Boolean value=\"true\"/></ssv:Parameter>"));
+    // Without a control block there is nothing to put in the loop.
+    let text =
+        std::fs::read_to_string(&file).unwrap().replace("[blocks.control]\ntype = \"control\"\nn_gears = 7\n", "");
+    let no_control = Description::parse(&text, "vehicle6x6.toml").unwrap();
+    let err = fmu_build::ecu::plan(&no_control, &all[0], &all).unwrap_err();
+    assert!(err.contains("needs a block of type 'control'"), "{err}");
+}

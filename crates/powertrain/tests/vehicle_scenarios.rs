@@ -258,3 +258,34 @@ fn axle_loads_are_the_loads_the_tires_used() {
         assert!((total - weight).abs() < 1e-9 * weight, "{name}: {total} N on the axles at rest, weight {weight} N");
     }
 }
+
+/// The vehicle's brake torque (what the control block's hill hold reads, and what an external
+/// control block is given) is the sum of its wheels' brake torques at every sample; the 6x6's
+/// brakes stop 41 t from its top speed, so the sum reaches at least the torque that decelerates
+/// the truck at the rate it slows down with (F·r_e per wheel summed: m·|a|·r_e, less the
+/// resistances' share), and it is zero while the truck drives.
+#[test]
+fn the_vehicle_brake_torque_is_the_sum_of_its_wheels() {
+    let tr = truck();
+    let total = tr.col("vehicle.brake_torque");
+    let wheels: Vec<Vec<f64>> = tr
+        .desc
+        .blocks
+        .iter()
+        .filter(|b| b.kind == "wheel")
+        .map(|b| tr.col(&format!("{}.brake_torque", b.name)))
+        .collect();
+    assert_eq!(wheels.len(), 6);
+    for (i, t) in total.iter().enumerate() {
+        let sum: f64 = wheels.iter().map(|w| w[i]).sum();
+        assert!((t - sum).abs() <= 1e-9 * sum.abs().max(1.0), "t = {}: {t} N·m, wheels {sum} N·m", tr.t[i]);
+    }
+    let peak = total.iter().cloned().fold(0.0, f64::max);
+    let itf = powertrain::assembly::Interface::of(&tr.desc).unwrap();
+    let value = |p: &str| itf.params.iter().find(|d| d.name == p).unwrap_or_else(|| panic!("{p}")).value;
+    let decel = tr.col("vehicle.acceleration").iter().cloned().fold(0.0, f64::min);
+    let needed = value("vehicle.mass") * -decel * value("wheel_1l.r_e");
+    assert!(peak > 0.5 * needed && peak < 1.5 * needed, "peak brake torque {peak} N·m, m·|a|·r_e = {needed} N·m");
+    let driving = tr.t.iter().position(|&t| t >= 20.0).unwrap();
+    assert_eq!(total[driving], 0.0, "brakes at 20 s");
+}

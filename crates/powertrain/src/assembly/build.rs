@@ -1015,7 +1015,7 @@ impl Assembly {
     }
 
     /// The sum of the wheels' brake torques now, positive against forward rotation (N·m).
-    fn brake_torque(&self) -> f64 {
+    pub fn brake_torque(&self) -> f64 {
         self.links.wheels.iter().map(|w| -self.net.port_torque(w.brake, 0)).sum()
     }
 

@@ -267,6 +267,14 @@ pub fn vehicle() -> KindSpec {
                     &format!("Vertical load of axle {a}: the sum of the loads its tires used in the last step"),
                 ));
             }
+            v.push(real(
+                n,
+                "brake_torque",
+                "N.m",
+                None,
+                "Sum of the wheels' brake torques, positive against forward rotation (negative while the brakes \
+                 hold the vehicle against rolling back): the control block's brake_torque input",
+            ));
             v
         },
         place: place_vehicle,
@@ -332,6 +340,7 @@ impl BlockRuntime for Vehicle {
         for (axle, load) in loads.iter().enumerate().take(self.params.axle_count()) {
             put(a.tire_loads_used(axle).unwrap_or(*load));
         }
+        put(a.brake_torque());
     }
     fn role(&self) -> Role {
         Role::Vehicle { body: self.body, params: self.params }
