@@ -451,6 +451,48 @@ pub enum EngineEvent {
     Start,
 }
 
+/// Whether an engine runs, and what decides its next stall or start ([`StallParams`]): the
+/// state machine the Engine block and the piston engine share.
+#[derive(Clone, Copy, Debug, PartialEq, Eq, Serialize, Deserialize)]
+pub struct RunState {
+    /// Whether the engine runs (burns fuel).
+    pub running: bool,
+    /// Whether a running engine has run above the stall speed since it started.
+    pub armed: bool,
+    /// Whether the starter turns the stopped engine.
+    pub cranking: bool,
+}
+
+impl RunState {
+    /// A running engine that has not yet run above its stall speed (as built).
+    pub const RUNNING: RunState = RunState { running: true, armed: false, cranking: false };
+
+    /// Engages the starter while `on` and the engine is stopped.
+    pub fn set_start(&mut self, on: bool) {
+        self.cranking = on && !self.running;
+    }
+
+    /// The running state after a step that ended at crank speed `w`: a running engine that has
+    /// run above ω_stall stalls below it, and at any speed below zero; a cranked engine fires at
+    /// ω_fire.
+    pub fn update(&mut self, w: f64, p: &StallParams) -> Option<EngineEvent> {
+        if self.running {
+            self.armed |= w >= p.w_stall;
+            if w < 0.0 || (self.armed && w < p.w_stall) {
+                self.running = false;
+                self.armed = false;
+                return Some(EngineEvent::Stall);
+            }
+        } else if self.cranking && w >= p.w_fire {
+            self.running = true;
+            self.cranking = false;
+            self.armed = w >= p.w_stall;
+            return Some(EngineEvent::Start);
+        }
+        None
+    }
+}
+
 /// The engine's torque as a network element acting on the crank body (usually gain 1):
 /// τ = g·T(g·ω, throttle) while running, the starter's torque while starting, else none.
 #[derive(Clone, Debug, Serialize, Deserialize, PartialEq)]
@@ -498,27 +540,27 @@ impl EngineElement {
         }
     }
 
-    /// Engages the starter while `on` and the engine is stopped.
-    pub fn set_start(&mut self, on: bool) {
-        self.cranking = on && !self.running;
+    /// The engine's running state.
+    pub fn run_state(&self) -> RunState {
+        RunState { running: self.running, armed: self.armed, cranking: self.cranking }
+    }
+    fn set_run_state(&mut self, s: RunState) {
+        (self.running, self.armed, self.cranking) = (s.running, s.armed, s.cranking);
     }
 
-    /// The running state after a step that ended at crank speed `w`.
+    /// Engages the starter while `on` and the engine is stopped.
+    pub fn set_start(&mut self, on: bool) {
+        let mut s = self.run_state();
+        s.set_start(on);
+        self.set_run_state(s);
+    }
+
+    /// The running state after a step that ended at crank speed `w` ([`RunState::update`]).
     pub fn update_running(&mut self, w: f64) -> Option<EngineEvent> {
-        if self.running {
-            self.armed |= w >= self.stall.w_stall;
-            if w < 0.0 || (self.armed && w < self.stall.w_stall) {
-                self.running = false;
-                self.armed = false;
-                return Some(EngineEvent::Stall);
-            }
-        } else if self.cranking && w >= self.stall.w_fire {
-            self.running = true;
-            self.cranking = false;
-            self.armed = w >= self.stall.w_stall;
-            return Some(EngineEvent::Start);
-        }
-        None
+        let mut s = self.run_state();
+        let event = s.update(w, &self.stall);
+        self.set_run_state(s);
+        event
     }
 }
 
