@@ -1,5 +1,5 @@
 <?xml version="1.0" encoding="UTF-8"?>
-<fmiModelDescription fmiVersion="2.0" modelName="PistonEngine" guid="{d3d3467d-e96a-c308-34fd-b291ca419f82}" description="V8 diesel from per-cylinder 720° torque, crank stiffness, torsional damper and flywheel (Kučera &amp; Píštěk §2.3)" author="powertrain-fmu contributors" version="0.1.0" generationTool="powertrain-fmu 0.1.0" license="MIT" generationDateAndTime="1970-01-01T00:00:00Z" variableNamingConvention="structured" numberOfEventIndicators="0">
+<fmiModelDescription fmiVersion="2.0" modelName="PistonEngine" guid="{344ac33b-675e-5c51-a2ad-18b2a4fbf58f}" description="V8 diesel from per-cylinder 720° torque, crank stiffness, torsional damper and flywheel (Kučera &amp; Píštěk §2.3)" author="powertrain-fmu contributors" version="0.1.0" generationTool="powertrain-fmu 0.1.0" license="MIT" generationDateAndTime="1970-01-01T00:00:00Z" variableNamingConvention="structured" numberOfEventIndicators="0">
   <CoSimulation modelIdentifier="PistonEngine" needsExecutionTool="false" canHandleVariableCommunicationStepSize="true" canInterpolateInputs="false" maxOutputDerivativeOrder="0" canRunAsynchronuously="false" canBeInstantiatedOnlyOncePerProcess="false" canNotUseMemoryManagementFunctions="true" canGetAndSetFMUstate="true" canSerializeFMUstate="true" providesDirectionalDerivative="false"/>
   <UnitDefinitions>
     <Unit name="1">
@@ -250,6 +250,24 @@
     <ScalarVariable name="P" valueReference="62" description="Power into the flywheel T·w" causality="output" variability="continuous" initial="calculated">
       <Real unit="W" displayUnit="kW"/>
     </ScalarVariable>
+    <ScalarVariable name="w_stall" valueReference="63" description="A running engine that has run faster stalls below this speed" causality="parameter" variability="fixed" initial="exact">
+      <Real unit="rad/s" displayUnit="rpm" min="0" max="1000" start="31.41592653589793"/>
+    </ScalarVariable>
+    <ScalarVariable name="w_fire" valueReference="64" description="A cranked engine fires at this speed" causality="parameter" variability="fixed" initial="exact">
+      <Real unit="rad/s" displayUnit="rpm" min="0.001" max="1000" start="15.707963267948966"/>
+    </ScalarVariable>
+    <ScalarVariable name="T_starter" valueReference="65" description="Starter torque at standstill" causality="parameter" variability="fixed" initial="exact">
+      <Real unit="N.m" min="0" max="100000" start="2000"/>
+    </ScalarVariable>
+    <ScalarVariable name="w_starter" valueReference="66" description="Starter no-load speed (its torque falls linearly to zero there)" causality="parameter" variability="fixed" initial="exact">
+      <Real unit="rad/s" displayUnit="rpm" min="0.001" max="1000" start="26.17993877991494"/>
+    </ScalarVariable>
+    <ScalarVariable name="start" valueReference="67" description="Starter: 1 cranks a stopped engine (from 0.5), 0 releases it" causality="input" variability="continuous">
+      <Real unit="1" start="0"/>
+    </ScalarVariable>
+    <ScalarVariable name="running" valueReference="68" description="1 while the engine runs, 0 when stopped" causality="output" variability="continuous" initial="calculated">
+      <Real unit="1"/>
+    </ScalarVariable>
   </ModelVariables>
   <ModelStructure>
     <Outputs>
@@ -258,6 +276,7 @@
       <Unknown index="61" dependencies=""/>
       <Unknown index="62" dependencies=""/>
       <Unknown index="63" dependencies=""/>
+      <Unknown index="69" dependencies=""/>
     </Outputs>
     <InitialUnknowns>
       <Unknown index="59"/>
@@ -265,6 +284,7 @@
       <Unknown index="61"/>
       <Unknown index="62"/>
       <Unknown index="63"/>
+      <Unknown index="69"/>
     </InitialUnknowns>
   </ModelStructure>
 </fmiModelDescription>

@@ -249,7 +249,8 @@ fn flywheel_mean_is_the_engine_block_torque_less_the_torsional_damping_losses() 
     d.run_to_steady(w, 1.0).unwrap();
     let e = d.engine();
     let springs: Vec<usize> = std::iter::once(e.damper_element()).chain(e.section_elements().iter().copied()).collect();
-    let cyls: Vec<usize> = e.cylinder_elements().to_vec();
+    // The cylinders with their friction: the Coulomb part is the throws' friction couplings.
+    let cyls: Vec<usize> = e.cylinder_elements().iter().chain(e.friction_elements()).copied().collect();
     let net = e.network();
     let work0: Vec<f64> = springs.iter().map(|&s| net.work(s)).collect();
     let stored0: Vec<f64> = springs.iter().map(|&s| net.stored_energy(s)).collect();

@@ -48,6 +48,10 @@ pub(crate) trait Block: Clone + Send + 'static {
     /// what the next step sees.
     fn write_outputs(&self, sim: &mut Self::Sim, v: &mut Values);
 
+    /// Passes the events of the step just taken (from `time` by `step`) to `log` (`logEvents`,
+    /// formatted only when the importer listens). By default a block has none.
+    fn log_events(&self, _sim: &mut Self::Sim, _time: f64, _step: f64, _log: &mut dyn Log) {}
+
     /// The outputs while there is no sim (see [`Block::BUILD_AT_ENTER`]); by default they keep
     /// their values.
     fn write_unbuilt_outputs(&self, _v: &mut Values) {}
@@ -110,11 +114,12 @@ impl<B: Block> Model for BlockFmu<B> {
         self.write_outputs(v);
         Ok(())
     }
-    fn do_step(&mut self, v: &mut Values, _time: f64, h: f64, _log: &mut dyn Log) -> Result<(), String> {
+    fn do_step(&mut self, v: &mut Values, time: f64, h: f64, log: &mut dyn Log) -> Result<(), String> {
         // Refuse a step with too many substeps before changing anything.
         let n = checked_substeps(h, v.real(self.block.internal_step()))?;
         let sim = self.sim.as_mut().ok_or("the model is not initialized")?;
         self.block.advance(sim, v, h / n as f64, n)?;
+        self.block.log_events(sim, time, h, log);
         self.block.write_outputs(sim, v);
         Ok(())
     }

@@ -3,8 +3,8 @@
 
 use super::{real_by_name, Block, BlockFmu, METHOD};
 use crate::iface;
-use fmi2::{Model, ModelInfo, Values};
-use powertrain::engine::{self, EngineMap};
+use fmi2::{Log, Model, ModelInfo, Values};
+use powertrain::engine::{self, EngineEvent, EngineMap};
 use powertrain::params::{spec, ParamSpec};
 use powertrain::piston::{self, CylinderElement, PistonConfig, PistonEngine};
 use powertrain::solver::Network;
@@ -31,16 +31,35 @@ pub fn info() -> Result<ModelInfo, String> {
              flywheel speed and angle. The default V8 (firing order 1-2-7-3-4-5-6-8, 90° V, \
              crossplane crank) reproduces the Engine block's curves as its cycle mean; the torque \
              ripple has the firing frequency (4 per revolution). Keep the internal step below \
-             about 1° of crank angle at the highest speed (default 50 µs). Outputs are states at \
-             the end of the step (no direct feedthrough).",
+             about 1° of crank angle at the highest speed (default 50 µs). Stall and start: once \
+             it has run above <code>w_stall</code>, the engine stalls when the flywheel falls \
+             below it (or whenever it turns backwards); a stopped engine burns no fuel, its \
+             cylinders only compress and expand their charge (no mean torque over a cycle) and \
+             its friction, the motoring curve, opposes the rotation either way (its value at \
+             zero speed as a Karnopp friction of the throws), so it never turns under its own \
+             torque; <code>start</code> ≥ 0.5 engages the starter on the flywheel of a stopped \
+             engine, and it fires at <code>w_fire</code> and runs up to idle. \
+             <code>running</code> is 1 while it runs; stalls and starts are logged under \
+             <code>logEvents</code>. Outputs are states at the end of the step (no direct \
+             feedthrough).",
         ),
     );
     iface::params(&mut b, piston::PARAMS);
     iface::params(&mut b, &map_params());
-    for s in piston::INPUTS {
+    // The stall and start variables come after those the FMU had before them, which keep their
+    // value references.
+    let added = |name: &str| matches!(name, "start" | "running");
+    for s in piston::INPUTS.iter().filter(|s| !added(s.name)) {
         iface::input(&mut b, s, 0.0);
     }
-    for s in piston::OUTPUTS {
+    for s in piston::OUTPUTS.iter().filter(|s| !added(s.name)) {
+        iface::output(&mut b, s, &[]);
+    }
+    iface::params(&mut b, &piston::stall_params());
+    for s in piston::INPUTS.iter().filter(|s| added(s.name)) {
+        iface::input(&mut b, s, 0.0);
+    }
+    for s in piston::OUTPUTS.iter().filter(|s| added(s.name)) {
         iface::output(&mut b, s, &[]);
     }
     b.default_experiment(0.0, 1.0, Some(1e-3));
@@ -53,16 +72,16 @@ pub fn info() -> Result<ModelInfo, String> {
 struct PistonBlock {
     info: Arc<ModelInfo>,
     step: u32,
-    /// u, T_out; w, phi, T, T_cyl, P.
-    io: [u32; 7],
+    /// u, T_out, start; w, phi, T, T_cyl, P, running.
+    io: [u32; 9],
 }
 
 pub fn make(info: &Arc<ModelInfo>) -> Result<Box<dyn Model>, String> {
-    for p in piston::PARAMS.iter().chain(map_params().iter()) {
+    for p in piston::PARAMS.iter().chain(map_params().iter()).chain(piston::stall_params().iter()) {
         info.vr(p.name)?;
     }
     let step = info.vr("internal_step")?;
-    let io = iface::vrs(info, ["u", "T_out", "w", "phi", "T", "T_cyl", "P"])?;
+    let io = iface::vrs(info, ["u", "T_out", "start", "w", "phi", "T", "T_cyl", "P", "running"])?;
     Ok(BlockFmu::boxed(PistonBlock { info: info.clone(), step, io }))
 }
 
@@ -107,21 +126,39 @@ impl Block for PistonBlock {
         cfg.k_flywheel = p("k_flywheel")?;
         cfg.c_damper = p("c_damper")?;
         cfg.k_damper = p("k_damper")?;
+        cfg.stall = piston::stall_from_lookup(real_by_name(&self.info, v))?;
         PistonEngine::new(&cfg, p("w_start")?, p("internal_step")?, METHOD)
     }
 
     fn advance(&self, m: &mut PistonEngine, v: &Values, h: f64, n: usize) -> Result<(), String> {
         m.set_step_size(h);
+        m.set_start(v.real(self.io[2]) >= 0.5);
         m.advance(v.real(self.io[0]), v.real(self.io[1]), n)
     }
 
+    fn log_events(&self, m: &mut PistonEngine, time: f64, step: f64, log: &mut dyn Log) {
+        // The engine's clock counts its internal steps from 0; the importer's from its start.
+        let offset = time + step - m.network().time();
+        let listening = log.events_enabled();
+        m.take_events(|t, e| {
+            if listening {
+                let what = match e {
+                    EngineEvent::Stall => "stalled",
+                    EngineEvent::Start => "started",
+                };
+                log.info(&format!("t = {:.6} s: engine: {what}", t + offset));
+            }
+        });
+    }
+
     fn write_outputs(&self, m: &mut PistonEngine, v: &mut Values) {
-        let [_, _, w, phi, t, t_cyl, pw] = self.io;
+        let [_, _, _, w, phi, t, t_cyl, pw, running] = self.io;
         v.set_real(w, m.speed());
         v.set_real(phi, m.angle());
         v.set_real(t, m.crank_torque());
         v.set_real(t_cyl, m.cylinder_torque_sum());
         v.set_real(pw, m.power());
+        v.set_real(running, if m.running() { 1.0 } else { 0.0 });
     }
 
     fn network(m: &PistonEngine) -> &Network<CylinderElement> {

@@ -7,7 +7,7 @@ use super::gas::GasModel;
 use super::kinematics::Geometry;
 use super::layout::Layout;
 use super::params::PARAMS;
-use crate::engine::EngineMap;
+use crate::engine::{EngineMap, StallParams};
 
 /// Everything that defines a piston engine.
 #[derive(Clone, Debug, PartialEq)]
@@ -42,6 +42,9 @@ pub struct PistonConfig {
     pub n_loads: usize,
     /// A user map instead of the gas model's (rows per load, see [`CylinderMap::from_rows`]).
     pub map: Option<CylinderMap>,
+    /// Stall and start ([`super::stall_defaults`]; the piston engine does not use `t_drag`:
+    /// its drag is its friction and the compression of its cylinders).
+    pub stall: StallParams,
 }
 
 impl PistonConfig {
@@ -72,6 +75,7 @@ impl PistonConfig {
             n_angle: 720,
             n_loads: 6,
             map: None,
+            stall: super::params::stall_defaults(),
         }
     }
 
@@ -84,6 +88,14 @@ impl PistonConfig {
     /// 0 … 1.05·max(T_max − T_min)/n_cyl.
     pub fn cylinder_model(&self) -> Result<CylinderModel, String> {
         self.engine.validate()?;
+        // The motoring curve is the friction (made odd in the speed): it must not drive.
+        if let Some(&(w, t)) = self.engine.motoring.iter().find(|p| p.1 > 0.0) {
+            return Err(format!(
+                "piston engine: the motoring torque {} N·m at {:.0} rpm is positive; it is the engine's friction, which must oppose the rotation (≤ 0)",
+                crate::params::readable(t),
+                w / crate::engine::RPM
+            ));
+        }
         let n_cyl = self.layout.cylinders.len().max(1);
         let map = match &self.map {
             Some(m) => m.clone(),

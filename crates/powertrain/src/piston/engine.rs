@@ -1,12 +1,14 @@
-//! The assembled piston engine ([`PistonEngine`]): damper ring, crank throws, flywheel and the
-//! cylinder elements as one network, its outputs, and its interface to the Dynamometer block
+//! The assembled piston engine ([`PistonEngine`]): damper ring, crank throws, flywheel, the
+//! cylinder elements, the throws' friction couplings and the starter as one network, its
+//! running state (stall and start), its outputs, and its interface to the Dynamometer block
 //! ([`DynoEngine`]).
 
 use super::config::PistonConfig;
 use super::cylinder::{CylinderElement, CylinderModel};
 use super::params::PARAMS;
 use crate::dynamometer::DynoEngine;
-use crate::solver::{BodyId, ElementId, Method, Network, NetworkBuilder, Ports};
+use crate::engine::{EngineEvent, RunState, StallParams};
+use crate::solver::{BodyId, Coupling, ElementId, Method, Network, NetworkBuilder, Ports};
 use std::f64::consts::PI;
 use std::sync::Arc;
 
@@ -22,11 +24,21 @@ pub struct PistonEngine {
     cylinders: Vec<ElementId>,
     sections: Vec<ElementId>,
     damper_spring: ElementId,
+    /// The Coulomb friction of each throw (a friction coupling to the ground).
+    frictions: Vec<ElementId>,
+    /// The starter's torque on the flywheel.
+    starter: ElementId,
     load: ElementId,
     throttle: f64,
     j_total: f64,
     model: Arc<CylinderModel>,
+    stall: StallParams,
+    /// Stalls and starts not yet taken ([`Self::take_events`]), with their times (s).
+    events: Vec<(f64, EngineEvent)>,
 }
+
+/// How many stalls and starts [`PistonEngine`] keeps until they are taken (more are dropped).
+const EVENT_CAPACITY: usize = 16;
 
 impl PistonEngine {
     pub fn new(cfg: &PistonConfig, w_start: f64, internal_step: f64, method: Method) -> Result<PistonEngine, String> {
@@ -46,6 +58,7 @@ impl PistonEngine {
         ] {
             chk(n, v)?;
         }
+        cfg.stall.validate()?;
         let delays = cfg.layout.firing_delays()?;
         let model = Arc::new(cfg.cylinder_model()?);
         let mut b = NetworkBuilder::new();
@@ -78,13 +91,25 @@ impl PistonEngine {
                 model: model.clone(),
                 phase: 2.0 * PI - delays[c],
                 throttle: 0.0,
+                run: RunState::RUNNING,
             };
             // Own state: the fuel speed, starting at the initial speed.
             cylinders.push(b.block(&format!("cylinder {}", c + 1), el, w_start));
         }
+        // The Coulomb part of the friction, shared by the throws as their cylinders.
+        let n_cyl = cfg.layout.cylinders.len() as f64;
+        let mut frictions = Vec::new();
+        for (k, &throw) in throws.iter().enumerate() {
+            let share = cfg.layout.cylinders.iter().filter(|p| p.throw == k).count() as f64 / n_cyl;
+            let mut c = Coupling::friction(Ports::one(throw, 1.0));
+            let cap = share * model.coulomb_friction();
+            c.set_capacity(cap, cap);
+            frictions.push(b.coupling(&format!("throw {} friction", k + 1), c));
+        }
+        let starter = b.torque("starter", Ports::one(flywheel, 1.0));
         let load = b.torque("T_out", Ports::one(flywheel, -1.0));
         let net = b.build(internal_step, method)?;
-        Ok(PistonEngine {
+        let mut e = PistonEngine {
             net,
             damper,
             throws,
@@ -92,11 +117,19 @@ impl PistonEngine {
             cylinders,
             sections,
             damper_spring,
+            frictions,
+            starter,
             load,
             throttle: 0.0,
             j_total: cfg.total_inertia(),
             model,
-        })
+            stall: cfg.stall,
+            events: Vec::with_capacity(EVENT_CAPACITY),
+        };
+        e.update_running();
+        e.events.clear();
+        e.net.settle_modes();
+        Ok(e)
     }
 
     /// The default V8 diesel at `w_start` with the default internal step (5e-5 s).
@@ -158,13 +191,87 @@ impl PistonEngine {
     pub fn power(&self) -> f64 {
         self.crank_torque() * self.speed()
     }
-    /// Sum of the cylinder torques at the current state (N·m).
+    /// Sum of the cylinder torques at the current state, their friction included (N·m): the
+    /// cylinder elements and the throws' friction couplings.
     pub fn cylinder_torque_sum(&self) -> f64 {
-        (0..self.cylinders.len()).map(|c| self.cylinder_torque(c)).sum()
+        (0..self.cylinders.len()).map(|c| self.cylinder_torque(c)).sum::<f64>() + self.coulomb_friction_torque()
     }
-    /// Torque of cylinder c (0-based) at the current state (N·m).
+    /// Torque of cylinder element c (0-based) at the current state (N·m): gas, oscillating
+    /// masses and the speed-dependent rest of its friction share (without the Coulomb part,
+    /// which its throw's friction coupling gives).
     pub fn cylinder_torque(&self, c: usize) -> f64 {
         self.net.element_eval(self.cylinders[c]).torque[0]
+    }
+    /// The torque of the throws' friction couplings on the crank now (N·m, the Coulomb part of
+    /// the friction: −F_0 while turning forwards, up to ±F_0 holding it at standstill).
+    pub fn coulomb_friction_torque(&self) -> f64 {
+        self.frictions.iter().map(|&e| self.net.element_eval(e).torque[0]).sum()
+    }
+    /// The network ids of the throws' friction couplings, front to rear.
+    pub fn friction_elements(&self) -> &[ElementId] {
+        &self.frictions
+    }
+    /// The network id of the starter's torque on the flywheel.
+    pub fn starter_element(&self) -> ElementId {
+        self.starter
+    }
+    /// The starter's torque on the flywheel now (N·m; zero unless cranking).
+    pub fn starter_torque(&self) -> f64 {
+        self.net.element_eval(self.starter).torque[0]
+    }
+    /// The stall and start parameters.
+    pub fn stall_params(&self) -> &StallParams {
+        &self.stall
+    }
+    /// The running state (the same in every cylinder).
+    pub fn run_state(&self) -> RunState {
+        self.cylinder(0).run
+    }
+    /// Whether the engine runs (fuels its cylinders).
+    pub fn running(&self) -> bool {
+        self.run_state().running
+    }
+    /// Engages the starter while `on` (and the engine stopped).
+    pub fn set_start(&mut self, on: bool) {
+        let mut s = self.run_state();
+        s.set_start(on);
+        self.set_run_state(s);
+    }
+    /// Stops the engine at once (the fuel cut off, as a driver turns the key off); the
+    /// starter is released.
+    pub fn stop(&mut self) {
+        if self.running() {
+            self.set_run_state(RunState { running: false, armed: false, cranking: false });
+            self.push_event(EngineEvent::Stall);
+        }
+    }
+    /// The stalls and starts since the last call, each with its time (s, the network's time
+    /// at the end of the internal step it happened in), in order.
+    pub fn take_events(&mut self, mut f: impl FnMut(f64, EngineEvent)) {
+        for &(t, e) in &self.events {
+            f(t, e);
+        }
+        self.events.clear();
+    }
+    fn set_run_state(&mut self, s: RunState) {
+        for &e in &self.cylinders {
+            if let Some(c) = self.net.block_mut(e) {
+                c.run = s;
+            }
+        }
+    }
+    fn push_event(&mut self, e: EngineEvent) {
+        if self.events.len() < EVENT_CAPACITY {
+            self.events.push((self.net.time(), e));
+        }
+    }
+    /// Stalls or starts the engine from the flywheel speed at the end of a step.
+    fn update_running(&mut self) {
+        let mut s = self.run_state();
+        if let Some(e) = s.update(self.speed(), &self.stall) {
+            self.set_run_state(s);
+            self.push_event(e);
+        }
     }
     /// The fuel speed ω_f of cylinder c (rad/s).
     pub fn fuel_speed(&self, c: usize) -> f64 {
@@ -197,12 +304,27 @@ impl PistonEngine {
         }
     }
 
-    /// Advances by `substeps` internal steps with throttle and load torque held.
+    /// Advances by `substeps` internal steps with throttle and load torque held. The starter's
+    /// torque is held over each internal step at its value at the step's start; the engine
+    /// stalls or starts at internal-step ends. A failed step leaves the engine as before the
+    /// first.
     pub fn advance(&mut self, throttle: f64, load_torque: f64, substeps: usize) -> Result<(), String> {
         self.set_throttle(throttle);
         self.net.set_torque(self.load, load_torque);
-        // A failed step leaves the network as before it (solver/state.rs).
-        self.net.steps_or_undo(substeps)
+        self.net.save_undo();
+        let n_events = self.events.len();
+        for _ in 0..substeps {
+            let s = self.run_state();
+            let t_start = if s.cranking { self.stall.starter_torque(self.speed()).0 } else { 0.0 };
+            self.net.set_torque(self.starter, t_start);
+            if let Err(e) = self.net.step() {
+                self.net.undo();
+                self.events.truncate(n_events);
+                return Err(e);
+            }
+            self.update_running();
+        }
+        Ok(())
     }
 }
 

@@ -128,7 +128,7 @@ pub use engine::PistonEngine;
 pub use gas::GasModel;
 pub use kinematics::Geometry;
 pub use layout::{CylinderPlace, Layout};
-pub use params::{INPUTS, OUTPUTS, PARAMS};
+pub use params::{stall_defaults, stall_from_lookup, stall_params, INPUTS, OUTPUTS, PARAMS, STARTER_TORQUE};
 
 const DEG: f64 = PI / 180.0;
 const FOUR_PI: f64 = 4.0 * PI;

@@ -2,8 +2,36 @@
 //! ([`OUTPUTS`]), with their units, defaults and ranges.
 
 use super::DEG;
-use crate::engine::RPM;
-use crate::params::{ParamSpec, SignalSpec};
+use crate::engine::{StallParams, RPM, STALL_PARAMS};
+use crate::params::{spec, ParamSpec, SignalSpec};
+
+/// The piston engine's default starter torque at standstill (N·m): it must carry the crank
+/// over the compression of the stopped engine (up to 1483 N·m for the default V8) and its
+/// friction (80 N·m). See the module documentation of [`crate::piston`].
+pub const STARTER_TORQUE: f64 = 2000.0;
+
+/// The stall and start parameters of the piston engine: the Engine block's ([`STALL_PARAMS`])
+/// without `T_drag` (the stopped piston engine's drag is its friction and the compression of its
+/// cylinders), with the starter torque of [`STARTER_TORQUE`].
+pub fn stall_params() -> Vec<ParamSpec> {
+    STALL_PARAMS
+        .iter()
+        .filter(|p| p.name != "T_drag")
+        .map(|p| if p.name == "T_starter" { ParamSpec { default: STARTER_TORQUE, ..*p } } else { *p })
+        .collect()
+}
+
+/// [`StallParams`] from the values of [`stall_params`] looked up by name (`T_drag`, which the
+/// piston engine does not use, at its default).
+pub fn stall_from_lookup(get: impl Fn(&str) -> f64) -> Result<StallParams, String> {
+    StallParams::from_lookup(|n| if n == "T_drag" { spec(STALL_PARAMS, n).default } else { get(n) })
+}
+
+/// The piston engine's default stall and start parameters.
+pub fn stall_defaults() -> StallParams {
+    let specs = stall_params();
+    stall_from_lookup(|n| spec(&specs, n).default).expect("the defaults are valid")
+}
 
 pub const PARAMS: &[ParamSpec] = &[
     ParamSpec {
@@ -251,6 +279,12 @@ pub const PARAMS: &[ParamSpec] = &[
 pub const INPUTS: &[SignalSpec] = &[
     SignalSpec { name: "u", unit: "1", display_unit: Some("%"), description: "Throttle (fuel demand) 0..1" },
     SignalSpec { name: "T_out", unit: "N.m", display_unit: None, description: "Load torque at the flywheel" },
+    SignalSpec {
+        name: "start",
+        unit: "1",
+        display_unit: None,
+        description: "Starter: 1 cranks a stopped engine (from 0.5), 0 releases it",
+    },
 ];
 
 pub const OUTPUTS: &[SignalSpec] = &[
@@ -264,4 +298,10 @@ pub const OUTPUTS: &[SignalSpec] = &[
     },
     SignalSpec { name: "T_cyl", unit: "N.m", display_unit: None, description: "Sum of the cylinder torques" },
     SignalSpec { name: "P", unit: "W", display_unit: Some("kW"), description: "Power into the flywheel T·w" },
+    SignalSpec {
+        name: "running",
+        unit: "1",
+        display_unit: None,
+        description: "1 while the engine runs, 0 when stopped",
+    },
 ];
