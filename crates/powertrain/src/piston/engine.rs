@@ -267,9 +267,13 @@ impl PistonEngine {
     }
     /// Stalls or starts the engine from the flywheel speed at the end of a step.
     fn update_running(&mut self) {
-        let mut s = self.run_state();
-        if let Some(e) = s.update(self.speed(), &self.stall) {
+        let before = self.run_state();
+        let mut s = before;
+        let event = s.update(self.speed(), &self.stall);
+        if s != before {
             self.set_run_state(s);
+        }
+        if let Some(e) = event {
             self.push_event(e);
         }
     }
