@@ -26,7 +26,17 @@
 //!   ([`crate::engine`]) with the same map, governors included. At the flywheel the mean is
 //!   lower by the power the crank, damper and flywheel-section damping dissipate from the
 //!   torsional vibration, divided by the speed (0.03–0.4 % for the default V8).
-//! - The friction (the Engine block's motoring curve and b) is shared equally by the cylinders.
+//! - The friction (the Engine block's motoring curve and b) is shared equally by the cylinders
+//!   and is odd in the speed, −sign(ω)·F(|ω|) with F(|ω|) = −T_min(|ω|) + b·|ω|, so it always
+//!   opposes the rotation. Its Coulomb part F₀ = −T_min(0) is a Karnopp friction coupling of
+//!   each throw to the ground (static and kinetic, its cylinders' share); the continuous rest
+//!   T_min(|ω|) − T_min(0) is in the cylinder elements. (The formula above is the sum.)
+//! - Stall and start ([`crate::engine::RunState`], [`crate::engine::StallParams`] without
+//!   `T_drag`): a running engine fuels its cylinders; it stalls below ω_stall once it has run
+//!   above it, and whenever the flywheel turns backwards. A stopped engine's cylinders get no
+//!   fuel (L = 0: the motored row, compression and expansion, zero cycle mean), so it is held by
+//!   its friction against its compression and never turns under its own torque. The starter,
+//!   T_starter·(1 − ω/ω_starter) on the flywheel, cranks a stopped engine; it fires at ω_fire.
 //! - The oscillating-mass torque −m_osc·ω²·x'·x'' is the constant-speed form of the inertia
 //!   force of piston, pin, rings and the oscillating part of the rod (m_osc) acting through
 //!   the slider-crank (virtual work: T·dθ = F·dx); it has zero cycle mean. The variable-inertia
@@ -109,7 +119,11 @@ cylinder c:  T_c = T_map(θ_c, load) (720° cycle; θ_c = φ_throw − φ_TDC,c 
 throw i:     J_throw·dω_i/dt = T_c,i + T_section,i−1 − T_section,i                 (eq. 2)
 sections:    T = c·(φ_i − φ_i+1) + k·(ω_i − ω_i+1)                              (eq. 1)
 damper:      ring J_damper on c_damper, k_damper at the front throw
-flywheel:    J_fly·dω/dt = T_last section − T_out";
+flywheel:    J_fly·dω/dt = T_last section + T_starter − T_out
+friction:    −sign(ω)·F(|ω|), F = −T_min(|ω|) + b·|ω|; F(0) as a Karnopp friction per throw
+stall:       stalls when ω < ω_stall (once it has run above it) or ω < 0; stopped: no fuel,
+             the cylinders only compress and expand; start: T_s = T_starter·(1 − ω/ω_starter)
+             on the flywheel while cranking, fires at ω ≥ ω_fire";
 use std::f64::consts::PI;
 
 mod config;
