@@ -6,7 +6,7 @@ use super::super::kinds::{Category, Place, PortKind, Role};
 use super::super::signal::Source;
 use super::interface::{check_blocks, Checked, Interface};
 use super::outputs::N_ENERGY;
-use super::step::{Events, MAX_EVENTS};
+use super::step::Events;
 use super::{Assembly, Commands, Overrides, SignalRt};
 use crate::control::Measured;
 use crate::elements::NetworkBuilder;
@@ -312,7 +312,7 @@ impl Assembly {
             out_blocks: Vec::new(),
             output_block: Vec::new(),
             categories,
-            events: Events { list: Vec::with_capacity(MAX_EVENTS), dropped: 0 },
+            events: Events::new(),
             watched: vec![0; checked.len()],
             block_names: checked.iter().map(|c| c.block.name.clone()).collect(),
             stored0,

@@ -32,14 +32,19 @@ pub struct Event {
 /// to [`MAX_EVENTS`] (the rest are counted).
 #[derive(Clone, Debug, Default)]
 pub struct Events {
-    pub(super) list: Vec<Event>,
-    pub(super) dropped: usize,
+    list: Vec<Event>,
+    dropped: usize,
 }
 
 /// The most events kept between two [`Assembly::take_events`].
 pub const MAX_EVENTS: usize = 64;
 
 impl Events {
+    /// An empty log with room for [`MAX_EVENTS`], so that a step never allocates for it.
+    pub(super) fn new() -> Events {
+        Events { list: Vec::with_capacity(MAX_EVENTS), dropped: 0 }
+    }
+
     fn push(&mut self, e: Event) {
         if self.list.len() < MAX_EVENTS {
             self.list.push(e);
