@@ -216,7 +216,7 @@ pub fn shaft_step_limit(c: f64, k: f64, j_reduced: f64) -> f64 {
 
 /// The system of block FMUs of `desc` (already checked as an assembly: every block type,
 /// parameter and port exists), with `models` the shipped interfaces.
-pub fn plan(desc: &Description, models: &[Arc<ModelInfo>]) -> Result<Plan, String> {
+pub fn plan(desc: &Description, models: &[Arc<ModelInfo>]) -> Result<Plan, powertrain::Error> {
     let interface = Interface::of(desc)?;
     let step = match &desc.ssp.step_size {
         Some(h) if !(h.get_ref().is_finite() && *h.get_ref() > 0.0) => {
@@ -275,7 +275,7 @@ pub fn plan(desc: &Description, models: &[Arc<ModelInfo>]) -> Result<Plan, Strin
         // Its signals: constants become the start values of the FMU's inputs.
         for s in kind.signals {
             let Some(&(_, input)) = fmu.signals.iter().find(|(n, _)| *n == s.name) else {
-                return Err(format!("block type '{}': signal '{}' has no FMU input", b.kind, s.name));
+                return Err(format!("block type '{}': signal '{}' has no FMU input", b.kind, s.name).into());
             };
             let entry = b.entries.iter().find(|(k, _, _)| k == s.name);
             let constant = match entry {
@@ -332,7 +332,7 @@ pub fn plan(desc: &Description, models: &[Arc<ModelInfo>]) -> Result<Plan, Strin
     let mut end_taken: BTreeMap<(String, String), usize> = BTreeMap::new();
     for c in &desc.connections {
         let line = line_of(&desc.text, c.span.start);
-        let side = |name: &str| -> Result<(String, String, String), String> {
+        let side = |name: &str| -> Result<(String, String, String), powertrain::Error> {
             let (b, p) = name.split_once('.').ok_or_else(|| desc.error_at(c.span.clone(), "not block.port"))?;
             let kind = desc.block(b).map(|x| x.kind.clone()).unwrap_or_default();
             Ok((b.to_string(), p.to_string(), kind))
@@ -419,7 +419,7 @@ pub fn plan(desc: &Description, models: &[Arc<ModelInfo>]) -> Result<Plan, Strin
 /// each body is checked with J = J_i/2 and the sums of its shafts' c and k: for two equal
 /// inertias that is the exact condition, otherwise a safe one (inertias joined rigidly inside a
 /// block, a gear pair, only lower the frequencies).
-fn check_step(desc: &Description, interface: &Interface, step: f64) -> Result<(), String> {
+fn check_step(desc: &Description, interface: &Interface, step: f64) -> Result<(), powertrain::Error> {
     let value =
         |block: &str, p: &str| interface.params.iter().find(|d| d.name == format!("{block}.{p}")).map(|d| d.value);
     /// A mass body the shafts meet: its inertia, Σc, Σk and the shafts' names.

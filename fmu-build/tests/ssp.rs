@@ -19,7 +19,7 @@ fn repo() -> PathBuf {
 
 fn plan_of(text: &str) -> Result<Plan, String> {
     let desc = Description::parse(text, "test.toml")?;
-    ssp::plan(&desc, &models())
+    Ok(ssp::plan(&desc, &models())?)
 }
 
 fn oscillator() -> String {

@@ -70,7 +70,7 @@ impl Source {
                 let message = format!("block '{block}': parameter '{param}' names {e}");
                 match desc.param_span(&s.name) {
                     Some(span) => desc.error_at(span, &message),
-                    None => format!("{}: {message}", desc.file),
+                    None => powertrain::Error::in_file(&desc.file, message),
                 }
             })?;
             files.push((s.value.clone(), t));
@@ -485,7 +485,7 @@ impl AssemblyFmu {
         desc.solver.order = v.integer(self.order).clamp(1, powertrain::solver::MAX_ORDER as i32) as usize;
         let ov = ValuesOverrides { values: v, params: &self.params, strings: &self.strings };
         let src = self.src.clone();
-        Assembly::with_files(&desc, &ov, &|n| src.read(n))
+        Ok(Assembly::with_files(&desc, &ov, &|n| src.read(n))?)
     }
 
     /// Writes every output of the state just built (at initialization the solver is not ahead).

@@ -961,7 +961,7 @@ impl Engine {
         for _ in 0..substeps {
             if let Err(e) = self.net.step() {
                 self.net.undo();
-                return Err(e);
+                return Err(e.into());
             }
             self.handle.update(&mut self.net);
         }

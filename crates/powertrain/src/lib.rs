@@ -23,6 +23,7 @@ pub mod differential;
 pub mod dynamometer;
 pub mod elements;
 pub mod engine;
+pub mod error;
 pub mod gearbox;
 pub mod inertia;
 pub mod longitudinal;
@@ -36,6 +37,7 @@ pub mod standalone;
 pub mod tire;
 
 pub use elements::{Network, NetworkBuilder};
+pub use error::{Error, ParamError};
 
 use assembly::kinds::KindSpec;
 

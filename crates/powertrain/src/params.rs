@@ -2,6 +2,8 @@
 //! parameter has a unit, a default, a valid range and a description, and a value outside the
 //! range gets an error naming the parameter, the value and the range.
 
+use crate::error::{ParamError, ParamProblem};
+
 /// `x` for a message, readable: the shortest decimal form that reads back to `x`, positional
 /// for 1e-5 ≤ |x| < 1e16 (`0.25`, `22000`) and with an exponent otherwise (`1e308`, `1e-9`),
 /// as the model descriptions write numbers; `inf`, `-inf`, `NaN`. (`{}` would print 1e308 as
@@ -34,23 +36,16 @@ pub struct ParamSpec {
 
 impl ParamSpec {
     /// `value` if it is finite and inside [min, max], else an error naming the parameter.
-    pub fn check(&self, value: f64) -> Result<f64, String> {
+    pub fn check(&self, value: f64) -> Result<f64, ParamError> {
+        let refuse = |problem| Err(ParamError { block: None, name: self.name, value, problem });
         if !value.is_finite() {
-            return Err(format!("parameter '{}' = {} is not a finite number", self.name, readable(value)));
+            return refuse(ParamProblem::NotFinite);
         }
         if value < self.min || value > self.max {
-            // Dimensionless values ("1") are written without a unit.
-            let unit = if self.unit == "1" { String::new() } else { format!(" {}", self.unit) };
-            return Err(format!(
-                "parameter '{}' = {}{unit} is outside the allowed range [{}, {}]{unit}",
-                self.name,
-                readable(value),
-                readable(self.min),
-                readable(self.max)
-            ));
+            return refuse(ParamProblem::OutOfRange { min: self.min, max: self.max, unit: self.unit });
         }
         if self.integer && value.fract() != 0.0 {
-            return Err(format!("parameter '{}' = {} must be a whole number", self.name, readable(value)));
+            return refuse(ParamProblem::NotWhole);
         }
         Ok(value)
     }
@@ -251,7 +246,7 @@ mod tests {
             description: "test",
         };
         assert_eq!(
-            spec.check(1e308).unwrap_err(),
+            spec.check(1e308).unwrap_err().to_string(),
             "parameter 'mass' = 1e308 kg is outside the allowed range [1, 1000000] kg"
         );
     }

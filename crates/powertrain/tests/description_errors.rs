@@ -27,7 +27,7 @@ J = 2.0
 
 fn build(text: &str) -> Result<Assembly, String> {
     let d = Description::parse(text, "truck.toml")?;
-    Assembly::new(&d, &NoOverrides, Path::new("."))
+    Ok(Assembly::new(&d, &NoOverrides, Path::new("."))?)
 }
 
 #[allow(clippy::err_expect, reason = "expect_err would print the whole assembly's Debug on failure")]
@@ -210,8 +210,9 @@ fn relations_between_parameters_name_the_block_and_its_line() {
 fn a_description_of_more_than_1_mb_is_refused() {
     let t = GOOD.to_string() + &"# a comment line of forty characters...\n".repeat(MAX_TEXT_BYTES / 40);
     let e = Description::parse(&t, "big.toml").unwrap_err();
+    assert!(matches!(&e, powertrain::Error::Description(d) if d.line.is_none()), "{e:?}");
     assert_eq!(
-        e,
+        e.to_string(),
         format!("big.toml: the description has {} bytes, more than the limit of 1 MB (1000000 bytes)", t.len())
     );
 }
@@ -270,6 +271,7 @@ fn a_control_block_with_more_gears_than_its_box_is_refused_at_its_line() {
     else {
         panic!("n_gears = 7 on a 5-speed box was accepted")
     };
+    let e = e.to_string();
     assert!(e.contains("'n_gears' = 7") && e.contains("5 forward gears"), "{e}");
     assert!(e.starts_with(&format!("truck.toml:{}:", line_of(&text, "[blocks.control]"))), "{e}");
 }
@@ -319,4 +321,36 @@ type = "shaft"
 "#;
     let e = error(text);
     assert!(e.contains("closes a loop of blocks"), "{e}");
+}
+
+#[test]
+fn a_refused_parameter_value_is_a_typed_error_with_the_same_message() {
+    use powertrain::error::{Error, ParamProblem};
+    let text = GOOD.replace("J = 2.0", "J = -2.0");
+    let d = Description::parse(&text, "truck.toml").unwrap();
+    let Err(Error::Description(e)) = Assembly::new(&d, &NoOverrides, Path::new(".")) else {
+        panic!("J = -2 was not refused as a description error")
+    };
+    let p = e.param.as_ref().expect("the refused parameter");
+    assert_eq!((p.block.as_deref(), p.name, p.value), (Some("J2"), "J", -2.0));
+    assert!(matches!(p.problem, ParamProblem::OutOfRange { .. }), "{p:?}");
+    assert_eq!(e.line, Some(line_of(&text, "J = -2.0")));
+    assert_eq!(e.to_string(), error(&text));
+
+    // An FMU's parameter overrides the description: the error names the block, not a line.
+    struct J2(f64);
+    impl powertrain::assembly::Overrides for J2 {
+        fn real(&self, name: &str) -> Option<f64> {
+            (name == "J2.J").then_some(self.0)
+        }
+        fn string(&self, _: &str) -> Option<String> {
+            None
+        }
+    }
+    let d = Description::parse(GOOD, "truck.toml").unwrap();
+    let Err(Error::Param(p)) = Assembly::new(&d, &J2(f64::NAN), Path::new(".")) else {
+        panic!("J = NaN was not refused as a parameter error")
+    };
+    assert_eq!(p.problem, ParamProblem::NotFinite);
+    assert_eq!(p.to_string(), "block 'J2': parameter 'J' = NaN is not a finite number");
 }

@@ -68,7 +68,7 @@ pub fn make(info: &Arc<ModelInfo>) -> Result<Box<dyn Model>, String> {
 
 impl PistonBlock {
     fn value(&self, v: &Values, specs: &[ParamSpec], name: &str) -> Result<f64, String> {
-        spec(specs, name).check(v.real(self.info.vr(name)?))
+        Ok(spec(specs, name).check(v.real(self.info.vr(name)?))?)
     }
 }
 

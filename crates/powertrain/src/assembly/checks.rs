@@ -12,9 +12,10 @@ use super::build::Interface;
 use super::desc::Description;
 use crate::clutch::{self, ClutchParams};
 use crate::engine;
+use crate::error::Error;
 
 /// The description's warnings, each naming the file, the line and the block.
-pub fn warnings(desc: &Description) -> Result<Vec<String>, String> {
+pub fn warnings(desc: &Description) -> Result<Vec<String>, Error> {
     let interface = Interface::of(desc)?;
     let value = |block: &str, param: &str| {
         let name = format!("{block}.{param}");
@@ -43,15 +44,18 @@ pub fn warnings(desc: &Description) -> Result<Vec<String>, String> {
         for &(engine, peak) in &engines {
             if kinetic < peak {
                 let needed = p.f_max * peak / kinetic;
-                out.push(desc.error_at(
-                    b.span.clone(),
-                    &format!(
+                out.push(
+                    desc.error_at(
+                        b.span.clone(),
+                        &format!(
                         "block '{}': kinetic capacity μ_k·F_max·r·N = {kinetic:.0} N·m at full engagement is below \
                          the {peak:.0} N·m peak torque of engine '{engine}': the clutch slips at full throttle \
                          (F_max ≥ {needed:.0} N holds it; truck clutches carry 1.3-1.5 times the peak)",
                         b.name
                     ),
-                ));
+                    )
+                    .to_string(),
+                );
             }
         }
     }

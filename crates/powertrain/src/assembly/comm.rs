@@ -34,6 +34,7 @@
 use super::build::{Assembly, Commands, ValueType, N_ENERGY};
 use crate::control::Controller;
 use crate::elements::Checkpoint;
+use crate::error::Error;
 
 /// The evolving state of an assembly, copied in place (no allocation once sized).
 #[derive(Clone, Debug, Default)]
@@ -148,7 +149,7 @@ impl Assembly {
     /// `internal_step` (see the module documentation). A failed step leaves the assembly as
     /// before the call: the network, the controller, the gear selections, the last step's
     /// commands and rates, and what was computed ahead.
-    pub fn advance(&mut self, h: f64, internal_step: f64) -> Result<(), String> {
+    pub fn advance(&mut self, h: f64, internal_step: f64) -> Result<(), Error> {
         crate::params::checked_substeps(h, internal_step)?;
         // A vehicle standing on a slope starts in equilibrium (equilibrium.rs).
         self.settle_initial_state();
@@ -191,7 +192,7 @@ impl Assembly {
         result
     }
 
-    fn advance_to(&mut self, target: f64, internal_step: f64) -> Result<(), String> {
+    fn advance_to(&mut self, target: f64, internal_step: f64) -> Result<(), Error> {
         let eps = 1e-9 * internal_step;
         if self.comm.ahead {
             self.comm.ahead = false;
@@ -262,7 +263,7 @@ impl Assembly {
 
     /// One step of `h` with the inputs saved in `slots[slot]` (those a step computed ahead was
     /// made with); the step size and the present inputs are kept.
-    fn step_with_inputs_of(&mut self, slot: usize, h: f64) -> Result<(), String> {
+    fn step_with_inputs_of(&mut self, slot: usize, h: f64) -> Result<(), Error> {
         let step = self.net.step_size();
         self.swap_inputs(slot);
         self.net.set_step_size(h);

@@ -28,6 +28,7 @@
 //! the line of its block). A description, and each file it names, is at most 1 MB of text
 //! ([`MAX_TEXT_BYTES`], [`read_text`]).
 
+use crate::error::{DescriptionError, Error, ParamError};
 use serde::Deserialize;
 use std::collections::BTreeMap;
 use std::ops::Range;
@@ -240,16 +241,19 @@ pub fn line_of(text: &str, pos: usize) -> usize {
 
 impl Description {
     /// Parses a description; `file` names it in errors.
-    pub fn parse(text: &str, file: &str) -> Result<Description, String> {
+    pub fn parse(text: &str, file: &str) -> Result<Description, Error> {
         if text.len() > MAX_TEXT_BYTES {
-            return Err(format!(
-                "{file}: the description has {} bytes, more than the limit of 1 MB ({MAX_TEXT_BYTES} bytes)",
-                text.len()
+            return Err(Error::in_file(
+                file,
+                format!(
+                    "the description has {} bytes, more than the limit of 1 MB ({MAX_TEXT_BYTES} bytes)",
+                    text.len()
+                ),
             ));
         }
         let raw: Raw = toml::from_str(text).map_err(|e| {
             let line = e.span().map(|s| line_of(text, s.start)).unwrap_or(0);
-            format!("{file}:{line}: {}", toml_message(text, e.message(), e.span()))
+            Error::at(file, line, toml_message(text, e.message(), e.span()))
         })?;
         let mut d = Description {
             file: file.to_string(),
@@ -298,8 +302,19 @@ impl Description {
     }
 
     /// `file:line: message` for an item at `span`.
-    pub fn error_at(&self, span: Range<usize>, message: &str) -> String {
-        format!("{}:{}: {}", self.file, line_of(&self.text, span.start), message)
+    pub fn error_at(&self, span: Range<usize>, message: &str) -> Error {
+        Error::at(&self.file, line_of(&self.text, span.start), message)
+    }
+
+    /// The error of block `block`'s parameter value refused at `span`.
+    pub fn param_error_at(&self, span: Range<usize>, block: &str, e: ParamError) -> Error {
+        let e = e.in_block(block);
+        Error::Description(Box::new(DescriptionError {
+            file: self.file.clone(),
+            line: Some(line_of(&self.text, span.start)),
+            message: e.to_string(),
+            param: Some(e),
+        }))
     }
 
     pub fn block(&self, name: &str) -> Option<&BlockDesc> {

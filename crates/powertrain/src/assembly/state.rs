@@ -17,6 +17,7 @@ use super::build::{Assembly, Commands};
 use super::comm::Snapshot;
 use crate::control::Controller;
 use crate::elements::{Checkpoint, NetworkState};
+use crate::error::Error;
 use crate::solver::state::{decode, encode};
 use serde::{Deserialize, Serialize};
 
@@ -98,7 +99,11 @@ impl SavedSnapshot {
 
 impl Assembly {
     /// Appends the state (one framed payload, tag `ASMB`) to `out`.
-    pub fn save_state(&self, out: &mut Vec<u8>) -> Result<(), String> {
+    pub fn save_state(&self, out: &mut Vec<u8>) -> Result<(), Error> {
+        self.save_framed(out).map_err(Error::State)
+    }
+
+    fn save_framed(&self, out: &mut Vec<u8>) -> Result<(), String> {
         let mut live = Snapshot::default();
         self.save_snapshot(&mut live);
         let c = &self.comm;
@@ -124,7 +129,11 @@ impl Assembly {
 
     /// Restores bytes written by [`Assembly::save_state`] of an assembly built from the same
     /// description; checks everything first and changes nothing on error.
-    pub fn restore_state(&mut self, bytes: &[u8]) -> Result<(), String> {
+    pub fn restore_state(&mut self, bytes: &[u8]) -> Result<(), Error> {
+        self.restore_checked(bytes).map_err(Error::State)
+    }
+
+    fn restore_checked(&mut self, bytes: &[u8]) -> Result<(), String> {
         let s: AssemblyState = decode(TAG, bytes)?;
         self.check_saved(&s.live)?;
         if s.stored0.len() != self.stored0.len() || !s.kinetic0.is_finite() {

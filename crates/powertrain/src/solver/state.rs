@@ -334,7 +334,7 @@ impl<B: BlockElement> Network<B> {
         for _ in 0..substeps {
             if let Err(e) = self.step() {
                 self.undo();
-                return Err(e);
+                return Err(e.into());
             }
         }
         Ok(())

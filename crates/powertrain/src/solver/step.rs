@@ -249,8 +249,9 @@ impl<B: BlockElement> Network<B> {
     /// [`EVENT_SUBSTEPS`] equal substeps, so that the lock or breakaway happens within h/4 of
     /// its instant instead of at the end of the step: the stick/slip events during a clutch
     /// engagement otherwise dominate the error of larger steps.
-    pub fn step(&mut self) -> Result<(), String> {
-        self.step_refined(EVENT_SUBSTEPS)
+    pub fn step(&mut self) -> Result<(), crate::Error> {
+        let time = self.time;
+        self.step_refined(EVENT_SUBSTEPS).map_err(|why| crate::Error::Step { time, why })
     }
 
     fn step_refined(&mut self, refine: usize) -> Result<(), String> {

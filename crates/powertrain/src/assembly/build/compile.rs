@@ -10,6 +10,7 @@ use super::step::Events;
 use super::{Assembly, Commands, Overrides, SignalRt};
 use crate::control::Measured;
 use crate::elements::NetworkBuilder;
+use crate::error::Error;
 use crate::solver::{BodyId, Method};
 use std::collections::BTreeMap;
 use std::path::{Path, PathBuf};
@@ -18,7 +19,7 @@ use std::path::{Path, PathBuf};
 /// by anything of the drivetrain (a detached ring of inertias), and a loop of connections
 /// closes a kinematic ring that no road closes (a differential connected back to itself); both
 /// are refused, at the line of the block or connection.
-fn check_graph(desc: &Description) -> Result<(), String> {
+fn check_graph(desc: &Description) -> Result<(), Error> {
     let n = desc.blocks.len();
     let index = |port: &str| desc.blocks.iter().position(|b| Some(b.name.as_str()) == port.split('.').next());
     let mut parent: Vec<usize> = (0..n).collect();
@@ -74,7 +75,7 @@ fn resolve(
     checked: &[Checked],
     name: &str,
     span: &std::ops::Range<usize>,
-) -> Result<(usize, usize), String> {
+) -> Result<(usize, usize), Error> {
     let (b, p) = name
         .split_once('.')
         .ok_or_else(|| desc.error_at(span.clone(), &format!("'{name}' is not of the form \"block.port\"")))?;
@@ -111,7 +112,7 @@ fn find_root(p: &mut [usize], mut i: usize) -> usize {
 
 impl Assembly {
     /// Builds the assembly; relative file parameters (tire files) are looked up in `dir`.
-    pub fn new(desc: &Description, overrides: &dyn Overrides, dir: &Path) -> Result<Assembly, String> {
+    pub fn new(desc: &Description, overrides: &dyn Overrides, dir: &Path) -> Result<Assembly, Error> {
         let read = |file: &str| -> Result<String, String> {
             let path = if Path::new(file).is_absolute() { PathBuf::from(file) } else { dir.join(file) };
             std::fs::read_to_string(&path).map_err(|e| format!("cannot read {}: {e}", path.display()))
@@ -124,13 +125,13 @@ impl Assembly {
         desc: &Description,
         overrides: &dyn Overrides,
         read: &dyn Fn(&str) -> Result<String, String>,
-    ) -> Result<Assembly, String> {
+    ) -> Result<Assembly, Error> {
         let mut checked = check_blocks(desc)?;
         let interface = Interface::of(desc)?;
         for c in checked.iter_mut() {
             for (i, p) in c.spec.params.iter().enumerate() {
                 if let Some(v) = overrides.real(&format!("{}.{}", c.block.name, p.name)) {
-                    c.values[i] = p.check(v).map_err(|e| format!("block '{}': {e}", c.block.name))?;
+                    c.values[i] = p.check(v).map_err(|e| e.in_block(&c.block.name))?;
                 }
             }
             for (i, s) in c.spec.strings.iter().enumerate() {
@@ -244,7 +245,7 @@ impl Assembly {
             let bodies: Vec<BodyId> = (0..c.spec.inertias.len()).map(|local| body(bi, local)).collect();
             let n_ends = c.spec.ports.iter().filter(|p| matches!(p.kind, PortKind::End(_))).count();
             let ends: Vec<Option<BodyId>> = (0..n_ends).map(|e| end_at.get(&(bi, e)).map(|&i| body_of[i])).collect();
-            let error_at_block = |e: &str| desc.error_at(c.block.span.clone(), e);
+            let error_at_block = |e: &str| desc.error_at(c.block.span.clone(), e).to_string();
             let mut place = Place {
                 name: &c.block.name,
                 spec: &c.spec,
@@ -271,9 +272,14 @@ impl Assembly {
         let method = match desc.solver.method.as_str() {
             "implicit" => Method::Implicit { order: desc.solver.order },
             "rk4" => Method::Rk4,
-            other => return Err(format!("{}: [solver] method '{other}' is not \"implicit\" or \"rk4\"", desc.file)),
+            other => {
+                return Err(Error::in_file(
+                    &desc.file,
+                    format!("[solver] method '{other}' is not \"implicit\" or \"rk4\""),
+                ))
+            }
         };
-        let mut net = b.build(desc.solver.internal_step, method).map_err(|e| format!("{}: {e}", desc.file))?;
+        let mut net = b.build(desc.solver.internal_step, method).map_err(|e| Error::in_file(&desc.file, e))?;
         let mut signals = Vec::new();
         let mut n_inputs = 0;
         for (bi, c) in checked.iter().enumerate() {
@@ -321,11 +327,11 @@ impl Assembly {
         };
         (a.out_blocks, a.output_block) = a.output_layout();
         if a.output_block.len() + N_ENERGY != a.interface.outputs.len() {
-            return Err(format!(
+            return Err(Error::Other(format!(
                 "internal error: the blocks give {} outputs, the interface declares {}",
                 a.output_block.len() + N_ENERGY,
                 a.interface.outputs.len()
-            ));
+            )));
         }
         a.comm = super::super::comm::Comm::new(a.interface.outputs.len(), a.blocks.len());
         a.apply_signals(0.0);

@@ -6,6 +6,7 @@ use super::super::desc::{BlockDesc, Description};
 use super::super::kinds::{self, KindSpec, OutputDef, ValueType};
 use super::super::signal::Source;
 use super::outputs::ENERGY_OUTPUTS;
+use crate::error::Error;
 use crate::gearbox::{GearSet, GearboxKind};
 
 /// One parameter the assembly exposes, with its value in the description.
@@ -62,7 +63,7 @@ impl Checked<'_> {
     }
 }
 
-pub(super) fn check_blocks(desc: &Description) -> Result<Vec<Checked<'_>>, String> {
+pub(super) fn check_blocks(desc: &Description) -> Result<Vec<Checked<'_>>, Error> {
     let has_control = desc.blocks.iter().any(|b| b.kind == "control");
     let mut out = Vec::new();
     for b in &desc.blocks {
@@ -88,7 +89,7 @@ pub(super) fn check_blocks(desc: &Description) -> Result<Vec<Checked<'_>>, Strin
                     toml::Value::Integer(i) => *i as f64,
                     other => return Err(at(format!("parameter '{key}' must be a number, not {other}"))),
                 };
-                values[i] = spec.params[i].check(x).map_err(at)?;
+                values[i] = spec.params[i].check(x).map_err(|e| desc.param_error_at(span.clone(), &b.name, e))?;
             } else if let Some(i) = spec.strings.iter().position(|s| s.name == key) {
                 match value {
                     toml::Value::String(s) => strings[i] = s.clone(),
@@ -168,7 +169,7 @@ pub(super) fn check_blocks(desc: &Description) -> Result<Vec<Checked<'_>>, Strin
 impl Interface {
     /// The interface a description exposes: every block parameter as `block.param` (its value in
     /// the description as start), the own inputs, and the outputs.
-    pub fn of(desc: &Description) -> Result<Interface, String> {
+    pub fn of(desc: &Description) -> Result<Interface, Error> {
         let checked = check_blocks(desc)?;
         let mut itf = Interface {
             params: vec![],

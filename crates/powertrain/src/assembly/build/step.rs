@@ -6,6 +6,7 @@ use super::super::signal::Source;
 use super::{Assembly, Commands};
 use crate::control::Measured;
 use crate::elements::Block;
+use crate::error::Error;
 
 /// Pieces a step may be cut into at most (scheduled changes of the control block's commands
 /// and the iterations locating its conditions).
@@ -135,7 +136,7 @@ impl Assembly {
     /// than [`LOCATE_TOLERANCE`] of the step, the decision is taken there
     /// ([`Controller::update_located`](crate::control::Controller::update_located)). So the shift instants do not move with the step size
     /// (by up to one step otherwise).
-    pub fn step(&mut self) -> Result<(), String> {
+    pub fn step(&mut self) -> Result<(), Error> {
         self.comm.live_changed();
         let h = self.net.step_size();
         let t_end = self.net.time() + h;
@@ -239,7 +240,7 @@ impl Assembly {
     /// ramps of the control block) over the step, so that the torque it transmits over the step
     /// is exact and a ramp does not lag by half a step; a piece never straddles a scheduled
     /// change or a step signal's switching time.
-    fn step_piece(&mut self, t: f64) -> Result<(), String> {
+    fn step_piece(&mut self, t: f64) -> Result<(), Error> {
         // The watched states before the commands of the piece are applied (a gear selected now
         // is an event of this piece).
         for (w, b) in self.watched.iter_mut().zip(&self.blocks) {
@@ -263,7 +264,7 @@ impl Assembly {
                     events.push(Event { time: net.time(), block, what: c.what, value: c.value, warning: c.warning });
                 }
             }
-            b.check(net)?;
+            b.check(net).map_err(|why| Error::Step { time: t, why })?;
         }
         let h = self.net.step_size();
         self.acceleration = (self.vehicle_speed() - v0) / h;
