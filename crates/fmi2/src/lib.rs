@@ -17,6 +17,7 @@
 #![deny(unsafe_op_in_unsafe_fn)]
 
 pub mod clock;
+pub mod error;
 mod export;
 pub mod ffi;
 pub mod logging;
@@ -29,6 +30,7 @@ pub mod units;
 pub mod uri;
 pub mod xml;
 
+pub use error::{Error, ErrorKind};
 pub use meta::{ModelBuilder, ModelInfo};
 pub use model::{Log, Model, ModelType, Registry, StaticModel, Value, Values};
 

@@ -56,6 +56,7 @@
 
 use crate::clock::show;
 use crate::clock::Clock;
+use crate::error::{Error, ErrorKind};
 use crate::ffi::*;
 use crate::logging::{c_string, log_without_instance, Logger};
 use crate::meta::{Causality, Initial, ModelInfo, ScalarVariable, VarKind, VarType, Variability};
@@ -99,7 +100,7 @@ impl Drop for Instance {
     }
 }
 
-type Outcome = Result<Status, String>;
+type Outcome = Result<Status, Error>;
 
 fn panic_message(payload: &(dyn Any + Send)) -> String {
     if let Some(s) = payload.downcast_ref::<&str>() {
@@ -137,15 +138,18 @@ fn guarded(inst: Option<&mut Instance>, func: Func, body: impl FnOnce(&mut Insta
     };
     let outcome = catch_unwind(AssertUnwindSafe(|| {
         inst.log.warned = false;
-        func.check(inst.state)?;
-        body(&mut *inst).map_err(|m| format!("{}: {}", func.name(), m))
+        func.check(inst.state).map_err(|m| Error::new(ErrorKind::CallState, m))?;
+        body(&mut *inst).map_err(|e| e.prefixed(func.name()))
     }));
     match outcome {
         Ok(Ok(status)) if status == Status::Ok && inst.log.warned => Status::Warning,
         Ok(Ok(status)) => status,
-        Ok(Err(message)) => {
-            inst.log.error(Status::Error, &message);
-            Status::Error
+        Ok(Err(e)) => {
+            if e.kind.makes_unusable() {
+                inst.state = State::Error;
+            }
+            inst.log.error(e.status(), &e.message);
+            e.status()
         }
         Err(payload) => {
             inst.state = State::Fatal;
@@ -713,7 +717,7 @@ pub unsafe fn set_debug_logging(
         let mut names = Vec::with_capacity(ptrs.len());
         for (i, p) in ptrs.iter().enumerate() {
             if p.is_null() {
-                return Err(format!("categories[{i}] is NULL"));
+                return Err(format!("categories[{i}] is NULL").into());
             }
             // SAFETY: non-NULL (checked above) and NUL-terminated (the contract).
             names.push(unsafe { CStr::from_ptr(*p) });
@@ -738,7 +742,7 @@ pub unsafe fn setup_experiment(
     // SAFETY: `c` is NULL or a live instance (the contract).
     guarded(unsafe { instance(c) }, Func::SetupExperiment, |inst| {
         if !start_time.is_finite() {
-            return Err(format!("startTime {} is not a finite number", show(start_time)));
+            return Err(format!("startTime {} is not a finite number", show(start_time)).into());
         }
         let stop = if stop_time_defined != 0 {
             if !stop_time.is_finite() || stop_time < start_time {
@@ -746,7 +750,8 @@ pub unsafe fn setup_experiment(
                     "stopTime {} must be a finite number >= startTime {}",
                     show(stop_time),
                     show(start_time)
-                ));
+                )
+                .into());
             }
             Some(stop_time)
         } else {
@@ -771,7 +776,7 @@ pub unsafe fn enter_initialization_mode(c: fmi2Component) -> Status {
         inst.backup.copy_from(&inst.values);
         if let Err(e) = inst.model.enter_initialization(&mut inst.values, &mut inst.log) {
             inst.values.copy_from(&inst.backup);
-            return Err(format!("model {}: {e}", inst.info.model_name));
+            return Err(Error::model(format!("model {}: {e}", inst.info.model_name)));
         }
         inst.state = State::InitializationMode;
         inst.log.trace(|| "fmi2EnterInitializationMode".to_string());
@@ -790,7 +795,7 @@ pub unsafe fn exit_initialization_mode(c: fmi2Component) -> Status {
         inst.backup.copy_from(&inst.values);
         if let Err(e) = inst.model.exit_initialization(&mut inst.values, &mut inst.log) {
             inst.values.copy_from(&inst.backup);
-            return Err(format!("model {}: {e}", inst.info.model_name));
+            return Err(Error::model(format!("model {}: {e}", inst.info.model_name)));
         }
         inst.state = State::StepComplete;
         inst.dirty = false;
@@ -823,10 +828,12 @@ pub unsafe fn reset(c: fmi2Component) -> Status {
         match inst.model_type.instantiate(&inst.info, inst.resources.as_deref()) {
             Ok(model) => inst.model = model,
             Err(e) => {
-                inst.state = State::Error;
-                return Err(format!(
-                    "model {} could not be re-created: {e}; the instance is unusable until a successful fmi2Reset",
-                    inst.info.model_name
+                return Err(Error::new(
+                    ErrorKind::Unusable,
+                    format!(
+                        "model {} could not be re-created: {e}; the instance is unusable until a successful fmi2Reset",
+                        inst.info.model_name
+                    ),
                 ));
             }
         }
@@ -1136,7 +1143,7 @@ pub unsafe fn serialize_fmu_state(c: fmi2Component, state: fmi2FMUstate, bytes: 
         snapshot.check_model(&inst.info)?;
         let data = snapshot.to_bytes()?;
         if size < data.len() {
-            return Err(format!("the buffer has {size} bytes; the FMU state needs {}", data.len()));
+            return Err(format!("the buffer has {size} bytes; the FMU state needs {}", data.len()).into());
         }
         // SAFETY: `bytes` is NULL or writable for `size` >= `data.len()` bytes (checked above; the
         // contract); `fmi2Byte` is `u8`'s size and alignment.
@@ -1197,8 +1204,9 @@ pub unsafe fn get_directional_derivative(
 ) -> Status {
     // SAFETY: `c` is NULL or a live instance (the contract).
     guarded(unsafe { instance(c) }, Func::GetDirectionalDerivative, |_| {
-        Err("directional derivatives are not provided by this runtime (providesDirectionalDerivative=\"false\")"
-            .to_string())
+        Err(Error::unsupported(
+            "directional derivatives are not provided by this runtime (providesDirectionalDerivative=\"false\")",
+        ))
     })
 }
 
@@ -1218,7 +1226,7 @@ pub unsafe fn set_real_input_derivatives(
 ) -> Status {
     // SAFETY: `c` is NULL or a live instance (the contract).
     guarded(unsafe { instance(c) }, Func::SetRealInputDerivatives, |_| {
-        Err("input derivatives are not supported by this runtime (canInterpolateInputs=\"false\")".to_string())
+        Err(Error::unsupported("input derivatives are not supported by this runtime (canInterpolateInputs=\"false\")"))
     })
 }
 
@@ -1235,7 +1243,7 @@ pub unsafe fn get_real_output_derivatives(
 ) -> Status {
     // SAFETY: `c` is NULL or a live instance (the contract).
     guarded(unsafe { instance(c) }, Func::GetRealOutputDerivatives, |_| {
-        Err("output derivatives are not provided by this runtime (maxOutputDerivativeOrder=\"0\")".to_string())
+        Err(Error::unsupported("output derivatives are not provided by this runtime (maxOutputDerivativeOrder=\"0\")"))
     })
 }
 
@@ -1259,11 +1267,11 @@ pub unsafe fn do_step(
         // (the `Model::do_step` contract), which keeps a step free of per-variable copies.
         if let Err(e) = inst.model.do_step(&mut inst.values, planned.start, h, &mut inst.log) {
             let start = show(planned.start);
-            return Err(format!(
+            return Err(Error::model(format!(
                 "model {} failed in the step from {start} by {}: {e}; the instance stays at time {start}",
                 inst.info.model_name,
                 show(h)
-            ));
+            )));
         }
         inst.clock.commit(planned, h);
         inst.dirty = false;
@@ -1278,7 +1286,7 @@ pub unsafe fn do_step(
 pub unsafe fn cancel_step(c: fmi2Component) -> Status {
     // SAFETY: `c` is NULL or a live instance (the contract).
     guarded(unsafe { instance(c) }, Func::CancelStep, |_| {
-        Err("fmi2DoStep is synchronous: there is no step to cancel".to_string())
+        Err(Error::unsupported("fmi2DoStep is synchronous: there is no step to cancel"))
     })
 }
 
@@ -1304,7 +1312,7 @@ pub unsafe fn get_status(c: fmi2Component, kind: fmi2StatusKind, value: *mut fmi
     guarded(unsafe { instance(c) }, Func::GetStatus, |_| {
         // SAFETY: `value` is NULL or writable (the contract).
         unsafe { out_ptr(value, "value") }?;
-        Err(no_status(kind))
+        Err(no_status(kind).into())
     })
 }
 
@@ -1318,7 +1326,7 @@ pub unsafe fn get_real_status(c: fmi2Component, kind: fmi2StatusKind, value: *mu
         // SAFETY: `value` is NULL or writable (the contract).
         let out = unsafe { out_ptr(value, "value") }?;
         if kind != fmi2LastSuccessfulTime {
-            return Err(no_status(kind));
+            return Err(no_status(kind).into());
         }
         out.write(inst.clock.time);
         Ok(Status::Ok)
@@ -1334,7 +1342,7 @@ pub unsafe fn get_integer_status(c: fmi2Component, kind: fmi2StatusKind, value: 
     guarded(unsafe { instance(c) }, Func::GetIntegerStatus, |_| {
         // SAFETY: `value` is NULL or writable (the contract).
         unsafe { out_ptr(value, "value") }?;
-        Err(no_status(kind))
+        Err(no_status(kind).into())
     })
 }
 
@@ -1349,7 +1357,7 @@ pub unsafe fn get_boolean_status(c: fmi2Component, kind: fmi2StatusKind, value: 
         // SAFETY: `value` is NULL or writable (the contract).
         let out = unsafe { out_ptr(value, "value") }?;
         if kind != fmi2Terminated {
-            return Err(no_status(kind));
+            return Err(no_status(kind).into());
         }
         out.write(fmi2False);
         Ok(Status::Ok)
@@ -1366,6 +1374,6 @@ pub unsafe fn get_string_status(c: fmi2Component, kind: fmi2StatusKind, value: *
     guarded(unsafe { instance(c) }, Func::GetStringStatus, |_| {
         // SAFETY: `value` is NULL or writable (the contract).
         unsafe { out_ptr(value, "value") }?;
-        Err(no_status(kind))
+        Err(no_status(kind).into())
     })
 }
