@@ -33,7 +33,7 @@ pub const CONTROL: &str = "control";
 
 /// The ECU-in-the-loop plan of `desc`, whose monolithic FMU is `vehicle` (`models` holds the
 /// shipped block models, Control among them).
-pub fn plan(desc: &Description, vehicle: &ModelInfo, models: &[Arc<ModelInfo>]) -> Result<Plan, String> {
+pub fn plan(desc: &Description, vehicle: &ModelInfo, models: &[Arc<ModelInfo>]) -> Result<Plan, powertrain::Error> {
     let interface = Interface::of(desc)?;
     let first = |kind: &str| desc.blocks.iter().find(|b| b.kind == kind);
     let need = |kind: &str| {

@@ -19,7 +19,7 @@ fn repo() -> PathBuf {
 
 fn plan_of(text: &str) -> Result<Plan, String> {
     let desc = Description::parse(text, "test.toml")?;
-    ssp::plan(&desc, &models())
+    Ok(ssp::plan(&desc, &models())?)
 }
 
 fn oscillator() -> String {
@@ -319,6 +319,6 @@ fn the_ecu_loop_joins_the_vehicle_and_the_control_fmu_by_what_the_control_measur
     let text =
         std::fs::read_to_string(&file).unwrap().replace("[blocks.control]\ntype = \"control\"\nn_gears = 7\n", "");
     let no_control = Description::parse(&text, "vehicle6x6.toml").unwrap();
-    let err = fmu_build::ecu::plan(&no_control, &all[0], &all).unwrap_err();
+    let err = fmu_build::ecu::plan(&no_control, &all[0], &all).unwrap_err().to_string();
     assert!(err.contains("needs a block of type 'control'"), "{err}");
 }

@@ -324,7 +324,7 @@ impl PistonEngine {
             if let Err(e) = self.net.step() {
                 self.net.undo();
                 self.events.truncate(n_events);
-                return Err(e);
+                return Err(e.into());
             }
             self.update_running();
         }
