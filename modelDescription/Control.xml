@@ -1,5 +1,5 @@
 <?xml version="1.0" encoding="UTF-8"?>
-<fmiModelDescription fmiVersion="2.0" modelName="Control" guid="{13795826-145c-7797-f455-ce1e21c52c6b}" description="Driver of the start-shift-stop run: throttle, clutch, gear and brake commands (Kučera &amp; Píštěk §4)" author="powertrain-fmu contributors" version="0.1.0" generationTool="powertrain-fmu 0.1.0" license="MIT" generationDateAndTime="1970-01-01T00:00:00Z" variableNamingConvention="structured" numberOfEventIndicators="0">
+<fmiModelDescription fmiVersion="2.0" modelName="Control" guid="{208d0bac-ac12-aa16-45a9-f357f0668e01}" description="Driver of the start-shift-stop run: throttle, clutch, gear and brake commands (Kučera &amp; Píštěk §4)" author="powertrain-fmu contributors" version="0.1.0" generationTool="powertrain-fmu 0.1.0" license="MIT" generationDateAndTime="1970-01-01T00:00:00Z" variableNamingConvention="structured" numberOfEventIndicators="0">
   <CoSimulation modelIdentifier="Control" needsExecutionTool="false" canHandleVariableCommunicationStepSize="true" canInterpolateInputs="false" maxOutputDerivativeOrder="0" canRunAsynchronuously="false" canBeInstantiatedOnlyOncePerProcess="false" canNotUseMemoryManagementFunctions="true" canGetAndSetFMUstate="true" canSerializeFMUstate="true" providesDirectionalDerivative="false"/>
   <UnitDefinitions>
     <Unit name="1">
@@ -97,54 +97,60 @@
     <ScalarVariable name="shift_unload_time" valueReference="20" description="Time the throttle takes to fall from 1 to 0 at the start of a shift, the clutch kept closed; the gear comes out (then the clutch opens) once the clutch torque has reversed, at the latest this time after the throttle reached 0" causality="parameter" variability="fixed" initial="exact">
       <Real unit="s" min="0" max="100" start="0.3"/>
     </ScalarVariable>
-    <ScalarVariable name="internal_step" valueReference="21" description="Update period: a communication step is cut into equal substeps no longer than this and the controller is updated at the end of each" causality="parameter" variability="fixed" initial="exact">
+    <ScalarVariable name="launch_hold_speed" valueReference="21" description="Engine speed below which the clutch closes more slowly when moving off, and stops closing at launch_open_speed (0: the clutch closes on schedule whatever the engine does)" causality="parameter" variability="fixed" initial="exact">
+      <Real unit="rad/s" displayUnit="rpm" min="0" max="10000" start="62.83185307179586"/>
+    </ScalarVariable>
+    <ScalarVariable name="launch_open_speed" valueReference="22" description="Engine speed below which the clutch opens again when moving off, ten times as fast as it closes on schedule from 100 rpm below (the driver keeps the engine from stalling)" causality="parameter" variability="fixed" initial="exact">
+      <Real unit="rad/s" displayUnit="rpm" min="0" max="10000" start="52.35987755982988"/>
+    </ScalarVariable>
+    <ScalarVariable name="internal_step" valueReference="23" description="Update period: a communication step is cut into equal substeps no longer than this and the controller is updated at the end of each" causality="parameter" variability="fixed" initial="exact">
       <Real unit="s" displayUnit="ms" min="1e-7" max="1" start="0.001"/>
     </ScalarVariable>
-    <ScalarVariable name="w_engine" valueReference="22" description="Engine speed" causality="input" variability="continuous">
+    <ScalarVariable name="w_engine" valueReference="24" description="Engine speed" causality="input" variability="continuous">
       <Real unit="rad/s" displayUnit="rpm" start="0"/>
     </ScalarVariable>
-    <ScalarVariable name="v_vehicle" valueReference="23" description="Vehicle speed" causality="input" variability="continuous">
+    <ScalarVariable name="v_vehicle" valueReference="25" description="Vehicle speed" causality="input" variability="continuous">
       <Real unit="m/s" displayUnit="km/h" start="0"/>
     </ScalarVariable>
-    <ScalarVariable name="clutch_slip" valueReference="24" description="Clutch slip speed, engine side minus disc side (0: locked)" causality="input" variability="continuous">
+    <ScalarVariable name="clutch_slip" valueReference="26" description="Clutch slip speed, engine side minus disc side (0: locked)" causality="input" variability="continuous">
       <Real unit="rad/s" displayUnit="rpm" start="0"/>
     </ScalarVariable>
-    <ScalarVariable name="clutch_torque" valueReference="25" description="Torque the clutch transmits to the gearbox (negative when the gearbox drives the engine)" causality="input" variability="continuous">
+    <ScalarVariable name="clutch_torque" valueReference="27" description="Torque the clutch transmits to the gearbox (negative when the gearbox drives the engine)" causality="input" variability="continuous">
       <Real unit="N.m" start="0"/>
     </ScalarVariable>
-    <ScalarVariable name="brake_torque" valueReference="26" description="Sum of the wheels&apos; brake torques, positive against forward rotation (negative while the brakes hold the vehicle against rolling back)" causality="input" variability="continuous">
+    <ScalarVariable name="brake_torque" valueReference="28" description="Sum of the wheels&apos; brake torques, positive against forward rotation (negative while the brakes hold the vehicle against rolling back)" causality="input" variability="continuous">
       <Real unit="N.m" start="0"/>
     </ScalarVariable>
-    <ScalarVariable name="throttle" valueReference="27" description="Throttle command 0..1" causality="output" variability="continuous" initial="calculated">
+    <ScalarVariable name="throttle" valueReference="29" description="Throttle command 0..1" causality="output" variability="continuous" initial="calculated">
       <Real unit="1" displayUnit="%"/>
     </ScalarVariable>
-    <ScalarVariable name="clutch" valueReference="28" description="Clutch engagement command 0 (open)..1 (closed)" causality="output" variability="continuous" initial="calculated">
+    <ScalarVariable name="clutch" valueReference="30" description="Clutch engagement command 0 (open)..1 (closed)" causality="output" variability="continuous" initial="calculated">
       <Real unit="1" displayUnit="%"/>
     </ScalarVariable>
-    <ScalarVariable name="gear" valueReference="29" description="Gear command (integer): 0 neutral, 1..n_gears" causality="output" variability="discrete" initial="calculated">
+    <ScalarVariable name="gear" valueReference="31" description="Gear command (integer): 0 neutral, 1..n_gears" causality="output" variability="discrete" initial="calculated">
       <Integer/>
     </ScalarVariable>
-    <ScalarVariable name="brake" valueReference="30" description="Brake command 0..1 (fraction of the maximum clamp force)" causality="output" variability="continuous" initial="calculated">
+    <ScalarVariable name="brake" valueReference="32" description="Brake command 0..1 (fraction of the maximum clamp force)" causality="output" variability="continuous" initial="calculated">
       <Real unit="1" displayUnit="%"/>
     </ScalarVariable>
-    <ScalarVariable name="phase" valueReference="31" description="Control phase: 0 stand, 1 launch, 2 drive, 3 shift-open, 4 shift-change, 5 shift-close, 6 brake, 7 hold" causality="output" variability="discrete" initial="calculated">
+    <ScalarVariable name="phase" valueReference="33" description="Control phase: 0 stand, 1 launch, 2 drive, 3 shift-open, 4 shift-change, 5 shift-close, 6 brake, 7 hold" causality="output" variability="discrete" initial="calculated">
       <Integer/>
     </ScalarVariable>
   </ModelVariables>
   <ModelStructure>
     <Outputs>
-      <Unknown index="28" dependencies=""/>
-      <Unknown index="29" dependencies=""/>
       <Unknown index="30" dependencies=""/>
       <Unknown index="31" dependencies=""/>
       <Unknown index="32" dependencies=""/>
+      <Unknown index="33" dependencies=""/>
+      <Unknown index="34" dependencies=""/>
     </Outputs>
     <InitialUnknowns>
-      <Unknown index="28"/>
-      <Unknown index="29"/>
       <Unknown index="30"/>
       <Unknown index="31"/>
       <Unknown index="32"/>
+      <Unknown index="33"/>
+      <Unknown index="34"/>
     </InitialUnknowns>
   </ModelStructure>
 </fmiModelDescription>

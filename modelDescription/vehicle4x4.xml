@@ -1,5 +1,5 @@
 <?xml version="1.0" encoding="UTF-8"?>
-<fmiModelDescription fmiVersion="2.0" modelName="vehicle4x4" guid="{31a7c6d7-7af4-997a-1705-e2502ecc4e60}" description="20 t 4x4 truck: engine, clutch, 7F+R gearbox, transfer case, two axle differentials, four braked wheels, built-in control" author="powertrain-fmu contributors" version="0.1.0" generationTool="powertrain-fmu 0.1.0" license="MIT" generationDateAndTime="1970-01-01T00:00:00Z" variableNamingConvention="structured" numberOfEventIndicators="0">
+<fmiModelDescription fmiVersion="2.0" modelName="vehicle4x4" guid="{da94c5e8-2c8c-c15d-5441-171c0605547d}" description="20 t 4x4 truck: engine, clutch, 7F+R gearbox, transfer case, two axle differentials, four braked wheels, built-in control" author="powertrain-fmu contributors" version="0.1.0" generationTool="powertrain-fmu 0.1.0" license="MIT" generationDateAndTime="1970-01-01T00:00:00Z" variableNamingConvention="structured" numberOfEventIndicators="0">
   <CoSimulation modelIdentifier="vehicle4x4" needsExecutionTool="false" canHandleVariableCommunicationStepSize="true" canInterpolateInputs="false" maxOutputDerivativeOrder="0" canRunAsynchronuously="false" canBeInstantiatedOnlyOncePerProcess="false" canNotUseMemoryManagementFunctions="true" canGetAndSetFMUstate="true" canSerializeFMUstate="true" providesDirectionalDerivative="false"/>
   <UnitDefinitions>
     <Unit name="1">
@@ -170,695 +170,699 @@
     <ScalarVariable name="control.shift_unload_time" valueReference="29" description="Time the throttle takes to fall from 1 to 0 at the start of a shift, the clutch kept closed; the gear comes out (then the clutch opens) once the clutch torque has reversed, at the latest this time after the throttle reached 0" causality="parameter" variability="fixed" initial="exact">
       <Real unit="s" min="0" max="100" start="0.3"/>
     </ScalarVariable>
-    <ScalarVariable name="diff_front.ratio" valueReference="30" description="Ratio i of pinion speed to carrier speed" causality="parameter" variability="fixed" initial="exact">
+    <ScalarVariable name="control.launch_hold_speed" valueReference="30" description="Engine speed below which the clutch closes more slowly when moving off, and stops closing at launch_open_speed (0: the clutch closes on schedule whatever the engine does)" causality="parameter" variability="fixed" initial="exact">
+      <Real unit="rad/s" displayUnit="rpm" min="0" max="10000" start="62.83185307179586"/>
+    </ScalarVariable>
+    <ScalarVariable name="control.launch_open_speed" valueReference="31" description="Engine speed below which the clutch opens again when moving off, ten times as fast as it closes on schedule from 100 rpm below (the driver keeps the engine from stalling)" causality="parameter" variability="fixed" initial="exact">
+      <Real unit="rad/s" displayUnit="rpm" min="0" max="10000" start="52.35987755982988"/>
+    </ScalarVariable>
+    <ScalarVariable name="diff_front.ratio" valueReference="32" description="Ratio i of pinion speed to carrier speed" causality="parameter" variability="fixed" initial="exact">
       <Real unit="1" min="0.05" max="50" start="4.7"/>
     </ScalarVariable>
-    <ScalarVariable name="diff_front.efficiency" valueReference="31" description="Mesh efficiency; losses oppose the power flow" causality="parameter" variability="fixed" initial="exact">
+    <ScalarVariable name="diff_front.efficiency" valueReference="33" description="Mesh efficiency; losses oppose the power flow" causality="parameter" variability="fixed" initial="exact">
       <Real unit="1" min="0.5" max="1" start="0.96"/>
     </ScalarVariable>
-    <ScalarVariable name="diff_front.split" valueReference="32" description="Share s of the carrier torque sent to the left output (0.5 = open differential)" causality="parameter" variability="fixed" initial="exact">
+    <ScalarVariable name="diff_front.split" valueReference="34" description="Share s of the carrier torque sent to the left output (0.5 = open differential)" causality="parameter" variability="fixed" initial="exact">
       <Real unit="1" min="0.01" max="0.99" start="0.5"/>
     </ScalarVariable>
-    <ScalarVariable name="diff_front.J_in" valueReference="33" description="Inertia of the input pinion" causality="parameter" variability="fixed" initial="exact">
+    <ScalarVariable name="diff_front.J_in" valueReference="35" description="Inertia of the input pinion" causality="parameter" variability="fixed" initial="exact">
       <Real unit="kg.m2" min="1e-9" max="1000000" start="0.05"/>
     </ScalarVariable>
-    <ScalarVariable name="diff_front.J_l" valueReference="34" description="Inertia of the left side shaft gear" causality="parameter" variability="fixed" initial="exact">
+    <ScalarVariable name="diff_front.J_l" valueReference="36" description="Inertia of the left side shaft gear" causality="parameter" variability="fixed" initial="exact">
       <Real unit="kg.m2" min="1e-9" max="1000000" start="0.1"/>
     </ScalarVariable>
-    <ScalarVariable name="diff_front.J_r" valueReference="35" description="Inertia of the right side shaft gear" causality="parameter" variability="fixed" initial="exact">
+    <ScalarVariable name="diff_front.J_r" valueReference="37" description="Inertia of the right side shaft gear" causality="parameter" variability="fixed" initial="exact">
       <Real unit="kg.m2" min="1e-9" max="1000000" start="0.1"/>
     </ScalarVariable>
-    <ScalarVariable name="diff_front.lock_torque" valueReference="36" description="Torque capacity of the closed lock between the two sides" causality="parameter" variability="fixed" initial="exact">
+    <ScalarVariable name="diff_front.lock_torque" valueReference="38" description="Torque capacity of the closed lock between the two sides" causality="parameter" variability="fixed" initial="exact">
       <Real unit="N.m" min="0" max="100000000" start="50000"/>
     </ScalarVariable>
-    <ScalarVariable name="diff_rear.ratio" valueReference="37" description="Ratio i of pinion speed to carrier speed" causality="parameter" variability="fixed" initial="exact">
+    <ScalarVariable name="diff_rear.ratio" valueReference="39" description="Ratio i of pinion speed to carrier speed" causality="parameter" variability="fixed" initial="exact">
       <Real unit="1" min="0.05" max="50" start="4.7"/>
     </ScalarVariable>
-    <ScalarVariable name="diff_rear.efficiency" valueReference="38" description="Mesh efficiency; losses oppose the power flow" causality="parameter" variability="fixed" initial="exact">
+    <ScalarVariable name="diff_rear.efficiency" valueReference="40" description="Mesh efficiency; losses oppose the power flow" causality="parameter" variability="fixed" initial="exact">
       <Real unit="1" min="0.5" max="1" start="0.96"/>
     </ScalarVariable>
-    <ScalarVariable name="diff_rear.split" valueReference="39" description="Share s of the carrier torque sent to the left output (0.5 = open differential)" causality="parameter" variability="fixed" initial="exact">
+    <ScalarVariable name="diff_rear.split" valueReference="41" description="Share s of the carrier torque sent to the left output (0.5 = open differential)" causality="parameter" variability="fixed" initial="exact">
       <Real unit="1" min="0.01" max="0.99" start="0.5"/>
     </ScalarVariable>
-    <ScalarVariable name="diff_rear.J_in" valueReference="40" description="Inertia of the input pinion" causality="parameter" variability="fixed" initial="exact">
+    <ScalarVariable name="diff_rear.J_in" valueReference="42" description="Inertia of the input pinion" causality="parameter" variability="fixed" initial="exact">
       <Real unit="kg.m2" min="1e-9" max="1000000" start="0.05"/>
     </ScalarVariable>
-    <ScalarVariable name="diff_rear.J_l" valueReference="41" description="Inertia of the left side shaft gear" causality="parameter" variability="fixed" initial="exact">
+    <ScalarVariable name="diff_rear.J_l" valueReference="43" description="Inertia of the left side shaft gear" causality="parameter" variability="fixed" initial="exact">
       <Real unit="kg.m2" min="1e-9" max="1000000" start="0.1"/>
     </ScalarVariable>
-    <ScalarVariable name="diff_rear.J_r" valueReference="42" description="Inertia of the right side shaft gear" causality="parameter" variability="fixed" initial="exact">
+    <ScalarVariable name="diff_rear.J_r" valueReference="44" description="Inertia of the right side shaft gear" causality="parameter" variability="fixed" initial="exact">
       <Real unit="kg.m2" min="1e-9" max="1000000" start="0.1"/>
     </ScalarVariable>
-    <ScalarVariable name="diff_rear.lock_torque" valueReference="43" description="Torque capacity of the closed lock between the two sides" causality="parameter" variability="fixed" initial="exact">
+    <ScalarVariable name="diff_rear.lock_torque" valueReference="45" description="Torque capacity of the closed lock between the two sides" causality="parameter" variability="fixed" initial="exact">
       <Real unit="N.m" min="0" max="100000000" start="50000"/>
     </ScalarVariable>
-    <ScalarVariable name="engine.J" valueReference="44" description="Inertia of the crank mechanism and flywheel" causality="parameter" variability="fixed" initial="exact">
+    <ScalarVariable name="engine.J" valueReference="46" description="Inertia of the crank mechanism and flywheel" causality="parameter" variability="fixed" initial="exact">
       <Real unit="kg.m2" min="0.0001" max="10000" start="3.5"/>
     </ScalarVariable>
-    <ScalarVariable name="engine.idle_speed" valueReference="45" description="Idle speed held by the idle governor" causality="parameter" variability="fixed" initial="exact">
+    <ScalarVariable name="engine.idle_speed" valueReference="47" description="Idle speed held by the idle governor" causality="parameter" variability="fixed" initial="exact">
       <Real unit="rad/s" displayUnit="rpm" min="1" max="2000" start="68.06784082777885"/>
     </ScalarVariable>
-    <ScalarVariable name="engine.max_speed" valueReference="46" description="Governed maximum speed: full fuel available up to here" causality="parameter" variability="fixed" initial="exact">
+    <ScalarVariable name="engine.max_speed" valueReference="48" description="Governed maximum speed: full fuel available up to here" causality="parameter" variability="fixed" initial="exact">
       <Real unit="rad/s" displayUnit="rpm" min="1" max="5000" start="219.9114857512855"/>
     </ScalarVariable>
-    <ScalarVariable name="engine.cut_speed" valueReference="47" description="Fuel cut speed: the governor droops the fuel linearly to zero at this speed" causality="parameter" variability="fixed" initial="exact">
+    <ScalarVariable name="engine.cut_speed" valueReference="49" description="Fuel cut speed: the governor droops the fuel linearly to zero at this speed" causality="parameter" variability="fixed" initial="exact">
       <Real unit="rad/s" displayUnit="rpm" min="1" max="5000" start="230.3834612632515"/>
     </ScalarVariable>
-    <ScalarVariable name="engine.b" valueReference="48" description="Additional viscous friction (the default curves are net torques already)" causality="parameter" variability="fixed" initial="exact">
+    <ScalarVariable name="engine.b" valueReference="50" description="Additional viscous friction (the default curves are net torques already)" causality="parameter" variability="fixed" initial="exact">
       <Real unit="N.m.s/rad" min="0" max="1000" start="0"/>
     </ScalarVariable>
-    <ScalarVariable name="engine.idle_gain" valueReference="49" description="Idle governor gain K: fuel fraction added per relative speed deficit below idle" causality="parameter" variability="fixed" initial="exact">
+    <ScalarVariable name="engine.idle_gain" valueReference="51" description="Idle governor gain K: fuel fraction added per relative speed deficit below idle" causality="parameter" variability="fixed" initial="exact">
       <Real unit="1" min="0" max="1000" start="20"/>
     </ScalarVariable>
-    <ScalarVariable name="engine.w_start" valueReference="50" description="Initial crank speed" causality="parameter" variability="fixed" initial="exact">
+    <ScalarVariable name="engine.w_start" valueReference="52" description="Initial crank speed" causality="parameter" variability="fixed" initial="exact">
       <Real unit="rad/s" displayUnit="rpm" min="-10000" max="10000" start="68.06784082777885"/>
     </ScalarVariable>
-    <ScalarVariable name="engine.table.speed[1]" valueReference="51" description="Speed of an engine-curve table point (shared by the full-load and motoring curves; strictly increasing)" causality="parameter" variability="fixed" initial="exact">
+    <ScalarVariable name="engine.table.speed[1]" valueReference="53" description="Speed of an engine-curve table point (shared by the full-load and motoring curves; strictly increasing)" causality="parameter" variability="fixed" initial="exact">
       <Real unit="rad/s" displayUnit="rpm" min="0" max="5000" start="62.83185307179586"/>
     </ScalarVariable>
-    <ScalarVariable name="engine.table.speed[2]" valueReference="52" description="Speed of an engine-curve table point (shared by the full-load and motoring curves; strictly increasing)" causality="parameter" variability="fixed" initial="exact">
+    <ScalarVariable name="engine.table.speed[2]" valueReference="54" description="Speed of an engine-curve table point (shared by the full-load and motoring curves; strictly increasing)" causality="parameter" variability="fixed" initial="exact">
       <Real unit="rad/s" displayUnit="rpm" min="0" max="5000" start="83.7758040957278"/>
     </ScalarVariable>
-    <ScalarVariable name="engine.table.speed[3]" valueReference="53" description="Speed of an engine-curve table point (shared by the full-load and motoring curves; strictly increasing)" causality="parameter" variability="fixed" initial="exact">
+    <ScalarVariable name="engine.table.speed[3]" valueReference="55" description="Speed of an engine-curve table point (shared by the full-load and motoring curves; strictly increasing)" causality="parameter" variability="fixed" initial="exact">
       <Real unit="rad/s" displayUnit="rpm" min="0" max="5000" start="104.71975511965977"/>
     </ScalarVariable>
-    <ScalarVariable name="engine.table.speed[4]" valueReference="54" description="Speed of an engine-curve table point (shared by the full-load and motoring curves; strictly increasing)" causality="parameter" variability="fixed" initial="exact">
+    <ScalarVariable name="engine.table.speed[4]" valueReference="56" description="Speed of an engine-curve table point (shared by the full-load and motoring curves; strictly increasing)" causality="parameter" variability="fixed" initial="exact">
       <Real unit="rad/s" displayUnit="rpm" min="0" max="5000" start="115.19173063162575"/>
     </ScalarVariable>
-    <ScalarVariable name="engine.table.speed[5]" valueReference="55" description="Speed of an engine-curve table point (shared by the full-load and motoring curves; strictly increasing)" causality="parameter" variability="fixed" initial="exact">
+    <ScalarVariable name="engine.table.speed[5]" valueReference="57" description="Speed of an engine-curve table point (shared by the full-load and motoring curves; strictly increasing)" causality="parameter" variability="fixed" initial="exact">
       <Real unit="rad/s" displayUnit="rpm" min="0" max="5000" start="136.1356816555577"/>
     </ScalarVariable>
-    <ScalarVariable name="engine.table.speed[6]" valueReference="56" description="Speed of an engine-curve table point (shared by the full-load and motoring curves; strictly increasing)" causality="parameter" variability="fixed" initial="exact">
+    <ScalarVariable name="engine.table.speed[6]" valueReference="58" description="Speed of an engine-curve table point (shared by the full-load and motoring curves; strictly increasing)" causality="parameter" variability="fixed" initial="exact">
       <Real unit="rad/s" displayUnit="rpm" min="0" max="5000" start="157.07963267948966"/>
     </ScalarVariable>
-    <ScalarVariable name="engine.table.speed[7]" valueReference="57" description="Speed of an engine-curve table point (shared by the full-load and motoring curves; strictly increasing)" causality="parameter" variability="fixed" initial="exact">
+    <ScalarVariable name="engine.table.speed[7]" valueReference="59" description="Speed of an engine-curve table point (shared by the full-load and motoring curves; strictly increasing)" causality="parameter" variability="fixed" initial="exact">
       <Real unit="rad/s" displayUnit="rpm" min="0" max="5000" start="188.49555921538757"/>
     </ScalarVariable>
-    <ScalarVariable name="engine.table.speed[8]" valueReference="58" description="Speed of an engine-curve table point (shared by the full-load and motoring curves; strictly increasing)" causality="parameter" variability="fixed" initial="exact">
+    <ScalarVariable name="engine.table.speed[8]" valueReference="60" description="Speed of an engine-curve table point (shared by the full-load and motoring curves; strictly increasing)" causality="parameter" variability="fixed" initial="exact">
       <Real unit="rad/s" displayUnit="rpm" min="0" max="5000" start="209.43951023931953"/>
     </ScalarVariable>
-    <ScalarVariable name="engine.table.speed[9]" valueReference="59" description="Speed of an engine-curve table point (shared by the full-load and motoring curves; strictly increasing)" causality="parameter" variability="fixed" initial="exact">
+    <ScalarVariable name="engine.table.speed[9]" valueReference="61" description="Speed of an engine-curve table point (shared by the full-load and motoring curves; strictly increasing)" causality="parameter" variability="fixed" initial="exact">
       <Real unit="rad/s" displayUnit="rpm" min="0" max="5000" start="219.9114857512855"/>
     </ScalarVariable>
-    <ScalarVariable name="engine.full_load.torque[1]" valueReference="60" description="Full-fuel torque T_max at the table speed of the same index" causality="parameter" variability="fixed" initial="exact">
+    <ScalarVariable name="engine.full_load.torque[1]" valueReference="62" description="Full-fuel torque T_max at the table speed of the same index" causality="parameter" variability="fixed" initial="exact">
       <Real unit="N.m" min="-100000" max="100000" start="1300"/>
     </ScalarVariable>
-    <ScalarVariable name="engine.full_load.torque[2]" valueReference="61" description="Full-fuel torque T_max at the table speed of the same index" causality="parameter" variability="fixed" initial="exact">
+    <ScalarVariable name="engine.full_load.torque[2]" valueReference="63" description="Full-fuel torque T_max at the table speed of the same index" causality="parameter" variability="fixed" initial="exact">
       <Real unit="N.m" min="-100000" max="100000" start="1750"/>
     </ScalarVariable>
-    <ScalarVariable name="engine.full_load.torque[3]" valueReference="62" description="Full-fuel torque T_max at the table speed of the same index" causality="parameter" variability="fixed" initial="exact">
+    <ScalarVariable name="engine.full_load.torque[3]" valueReference="64" description="Full-fuel torque T_max at the table speed of the same index" causality="parameter" variability="fixed" initial="exact">
       <Real unit="N.m" min="-100000" max="100000" start="2050"/>
     </ScalarVariable>
-    <ScalarVariable name="engine.full_load.torque[4]" valueReference="63" description="Full-fuel torque T_max at the table speed of the same index" causality="parameter" variability="fixed" initial="exact">
+    <ScalarVariable name="engine.full_load.torque[4]" valueReference="65" description="Full-fuel torque T_max at the table speed of the same index" causality="parameter" variability="fixed" initial="exact">
       <Real unit="N.m" min="-100000" max="100000" start="2100"/>
     </ScalarVariable>
-    <ScalarVariable name="engine.full_load.torque[5]" valueReference="64" description="Full-fuel torque T_max at the table speed of the same index" causality="parameter" variability="fixed" initial="exact">
+    <ScalarVariable name="engine.full_load.torque[5]" valueReference="66" description="Full-fuel torque T_max at the table speed of the same index" causality="parameter" variability="fixed" initial="exact">
       <Real unit="N.m" min="-100000" max="100000" start="2080"/>
     </ScalarVariable>
-    <ScalarVariable name="engine.full_load.torque[6]" valueReference="65" description="Full-fuel torque T_max at the table speed of the same index" causality="parameter" variability="fixed" initial="exact">
+    <ScalarVariable name="engine.full_load.torque[6]" valueReference="67" description="Full-fuel torque T_max at the table speed of the same index" causality="parameter" variability="fixed" initial="exact">
       <Real unit="N.m" min="-100000" max="100000" start="1950"/>
     </ScalarVariable>
-    <ScalarVariable name="engine.full_load.torque[7]" valueReference="66" description="Full-fuel torque T_max at the table speed of the same index" causality="parameter" variability="fixed" initial="exact">
+    <ScalarVariable name="engine.full_load.torque[7]" valueReference="68" description="Full-fuel torque T_max at the table speed of the same index" causality="parameter" variability="fixed" initial="exact">
       <Real unit="N.m" min="-100000" max="100000" start="1724"/>
     </ScalarVariable>
-    <ScalarVariable name="engine.full_load.torque[8]" valueReference="67" description="Full-fuel torque T_max at the table speed of the same index" causality="parameter" variability="fixed" initial="exact">
+    <ScalarVariable name="engine.full_load.torque[8]" valueReference="69" description="Full-fuel torque T_max at the table speed of the same index" causality="parameter" variability="fixed" initial="exact">
       <Real unit="N.m" min="-100000" max="100000" start="1450"/>
     </ScalarVariable>
-    <ScalarVariable name="engine.full_load.torque[9]" valueReference="68" description="Full-fuel torque T_max at the table speed of the same index" causality="parameter" variability="fixed" initial="exact">
+    <ScalarVariable name="engine.full_load.torque[9]" valueReference="70" description="Full-fuel torque T_max at the table speed of the same index" causality="parameter" variability="fixed" initial="exact">
       <Real unit="N.m" min="-100000" max="100000" start="1250"/>
     </ScalarVariable>
-    <ScalarVariable name="engine.motoring.torque[1]" valueReference="69" description="Zero-fuel (motoring) torque T_min at the table speed of the same index" causality="parameter" variability="fixed" initial="exact">
+    <ScalarVariable name="engine.motoring.torque[1]" valueReference="71" description="Zero-fuel (motoring) torque T_min at the table speed of the same index" causality="parameter" variability="fixed" initial="exact">
       <Real unit="N.m" min="-100000" max="100000" start="-80"/>
     </ScalarVariable>
-    <ScalarVariable name="engine.motoring.torque[2]" valueReference="70" description="Zero-fuel (motoring) torque T_min at the table speed of the same index" causality="parameter" variability="fixed" initial="exact">
+    <ScalarVariable name="engine.motoring.torque[2]" valueReference="72" description="Zero-fuel (motoring) torque T_min at the table speed of the same index" causality="parameter" variability="fixed" initial="exact">
       <Real unit="N.m" min="-100000" max="100000" start="-98.66666666666667"/>
     </ScalarVariable>
-    <ScalarVariable name="engine.motoring.torque[3]" valueReference="71" description="Zero-fuel (motoring) torque T_min at the table speed of the same index" causality="parameter" variability="fixed" initial="exact">
+    <ScalarVariable name="engine.motoring.torque[3]" valueReference="73" description="Zero-fuel (motoring) torque T_min at the table speed of the same index" causality="parameter" variability="fixed" initial="exact">
       <Real unit="N.m" min="-100000" max="100000" start="-117.33333333333334"/>
     </ScalarVariable>
-    <ScalarVariable name="engine.motoring.torque[4]" valueReference="72" description="Zero-fuel (motoring) torque T_min at the table speed of the same index" causality="parameter" variability="fixed" initial="exact">
+    <ScalarVariable name="engine.motoring.torque[4]" valueReference="74" description="Zero-fuel (motoring) torque T_min at the table speed of the same index" causality="parameter" variability="fixed" initial="exact">
       <Real unit="N.m" min="-100000" max="100000" start="-126.66666666666666"/>
     </ScalarVariable>
-    <ScalarVariable name="engine.motoring.torque[5]" valueReference="73" description="Zero-fuel (motoring) torque T_min at the table speed of the same index" causality="parameter" variability="fixed" initial="exact">
+    <ScalarVariable name="engine.motoring.torque[5]" valueReference="75" description="Zero-fuel (motoring) torque T_min at the table speed of the same index" causality="parameter" variability="fixed" initial="exact">
       <Real unit="N.m" min="-100000" max="100000" start="-145.33333333333331"/>
     </ScalarVariable>
-    <ScalarVariable name="engine.motoring.torque[6]" valueReference="74" description="Zero-fuel (motoring) torque T_min at the table speed of the same index" causality="parameter" variability="fixed" initial="exact">
+    <ScalarVariable name="engine.motoring.torque[6]" valueReference="76" description="Zero-fuel (motoring) torque T_min at the table speed of the same index" causality="parameter" variability="fixed" initial="exact">
       <Real unit="N.m" min="-100000" max="100000" start="-164"/>
     </ScalarVariable>
-    <ScalarVariable name="engine.motoring.torque[7]" valueReference="75" description="Zero-fuel (motoring) torque T_min at the table speed of the same index" causality="parameter" variability="fixed" initial="exact">
+    <ScalarVariable name="engine.motoring.torque[7]" valueReference="77" description="Zero-fuel (motoring) torque T_min at the table speed of the same index" causality="parameter" variability="fixed" initial="exact">
       <Real unit="N.m" min="-100000" max="100000" start="-192"/>
     </ScalarVariable>
-    <ScalarVariable name="engine.motoring.torque[8]" valueReference="76" description="Zero-fuel (motoring) torque T_min at the table speed of the same index" causality="parameter" variability="fixed" initial="exact">
+    <ScalarVariable name="engine.motoring.torque[8]" valueReference="78" description="Zero-fuel (motoring) torque T_min at the table speed of the same index" causality="parameter" variability="fixed" initial="exact">
       <Real unit="N.m" min="-100000" max="100000" start="-210.66666666666666"/>
     </ScalarVariable>
-    <ScalarVariable name="engine.motoring.torque[9]" valueReference="77" description="Zero-fuel (motoring) torque T_min at the table speed of the same index" causality="parameter" variability="fixed" initial="exact">
+    <ScalarVariable name="engine.motoring.torque[9]" valueReference="79" description="Zero-fuel (motoring) torque T_min at the table speed of the same index" causality="parameter" variability="fixed" initial="exact">
       <Real unit="N.m" min="-100000" max="100000" start="-220"/>
     </ScalarVariable>
-    <ScalarVariable name="engine.w_stall" valueReference="78" description="A running engine that has run faster stalls below this speed" causality="parameter" variability="fixed" initial="exact">
+    <ScalarVariable name="engine.w_stall" valueReference="80" description="A running engine that has run faster stalls below this speed" causality="parameter" variability="fixed" initial="exact">
       <Real unit="rad/s" displayUnit="rpm" min="0" max="1000" start="31.41592653589793"/>
     </ScalarVariable>
-    <ScalarVariable name="engine.w_fire" valueReference="79" description="A cranked engine fires at this speed" causality="parameter" variability="fixed" initial="exact">
+    <ScalarVariable name="engine.w_fire" valueReference="81" description="A cranked engine fires at this speed" causality="parameter" variability="fixed" initial="exact">
       <Real unit="rad/s" displayUnit="rpm" min="0.001" max="1000" start="15.707963267948966"/>
     </ScalarVariable>
-    <ScalarVariable name="engine.T_drag" valueReference="80" description="Friction and compression torque of the stopped engine (static and kinetic)" causality="parameter" variability="fixed" initial="exact">
+    <ScalarVariable name="engine.T_drag" valueReference="82" description="Friction and compression torque of the stopped engine (static and kinetic)" causality="parameter" variability="fixed" initial="exact">
       <Real unit="N.m" min="0" max="100000" start="150"/>
     </ScalarVariable>
-    <ScalarVariable name="engine.T_starter" valueReference="81" description="Starter torque at standstill" causality="parameter" variability="fixed" initial="exact">
+    <ScalarVariable name="engine.T_starter" valueReference="83" description="Starter torque at standstill" causality="parameter" variability="fixed" initial="exact">
       <Real unit="N.m" min="0" max="100000" start="500"/>
     </ScalarVariable>
-    <ScalarVariable name="engine.w_starter" valueReference="82" description="Starter no-load speed (its torque falls linearly to zero there)" causality="parameter" variability="fixed" initial="exact">
+    <ScalarVariable name="engine.w_starter" valueReference="84" description="Starter no-load speed (its torque falls linearly to zero there)" causality="parameter" variability="fixed" initial="exact">
       <Real unit="rad/s" displayUnit="rpm" min="0.001" max="1000" start="26.17993877991494"/>
     </ScalarVariable>
-    <ScalarVariable name="engine.overspeed_factor" valueReference="83" description="Limit speed as a multiple of max_speed: above it the engine is overspeeding" causality="parameter" variability="fixed" initial="exact">
+    <ScalarVariable name="engine.overspeed_factor" valueReference="85" description="Limit speed as a multiple of max_speed: above it the engine is overspeeding" causality="parameter" variability="fixed" initial="exact">
       <Real unit="1" min="1" max="10" start="1.25"/>
     </ScalarVariable>
-    <ScalarVariable name="engine.overspeed_error" valueReference="84" description="0: an overspeed is a warning (logged, fmi2Warning); 1: it is an error that refuses the step" causality="parameter" variability="fixed" initial="exact">
+    <ScalarVariable name="engine.overspeed_error" valueReference="86" description="0: an overspeed is a warning (logged, fmi2Warning); 1: it is an error that refuses the step" causality="parameter" variability="fixed" initial="exact">
       <Real unit="1" min="0" max="1" start="0"/>
     </ScalarVariable>
-    <ScalarVariable name="gearbox.ratio_1" valueReference="85" description="Ratio of gear 1" causality="parameter" variability="fixed" initial="exact">
+    <ScalarVariable name="gearbox.ratio_1" valueReference="87" description="Ratio of gear 1" causality="parameter" variability="fixed" initial="exact">
       <Real unit="1" min="0.05" max="50" start="7.53"/>
     </ScalarVariable>
-    <ScalarVariable name="gearbox.ratio_2" valueReference="86" description="Ratio of gear 2" causality="parameter" variability="fixed" initial="exact">
+    <ScalarVariable name="gearbox.ratio_2" valueReference="88" description="Ratio of gear 2" causality="parameter" variability="fixed" initial="exact">
       <Real unit="1" min="0.05" max="50" start="5.38"/>
     </ScalarVariable>
-    <ScalarVariable name="gearbox.ratio_3" valueReference="87" description="Ratio of gear 3" causality="parameter" variability="fixed" initial="exact">
+    <ScalarVariable name="gearbox.ratio_3" valueReference="89" description="Ratio of gear 3" causality="parameter" variability="fixed" initial="exact">
       <Real unit="1" min="0.05" max="50" start="3.84"/>
     </ScalarVariable>
-    <ScalarVariable name="gearbox.ratio_4" valueReference="88" description="Ratio of gear 4" causality="parameter" variability="fixed" initial="exact">
+    <ScalarVariable name="gearbox.ratio_4" valueReference="90" description="Ratio of gear 4" causality="parameter" variability="fixed" initial="exact">
       <Real unit="1" min="0.05" max="50" start="2.74"/>
     </ScalarVariable>
-    <ScalarVariable name="gearbox.ratio_5" valueReference="89" description="Ratio of gear 5" causality="parameter" variability="fixed" initial="exact">
+    <ScalarVariable name="gearbox.ratio_5" valueReference="91" description="Ratio of gear 5" causality="parameter" variability="fixed" initial="exact">
       <Real unit="1" min="0.05" max="50" start="1.96"/>
     </ScalarVariable>
-    <ScalarVariable name="gearbox.ratio_6" valueReference="90" description="Ratio of gear 6" causality="parameter" variability="fixed" initial="exact">
+    <ScalarVariable name="gearbox.ratio_6" valueReference="92" description="Ratio of gear 6" causality="parameter" variability="fixed" initial="exact">
       <Real unit="1" min="0.05" max="50" start="1.4"/>
     </ScalarVariable>
-    <ScalarVariable name="gearbox.ratio_7" valueReference="91" description="Ratio of gear 7" causality="parameter" variability="fixed" initial="exact">
+    <ScalarVariable name="gearbox.ratio_7" valueReference="93" description="Ratio of gear 7" causality="parameter" variability="fixed" initial="exact">
       <Real unit="1" min="0.05" max="50" start="1"/>
     </ScalarVariable>
-    <ScalarVariable name="gearbox.ratio_R" valueReference="92" description="Ratio of reverse (magnitude)" causality="parameter" variability="fixed" initial="exact">
+    <ScalarVariable name="gearbox.ratio_R" valueReference="94" description="Ratio of reverse (magnitude)" causality="parameter" variability="fixed" initial="exact">
       <Real unit="1" min="0.05" max="50" start="7"/>
     </ScalarVariable>
-    <ScalarVariable name="gearbox.range_normal" valueReference="93" description="Ratio of the normal range" causality="parameter" variability="fixed" initial="exact">
+    <ScalarVariable name="gearbox.range_normal" valueReference="95" description="Ratio of the normal range" causality="parameter" variability="fixed" initial="exact">
       <Real unit="1" min="0.05" max="50" start="1"/>
     </ScalarVariable>
-    <ScalarVariable name="gearbox.range_reduced" valueReference="94" description="Ratio of the reduced range" causality="parameter" variability="fixed" initial="exact">
+    <ScalarVariable name="gearbox.range_reduced" valueReference="96" description="Ratio of the reduced range" causality="parameter" variability="fixed" initial="exact">
       <Real unit="1" min="0.05" max="50" start="1.7"/>
     </ScalarVariable>
-    <ScalarVariable name="gearbox.efficiency" valueReference="95" description="Mesh efficiency; losses oppose the power flow in driving and overrun" causality="parameter" variability="fixed" initial="exact">
+    <ScalarVariable name="gearbox.efficiency" valueReference="97" description="Mesh efficiency; losses oppose the power flow in driving and overrun" causality="parameter" variability="fixed" initial="exact">
       <Real unit="1" min="0.5" max="1" start="0.97"/>
     </ScalarVariable>
-    <ScalarVariable name="gearbox.J_in" valueReference="96" description="Inertia of the input shaft with its gears" causality="parameter" variability="fixed" initial="exact">
+    <ScalarVariable name="gearbox.J_in" valueReference="98" description="Inertia of the input shaft with its gears" causality="parameter" variability="fixed" initial="exact">
       <Real unit="kg.m2" min="1e-9" max="1000000" start="0.1"/>
     </ScalarVariable>
-    <ScalarVariable name="gearbox.J_out" valueReference="97" description="Inertia of the output shaft with its gears" causality="parameter" variability="fixed" initial="exact">
+    <ScalarVariable name="gearbox.J_out" valueReference="99" description="Inertia of the output shaft with its gears" causality="parameter" variability="fixed" initial="exact">
       <Real unit="kg.m2" min="1e-9" max="1000000" start="0.1"/>
     </ScalarVariable>
-    <ScalarVariable name="halfshaft_1l.c" valueReference="98" description="Torsional stiffness" causality="parameter" variability="fixed" initial="exact">
+    <ScalarVariable name="halfshaft_1l.c" valueReference="100" description="Torsional stiffness" causality="parameter" variability="fixed" initial="exact">
       <Real unit="N.m/rad" min="0" max="10000000000" start="60000"/>
     </ScalarVariable>
-    <ScalarVariable name="halfshaft_1l.k" valueReference="99" description="Internal (viscous) damping" causality="parameter" variability="fixed" initial="exact">
+    <ScalarVariable name="halfshaft_1l.k" valueReference="101" description="Internal (viscous) damping" causality="parameter" variability="fixed" initial="exact">
       <Real unit="N.m.s/rad" min="0" max="100000000" start="50"/>
     </ScalarVariable>
-    <ScalarVariable name="halfshaft_1l.phi_i" valueReference="100" description="Initial twist: the twist at which the shaft carries no torque is -phi_i" causality="parameter" variability="fixed" initial="exact">
+    <ScalarVariable name="halfshaft_1l.phi_i" valueReference="102" description="Initial twist: the twist at which the shaft carries no torque is -phi_i" causality="parameter" variability="fixed" initial="exact">
       <Real unit="rad" displayUnit="deg" min="-1000" max="1000" start="0"/>
     </ScalarVariable>
-    <ScalarVariable name="halfshaft_1r.c" valueReference="101" description="Torsional stiffness" causality="parameter" variability="fixed" initial="exact">
+    <ScalarVariable name="halfshaft_1r.c" valueReference="103" description="Torsional stiffness" causality="parameter" variability="fixed" initial="exact">
       <Real unit="N.m/rad" min="0" max="10000000000" start="60000"/>
     </ScalarVariable>
-    <ScalarVariable name="halfshaft_1r.k" valueReference="102" description="Internal (viscous) damping" causality="parameter" variability="fixed" initial="exact">
+    <ScalarVariable name="halfshaft_1r.k" valueReference="104" description="Internal (viscous) damping" causality="parameter" variability="fixed" initial="exact">
       <Real unit="N.m.s/rad" min="0" max="100000000" start="50"/>
     </ScalarVariable>
-    <ScalarVariable name="halfshaft_1r.phi_i" valueReference="103" description="Initial twist: the twist at which the shaft carries no torque is -phi_i" causality="parameter" variability="fixed" initial="exact">
+    <ScalarVariable name="halfshaft_1r.phi_i" valueReference="105" description="Initial twist: the twist at which the shaft carries no torque is -phi_i" causality="parameter" variability="fixed" initial="exact">
       <Real unit="rad" displayUnit="deg" min="-1000" max="1000" start="0"/>
     </ScalarVariable>
-    <ScalarVariable name="halfshaft_2l.c" valueReference="104" description="Torsional stiffness" causality="parameter" variability="fixed" initial="exact">
+    <ScalarVariable name="halfshaft_2l.c" valueReference="106" description="Torsional stiffness" causality="parameter" variability="fixed" initial="exact">
       <Real unit="N.m/rad" min="0" max="10000000000" start="60000"/>
     </ScalarVariable>
-    <ScalarVariable name="halfshaft_2l.k" valueReference="105" description="Internal (viscous) damping" causality="parameter" variability="fixed" initial="exact">
+    <ScalarVariable name="halfshaft_2l.k" valueReference="107" description="Internal (viscous) damping" causality="parameter" variability="fixed" initial="exact">
       <Real unit="N.m.s/rad" min="0" max="100000000" start="50"/>
     </ScalarVariable>
-    <ScalarVariable name="halfshaft_2l.phi_i" valueReference="106" description="Initial twist: the twist at which the shaft carries no torque is -phi_i" causality="parameter" variability="fixed" initial="exact">
+    <ScalarVariable name="halfshaft_2l.phi_i" valueReference="108" description="Initial twist: the twist at which the shaft carries no torque is -phi_i" causality="parameter" variability="fixed" initial="exact">
       <Real unit="rad" displayUnit="deg" min="-1000" max="1000" start="0"/>
     </ScalarVariable>
-    <ScalarVariable name="halfshaft_2r.c" valueReference="107" description="Torsional stiffness" causality="parameter" variability="fixed" initial="exact">
+    <ScalarVariable name="halfshaft_2r.c" valueReference="109" description="Torsional stiffness" causality="parameter" variability="fixed" initial="exact">
       <Real unit="N.m/rad" min="0" max="10000000000" start="60000"/>
     </ScalarVariable>
-    <ScalarVariable name="halfshaft_2r.k" valueReference="108" description="Internal (viscous) damping" causality="parameter" variability="fixed" initial="exact">
+    <ScalarVariable name="halfshaft_2r.k" valueReference="110" description="Internal (viscous) damping" causality="parameter" variability="fixed" initial="exact">
       <Real unit="N.m.s/rad" min="0" max="100000000" start="50"/>
     </ScalarVariable>
-    <ScalarVariable name="halfshaft_2r.phi_i" valueReference="109" description="Initial twist: the twist at which the shaft carries no torque is -phi_i" causality="parameter" variability="fixed" initial="exact">
+    <ScalarVariable name="halfshaft_2r.phi_i" valueReference="111" description="Initial twist: the twist at which the shaft carries no torque is -phi_i" causality="parameter" variability="fixed" initial="exact">
       <Real unit="rad" displayUnit="deg" min="-1000" max="1000" start="0"/>
     </ScalarVariable>
-    <ScalarVariable name="input_shaft.c" valueReference="110" description="Torsional stiffness" causality="parameter" variability="fixed" initial="exact">
+    <ScalarVariable name="input_shaft.c" valueReference="112" description="Torsional stiffness" causality="parameter" variability="fixed" initial="exact">
       <Real unit="N.m/rad" min="0" max="10000000000" start="5000"/>
     </ScalarVariable>
-    <ScalarVariable name="input_shaft.k" valueReference="111" description="Internal (viscous) damping" causality="parameter" variability="fixed" initial="exact">
+    <ScalarVariable name="input_shaft.k" valueReference="113" description="Internal (viscous) damping" causality="parameter" variability="fixed" initial="exact">
       <Real unit="N.m.s/rad" min="0" max="100000000" start="10"/>
     </ScalarVariable>
-    <ScalarVariable name="input_shaft.phi_i" valueReference="112" description="Initial twist: the twist at which the shaft carries no torque is -phi_i" causality="parameter" variability="fixed" initial="exact">
+    <ScalarVariable name="input_shaft.phi_i" valueReference="114" description="Initial twist: the twist at which the shaft carries no torque is -phi_i" causality="parameter" variability="fixed" initial="exact">
       <Real unit="rad" displayUnit="deg" min="-1000" max="1000" start="0"/>
     </ScalarVariable>
-    <ScalarVariable name="propshaft.c" valueReference="113" description="Torsional stiffness" causality="parameter" variability="fixed" initial="exact">
+    <ScalarVariable name="propshaft.c" valueReference="115" description="Torsional stiffness" causality="parameter" variability="fixed" initial="exact">
       <Real unit="N.m/rad" min="0" max="10000000000" start="20000"/>
     </ScalarVariable>
-    <ScalarVariable name="propshaft.k" valueReference="114" description="Internal (viscous) damping" causality="parameter" variability="fixed" initial="exact">
+    <ScalarVariable name="propshaft.k" valueReference="116" description="Internal (viscous) damping" causality="parameter" variability="fixed" initial="exact">
       <Real unit="N.m.s/rad" min="0" max="100000000" start="20"/>
     </ScalarVariable>
-    <ScalarVariable name="propshaft.phi_i" valueReference="115" description="Initial twist: the twist at which the shaft carries no torque is -phi_i" causality="parameter" variability="fixed" initial="exact">
+    <ScalarVariable name="propshaft.phi_i" valueReference="117" description="Initial twist: the twist at which the shaft carries no torque is -phi_i" causality="parameter" variability="fixed" initial="exact">
       <Real unit="rad" displayUnit="deg" min="-1000" max="1000" start="0"/>
     </ScalarVariable>
-    <ScalarVariable name="propshaft_front.c" valueReference="116" description="Torsional stiffness" causality="parameter" variability="fixed" initial="exact">
+    <ScalarVariable name="propshaft_front.c" valueReference="118" description="Torsional stiffness" causality="parameter" variability="fixed" initial="exact">
       <Real unit="N.m/rad" min="0" max="10000000000" start="20000"/>
     </ScalarVariable>
-    <ScalarVariable name="propshaft_front.k" valueReference="117" description="Internal (viscous) damping" causality="parameter" variability="fixed" initial="exact">
+    <ScalarVariable name="propshaft_front.k" valueReference="119" description="Internal (viscous) damping" causality="parameter" variability="fixed" initial="exact">
       <Real unit="N.m.s/rad" min="0" max="100000000" start="20"/>
     </ScalarVariable>
-    <ScalarVariable name="propshaft_front.phi_i" valueReference="118" description="Initial twist: the twist at which the shaft carries no torque is -phi_i" causality="parameter" variability="fixed" initial="exact">
+    <ScalarVariable name="propshaft_front.phi_i" valueReference="120" description="Initial twist: the twist at which the shaft carries no torque is -phi_i" causality="parameter" variability="fixed" initial="exact">
       <Real unit="rad" displayUnit="deg" min="-1000" max="1000" start="0"/>
     </ScalarVariable>
-    <ScalarVariable name="propshaft_rear.c" valueReference="119" description="Torsional stiffness" causality="parameter" variability="fixed" initial="exact">
+    <ScalarVariable name="propshaft_rear.c" valueReference="121" description="Torsional stiffness" causality="parameter" variability="fixed" initial="exact">
       <Real unit="N.m/rad" min="0" max="10000000000" start="20000"/>
     </ScalarVariable>
-    <ScalarVariable name="propshaft_rear.k" valueReference="120" description="Internal (viscous) damping" causality="parameter" variability="fixed" initial="exact">
+    <ScalarVariable name="propshaft_rear.k" valueReference="122" description="Internal (viscous) damping" causality="parameter" variability="fixed" initial="exact">
       <Real unit="N.m.s/rad" min="0" max="100000000" start="20"/>
     </ScalarVariable>
-    <ScalarVariable name="propshaft_rear.phi_i" valueReference="121" description="Initial twist: the twist at which the shaft carries no torque is -phi_i" causality="parameter" variability="fixed" initial="exact">
+    <ScalarVariable name="propshaft_rear.phi_i" valueReference="123" description="Initial twist: the twist at which the shaft carries no torque is -phi_i" causality="parameter" variability="fixed" initial="exact">
       <Real unit="rad" displayUnit="deg" min="-1000" max="1000" start="0"/>
     </ScalarVariable>
-    <ScalarVariable name="transfer.ratio" valueReference="122" description="Ratio i of pinion speed to carrier speed" causality="parameter" variability="fixed" initial="exact">
+    <ScalarVariable name="transfer.ratio" valueReference="124" description="Ratio i of pinion speed to carrier speed" causality="parameter" variability="fixed" initial="exact">
       <Real unit="1" min="0.05" max="50" start="1"/>
     </ScalarVariable>
-    <ScalarVariable name="transfer.efficiency" valueReference="123" description="Mesh efficiency; losses oppose the power flow" causality="parameter" variability="fixed" initial="exact">
+    <ScalarVariable name="transfer.efficiency" valueReference="125" description="Mesh efficiency; losses oppose the power flow" causality="parameter" variability="fixed" initial="exact">
       <Real unit="1" min="0.5" max="1" start="0.98"/>
     </ScalarVariable>
-    <ScalarVariable name="transfer.split" valueReference="124" description="Share s of the carrier torque sent to the left output (0.5 = open differential)" causality="parameter" variability="fixed" initial="exact">
+    <ScalarVariable name="transfer.split" valueReference="126" description="Share s of the carrier torque sent to the left output (0.5 = open differential)" causality="parameter" variability="fixed" initial="exact">
       <Real unit="1" min="0.01" max="0.99" start="0.5"/>
     </ScalarVariable>
-    <ScalarVariable name="transfer.J_in" valueReference="125" description="Inertia of the input pinion" causality="parameter" variability="fixed" initial="exact">
+    <ScalarVariable name="transfer.J_in" valueReference="127" description="Inertia of the input pinion" causality="parameter" variability="fixed" initial="exact">
       <Real unit="kg.m2" min="1e-9" max="1000000" start="0.05"/>
     </ScalarVariable>
-    <ScalarVariable name="transfer.J_l" valueReference="126" description="Inertia of the left side shaft gear" causality="parameter" variability="fixed" initial="exact">
+    <ScalarVariable name="transfer.J_l" valueReference="128" description="Inertia of the left side shaft gear" causality="parameter" variability="fixed" initial="exact">
       <Real unit="kg.m2" min="1e-9" max="1000000" start="0.05"/>
     </ScalarVariable>
-    <ScalarVariable name="transfer.J_r" valueReference="127" description="Inertia of the right side shaft gear" causality="parameter" variability="fixed" initial="exact">
+    <ScalarVariable name="transfer.J_r" valueReference="129" description="Inertia of the right side shaft gear" causality="parameter" variability="fixed" initial="exact">
       <Real unit="kg.m2" min="1e-9" max="1000000" start="0.05"/>
     </ScalarVariable>
-    <ScalarVariable name="transfer.lock_torque" valueReference="128" description="Torque capacity of the closed lock between the two sides" causality="parameter" variability="fixed" initial="exact">
+    <ScalarVariable name="transfer.lock_torque" valueReference="130" description="Torque capacity of the closed lock between the two sides" causality="parameter" variability="fixed" initial="exact">
       <Real unit="N.m" min="0" max="100000000" start="50000"/>
     </ScalarVariable>
-    <ScalarVariable name="vehicle.mass" valueReference="129" description="Vehicle mass (including wheels)" causality="parameter" variability="fixed" initial="exact">
+    <ScalarVariable name="vehicle.mass" valueReference="131" description="Vehicle mass (including wheels)" causality="parameter" variability="fixed" initial="exact">
       <Real unit="kg" displayUnit="t" min="1" max="1000000" start="20000"/>
     </ScalarVariable>
-    <ScalarVariable name="vehicle.axles" valueReference="130" description="Number of axles (1-3)" causality="parameter" variability="fixed" initial="exact">
+    <ScalarVariable name="vehicle.axles" valueReference="132" description="Number of axles (1-3)" causality="parameter" variability="fixed" initial="exact">
       <Integer min="1" max="3" start="2"/>
     </ScalarVariable>
-    <ScalarVariable name="vehicle.x_axle_2" valueReference="131" description="Axle 2 position behind the front axle" causality="parameter" variability="fixed" initial="exact">
+    <ScalarVariable name="vehicle.x_axle_2" valueReference="133" description="Axle 2 position behind the front axle" causality="parameter" variability="fixed" initial="exact">
       <Real unit="m" min="0" max="50" start="4"/>
     </ScalarVariable>
-    <ScalarVariable name="vehicle.x_axle_3" valueReference="132" description="Axle 3 position behind the front axle" causality="parameter" variability="fixed" initial="exact">
+    <ScalarVariable name="vehicle.x_axle_3" valueReference="134" description="Axle 3 position behind the front axle" causality="parameter" variability="fixed" initial="exact">
       <Real unit="m" min="0" max="50" start="5.15"/>
     </ScalarVariable>
-    <ScalarVariable name="vehicle.x_cg" valueReference="133" description="Centre of gravity behind the front axle" causality="parameter" variability="fixed" initial="exact">
+    <ScalarVariable name="vehicle.x_cg" valueReference="135" description="Centre of gravity behind the front axle" causality="parameter" variability="fixed" initial="exact">
       <Real unit="m" min="0" max="50" start="2.2"/>
     </ScalarVariable>
-    <ScalarVariable name="vehicle.h_cg" valueReference="134" description="Centre of gravity height" causality="parameter" variability="fixed" initial="exact">
+    <ScalarVariable name="vehicle.h_cg" valueReference="136" description="Centre of gravity height" causality="parameter" variability="fixed" initial="exact">
       <Real unit="m" min="0" max="10" start="1.3"/>
     </ScalarVariable>
-    <ScalarVariable name="vehicle.f_roll" valueReference="135" description="Rolling resistance coefficient" causality="parameter" variability="fixed" initial="exact">
+    <ScalarVariable name="vehicle.f_roll" valueReference="137" description="Rolling resistance coefficient" causality="parameter" variability="fixed" initial="exact">
       <Real unit="1" min="0" max="0.5" start="0.008"/>
     </ScalarVariable>
-    <ScalarVariable name="vehicle.cd_a" valueReference="136" description="Drag coefficient times frontal area" causality="parameter" variability="fixed" initial="exact">
+    <ScalarVariable name="vehicle.cd_a" valueReference="138" description="Drag coefficient times frontal area" causality="parameter" variability="fixed" initial="exact">
       <Real unit="m2" min="0" max="100" start="5.25"/>
     </ScalarVariable>
-    <ScalarVariable name="vehicle.rho_air" valueReference="137" description="Air density" causality="parameter" variability="fixed" initial="exact">
+    <ScalarVariable name="vehicle.rho_air" valueReference="139" description="Air density" causality="parameter" variability="fixed" initial="exact">
       <Real unit="kg/m3" min="0" max="10" start="1.2"/>
     </ScalarVariable>
-    <ScalarVariable name="vehicle.g" valueReference="138" description="Gravitational acceleration" causality="parameter" variability="fixed" initial="exact">
+    <ScalarVariable name="vehicle.g" valueReference="140" description="Gravitational acceleration" causality="parameter" variability="fixed" initial="exact">
       <Real unit="m/s2" min="0" max="100" start="9.81"/>
     </ScalarVariable>
-    <ScalarVariable name="vehicle.v_start" valueReference="139" description="Initial vehicle speed" causality="parameter" variability="fixed" initial="exact">
+    <ScalarVariable name="vehicle.v_start" valueReference="141" description="Initial vehicle speed" causality="parameter" variability="fixed" initial="exact">
       <Real unit="m/s" displayUnit="km/h" min="-100" max="100" start="0"/>
     </ScalarVariable>
-    <ScalarVariable name="wheel_1l.J" valueReference="140" description="Inertia of wheel, tire and brake disc" causality="parameter" variability="fixed" initial="exact">
+    <ScalarVariable name="wheel_1l.J" valueReference="142" description="Inertia of wheel, tire and brake disc" causality="parameter" variability="fixed" initial="exact">
       <Real unit="kg.m2" min="1e-6" max="10000" start="14"/>
     </ScalarVariable>
-    <ScalarVariable name="wheel_1l.r_e" valueReference="141" description="Effective rolling radius" causality="parameter" variability="fixed" initial="exact">
+    <ScalarVariable name="wheel_1l.r_e" valueReference="143" description="Effective rolling radius" causality="parameter" variability="fixed" initial="exact">
       <Real unit="m" displayUnit="mm" min="0.05" max="3" start="0.52"/>
     </ScalarVariable>
-    <ScalarVariable name="wheel_1l.axle" valueReference="142" description="Axle the wheel is on (1 = front)" causality="parameter" variability="fixed" initial="exact">
+    <ScalarVariable name="wheel_1l.axle" valueReference="144" description="Axle the wheel is on (1 = front)" causality="parameter" variability="fixed" initial="exact">
       <Integer min="1" max="3" start="1"/>
     </ScalarVariable>
-    <ScalarVariable name="wheel_1l.brake.mu" valueReference="143" description="Brake pad friction coefficient" causality="parameter" variability="fixed" initial="exact">
+    <ScalarVariable name="wheel_1l.brake.mu" valueReference="145" description="Brake pad friction coefficient" causality="parameter" variability="fixed" initial="exact">
       <Real unit="1" min="0" max="2" start="0.4"/>
     </ScalarVariable>
-    <ScalarVariable name="wheel_1l.brake.R_m" valueReference="144" description="Brake mean friction radius" causality="parameter" variability="fixed" initial="exact">
+    <ScalarVariable name="wheel_1l.brake.R_m" valueReference="146" description="Brake mean friction radius" causality="parameter" variability="fixed" initial="exact">
       <Real unit="m" displayUnit="mm" min="0.001" max="2" start="0.18"/>
     </ScalarVariable>
-    <ScalarVariable name="wheel_1l.brake.surfaces" valueReference="145" description="Brake friction surfaces" causality="parameter" variability="fixed" initial="exact">
+    <ScalarVariable name="wheel_1l.brake.surfaces" valueReference="147" description="Brake friction surfaces" causality="parameter" variability="fixed" initial="exact">
       <Integer min="1" max="20" start="2"/>
     </ScalarVariable>
-    <ScalarVariable name="wheel_1l.brake.F_max" valueReference="146" description="Brake clamp force at full demand" causality="parameter" variability="fixed" initial="exact">
+    <ScalarVariable name="wheel_1l.brake.F_max" valueReference="148" description="Brake clamp force at full demand" causality="parameter" variability="fixed" initial="exact">
       <Real unit="N" displayUnit="kN" min="0" max="10000000" start="70000"/>
     </ScalarVariable>
-    <ScalarVariable name="wheel_1r.J" valueReference="147" description="Inertia of wheel, tire and brake disc" causality="parameter" variability="fixed" initial="exact">
+    <ScalarVariable name="wheel_1r.J" valueReference="149" description="Inertia of wheel, tire and brake disc" causality="parameter" variability="fixed" initial="exact">
       <Real unit="kg.m2" min="1e-6" max="10000" start="14"/>
     </ScalarVariable>
-    <ScalarVariable name="wheel_1r.r_e" valueReference="148" description="Effective rolling radius" causality="parameter" variability="fixed" initial="exact">
+    <ScalarVariable name="wheel_1r.r_e" valueReference="150" description="Effective rolling radius" causality="parameter" variability="fixed" initial="exact">
       <Real unit="m" displayUnit="mm" min="0.05" max="3" start="0.52"/>
     </ScalarVariable>
-    <ScalarVariable name="wheel_1r.axle" valueReference="149" description="Axle the wheel is on (1 = front)" causality="parameter" variability="fixed" initial="exact">
+    <ScalarVariable name="wheel_1r.axle" valueReference="151" description="Axle the wheel is on (1 = front)" causality="parameter" variability="fixed" initial="exact">
       <Integer min="1" max="3" start="1"/>
     </ScalarVariable>
-    <ScalarVariable name="wheel_1r.brake.mu" valueReference="150" description="Brake pad friction coefficient" causality="parameter" variability="fixed" initial="exact">
+    <ScalarVariable name="wheel_1r.brake.mu" valueReference="152" description="Brake pad friction coefficient" causality="parameter" variability="fixed" initial="exact">
       <Real unit="1" min="0" max="2" start="0.4"/>
     </ScalarVariable>
-    <ScalarVariable name="wheel_1r.brake.R_m" valueReference="151" description="Brake mean friction radius" causality="parameter" variability="fixed" initial="exact">
+    <ScalarVariable name="wheel_1r.brake.R_m" valueReference="153" description="Brake mean friction radius" causality="parameter" variability="fixed" initial="exact">
       <Real unit="m" displayUnit="mm" min="0.001" max="2" start="0.18"/>
     </ScalarVariable>
-    <ScalarVariable name="wheel_1r.brake.surfaces" valueReference="152" description="Brake friction surfaces" causality="parameter" variability="fixed" initial="exact">
+    <ScalarVariable name="wheel_1r.brake.surfaces" valueReference="154" description="Brake friction surfaces" causality="parameter" variability="fixed" initial="exact">
       <Integer min="1" max="20" start="2"/>
     </ScalarVariable>
-    <ScalarVariable name="wheel_1r.brake.F_max" valueReference="153" description="Brake clamp force at full demand" causality="parameter" variability="fixed" initial="exact">
+    <ScalarVariable name="wheel_1r.brake.F_max" valueReference="155" description="Brake clamp force at full demand" causality="parameter" variability="fixed" initial="exact">
       <Real unit="N" displayUnit="kN" min="0" max="10000000" start="70000"/>
     </ScalarVariable>
-    <ScalarVariable name="wheel_2l.J" valueReference="154" description="Inertia of wheel, tire and brake disc" causality="parameter" variability="fixed" initial="exact">
+    <ScalarVariable name="wheel_2l.J" valueReference="156" description="Inertia of wheel, tire and brake disc" causality="parameter" variability="fixed" initial="exact">
       <Real unit="kg.m2" min="1e-6" max="10000" start="14"/>
     </ScalarVariable>
-    <ScalarVariable name="wheel_2l.r_e" valueReference="155" description="Effective rolling radius" causality="parameter" variability="fixed" initial="exact">
+    <ScalarVariable name="wheel_2l.r_e" valueReference="157" description="Effective rolling radius" causality="parameter" variability="fixed" initial="exact">
       <Real unit="m" displayUnit="mm" min="0.05" max="3" start="0.52"/>
     </ScalarVariable>
-    <ScalarVariable name="wheel_2l.axle" valueReference="156" description="Axle the wheel is on (1 = front)" causality="parameter" variability="fixed" initial="exact">
+    <ScalarVariable name="wheel_2l.axle" valueReference="158" description="Axle the wheel is on (1 = front)" causality="parameter" variability="fixed" initial="exact">
       <Integer min="1" max="3" start="2"/>
     </ScalarVariable>
-    <ScalarVariable name="wheel_2l.brake.mu" valueReference="157" description="Brake pad friction coefficient" causality="parameter" variability="fixed" initial="exact">
+    <ScalarVariable name="wheel_2l.brake.mu" valueReference="159" description="Brake pad friction coefficient" causality="parameter" variability="fixed" initial="exact">
       <Real unit="1" min="0" max="2" start="0.4"/>
     </ScalarVariable>
-    <ScalarVariable name="wheel_2l.brake.R_m" valueReference="158" description="Brake mean friction radius" causality="parameter" variability="fixed" initial="exact">
+    <ScalarVariable name="wheel_2l.brake.R_m" valueReference="160" description="Brake mean friction radius" causality="parameter" variability="fixed" initial="exact">
       <Real unit="m" displayUnit="mm" min="0.001" max="2" start="0.18"/>
     </ScalarVariable>
-    <ScalarVariable name="wheel_2l.brake.surfaces" valueReference="159" description="Brake friction surfaces" causality="parameter" variability="fixed" initial="exact">
+    <ScalarVariable name="wheel_2l.brake.surfaces" valueReference="161" description="Brake friction surfaces" causality="parameter" variability="fixed" initial="exact">
       <Integer min="1" max="20" start="2"/>
     </ScalarVariable>
-    <ScalarVariable name="wheel_2l.brake.F_max" valueReference="160" description="Brake clamp force at full demand" causality="parameter" variability="fixed" initial="exact">
+    <ScalarVariable name="wheel_2l.brake.F_max" valueReference="162" description="Brake clamp force at full demand" causality="parameter" variability="fixed" initial="exact">
       <Real unit="N" displayUnit="kN" min="0" max="10000000" start="70000"/>
     </ScalarVariable>
-    <ScalarVariable name="wheel_2r.J" valueReference="161" description="Inertia of wheel, tire and brake disc" causality="parameter" variability="fixed" initial="exact">
+    <ScalarVariable name="wheel_2r.J" valueReference="163" description="Inertia of wheel, tire and brake disc" causality="parameter" variability="fixed" initial="exact">
       <Real unit="kg.m2" min="1e-6" max="10000" start="14"/>
     </ScalarVariable>
-    <ScalarVariable name="wheel_2r.r_e" valueReference="162" description="Effective rolling radius" causality="parameter" variability="fixed" initial="exact">
+    <ScalarVariable name="wheel_2r.r_e" valueReference="164" description="Effective rolling radius" causality="parameter" variability="fixed" initial="exact">
       <Real unit="m" displayUnit="mm" min="0.05" max="3" start="0.52"/>
     </ScalarVariable>
-    <ScalarVariable name="wheel_2r.axle" valueReference="163" description="Axle the wheel is on (1 = front)" causality="parameter" variability="fixed" initial="exact">
+    <ScalarVariable name="wheel_2r.axle" valueReference="165" description="Axle the wheel is on (1 = front)" causality="parameter" variability="fixed" initial="exact">
       <Integer min="1" max="3" start="2"/>
     </ScalarVariable>
-    <ScalarVariable name="wheel_2r.brake.mu" valueReference="164" description="Brake pad friction coefficient" causality="parameter" variability="fixed" initial="exact">
+    <ScalarVariable name="wheel_2r.brake.mu" valueReference="166" description="Brake pad friction coefficient" causality="parameter" variability="fixed" initial="exact">
       <Real unit="1" min="0" max="2" start="0.4"/>
     </ScalarVariable>
-    <ScalarVariable name="wheel_2r.brake.R_m" valueReference="165" description="Brake mean friction radius" causality="parameter" variability="fixed" initial="exact">
+    <ScalarVariable name="wheel_2r.brake.R_m" valueReference="167" description="Brake mean friction radius" causality="parameter" variability="fixed" initial="exact">
       <Real unit="m" displayUnit="mm" min="0.001" max="2" start="0.18"/>
     </ScalarVariable>
-    <ScalarVariable name="wheel_2r.brake.surfaces" valueReference="166" description="Brake friction surfaces" causality="parameter" variability="fixed" initial="exact">
+    <ScalarVariable name="wheel_2r.brake.surfaces" valueReference="168" description="Brake friction surfaces" causality="parameter" variability="fixed" initial="exact">
       <Integer min="1" max="20" start="2"/>
     </ScalarVariable>
-    <ScalarVariable name="wheel_2r.brake.F_max" valueReference="167" description="Brake clamp force at full demand" causality="parameter" variability="fixed" initial="exact">
+    <ScalarVariable name="wheel_2r.brake.F_max" valueReference="169" description="Brake clamp force at full demand" causality="parameter" variability="fixed" initial="exact">
       <Real unit="N" displayUnit="kN" min="0" max="10000000" start="70000"/>
     </ScalarVariable>
-    <ScalarVariable name="wheel_1l.tire" valueReference="168" description="Tire property file (.tir, PAC2002), relative to the description" causality="parameter" variability="fixed" initial="exact">
+    <ScalarVariable name="wheel_1l.tire" valueReference="170" description="Tire property file (.tir, PAC2002), relative to the description" causality="parameter" variability="fixed" initial="exact">
       <String start="315_80R22.5_pac2002.tir"/>
     </ScalarVariable>
-    <ScalarVariable name="wheel_1r.tire" valueReference="169" description="Tire property file (.tir, PAC2002), relative to the description" causality="parameter" variability="fixed" initial="exact">
+    <ScalarVariable name="wheel_1r.tire" valueReference="171" description="Tire property file (.tir, PAC2002), relative to the description" causality="parameter" variability="fixed" initial="exact">
       <String start="315_80R22.5_pac2002.tir"/>
     </ScalarVariable>
-    <ScalarVariable name="wheel_2l.tire" valueReference="170" description="Tire property file (.tir, PAC2002), relative to the description" causality="parameter" variability="fixed" initial="exact">
+    <ScalarVariable name="wheel_2l.tire" valueReference="172" description="Tire property file (.tir, PAC2002), relative to the description" causality="parameter" variability="fixed" initial="exact">
       <String start="315_80R22.5_pac2002.tir"/>
     </ScalarVariable>
-    <ScalarVariable name="wheel_2r.tire" valueReference="171" description="Tire property file (.tir, PAC2002), relative to the description" causality="parameter" variability="fixed" initial="exact">
+    <ScalarVariable name="wheel_2r.tire" valueReference="173" description="Tire property file (.tir, PAC2002), relative to the description" causality="parameter" variability="fixed" initial="exact">
       <String start="315_80R22.5_pac2002.tir"/>
     </ScalarVariable>
-    <ScalarVariable name="solver.internal_step" valueReference="172" description="Internal step of the fixed-step solver: a longer communication step is cut into equal substeps no longer than this; a shorter one is served from a whole internal step computed ahead, its outputs interpolated (an input set inside that step is applied at its instant)" causality="parameter" variability="fixed" initial="exact">
+    <ScalarVariable name="solver.internal_step" valueReference="174" description="Internal step of the fixed-step solver: a longer communication step is cut into equal substeps no longer than this; a shorter one is served from a whole internal step computed ahead, its outputs interpolated (an input set inside that step is applied at its instant)" causality="parameter" variability="fixed" initial="exact">
       <Real unit="s" displayUnit="ms" min="1e-6" max="0.1" start="0.004"/>
     </ScalarVariable>
-    <ScalarVariable name="solver.method" valueReference="173" description="Solver: 1 = extrapolated linearly implicit Euler (ode14x-like), 2 = classic RK4 (non-stiff models only)" causality="parameter" variability="fixed" initial="exact">
+    <ScalarVariable name="solver.method" valueReference="175" description="Solver: 1 = extrapolated linearly implicit Euler (ode14x-like), 2 = classic RK4 (non-stiff models only)" causality="parameter" variability="fixed" initial="exact">
       <Integer min="1" max="2" start="1"/>
     </ScalarVariable>
-    <ScalarVariable name="solver.order" valueReference="174" description="Extrapolation order of the implicit solver (substep counts 1..order)" causality="parameter" variability="fixed" initial="exact">
+    <ScalarVariable name="solver.order" valueReference="176" description="Extrapolation order of the implicit solver (substep counts 1..order)" causality="parameter" variability="fixed" initial="exact">
       <Integer min="1" max="6" start="2"/>
     </ScalarVariable>
-    <ScalarVariable name="external_control" valueReference="175" description="false: the built-in control block drives the vehicle (the paper&apos;s scenario); true: the command inputs do" causality="parameter" variability="fixed" initial="exact">
+    <ScalarVariable name="external_control" valueReference="177" description="false: the built-in control block drives the vehicle (the paper&apos;s scenario); true: the command inputs do" causality="parameter" variability="fixed" initial="exact">
       <Boolean start="false"/>
     </ScalarVariable>
-    <ScalarVariable name="throttle" valueReference="176" description="Throttle 0..1 (used when external_control)" causality="input" variability="continuous">
+    <ScalarVariable name="throttle" valueReference="178" description="Throttle 0..1 (used when external_control)" causality="input" variability="continuous">
       <Real unit="1" min="0" max="1" start="0"/>
     </ScalarVariable>
-    <ScalarVariable name="start" valueReference="177" description="Starter: 1 cranks a stopped engine, 0 releases it (used when external_control)" causality="input" variability="continuous">
+    <ScalarVariable name="start" valueReference="179" description="Starter: 1 cranks a stopped engine, 0 releases it (used when external_control)" causality="input" variability="continuous">
       <Real unit="1" min="0" max="1" start="0"/>
     </ScalarVariable>
-    <ScalarVariable name="clutch" valueReference="178" description="Clutch engagement 0 (open)..1 (closed) (used when external_control)" causality="input" variability="continuous">
+    <ScalarVariable name="clutch" valueReference="180" description="Clutch engagement 0 (open)..1 (closed) (used when external_control)" causality="input" variability="continuous">
       <Real unit="1" min="0" max="1" start="0"/>
     </ScalarVariable>
-    <ScalarVariable name="brake" valueReference="179" description="Brake demand 0..1 of every wheel (used when external_control)" causality="input" variability="continuous">
+    <ScalarVariable name="brake" valueReference="181" description="Brake demand 0..1 of every wheel (used when external_control)" causality="input" variability="continuous">
       <Real unit="1" min="0" max="1" start="0"/>
     </ScalarVariable>
-    <ScalarVariable name="diff_lock" valueReference="180" description="Lock of every differential 0..1 (used when external_control)" causality="input" variability="continuous">
+    <ScalarVariable name="diff_lock" valueReference="182" description="Lock of every differential 0..1 (used when external_control)" causality="input" variability="continuous">
       <Real unit="1" min="0" max="1" start="0"/>
     </ScalarVariable>
-    <ScalarVariable name="gear" valueReference="181" description="Gear: -1 reverse, 0 neutral, 1..7 forward (used when external_control)" causality="input" variability="discrete">
+    <ScalarVariable name="gear" valueReference="183" description="Gear: -1 reverse, 0 neutral, 1..7 forward (used when external_control)" causality="input" variability="discrete">
       <Integer min="-1" max="7" start="0"/>
     </ScalarVariable>
-    <ScalarVariable name="range" valueReference="182" description="Range: 0 normal, 1 reduced (used when external_control)" causality="input" variability="discrete">
+    <ScalarVariable name="range" valueReference="184" description="Range: 0 normal, 1 reduced (used when external_control)" causality="input" variability="discrete">
       <Integer min="0" max="1" start="0"/>
     </ScalarVariable>
-    <ScalarVariable name="slope" valueReference="183" description="Road slope, positive uphill" causality="input" variability="continuous">
+    <ScalarVariable name="slope" valueReference="185" description="Road slope, positive uphill" causality="input" variability="continuous">
       <Real unit="rad" displayUnit="deg" min="-0.8" max="0.8" start="0"/>
     </ScalarVariable>
-    <ScalarVariable name="clutch.slip" valueReference="184" description="Slip speed, driving minus driven side" causality="output" variability="continuous" initial="calculated">
+    <ScalarVariable name="clutch.slip" valueReference="186" description="Slip speed, driving minus driven side" causality="output" variability="continuous" initial="calculated">
       <Real unit="rad/s" displayUnit="rpm"/>
     </ScalarVariable>
-    <ScalarVariable name="clutch.torque" valueReference="185" description="Transmitted torque" causality="output" variability="continuous" initial="calculated">
+    <ScalarVariable name="clutch.torque" valueReference="187" description="Transmitted torque" causality="output" variability="continuous" initial="calculated">
       <Real unit="N.m"/>
     </ScalarVariable>
-    <ScalarVariable name="clutch.stuck" valueReference="186" description="1 when stuck, 0 when slipping or open" causality="output" variability="discrete" initial="calculated">
+    <ScalarVariable name="clutch.stuck" valueReference="188" description="1 when stuck, 0 when slipping or open" causality="output" variability="discrete" initial="calculated">
       <Integer/>
     </ScalarVariable>
-    <ScalarVariable name="control.phase" valueReference="187" description="Phase of the control sequence" causality="output" variability="discrete" initial="calculated">
+    <ScalarVariable name="control.phase" valueReference="189" description="Phase of the control sequence" causality="output" variability="discrete" initial="calculated">
       <Integer/>
     </ScalarVariable>
-    <ScalarVariable name="diff_front.speed_left" valueReference="188" description="Left output speed" causality="output" variability="continuous" initial="calculated">
+    <ScalarVariable name="diff_front.speed_left" valueReference="190" description="Left output speed" causality="output" variability="continuous" initial="calculated">
       <Real unit="rad/s" displayUnit="rpm"/>
     </ScalarVariable>
-    <ScalarVariable name="diff_front.speed_right" valueReference="189" description="Right output speed" causality="output" variability="continuous" initial="calculated">
+    <ScalarVariable name="diff_front.speed_right" valueReference="191" description="Right output speed" causality="output" variability="continuous" initial="calculated">
       <Real unit="rad/s" displayUnit="rpm"/>
     </ScalarVariable>
-    <ScalarVariable name="diff_rear.speed_left" valueReference="190" description="Left output speed" causality="output" variability="continuous" initial="calculated">
+    <ScalarVariable name="diff_rear.speed_left" valueReference="192" description="Left output speed" causality="output" variability="continuous" initial="calculated">
       <Real unit="rad/s" displayUnit="rpm"/>
     </ScalarVariable>
-    <ScalarVariable name="diff_rear.speed_right" valueReference="191" description="Right output speed" causality="output" variability="continuous" initial="calculated">
+    <ScalarVariable name="diff_rear.speed_right" valueReference="193" description="Right output speed" causality="output" variability="continuous" initial="calculated">
       <Real unit="rad/s" displayUnit="rpm"/>
     </ScalarVariable>
-    <ScalarVariable name="engine.speed" valueReference="192" description="Engine speed" causality="output" variability="continuous" initial="calculated">
+    <ScalarVariable name="engine.speed" valueReference="194" description="Engine speed" causality="output" variability="continuous" initial="calculated">
       <Real unit="rad/s" displayUnit="rpm"/>
     </ScalarVariable>
-    <ScalarVariable name="engine.torque" valueReference="193" description="Engine torque on the crank: the map with the governors while running; the starter&apos;s and the stopped engine&apos;s drag otherwise" causality="output" variability="continuous" initial="calculated">
+    <ScalarVariable name="engine.torque" valueReference="195" description="Engine torque on the crank: the map with the governors while running; the starter&apos;s and the stopped engine&apos;s drag otherwise" causality="output" variability="continuous" initial="calculated">
       <Real unit="N.m"/>
     </ScalarVariable>
-    <ScalarVariable name="engine.power" valueReference="194" description="Engine power" causality="output" variability="continuous" initial="calculated">
+    <ScalarVariable name="engine.power" valueReference="196" description="Engine power" causality="output" variability="continuous" initial="calculated">
       <Real unit="W" displayUnit="kW"/>
     </ScalarVariable>
-    <ScalarVariable name="engine.running" valueReference="195" description="1 while the engine runs, 0 when stalled or stopped" causality="output" variability="discrete" initial="calculated">
+    <ScalarVariable name="engine.running" valueReference="197" description="1 while the engine runs, 0 when stalled or stopped" causality="output" variability="discrete" initial="calculated">
       <Integer/>
     </ScalarVariable>
-    <ScalarVariable name="engine.overspeed" valueReference="196" description="1 while the crank turns faster than overspeed_factor × max_speed" causality="output" variability="discrete" initial="calculated">
+    <ScalarVariable name="engine.overspeed" valueReference="198" description="1 while the crank turns faster than overspeed_factor × max_speed" causality="output" variability="discrete" initial="calculated">
       <Integer/>
     </ScalarVariable>
-    <ScalarVariable name="gearbox.gear" valueReference="197" description="Engaged gear (-1 reverse, 0 neutral)" causality="output" variability="discrete" initial="calculated">
+    <ScalarVariable name="gearbox.gear" valueReference="199" description="Engaged gear (-1 reverse, 0 neutral)" causality="output" variability="discrete" initial="calculated">
       <Integer/>
     </ScalarVariable>
-    <ScalarVariable name="gearbox.speed_in" valueReference="198" description="Input shaft speed" causality="output" variability="continuous" initial="calculated">
+    <ScalarVariable name="gearbox.speed_in" valueReference="200" description="Input shaft speed" causality="output" variability="continuous" initial="calculated">
       <Real unit="rad/s" displayUnit="rpm"/>
     </ScalarVariable>
-    <ScalarVariable name="gearbox.speed_out" valueReference="199" description="Output shaft speed" causality="output" variability="continuous" initial="calculated">
+    <ScalarVariable name="gearbox.speed_out" valueReference="201" description="Output shaft speed" causality="output" variability="continuous" initial="calculated">
       <Real unit="rad/s" displayUnit="rpm"/>
     </ScalarVariable>
-    <ScalarVariable name="halfshaft_1l.T" valueReference="200" description="Shaft torque (eq. 1)" causality="output" variability="continuous" initial="calculated">
+    <ScalarVariable name="halfshaft_1l.T" valueReference="202" description="Shaft torque (eq. 1)" causality="output" variability="continuous" initial="calculated">
       <Real unit="N.m"/>
     </ScalarVariable>
-    <ScalarVariable name="halfshaft_1l.twist" valueReference="201" description="Twist" causality="output" variability="continuous" initial="calculated">
+    <ScalarVariable name="halfshaft_1l.twist" valueReference="203" description="Twist" causality="output" variability="continuous" initial="calculated">
       <Real unit="rad" displayUnit="deg"/>
     </ScalarVariable>
-    <ScalarVariable name="halfshaft_1r.T" valueReference="202" description="Shaft torque (eq. 1)" causality="output" variability="continuous" initial="calculated">
+    <ScalarVariable name="halfshaft_1r.T" valueReference="204" description="Shaft torque (eq. 1)" causality="output" variability="continuous" initial="calculated">
       <Real unit="N.m"/>
     </ScalarVariable>
-    <ScalarVariable name="halfshaft_1r.twist" valueReference="203" description="Twist" causality="output" variability="continuous" initial="calculated">
+    <ScalarVariable name="halfshaft_1r.twist" valueReference="205" description="Twist" causality="output" variability="continuous" initial="calculated">
       <Real unit="rad" displayUnit="deg"/>
     </ScalarVariable>
-    <ScalarVariable name="halfshaft_2l.T" valueReference="204" description="Shaft torque (eq. 1)" causality="output" variability="continuous" initial="calculated">
+    <ScalarVariable name="halfshaft_2l.T" valueReference="206" description="Shaft torque (eq. 1)" causality="output" variability="continuous" initial="calculated">
       <Real unit="N.m"/>
     </ScalarVariable>
-    <ScalarVariable name="halfshaft_2l.twist" valueReference="205" description="Twist" causality="output" variability="continuous" initial="calculated">
+    <ScalarVariable name="halfshaft_2l.twist" valueReference="207" description="Twist" causality="output" variability="continuous" initial="calculated">
       <Real unit="rad" displayUnit="deg"/>
     </ScalarVariable>
-    <ScalarVariable name="halfshaft_2r.T" valueReference="206" description="Shaft torque (eq. 1)" causality="output" variability="continuous" initial="calculated">
+    <ScalarVariable name="halfshaft_2r.T" valueReference="208" description="Shaft torque (eq. 1)" causality="output" variability="continuous" initial="calculated">
       <Real unit="N.m"/>
     </ScalarVariable>
-    <ScalarVariable name="halfshaft_2r.twist" valueReference="207" description="Twist" causality="output" variability="continuous" initial="calculated">
+    <ScalarVariable name="halfshaft_2r.twist" valueReference="209" description="Twist" causality="output" variability="continuous" initial="calculated">
       <Real unit="rad" displayUnit="deg"/>
     </ScalarVariable>
-    <ScalarVariable name="input_shaft.T" valueReference="208" description="Shaft torque (eq. 1)" causality="output" variability="continuous" initial="calculated">
+    <ScalarVariable name="input_shaft.T" valueReference="210" description="Shaft torque (eq. 1)" causality="output" variability="continuous" initial="calculated">
       <Real unit="N.m"/>
     </ScalarVariable>
-    <ScalarVariable name="input_shaft.twist" valueReference="209" description="Twist" causality="output" variability="continuous" initial="calculated">
+    <ScalarVariable name="input_shaft.twist" valueReference="211" description="Twist" causality="output" variability="continuous" initial="calculated">
       <Real unit="rad" displayUnit="deg"/>
     </ScalarVariable>
-    <ScalarVariable name="propshaft.T" valueReference="210" description="Shaft torque (eq. 1)" causality="output" variability="continuous" initial="calculated">
+    <ScalarVariable name="propshaft.T" valueReference="212" description="Shaft torque (eq. 1)" causality="output" variability="continuous" initial="calculated">
       <Real unit="N.m"/>
     </ScalarVariable>
-    <ScalarVariable name="propshaft.twist" valueReference="211" description="Twist" causality="output" variability="continuous" initial="calculated">
+    <ScalarVariable name="propshaft.twist" valueReference="213" description="Twist" causality="output" variability="continuous" initial="calculated">
       <Real unit="rad" displayUnit="deg"/>
     </ScalarVariable>
-    <ScalarVariable name="propshaft_front.T" valueReference="212" description="Shaft torque (eq. 1)" causality="output" variability="continuous" initial="calculated">
+    <ScalarVariable name="propshaft_front.T" valueReference="214" description="Shaft torque (eq. 1)" causality="output" variability="continuous" initial="calculated">
       <Real unit="N.m"/>
     </ScalarVariable>
-    <ScalarVariable name="propshaft_front.twist" valueReference="213" description="Twist" causality="output" variability="continuous" initial="calculated">
+    <ScalarVariable name="propshaft_front.twist" valueReference="215" description="Twist" causality="output" variability="continuous" initial="calculated">
       <Real unit="rad" displayUnit="deg"/>
     </ScalarVariable>
-    <ScalarVariable name="propshaft_rear.T" valueReference="214" description="Shaft torque (eq. 1)" causality="output" variability="continuous" initial="calculated">
+    <ScalarVariable name="propshaft_rear.T" valueReference="216" description="Shaft torque (eq. 1)" causality="output" variability="continuous" initial="calculated">
       <Real unit="N.m"/>
     </ScalarVariable>
-    <ScalarVariable name="propshaft_rear.twist" valueReference="215" description="Twist" causality="output" variability="continuous" initial="calculated">
+    <ScalarVariable name="propshaft_rear.twist" valueReference="217" description="Twist" causality="output" variability="continuous" initial="calculated">
       <Real unit="rad" displayUnit="deg"/>
     </ScalarVariable>
-    <ScalarVariable name="transfer.speed_left" valueReference="216" description="Left output speed" causality="output" variability="continuous" initial="calculated">
+    <ScalarVariable name="transfer.speed_left" valueReference="218" description="Left output speed" causality="output" variability="continuous" initial="calculated">
       <Real unit="rad/s" displayUnit="rpm"/>
     </ScalarVariable>
-    <ScalarVariable name="transfer.speed_right" valueReference="217" description="Right output speed" causality="output" variability="continuous" initial="calculated">
+    <ScalarVariable name="transfer.speed_right" valueReference="219" description="Right output speed" causality="output" variability="continuous" initial="calculated">
       <Real unit="rad/s" displayUnit="rpm"/>
     </ScalarVariable>
-    <ScalarVariable name="vehicle.speed" valueReference="218" description="Vehicle speed" causality="output" variability="continuous" initial="calculated">
+    <ScalarVariable name="vehicle.speed" valueReference="220" description="Vehicle speed" causality="output" variability="continuous" initial="calculated">
       <Real unit="m/s" displayUnit="km/h"/>
     </ScalarVariable>
-    <ScalarVariable name="vehicle.distance" valueReference="219" description="Distance travelled (odometer: never decreases)" causality="output" variability="continuous" initial="calculated">
+    <ScalarVariable name="vehicle.distance" valueReference="221" description="Distance travelled (odometer: never decreases)" causality="output" variability="continuous" initial="calculated">
       <Real unit="m"/>
     </ScalarVariable>
-    <ScalarVariable name="vehicle.position" valueReference="220" description="Position along the road from the start (signed: rolling back lowers it)" causality="output" variability="continuous" initial="calculated">
+    <ScalarVariable name="vehicle.position" valueReference="222" description="Position along the road from the start (signed: rolling back lowers it)" causality="output" variability="continuous" initial="calculated">
       <Real unit="m"/>
     </ScalarVariable>
-    <ScalarVariable name="vehicle.acceleration" valueReference="221" description="Longitudinal acceleration" causality="output" variability="continuous" initial="calculated">
+    <ScalarVariable name="vehicle.acceleration" valueReference="223" description="Longitudinal acceleration" causality="output" variability="continuous" initial="calculated">
       <Real unit="m/s2"/>
     </ScalarVariable>
-    <ScalarVariable name="vehicle.axle[1].Fz" valueReference="222" description="Vertical load of axle 1: the sum of the loads its tires used in the last step" causality="output" variability="continuous" initial="calculated">
+    <ScalarVariable name="vehicle.axle[1].Fz" valueReference="224" description="Vertical load of axle 1: the sum of the loads its tires used in the last step" causality="output" variability="continuous" initial="calculated">
       <Real unit="N" displayUnit="kN"/>
     </ScalarVariable>
-    <ScalarVariable name="vehicle.axle[2].Fz" valueReference="223" description="Vertical load of axle 2: the sum of the loads its tires used in the last step" causality="output" variability="continuous" initial="calculated">
+    <ScalarVariable name="vehicle.axle[2].Fz" valueReference="225" description="Vertical load of axle 2: the sum of the loads its tires used in the last step" causality="output" variability="continuous" initial="calculated">
       <Real unit="N" displayUnit="kN"/>
     </ScalarVariable>
-    <ScalarVariable name="vehicle.brake_torque" valueReference="224" description="Sum of the wheels&apos; brake torques, positive against forward rotation (negative while the brakes hold the vehicle against rolling back): the control block&apos;s brake_torque input" causality="output" variability="continuous" initial="calculated">
+    <ScalarVariable name="vehicle.brake_torque" valueReference="226" description="Sum of the wheels&apos; brake torques, positive against forward rotation (negative while the brakes hold the vehicle against rolling back): the control block&apos;s brake_torque input" causality="output" variability="continuous" initial="calculated">
       <Real unit="N.m"/>
     </ScalarVariable>
-    <ScalarVariable name="wheel_1l.speed" valueReference="225" description="Wheel speed" causality="output" variability="continuous" initial="calculated">
+    <ScalarVariable name="wheel_1l.speed" valueReference="227" description="Wheel speed" causality="output" variability="continuous" initial="calculated">
       <Real unit="rad/s" displayUnit="rpm"/>
     </ScalarVariable>
-    <ScalarVariable name="wheel_1l.Fx" valueReference="226" description="Longitudinal tire force" causality="output" variability="continuous" initial="calculated">
+    <ScalarVariable name="wheel_1l.Fx" valueReference="228" description="Longitudinal tire force" causality="output" variability="continuous" initial="calculated">
       <Real unit="N" displayUnit="kN"/>
     </ScalarVariable>
-    <ScalarVariable name="wheel_1l.slip" valueReference="227" description="Transient longitudinal slip" causality="output" variability="continuous" initial="calculated">
+    <ScalarVariable name="wheel_1l.slip" valueReference="229" description="Transient longitudinal slip" causality="output" variability="continuous" initial="calculated">
       <Real unit="1" displayUnit="%"/>
     </ScalarVariable>
-    <ScalarVariable name="wheel_1l.Fz" valueReference="228" description="Vertical tire load" causality="output" variability="continuous" initial="calculated">
+    <ScalarVariable name="wheel_1l.Fz" valueReference="230" description="Vertical tire load" causality="output" variability="continuous" initial="calculated">
       <Real unit="N" displayUnit="kN"/>
     </ScalarVariable>
-    <ScalarVariable name="wheel_1l.brake_torque" valueReference="229" description="Brake torque" causality="output" variability="continuous" initial="calculated">
+    <ScalarVariable name="wheel_1l.brake_torque" valueReference="231" description="Brake torque" causality="output" variability="continuous" initial="calculated">
       <Real unit="N.m"/>
     </ScalarVariable>
-    <ScalarVariable name="wheel_1r.speed" valueReference="230" description="Wheel speed" causality="output" variability="continuous" initial="calculated">
+    <ScalarVariable name="wheel_1r.speed" valueReference="232" description="Wheel speed" causality="output" variability="continuous" initial="calculated">
       <Real unit="rad/s" displayUnit="rpm"/>
     </ScalarVariable>
-    <ScalarVariable name="wheel_1r.Fx" valueReference="231" description="Longitudinal tire force" causality="output" variability="continuous" initial="calculated">
+    <ScalarVariable name="wheel_1r.Fx" valueReference="233" description="Longitudinal tire force" causality="output" variability="continuous" initial="calculated">
       <Real unit="N" displayUnit="kN"/>
     </ScalarVariable>
-    <ScalarVariable name="wheel_1r.slip" valueReference="232" description="Transient longitudinal slip" causality="output" variability="continuous" initial="calculated">
+    <ScalarVariable name="wheel_1r.slip" valueReference="234" description="Transient longitudinal slip" causality="output" variability="continuous" initial="calculated">
       <Real unit="1" displayUnit="%"/>
     </ScalarVariable>
-    <ScalarVariable name="wheel_1r.Fz" valueReference="233" description="Vertical tire load" causality="output" variability="continuous" initial="calculated">
+    <ScalarVariable name="wheel_1r.Fz" valueReference="235" description="Vertical tire load" causality="output" variability="continuous" initial="calculated">
       <Real unit="N" displayUnit="kN"/>
     </ScalarVariable>
-    <ScalarVariable name="wheel_1r.brake_torque" valueReference="234" description="Brake torque" causality="output" variability="continuous" initial="calculated">
+    <ScalarVariable name="wheel_1r.brake_torque" valueReference="236" description="Brake torque" causality="output" variability="continuous" initial="calculated">
       <Real unit="N.m"/>
     </ScalarVariable>
-    <ScalarVariable name="wheel_2l.speed" valueReference="235" description="Wheel speed" causality="output" variability="continuous" initial="calculated">
+    <ScalarVariable name="wheel_2l.speed" valueReference="237" description="Wheel speed" causality="output" variability="continuous" initial="calculated">
       <Real unit="rad/s" displayUnit="rpm"/>
     </ScalarVariable>
-    <ScalarVariable name="wheel_2l.Fx" valueReference="236" description="Longitudinal tire force" causality="output" variability="continuous" initial="calculated">
+    <ScalarVariable name="wheel_2l.Fx" valueReference="238" description="Longitudinal tire force" causality="output" variability="continuous" initial="calculated">
       <Real unit="N" displayUnit="kN"/>
     </ScalarVariable>
-    <ScalarVariable name="wheel_2l.slip" valueReference="237" description="Transient longitudinal slip" causality="output" variability="continuous" initial="calculated">
+    <ScalarVariable name="wheel_2l.slip" valueReference="239" description="Transient longitudinal slip" causality="output" variability="continuous" initial="calculated">
       <Real unit="1" displayUnit="%"/>
     </ScalarVariable>
-    <ScalarVariable name="wheel_2l.Fz" valueReference="238" description="Vertical tire load" causality="output" variability="continuous" initial="calculated">
+    <ScalarVariable name="wheel_2l.Fz" valueReference="240" description="Vertical tire load" causality="output" variability="continuous" initial="calculated">
       <Real unit="N" displayUnit="kN"/>
     </ScalarVariable>
-    <ScalarVariable name="wheel_2l.brake_torque" valueReference="239" description="Brake torque" causality="output" variability="continuous" initial="calculated">
+    <ScalarVariable name="wheel_2l.brake_torque" valueReference="241" description="Brake torque" causality="output" variability="continuous" initial="calculated">
       <Real unit="N.m"/>
     </ScalarVariable>
-    <ScalarVariable name="wheel_2r.speed" valueReference="240" description="Wheel speed" causality="output" variability="continuous" initial="calculated">
+    <ScalarVariable name="wheel_2r.speed" valueReference="242" description="Wheel speed" causality="output" variability="continuous" initial="calculated">
       <Real unit="rad/s" displayUnit="rpm"/>
     </ScalarVariable>
-    <ScalarVariable name="wheel_2r.Fx" valueReference="241" description="Longitudinal tire force" causality="output" variability="continuous" initial="calculated">
+    <ScalarVariable name="wheel_2r.Fx" valueReference="243" description="Longitudinal tire force" causality="output" variability="continuous" initial="calculated">
       <Real unit="N" displayUnit="kN"/>
     </ScalarVariable>
-    <ScalarVariable name="wheel_2r.slip" valueReference="242" description="Transient longitudinal slip" causality="output" variability="continuous" initial="calculated">
+    <ScalarVariable name="wheel_2r.slip" valueReference="244" description="Transient longitudinal slip" causality="output" variability="continuous" initial="calculated">
       <Real unit="1" displayUnit="%"/>
     </ScalarVariable>
-    <ScalarVariable name="wheel_2r.Fz" valueReference="243" description="Vertical tire load" causality="output" variability="continuous" initial="calculated">
+    <ScalarVariable name="wheel_2r.Fz" valueReference="245" description="Vertical tire load" causality="output" variability="continuous" initial="calculated">
       <Real unit="N" displayUnit="kN"/>
     </ScalarVariable>
-    <ScalarVariable name="wheel_2r.brake_torque" valueReference="244" description="Brake torque" causality="output" variability="continuous" initial="calculated">
+    <ScalarVariable name="wheel_2r.brake_torque" valueReference="246" description="Brake torque" causality="output" variability="continuous" initial="calculated">
       <Real unit="N.m"/>
     </ScalarVariable>
-    <ScalarVariable name="energy.engine_work" valueReference="245" description="Work the engine delivered to the crank since the start" causality="output" variability="continuous" initial="calculated">
+    <ScalarVariable name="energy.engine_work" valueReference="247" description="Work the engine delivered to the crank since the start" causality="output" variability="continuous" initial="calculated">
       <Real unit="J" displayUnit="kJ"/>
     </ScalarVariable>
-    <ScalarVariable name="energy.external_work" valueReference="246" description="Work of external torque sources since the start" causality="output" variability="continuous" initial="calculated">
+    <ScalarVariable name="energy.external_work" valueReference="248" description="Work of external torque sources since the start" causality="output" variability="continuous" initial="calculated">
       <Real unit="J" displayUnit="kJ"/>
     </ScalarVariable>
-    <ScalarVariable name="energy.kinetic" valueReference="247" description="Kinetic energy gained since the start" causality="output" variability="continuous" initial="calculated">
+    <ScalarVariable name="energy.kinetic" valueReference="249" description="Kinetic energy gained since the start" causality="output" variability="continuous" initial="calculated">
       <Real unit="J" displayUnit="kJ"/>
     </ScalarVariable>
-    <ScalarVariable name="energy.clutch" valueReference="248" description="Energy dissipated in clutch slip and lock-up" causality="output" variability="continuous" initial="calculated">
+    <ScalarVariable name="energy.clutch" valueReference="250" description="Energy dissipated in clutch slip and lock-up" causality="output" variability="continuous" initial="calculated">
       <Real unit="J" displayUnit="kJ"/>
     </ScalarVariable>
-    <ScalarVariable name="energy.gears" valueReference="249" description="Energy lost in gear meshes, differentials and their locks" causality="output" variability="continuous" initial="calculated">
+    <ScalarVariable name="energy.gears" valueReference="251" description="Energy lost in gear meshes, differentials and their locks" causality="output" variability="continuous" initial="calculated">
       <Real unit="J" displayUnit="kJ"/>
     </ScalarVariable>
-    <ScalarVariable name="energy.tire_slip" valueReference="250" description="Energy dissipated in tire slip" causality="output" variability="continuous" initial="calculated">
+    <ScalarVariable name="energy.tire_slip" valueReference="252" description="Energy dissipated in tire slip" causality="output" variability="continuous" initial="calculated">
       <Real unit="J" displayUnit="kJ"/>
     </ScalarVariable>
-    <ScalarVariable name="energy.rolling" valueReference="251" description="Energy lost to rolling resistance" causality="output" variability="continuous" initial="calculated">
+    <ScalarVariable name="energy.rolling" valueReference="253" description="Energy lost to rolling resistance" causality="output" variability="continuous" initial="calculated">
       <Real unit="J" displayUnit="kJ"/>
     </ScalarVariable>
-    <ScalarVariable name="energy.air" valueReference="252" description="Energy lost to air drag" causality="output" variability="continuous" initial="calculated">
+    <ScalarVariable name="energy.air" valueReference="254" description="Energy lost to air drag" causality="output" variability="continuous" initial="calculated">
       <Real unit="J" displayUnit="kJ"/>
     </ScalarVariable>
-    <ScalarVariable name="energy.brakes" valueReference="253" description="Energy dissipated in the brakes" causality="output" variability="continuous" initial="calculated">
+    <ScalarVariable name="energy.brakes" valueReference="255" description="Energy dissipated in the brakes" causality="output" variability="continuous" initial="calculated">
       <Real unit="J" displayUnit="kJ"/>
     </ScalarVariable>
-    <ScalarVariable name="energy.shafts" valueReference="254" description="Energy dissipated in shaft damping" causality="output" variability="continuous" initial="calculated">
+    <ScalarVariable name="energy.shafts" valueReference="256" description="Energy dissipated in shaft damping" causality="output" variability="continuous" initial="calculated">
       <Real unit="J" displayUnit="kJ"/>
     </ScalarVariable>
-    <ScalarVariable name="energy.grade" valueReference="255" description="Potential energy gained on the slope" causality="output" variability="continuous" initial="calculated">
+    <ScalarVariable name="energy.grade" valueReference="257" description="Potential energy gained on the slope" causality="output" variability="continuous" initial="calculated">
       <Real unit="J" displayUnit="kJ"/>
     </ScalarVariable>
-    <ScalarVariable name="energy.stored" valueReference="256" description="Elastic energy stored in shafts, tires and stuck couplings (change since the start)" causality="output" variability="continuous" initial="calculated">
+    <ScalarVariable name="energy.stored" valueReference="258" description="Elastic energy stored in shafts, tires and stuck couplings (change since the start)" causality="output" variability="continuous" initial="calculated">
       <Real unit="J" displayUnit="kJ"/>
     </ScalarVariable>
-    <ScalarVariable name="energy.balance" valueReference="257" description="Residual of the energy audit (engine + external work minus everything above)" causality="output" variability="continuous" initial="calculated">
+    <ScalarVariable name="energy.balance" valueReference="259" description="Residual of the energy audit (engine + external work minus everything above)" causality="output" variability="continuous" initial="calculated">
       <Real unit="J" displayUnit="kJ"/>
     </ScalarVariable>
   </ModelVariables>
   <ModelStructure>
     <Outputs>
-      <Unknown index="185" dependencies=""/>
-      <Unknown index="186" dependencies=""/>
       <Unknown index="187" dependencies=""/>
       <Unknown index="188" dependencies=""/>
       <Unknown index="189" dependencies=""/>
@@ -931,10 +935,10 @@
       <Unknown index="256" dependencies=""/>
       <Unknown index="257" dependencies=""/>
       <Unknown index="258" dependencies=""/>
+      <Unknown index="259" dependencies=""/>
+      <Unknown index="260" dependencies=""/>
     </Outputs>
     <InitialUnknowns>
-      <Unknown index="185"/>
-      <Unknown index="186"/>
       <Unknown index="187"/>
       <Unknown index="188"/>
       <Unknown index="189"/>
@@ -1007,6 +1011,8 @@
       <Unknown index="256"/>
       <Unknown index="257"/>
       <Unknown index="258"/>
+      <Unknown index="259"/>
+      <Unknown index="260"/>
     </InitialUnknowns>
   </ModelStructure>
 </fmiModelDescription>

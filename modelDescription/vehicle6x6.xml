@@ -1,5 +1,5 @@
 <?xml version="1.0" encoding="UTF-8"?>
-<fmiModelDescription fmiVersion="2.0" modelName="vehicle6x6" guid="{4a3a1b51-97fc-c6ca-6e4e-51ecd40f98c0}" description="41 t 6x6 truck: engine, clutch, 7F+R gearbox, five differentials, six braked wheels, Magic Formula tires, built-in start/shift/brake control" author="powertrain-fmu contributors" version="0.1.0" generationTool="powertrain-fmu 0.1.0" license="MIT" generationDateAndTime="1970-01-01T00:00:00Z" variableNamingConvention="structured" numberOfEventIndicators="0">
+<fmiModelDescription fmiVersion="2.0" modelName="vehicle6x6" guid="{f0850399-8a1f-a3a2-7883-ab4387aaebe5}" description="41 t 6x6 truck: engine, clutch, 7F+R gearbox, five differentials, six braked wheels, Magic Formula tires, built-in start/shift/brake control" author="powertrain-fmu contributors" version="0.1.0" generationTool="powertrain-fmu 0.1.0" license="MIT" generationDateAndTime="1970-01-01T00:00:00Z" variableNamingConvention="structured" numberOfEventIndicators="0">
   <CoSimulation modelIdentifier="vehicle6x6" needsExecutionTool="false" canHandleVariableCommunicationStepSize="true" canInterpolateInputs="false" maxOutputDerivativeOrder="0" canRunAsynchronuously="false" canBeInstantiatedOnlyOncePerProcess="false" canNotUseMemoryManagementFunctions="true" canGetAndSetFMUstate="true" canSerializeFMUstate="true" providesDirectionalDerivative="false"/>
   <UnitDefinitions>
     <Unit name="1">
@@ -191,869 +191,873 @@
     <ScalarVariable name="control.shift_unload_time" valueReference="36" description="Time the throttle takes to fall from 1 to 0 at the start of a shift, the clutch kept closed; the gear comes out (then the clutch opens) once the clutch torque has reversed, at the latest this time after the throttle reached 0" causality="parameter" variability="fixed" initial="exact">
       <Real unit="s" min="0" max="100" start="0.3"/>
     </ScalarVariable>
-    <ScalarVariable name="diff_front.ratio" valueReference="37" description="Ratio i of pinion speed to carrier speed" causality="parameter" variability="fixed" initial="exact">
+    <ScalarVariable name="control.launch_hold_speed" valueReference="37" description="Engine speed below which the clutch closes more slowly when moving off, and stops closing at launch_open_speed (0: the clutch closes on schedule whatever the engine does)" causality="parameter" variability="fixed" initial="exact">
+      <Real unit="rad/s" displayUnit="rpm" min="0" max="10000" start="62.83185307179586"/>
+    </ScalarVariable>
+    <ScalarVariable name="control.launch_open_speed" valueReference="38" description="Engine speed below which the clutch opens again when moving off, ten times as fast as it closes on schedule from 100 rpm below (the driver keeps the engine from stalling)" causality="parameter" variability="fixed" initial="exact">
+      <Real unit="rad/s" displayUnit="rpm" min="0" max="10000" start="52.35987755982988"/>
+    </ScalarVariable>
+    <ScalarVariable name="diff_front.ratio" valueReference="39" description="Ratio i of pinion speed to carrier speed" causality="parameter" variability="fixed" initial="exact">
       <Real unit="1" min="0.05" max="50" start="4.7"/>
     </ScalarVariable>
-    <ScalarVariable name="diff_front.efficiency" valueReference="38" description="Mesh efficiency; losses oppose the power flow" causality="parameter" variability="fixed" initial="exact">
+    <ScalarVariable name="diff_front.efficiency" valueReference="40" description="Mesh efficiency; losses oppose the power flow" causality="parameter" variability="fixed" initial="exact">
       <Real unit="1" min="0.5" max="1" start="0.96"/>
     </ScalarVariable>
-    <ScalarVariable name="diff_front.split" valueReference="39" description="Share s of the carrier torque sent to the left output (0.5 = open differential)" causality="parameter" variability="fixed" initial="exact">
+    <ScalarVariable name="diff_front.split" valueReference="41" description="Share s of the carrier torque sent to the left output (0.5 = open differential)" causality="parameter" variability="fixed" initial="exact">
       <Real unit="1" min="0.01" max="0.99" start="0.5"/>
     </ScalarVariable>
-    <ScalarVariable name="diff_front.J_in" valueReference="40" description="Inertia of the input pinion" causality="parameter" variability="fixed" initial="exact">
+    <ScalarVariable name="diff_front.J_in" valueReference="42" description="Inertia of the input pinion" causality="parameter" variability="fixed" initial="exact">
       <Real unit="kg.m2" min="1e-9" max="1000000" start="0.05"/>
     </ScalarVariable>
-    <ScalarVariable name="diff_front.J_l" valueReference="41" description="Inertia of the left side shaft gear" causality="parameter" variability="fixed" initial="exact">
+    <ScalarVariable name="diff_front.J_l" valueReference="43" description="Inertia of the left side shaft gear" causality="parameter" variability="fixed" initial="exact">
       <Real unit="kg.m2" min="1e-9" max="1000000" start="0.1"/>
     </ScalarVariable>
-    <ScalarVariable name="diff_front.J_r" valueReference="42" description="Inertia of the right side shaft gear" causality="parameter" variability="fixed" initial="exact">
+    <ScalarVariable name="diff_front.J_r" valueReference="44" description="Inertia of the right side shaft gear" causality="parameter" variability="fixed" initial="exact">
       <Real unit="kg.m2" min="1e-9" max="1000000" start="0.1"/>
     </ScalarVariable>
-    <ScalarVariable name="diff_front.lock_torque" valueReference="43" description="Torque capacity of the closed lock between the two sides" causality="parameter" variability="fixed" initial="exact">
+    <ScalarVariable name="diff_front.lock_torque" valueReference="45" description="Torque capacity of the closed lock between the two sides" causality="parameter" variability="fixed" initial="exact">
       <Real unit="N.m" min="0" max="100000000" start="50000"/>
     </ScalarVariable>
-    <ScalarVariable name="diff_middle.ratio" valueReference="44" description="Ratio i of pinion speed to carrier speed" causality="parameter" variability="fixed" initial="exact">
+    <ScalarVariable name="diff_middle.ratio" valueReference="46" description="Ratio i of pinion speed to carrier speed" causality="parameter" variability="fixed" initial="exact">
       <Real unit="1" min="0.05" max="50" start="4.7"/>
     </ScalarVariable>
-    <ScalarVariable name="diff_middle.efficiency" valueReference="45" description="Mesh efficiency; losses oppose the power flow" causality="parameter" variability="fixed" initial="exact">
+    <ScalarVariable name="diff_middle.efficiency" valueReference="47" description="Mesh efficiency; losses oppose the power flow" causality="parameter" variability="fixed" initial="exact">
       <Real unit="1" min="0.5" max="1" start="0.96"/>
     </ScalarVariable>
-    <ScalarVariable name="diff_middle.split" valueReference="46" description="Share s of the carrier torque sent to the left output (0.5 = open differential)" causality="parameter" variability="fixed" initial="exact">
+    <ScalarVariable name="diff_middle.split" valueReference="48" description="Share s of the carrier torque sent to the left output (0.5 = open differential)" causality="parameter" variability="fixed" initial="exact">
       <Real unit="1" min="0.01" max="0.99" start="0.5"/>
     </ScalarVariable>
-    <ScalarVariable name="diff_middle.J_in" valueReference="47" description="Inertia of the input pinion" causality="parameter" variability="fixed" initial="exact">
+    <ScalarVariable name="diff_middle.J_in" valueReference="49" description="Inertia of the input pinion" causality="parameter" variability="fixed" initial="exact">
       <Real unit="kg.m2" min="1e-9" max="1000000" start="0.05"/>
     </ScalarVariable>
-    <ScalarVariable name="diff_middle.J_l" valueReference="48" description="Inertia of the left side shaft gear" causality="parameter" variability="fixed" initial="exact">
+    <ScalarVariable name="diff_middle.J_l" valueReference="50" description="Inertia of the left side shaft gear" causality="parameter" variability="fixed" initial="exact">
       <Real unit="kg.m2" min="1e-9" max="1000000" start="0.1"/>
     </ScalarVariable>
-    <ScalarVariable name="diff_middle.J_r" valueReference="49" description="Inertia of the right side shaft gear" causality="parameter" variability="fixed" initial="exact">
+    <ScalarVariable name="diff_middle.J_r" valueReference="51" description="Inertia of the right side shaft gear" causality="parameter" variability="fixed" initial="exact">
       <Real unit="kg.m2" min="1e-9" max="1000000" start="0.1"/>
     </ScalarVariable>
-    <ScalarVariable name="diff_middle.lock_torque" valueReference="50" description="Torque capacity of the closed lock between the two sides" causality="parameter" variability="fixed" initial="exact">
+    <ScalarVariable name="diff_middle.lock_torque" valueReference="52" description="Torque capacity of the closed lock between the two sides" causality="parameter" variability="fixed" initial="exact">
       <Real unit="N.m" min="0" max="100000000" start="50000"/>
     </ScalarVariable>
-    <ScalarVariable name="diff_rear.ratio" valueReference="51" description="Ratio i of pinion speed to carrier speed" causality="parameter" variability="fixed" initial="exact">
+    <ScalarVariable name="diff_rear.ratio" valueReference="53" description="Ratio i of pinion speed to carrier speed" causality="parameter" variability="fixed" initial="exact">
       <Real unit="1" min="0.05" max="50" start="4.7"/>
     </ScalarVariable>
-    <ScalarVariable name="diff_rear.efficiency" valueReference="52" description="Mesh efficiency; losses oppose the power flow" causality="parameter" variability="fixed" initial="exact">
+    <ScalarVariable name="diff_rear.efficiency" valueReference="54" description="Mesh efficiency; losses oppose the power flow" causality="parameter" variability="fixed" initial="exact">
       <Real unit="1" min="0.5" max="1" start="0.96"/>
     </ScalarVariable>
-    <ScalarVariable name="diff_rear.split" valueReference="53" description="Share s of the carrier torque sent to the left output (0.5 = open differential)" causality="parameter" variability="fixed" initial="exact">
+    <ScalarVariable name="diff_rear.split" valueReference="55" description="Share s of the carrier torque sent to the left output (0.5 = open differential)" causality="parameter" variability="fixed" initial="exact">
       <Real unit="1" min="0.01" max="0.99" start="0.5"/>
     </ScalarVariable>
-    <ScalarVariable name="diff_rear.J_in" valueReference="54" description="Inertia of the input pinion" causality="parameter" variability="fixed" initial="exact">
+    <ScalarVariable name="diff_rear.J_in" valueReference="56" description="Inertia of the input pinion" causality="parameter" variability="fixed" initial="exact">
       <Real unit="kg.m2" min="1e-9" max="1000000" start="0.05"/>
     </ScalarVariable>
-    <ScalarVariable name="diff_rear.J_l" valueReference="55" description="Inertia of the left side shaft gear" causality="parameter" variability="fixed" initial="exact">
+    <ScalarVariable name="diff_rear.J_l" valueReference="57" description="Inertia of the left side shaft gear" causality="parameter" variability="fixed" initial="exact">
       <Real unit="kg.m2" min="1e-9" max="1000000" start="0.1"/>
     </ScalarVariable>
-    <ScalarVariable name="diff_rear.J_r" valueReference="56" description="Inertia of the right side shaft gear" causality="parameter" variability="fixed" initial="exact">
+    <ScalarVariable name="diff_rear.J_r" valueReference="58" description="Inertia of the right side shaft gear" causality="parameter" variability="fixed" initial="exact">
       <Real unit="kg.m2" min="1e-9" max="1000000" start="0.1"/>
     </ScalarVariable>
-    <ScalarVariable name="diff_rear.lock_torque" valueReference="57" description="Torque capacity of the closed lock between the two sides" causality="parameter" variability="fixed" initial="exact">
+    <ScalarVariable name="diff_rear.lock_torque" valueReference="59" description="Torque capacity of the closed lock between the two sides" causality="parameter" variability="fixed" initial="exact">
       <Real unit="N.m" min="0" max="100000000" start="50000"/>
     </ScalarVariable>
-    <ScalarVariable name="engine.J" valueReference="58" description="Inertia of the crank mechanism and flywheel" causality="parameter" variability="fixed" initial="exact">
+    <ScalarVariable name="engine.J" valueReference="60" description="Inertia of the crank mechanism and flywheel" causality="parameter" variability="fixed" initial="exact">
       <Real unit="kg.m2" min="0.0001" max="10000" start="3.5"/>
     </ScalarVariable>
-    <ScalarVariable name="engine.idle_speed" valueReference="59" description="Idle speed held by the idle governor" causality="parameter" variability="fixed" initial="exact">
+    <ScalarVariable name="engine.idle_speed" valueReference="61" description="Idle speed held by the idle governor" causality="parameter" variability="fixed" initial="exact">
       <Real unit="rad/s" displayUnit="rpm" min="1" max="2000" start="68.06784082777885"/>
     </ScalarVariable>
-    <ScalarVariable name="engine.max_speed" valueReference="60" description="Governed maximum speed: full fuel available up to here" causality="parameter" variability="fixed" initial="exact">
+    <ScalarVariable name="engine.max_speed" valueReference="62" description="Governed maximum speed: full fuel available up to here" causality="parameter" variability="fixed" initial="exact">
       <Real unit="rad/s" displayUnit="rpm" min="1" max="5000" start="219.9114857512855"/>
     </ScalarVariable>
-    <ScalarVariable name="engine.cut_speed" valueReference="61" description="Fuel cut speed: the governor droops the fuel linearly to zero at this speed" causality="parameter" variability="fixed" initial="exact">
+    <ScalarVariable name="engine.cut_speed" valueReference="63" description="Fuel cut speed: the governor droops the fuel linearly to zero at this speed" causality="parameter" variability="fixed" initial="exact">
       <Real unit="rad/s" displayUnit="rpm" min="1" max="5000" start="230.3834612632515"/>
     </ScalarVariable>
-    <ScalarVariable name="engine.b" valueReference="62" description="Additional viscous friction (the default curves are net torques already)" causality="parameter" variability="fixed" initial="exact">
+    <ScalarVariable name="engine.b" valueReference="64" description="Additional viscous friction (the default curves are net torques already)" causality="parameter" variability="fixed" initial="exact">
       <Real unit="N.m.s/rad" min="0" max="1000" start="0"/>
     </ScalarVariable>
-    <ScalarVariable name="engine.idle_gain" valueReference="63" description="Idle governor gain K: fuel fraction added per relative speed deficit below idle" causality="parameter" variability="fixed" initial="exact">
+    <ScalarVariable name="engine.idle_gain" valueReference="65" description="Idle governor gain K: fuel fraction added per relative speed deficit below idle" causality="parameter" variability="fixed" initial="exact">
       <Real unit="1" min="0" max="1000" start="20"/>
     </ScalarVariable>
-    <ScalarVariable name="engine.w_start" valueReference="64" description="Initial crank speed" causality="parameter" variability="fixed" initial="exact">
+    <ScalarVariable name="engine.w_start" valueReference="66" description="Initial crank speed" causality="parameter" variability="fixed" initial="exact">
       <Real unit="rad/s" displayUnit="rpm" min="-10000" max="10000" start="68.06784082777885"/>
     </ScalarVariable>
-    <ScalarVariable name="engine.table.speed[1]" valueReference="65" description="Speed of an engine-curve table point (shared by the full-load and motoring curves; strictly increasing)" causality="parameter" variability="fixed" initial="exact">
+    <ScalarVariable name="engine.table.speed[1]" valueReference="67" description="Speed of an engine-curve table point (shared by the full-load and motoring curves; strictly increasing)" causality="parameter" variability="fixed" initial="exact">
       <Real unit="rad/s" displayUnit="rpm" min="0" max="5000" start="62.83185307179586"/>
     </ScalarVariable>
-    <ScalarVariable name="engine.table.speed[2]" valueReference="66" description="Speed of an engine-curve table point (shared by the full-load and motoring curves; strictly increasing)" causality="parameter" variability="fixed" initial="exact">
+    <ScalarVariable name="engine.table.speed[2]" valueReference="68" description="Speed of an engine-curve table point (shared by the full-load and motoring curves; strictly increasing)" causality="parameter" variability="fixed" initial="exact">
       <Real unit="rad/s" displayUnit="rpm" min="0" max="5000" start="83.7758040957278"/>
     </ScalarVariable>
-    <ScalarVariable name="engine.table.speed[3]" valueReference="67" description="Speed of an engine-curve table point (shared by the full-load and motoring curves; strictly increasing)" causality="parameter" variability="fixed" initial="exact">
+    <ScalarVariable name="engine.table.speed[3]" valueReference="69" description="Speed of an engine-curve table point (shared by the full-load and motoring curves; strictly increasing)" causality="parameter" variability="fixed" initial="exact">
       <Real unit="rad/s" displayUnit="rpm" min="0" max="5000" start="104.71975511965977"/>
     </ScalarVariable>
-    <ScalarVariable name="engine.table.speed[4]" valueReference="68" description="Speed of an engine-curve table point (shared by the full-load and motoring curves; strictly increasing)" causality="parameter" variability="fixed" initial="exact">
+    <ScalarVariable name="engine.table.speed[4]" valueReference="70" description="Speed of an engine-curve table point (shared by the full-load and motoring curves; strictly increasing)" causality="parameter" variability="fixed" initial="exact">
       <Real unit="rad/s" displayUnit="rpm" min="0" max="5000" start="115.19173063162575"/>
     </ScalarVariable>
-    <ScalarVariable name="engine.table.speed[5]" valueReference="69" description="Speed of an engine-curve table point (shared by the full-load and motoring curves; strictly increasing)" causality="parameter" variability="fixed" initial="exact">
+    <ScalarVariable name="engine.table.speed[5]" valueReference="71" description="Speed of an engine-curve table point (shared by the full-load and motoring curves; strictly increasing)" causality="parameter" variability="fixed" initial="exact">
       <Real unit="rad/s" displayUnit="rpm" min="0" max="5000" start="136.1356816555577"/>
     </ScalarVariable>
-    <ScalarVariable name="engine.table.speed[6]" valueReference="70" description="Speed of an engine-curve table point (shared by the full-load and motoring curves; strictly increasing)" causality="parameter" variability="fixed" initial="exact">
+    <ScalarVariable name="engine.table.speed[6]" valueReference="72" description="Speed of an engine-curve table point (shared by the full-load and motoring curves; strictly increasing)" causality="parameter" variability="fixed" initial="exact">
       <Real unit="rad/s" displayUnit="rpm" min="0" max="5000" start="157.07963267948966"/>
     </ScalarVariable>
-    <ScalarVariable name="engine.table.speed[7]" valueReference="71" description="Speed of an engine-curve table point (shared by the full-load and motoring curves; strictly increasing)" causality="parameter" variability="fixed" initial="exact">
+    <ScalarVariable name="engine.table.speed[7]" valueReference="73" description="Speed of an engine-curve table point (shared by the full-load and motoring curves; strictly increasing)" causality="parameter" variability="fixed" initial="exact">
       <Real unit="rad/s" displayUnit="rpm" min="0" max="5000" start="188.49555921538757"/>
     </ScalarVariable>
-    <ScalarVariable name="engine.table.speed[8]" valueReference="72" description="Speed of an engine-curve table point (shared by the full-load and motoring curves; strictly increasing)" causality="parameter" variability="fixed" initial="exact">
+    <ScalarVariable name="engine.table.speed[8]" valueReference="74" description="Speed of an engine-curve table point (shared by the full-load and motoring curves; strictly increasing)" causality="parameter" variability="fixed" initial="exact">
       <Real unit="rad/s" displayUnit="rpm" min="0" max="5000" start="209.43951023931953"/>
     </ScalarVariable>
-    <ScalarVariable name="engine.table.speed[9]" valueReference="73" description="Speed of an engine-curve table point (shared by the full-load and motoring curves; strictly increasing)" causality="parameter" variability="fixed" initial="exact">
+    <ScalarVariable name="engine.table.speed[9]" valueReference="75" description="Speed of an engine-curve table point (shared by the full-load and motoring curves; strictly increasing)" causality="parameter" variability="fixed" initial="exact">
       <Real unit="rad/s" displayUnit="rpm" min="0" max="5000" start="219.9114857512855"/>
     </ScalarVariable>
-    <ScalarVariable name="engine.full_load.torque[1]" valueReference="74" description="Full-fuel torque T_max at the table speed of the same index" causality="parameter" variability="fixed" initial="exact">
+    <ScalarVariable name="engine.full_load.torque[1]" valueReference="76" description="Full-fuel torque T_max at the table speed of the same index" causality="parameter" variability="fixed" initial="exact">
       <Real unit="N.m" min="-100000" max="100000" start="1300"/>
     </ScalarVariable>
-    <ScalarVariable name="engine.full_load.torque[2]" valueReference="75" description="Full-fuel torque T_max at the table speed of the same index" causality="parameter" variability="fixed" initial="exact">
+    <ScalarVariable name="engine.full_load.torque[2]" valueReference="77" description="Full-fuel torque T_max at the table speed of the same index" causality="parameter" variability="fixed" initial="exact">
       <Real unit="N.m" min="-100000" max="100000" start="1750"/>
     </ScalarVariable>
-    <ScalarVariable name="engine.full_load.torque[3]" valueReference="76" description="Full-fuel torque T_max at the table speed of the same index" causality="parameter" variability="fixed" initial="exact">
+    <ScalarVariable name="engine.full_load.torque[3]" valueReference="78" description="Full-fuel torque T_max at the table speed of the same index" causality="parameter" variability="fixed" initial="exact">
       <Real unit="N.m" min="-100000" max="100000" start="2050"/>
     </ScalarVariable>
-    <ScalarVariable name="engine.full_load.torque[4]" valueReference="77" description="Full-fuel torque T_max at the table speed of the same index" causality="parameter" variability="fixed" initial="exact">
+    <ScalarVariable name="engine.full_load.torque[4]" valueReference="79" description="Full-fuel torque T_max at the table speed of the same index" causality="parameter" variability="fixed" initial="exact">
       <Real unit="N.m" min="-100000" max="100000" start="2100"/>
     </ScalarVariable>
-    <ScalarVariable name="engine.full_load.torque[5]" valueReference="78" description="Full-fuel torque T_max at the table speed of the same index" causality="parameter" variability="fixed" initial="exact">
+    <ScalarVariable name="engine.full_load.torque[5]" valueReference="80" description="Full-fuel torque T_max at the table speed of the same index" causality="parameter" variability="fixed" initial="exact">
       <Real unit="N.m" min="-100000" max="100000" start="2080"/>
     </ScalarVariable>
-    <ScalarVariable name="engine.full_load.torque[6]" valueReference="79" description="Full-fuel torque T_max at the table speed of the same index" causality="parameter" variability="fixed" initial="exact">
+    <ScalarVariable name="engine.full_load.torque[6]" valueReference="81" description="Full-fuel torque T_max at the table speed of the same index" causality="parameter" variability="fixed" initial="exact">
       <Real unit="N.m" min="-100000" max="100000" start="1950"/>
     </ScalarVariable>
-    <ScalarVariable name="engine.full_load.torque[7]" valueReference="80" description="Full-fuel torque T_max at the table speed of the same index" causality="parameter" variability="fixed" initial="exact">
+    <ScalarVariable name="engine.full_load.torque[7]" valueReference="82" description="Full-fuel torque T_max at the table speed of the same index" causality="parameter" variability="fixed" initial="exact">
       <Real unit="N.m" min="-100000" max="100000" start="1724"/>
     </ScalarVariable>
-    <ScalarVariable name="engine.full_load.torque[8]" valueReference="81" description="Full-fuel torque T_max at the table speed of the same index" causality="parameter" variability="fixed" initial="exact">
+    <ScalarVariable name="engine.full_load.torque[8]" valueReference="83" description="Full-fuel torque T_max at the table speed of the same index" causality="parameter" variability="fixed" initial="exact">
       <Real unit="N.m" min="-100000" max="100000" start="1450"/>
     </ScalarVariable>
-    <ScalarVariable name="engine.full_load.torque[9]" valueReference="82" description="Full-fuel torque T_max at the table speed of the same index" causality="parameter" variability="fixed" initial="exact">
+    <ScalarVariable name="engine.full_load.torque[9]" valueReference="84" description="Full-fuel torque T_max at the table speed of the same index" causality="parameter" variability="fixed" initial="exact">
       <Real unit="N.m" min="-100000" max="100000" start="1250"/>
     </ScalarVariable>
-    <ScalarVariable name="engine.motoring.torque[1]" valueReference="83" description="Zero-fuel (motoring) torque T_min at the table speed of the same index" causality="parameter" variability="fixed" initial="exact">
+    <ScalarVariable name="engine.motoring.torque[1]" valueReference="85" description="Zero-fuel (motoring) torque T_min at the table speed of the same index" causality="parameter" variability="fixed" initial="exact">
       <Real unit="N.m" min="-100000" max="100000" start="-80"/>
     </ScalarVariable>
-    <ScalarVariable name="engine.motoring.torque[2]" valueReference="84" description="Zero-fuel (motoring) torque T_min at the table speed of the same index" causality="parameter" variability="fixed" initial="exact">
+    <ScalarVariable name="engine.motoring.torque[2]" valueReference="86" description="Zero-fuel (motoring) torque T_min at the table speed of the same index" causality="parameter" variability="fixed" initial="exact">
       <Real unit="N.m" min="-100000" max="100000" start="-98.66666666666667"/>
     </ScalarVariable>
-    <ScalarVariable name="engine.motoring.torque[3]" valueReference="85" description="Zero-fuel (motoring) torque T_min at the table speed of the same index" causality="parameter" variability="fixed" initial="exact">
+    <ScalarVariable name="engine.motoring.torque[3]" valueReference="87" description="Zero-fuel (motoring) torque T_min at the table speed of the same index" causality="parameter" variability="fixed" initial="exact">
       <Real unit="N.m" min="-100000" max="100000" start="-117.33333333333334"/>
     </ScalarVariable>
-    <ScalarVariable name="engine.motoring.torque[4]" valueReference="86" description="Zero-fuel (motoring) torque T_min at the table speed of the same index" causality="parameter" variability="fixed" initial="exact">
+    <ScalarVariable name="engine.motoring.torque[4]" valueReference="88" description="Zero-fuel (motoring) torque T_min at the table speed of the same index" causality="parameter" variability="fixed" initial="exact">
       <Real unit="N.m" min="-100000" max="100000" start="-126.66666666666666"/>
     </ScalarVariable>
-    <ScalarVariable name="engine.motoring.torque[5]" valueReference="87" description="Zero-fuel (motoring) torque T_min at the table speed of the same index" causality="parameter" variability="fixed" initial="exact">
+    <ScalarVariable name="engine.motoring.torque[5]" valueReference="89" description="Zero-fuel (motoring) torque T_min at the table speed of the same index" causality="parameter" variability="fixed" initial="exact">
       <Real unit="N.m" min="-100000" max="100000" start="-145.33333333333331"/>
     </ScalarVariable>
-    <ScalarVariable name="engine.motoring.torque[6]" valueReference="88" description="Zero-fuel (motoring) torque T_min at the table speed of the same index" causality="parameter" variability="fixed" initial="exact">
+    <ScalarVariable name="engine.motoring.torque[6]" valueReference="90" description="Zero-fuel (motoring) torque T_min at the table speed of the same index" causality="parameter" variability="fixed" initial="exact">
       <Real unit="N.m" min="-100000" max="100000" start="-164"/>
     </ScalarVariable>
-    <ScalarVariable name="engine.motoring.torque[7]" valueReference="89" description="Zero-fuel (motoring) torque T_min at the table speed of the same index" causality="parameter" variability="fixed" initial="exact">
+    <ScalarVariable name="engine.motoring.torque[7]" valueReference="91" description="Zero-fuel (motoring) torque T_min at the table speed of the same index" causality="parameter" variability="fixed" initial="exact">
       <Real unit="N.m" min="-100000" max="100000" start="-192"/>
     </ScalarVariable>
-    <ScalarVariable name="engine.motoring.torque[8]" valueReference="90" description="Zero-fuel (motoring) torque T_min at the table speed of the same index" causality="parameter" variability="fixed" initial="exact">
+    <ScalarVariable name="engine.motoring.torque[8]" valueReference="92" description="Zero-fuel (motoring) torque T_min at the table speed of the same index" causality="parameter" variability="fixed" initial="exact">
       <Real unit="N.m" min="-100000" max="100000" start="-210.66666666666666"/>
     </ScalarVariable>
-    <ScalarVariable name="engine.motoring.torque[9]" valueReference="91" description="Zero-fuel (motoring) torque T_min at the table speed of the same index" causality="parameter" variability="fixed" initial="exact">
+    <ScalarVariable name="engine.motoring.torque[9]" valueReference="93" description="Zero-fuel (motoring) torque T_min at the table speed of the same index" causality="parameter" variability="fixed" initial="exact">
       <Real unit="N.m" min="-100000" max="100000" start="-220"/>
     </ScalarVariable>
-    <ScalarVariable name="engine.w_stall" valueReference="92" description="A running engine that has run faster stalls below this speed" causality="parameter" variability="fixed" initial="exact">
+    <ScalarVariable name="engine.w_stall" valueReference="94" description="A running engine that has run faster stalls below this speed" causality="parameter" variability="fixed" initial="exact">
       <Real unit="rad/s" displayUnit="rpm" min="0" max="1000" start="31.41592653589793"/>
     </ScalarVariable>
-    <ScalarVariable name="engine.w_fire" valueReference="93" description="A cranked engine fires at this speed" causality="parameter" variability="fixed" initial="exact">
+    <ScalarVariable name="engine.w_fire" valueReference="95" description="A cranked engine fires at this speed" causality="parameter" variability="fixed" initial="exact">
       <Real unit="rad/s" displayUnit="rpm" min="0.001" max="1000" start="15.707963267948966"/>
     </ScalarVariable>
-    <ScalarVariable name="engine.T_drag" valueReference="94" description="Friction and compression torque of the stopped engine (static and kinetic)" causality="parameter" variability="fixed" initial="exact">
+    <ScalarVariable name="engine.T_drag" valueReference="96" description="Friction and compression torque of the stopped engine (static and kinetic)" causality="parameter" variability="fixed" initial="exact">
       <Real unit="N.m" min="0" max="100000" start="150"/>
     </ScalarVariable>
-    <ScalarVariable name="engine.T_starter" valueReference="95" description="Starter torque at standstill" causality="parameter" variability="fixed" initial="exact">
+    <ScalarVariable name="engine.T_starter" valueReference="97" description="Starter torque at standstill" causality="parameter" variability="fixed" initial="exact">
       <Real unit="N.m" min="0" max="100000" start="500"/>
     </ScalarVariable>
-    <ScalarVariable name="engine.w_starter" valueReference="96" description="Starter no-load speed (its torque falls linearly to zero there)" causality="parameter" variability="fixed" initial="exact">
+    <ScalarVariable name="engine.w_starter" valueReference="98" description="Starter no-load speed (its torque falls linearly to zero there)" causality="parameter" variability="fixed" initial="exact">
       <Real unit="rad/s" displayUnit="rpm" min="0.001" max="1000" start="26.17993877991494"/>
     </ScalarVariable>
-    <ScalarVariable name="engine.overspeed_factor" valueReference="97" description="Limit speed as a multiple of max_speed: above it the engine is overspeeding" causality="parameter" variability="fixed" initial="exact">
+    <ScalarVariable name="engine.overspeed_factor" valueReference="99" description="Limit speed as a multiple of max_speed: above it the engine is overspeeding" causality="parameter" variability="fixed" initial="exact">
       <Real unit="1" min="1" max="10" start="1.25"/>
     </ScalarVariable>
-    <ScalarVariable name="engine.overspeed_error" valueReference="98" description="0: an overspeed is a warning (logged, fmi2Warning); 1: it is an error that refuses the step" causality="parameter" variability="fixed" initial="exact">
+    <ScalarVariable name="engine.overspeed_error" valueReference="100" description="0: an overspeed is a warning (logged, fmi2Warning); 1: it is an error that refuses the step" causality="parameter" variability="fixed" initial="exact">
       <Real unit="1" min="0" max="1" start="0"/>
     </ScalarVariable>
-    <ScalarVariable name="gearbox.ratio_1" valueReference="99" description="Ratio of gear 1" causality="parameter" variability="fixed" initial="exact">
+    <ScalarVariable name="gearbox.ratio_1" valueReference="101" description="Ratio of gear 1" causality="parameter" variability="fixed" initial="exact">
       <Real unit="1" min="0.05" max="50" start="7.53"/>
     </ScalarVariable>
-    <ScalarVariable name="gearbox.ratio_2" valueReference="100" description="Ratio of gear 2" causality="parameter" variability="fixed" initial="exact">
+    <ScalarVariable name="gearbox.ratio_2" valueReference="102" description="Ratio of gear 2" causality="parameter" variability="fixed" initial="exact">
       <Real unit="1" min="0.05" max="50" start="5.38"/>
     </ScalarVariable>
-    <ScalarVariable name="gearbox.ratio_3" valueReference="101" description="Ratio of gear 3" causality="parameter" variability="fixed" initial="exact">
+    <ScalarVariable name="gearbox.ratio_3" valueReference="103" description="Ratio of gear 3" causality="parameter" variability="fixed" initial="exact">
       <Real unit="1" min="0.05" max="50" start="3.84"/>
     </ScalarVariable>
-    <ScalarVariable name="gearbox.ratio_4" valueReference="102" description="Ratio of gear 4" causality="parameter" variability="fixed" initial="exact">
+    <ScalarVariable name="gearbox.ratio_4" valueReference="104" description="Ratio of gear 4" causality="parameter" variability="fixed" initial="exact">
       <Real unit="1" min="0.05" max="50" start="2.74"/>
     </ScalarVariable>
-    <ScalarVariable name="gearbox.ratio_5" valueReference="103" description="Ratio of gear 5" causality="parameter" variability="fixed" initial="exact">
+    <ScalarVariable name="gearbox.ratio_5" valueReference="105" description="Ratio of gear 5" causality="parameter" variability="fixed" initial="exact">
       <Real unit="1" min="0.05" max="50" start="1.96"/>
     </ScalarVariable>
-    <ScalarVariable name="gearbox.ratio_6" valueReference="104" description="Ratio of gear 6" causality="parameter" variability="fixed" initial="exact">
+    <ScalarVariable name="gearbox.ratio_6" valueReference="106" description="Ratio of gear 6" causality="parameter" variability="fixed" initial="exact">
       <Real unit="1" min="0.05" max="50" start="1.4"/>
     </ScalarVariable>
-    <ScalarVariable name="gearbox.ratio_7" valueReference="105" description="Ratio of gear 7" causality="parameter" variability="fixed" initial="exact">
+    <ScalarVariable name="gearbox.ratio_7" valueReference="107" description="Ratio of gear 7" causality="parameter" variability="fixed" initial="exact">
       <Real unit="1" min="0.05" max="50" start="1"/>
     </ScalarVariable>
-    <ScalarVariable name="gearbox.ratio_R" valueReference="106" description="Ratio of reverse (magnitude)" causality="parameter" variability="fixed" initial="exact">
+    <ScalarVariable name="gearbox.ratio_R" valueReference="108" description="Ratio of reverse (magnitude)" causality="parameter" variability="fixed" initial="exact">
       <Real unit="1" min="0.05" max="50" start="7"/>
     </ScalarVariable>
-    <ScalarVariable name="gearbox.range_normal" valueReference="107" description="Ratio of the normal range" causality="parameter" variability="fixed" initial="exact">
+    <ScalarVariable name="gearbox.range_normal" valueReference="109" description="Ratio of the normal range" causality="parameter" variability="fixed" initial="exact">
       <Real unit="1" min="0.05" max="50" start="1"/>
     </ScalarVariable>
-    <ScalarVariable name="gearbox.range_reduced" valueReference="108" description="Ratio of the reduced range" causality="parameter" variability="fixed" initial="exact">
+    <ScalarVariable name="gearbox.range_reduced" valueReference="110" description="Ratio of the reduced range" causality="parameter" variability="fixed" initial="exact">
       <Real unit="1" min="0.05" max="50" start="1.7"/>
     </ScalarVariable>
-    <ScalarVariable name="gearbox.efficiency" valueReference="109" description="Mesh efficiency; losses oppose the power flow in driving and overrun" causality="parameter" variability="fixed" initial="exact">
+    <ScalarVariable name="gearbox.efficiency" valueReference="111" description="Mesh efficiency; losses oppose the power flow in driving and overrun" causality="parameter" variability="fixed" initial="exact">
       <Real unit="1" min="0.5" max="1" start="0.97"/>
     </ScalarVariable>
-    <ScalarVariable name="gearbox.J_in" valueReference="110" description="Inertia of the input shaft with its gears" causality="parameter" variability="fixed" initial="exact">
+    <ScalarVariable name="gearbox.J_in" valueReference="112" description="Inertia of the input shaft with its gears" causality="parameter" variability="fixed" initial="exact">
       <Real unit="kg.m2" min="1e-9" max="1000000" start="0.05"/>
     </ScalarVariable>
-    <ScalarVariable name="gearbox.J_out" valueReference="111" description="Inertia of the output shaft with its gears" causality="parameter" variability="fixed" initial="exact">
+    <ScalarVariable name="gearbox.J_out" valueReference="113" description="Inertia of the output shaft with its gears" causality="parameter" variability="fixed" initial="exact">
       <Real unit="kg.m2" min="1e-9" max="1000000" start="0.1"/>
     </ScalarVariable>
-    <ScalarVariable name="halfshaft_1l.c" valueReference="112" description="Torsional stiffness" causality="parameter" variability="fixed" initial="exact">
+    <ScalarVariable name="halfshaft_1l.c" valueReference="114" description="Torsional stiffness" causality="parameter" variability="fixed" initial="exact">
       <Real unit="N.m/rad" min="0" max="10000000000" start="60000"/>
     </ScalarVariable>
-    <ScalarVariable name="halfshaft_1l.k" valueReference="113" description="Internal (viscous) damping" causality="parameter" variability="fixed" initial="exact">
+    <ScalarVariable name="halfshaft_1l.k" valueReference="115" description="Internal (viscous) damping" causality="parameter" variability="fixed" initial="exact">
       <Real unit="N.m.s/rad" min="0" max="100000000" start="50"/>
     </ScalarVariable>
-    <ScalarVariable name="halfshaft_1l.phi_i" valueReference="114" description="Initial twist: the twist at which the shaft carries no torque is -phi_i" causality="parameter" variability="fixed" initial="exact">
+    <ScalarVariable name="halfshaft_1l.phi_i" valueReference="116" description="Initial twist: the twist at which the shaft carries no torque is -phi_i" causality="parameter" variability="fixed" initial="exact">
       <Real unit="rad" displayUnit="deg" min="-1000" max="1000" start="0"/>
     </ScalarVariable>
-    <ScalarVariable name="halfshaft_1r.c" valueReference="115" description="Torsional stiffness" causality="parameter" variability="fixed" initial="exact">
+    <ScalarVariable name="halfshaft_1r.c" valueReference="117" description="Torsional stiffness" causality="parameter" variability="fixed" initial="exact">
       <Real unit="N.m/rad" min="0" max="10000000000" start="60000"/>
     </ScalarVariable>
-    <ScalarVariable name="halfshaft_1r.k" valueReference="116" description="Internal (viscous) damping" causality="parameter" variability="fixed" initial="exact">
+    <ScalarVariable name="halfshaft_1r.k" valueReference="118" description="Internal (viscous) damping" causality="parameter" variability="fixed" initial="exact">
       <Real unit="N.m.s/rad" min="0" max="100000000" start="50"/>
     </ScalarVariable>
-    <ScalarVariable name="halfshaft_1r.phi_i" valueReference="117" description="Initial twist: the twist at which the shaft carries no torque is -phi_i" causality="parameter" variability="fixed" initial="exact">
+    <ScalarVariable name="halfshaft_1r.phi_i" valueReference="119" description="Initial twist: the twist at which the shaft carries no torque is -phi_i" causality="parameter" variability="fixed" initial="exact">
       <Real unit="rad" displayUnit="deg" min="-1000" max="1000" start="0"/>
     </ScalarVariable>
-    <ScalarVariable name="halfshaft_2l.c" valueReference="118" description="Torsional stiffness" causality="parameter" variability="fixed" initial="exact">
+    <ScalarVariable name="halfshaft_2l.c" valueReference="120" description="Torsional stiffness" causality="parameter" variability="fixed" initial="exact">
       <Real unit="N.m/rad" min="0" max="10000000000" start="60000"/>
     </ScalarVariable>
-    <ScalarVariable name="halfshaft_2l.k" valueReference="119" description="Internal (viscous) damping" causality="parameter" variability="fixed" initial="exact">
+    <ScalarVariable name="halfshaft_2l.k" valueReference="121" description="Internal (viscous) damping" causality="parameter" variability="fixed" initial="exact">
       <Real unit="N.m.s/rad" min="0" max="100000000" start="50"/>
     </ScalarVariable>
-    <ScalarVariable name="halfshaft_2l.phi_i" valueReference="120" description="Initial twist: the twist at which the shaft carries no torque is -phi_i" causality="parameter" variability="fixed" initial="exact">
+    <ScalarVariable name="halfshaft_2l.phi_i" valueReference="122" description="Initial twist: the twist at which the shaft carries no torque is -phi_i" causality="parameter" variability="fixed" initial="exact">
       <Real unit="rad" displayUnit="deg" min="-1000" max="1000" start="0"/>
     </ScalarVariable>
-    <ScalarVariable name="halfshaft_2r.c" valueReference="121" description="Torsional stiffness" causality="parameter" variability="fixed" initial="exact">
+    <ScalarVariable name="halfshaft_2r.c" valueReference="123" description="Torsional stiffness" causality="parameter" variability="fixed" initial="exact">
       <Real unit="N.m/rad" min="0" max="10000000000" start="60000"/>
     </ScalarVariable>
-    <ScalarVariable name="halfshaft_2r.k" valueReference="122" description="Internal (viscous) damping" causality="parameter" variability="fixed" initial="exact">
+    <ScalarVariable name="halfshaft_2r.k" valueReference="124" description="Internal (viscous) damping" causality="parameter" variability="fixed" initial="exact">
       <Real unit="N.m.s/rad" min="0" max="100000000" start="50"/>
     </ScalarVariable>
-    <ScalarVariable name="halfshaft_2r.phi_i" valueReference="123" description="Initial twist: the twist at which the shaft carries no torque is -phi_i" causality="parameter" variability="fixed" initial="exact">
+    <ScalarVariable name="halfshaft_2r.phi_i" valueReference="125" description="Initial twist: the twist at which the shaft carries no torque is -phi_i" causality="parameter" variability="fixed" initial="exact">
       <Real unit="rad" displayUnit="deg" min="-1000" max="1000" start="0"/>
     </ScalarVariable>
-    <ScalarVariable name="halfshaft_3l.c" valueReference="124" description="Torsional stiffness" causality="parameter" variability="fixed" initial="exact">
+    <ScalarVariable name="halfshaft_3l.c" valueReference="126" description="Torsional stiffness" causality="parameter" variability="fixed" initial="exact">
       <Real unit="N.m/rad" min="0" max="10000000000" start="60000"/>
     </ScalarVariable>
-    <ScalarVariable name="halfshaft_3l.k" valueReference="125" description="Internal (viscous) damping" causality="parameter" variability="fixed" initial="exact">
+    <ScalarVariable name="halfshaft_3l.k" valueReference="127" description="Internal (viscous) damping" causality="parameter" variability="fixed" initial="exact">
       <Real unit="N.m.s/rad" min="0" max="100000000" start="50"/>
     </ScalarVariable>
-    <ScalarVariable name="halfshaft_3l.phi_i" valueReference="126" description="Initial twist: the twist at which the shaft carries no torque is -phi_i" causality="parameter" variability="fixed" initial="exact">
+    <ScalarVariable name="halfshaft_3l.phi_i" valueReference="128" description="Initial twist: the twist at which the shaft carries no torque is -phi_i" causality="parameter" variability="fixed" initial="exact">
       <Real unit="rad" displayUnit="deg" min="-1000" max="1000" start="0"/>
     </ScalarVariable>
-    <ScalarVariable name="halfshaft_3r.c" valueReference="127" description="Torsional stiffness" causality="parameter" variability="fixed" initial="exact">
+    <ScalarVariable name="halfshaft_3r.c" valueReference="129" description="Torsional stiffness" causality="parameter" variability="fixed" initial="exact">
       <Real unit="N.m/rad" min="0" max="10000000000" start="60000"/>
     </ScalarVariable>
-    <ScalarVariable name="halfshaft_3r.k" valueReference="128" description="Internal (viscous) damping" causality="parameter" variability="fixed" initial="exact">
+    <ScalarVariable name="halfshaft_3r.k" valueReference="130" description="Internal (viscous) damping" causality="parameter" variability="fixed" initial="exact">
       <Real unit="N.m.s/rad" min="0" max="100000000" start="50"/>
     </ScalarVariable>
-    <ScalarVariable name="halfshaft_3r.phi_i" valueReference="129" description="Initial twist: the twist at which the shaft carries no torque is -phi_i" causality="parameter" variability="fixed" initial="exact">
+    <ScalarVariable name="halfshaft_3r.phi_i" valueReference="131" description="Initial twist: the twist at which the shaft carries no torque is -phi_i" causality="parameter" variability="fixed" initial="exact">
       <Real unit="rad" displayUnit="deg" min="-1000" max="1000" start="0"/>
     </ScalarVariable>
-    <ScalarVariable name="input_shaft.c" valueReference="130" description="Torsional stiffness" causality="parameter" variability="fixed" initial="exact">
+    <ScalarVariable name="input_shaft.c" valueReference="132" description="Torsional stiffness" causality="parameter" variability="fixed" initial="exact">
       <Real unit="N.m/rad" min="0" max="10000000000" start="5000"/>
     </ScalarVariable>
-    <ScalarVariable name="input_shaft.k" valueReference="131" description="Internal (viscous) damping" causality="parameter" variability="fixed" initial="exact">
+    <ScalarVariable name="input_shaft.k" valueReference="133" description="Internal (viscous) damping" causality="parameter" variability="fixed" initial="exact">
       <Real unit="N.m.s/rad" min="0" max="100000000" start="10"/>
     </ScalarVariable>
-    <ScalarVariable name="input_shaft.phi_i" valueReference="132" description="Initial twist: the twist at which the shaft carries no torque is -phi_i" causality="parameter" variability="fixed" initial="exact">
+    <ScalarVariable name="input_shaft.phi_i" valueReference="134" description="Initial twist: the twist at which the shaft carries no torque is -phi_i" causality="parameter" variability="fixed" initial="exact">
       <Real unit="rad" displayUnit="deg" min="-1000" max="1000" start="0"/>
     </ScalarVariable>
-    <ScalarVariable name="propshaft.c" valueReference="133" description="Torsional stiffness" causality="parameter" variability="fixed" initial="exact">
+    <ScalarVariable name="propshaft.c" valueReference="135" description="Torsional stiffness" causality="parameter" variability="fixed" initial="exact">
       <Real unit="N.m/rad" min="0" max="10000000000" start="20000"/>
     </ScalarVariable>
-    <ScalarVariable name="propshaft.k" valueReference="134" description="Internal (viscous) damping" causality="parameter" variability="fixed" initial="exact">
+    <ScalarVariable name="propshaft.k" valueReference="136" description="Internal (viscous) damping" causality="parameter" variability="fixed" initial="exact">
       <Real unit="N.m.s/rad" min="0" max="100000000" start="20"/>
     </ScalarVariable>
-    <ScalarVariable name="propshaft.phi_i" valueReference="135" description="Initial twist: the twist at which the shaft carries no torque is -phi_i" causality="parameter" variability="fixed" initial="exact">
+    <ScalarVariable name="propshaft.phi_i" valueReference="137" description="Initial twist: the twist at which the shaft carries no torque is -phi_i" causality="parameter" variability="fixed" initial="exact">
       <Real unit="rad" displayUnit="deg" min="-1000" max="1000" start="0"/>
     </ScalarVariable>
-    <ScalarVariable name="propshaft_back.c" valueReference="136" description="Torsional stiffness" causality="parameter" variability="fixed" initial="exact">
+    <ScalarVariable name="propshaft_back.c" valueReference="138" description="Torsional stiffness" causality="parameter" variability="fixed" initial="exact">
       <Real unit="N.m/rad" min="0" max="10000000000" start="20000"/>
     </ScalarVariable>
-    <ScalarVariable name="propshaft_back.k" valueReference="137" description="Internal (viscous) damping" causality="parameter" variability="fixed" initial="exact">
+    <ScalarVariable name="propshaft_back.k" valueReference="139" description="Internal (viscous) damping" causality="parameter" variability="fixed" initial="exact">
       <Real unit="N.m.s/rad" min="0" max="100000000" start="20"/>
     </ScalarVariable>
-    <ScalarVariable name="propshaft_back.phi_i" valueReference="138" description="Initial twist: the twist at which the shaft carries no torque is -phi_i" causality="parameter" variability="fixed" initial="exact">
+    <ScalarVariable name="propshaft_back.phi_i" valueReference="140" description="Initial twist: the twist at which the shaft carries no torque is -phi_i" causality="parameter" variability="fixed" initial="exact">
       <Real unit="rad" displayUnit="deg" min="-1000" max="1000" start="0"/>
     </ScalarVariable>
-    <ScalarVariable name="propshaft_front.c" valueReference="139" description="Torsional stiffness" causality="parameter" variability="fixed" initial="exact">
+    <ScalarVariable name="propshaft_front.c" valueReference="141" description="Torsional stiffness" causality="parameter" variability="fixed" initial="exact">
       <Real unit="N.m/rad" min="0" max="10000000000" start="20000"/>
     </ScalarVariable>
-    <ScalarVariable name="propshaft_front.k" valueReference="140" description="Internal (viscous) damping" causality="parameter" variability="fixed" initial="exact">
+    <ScalarVariable name="propshaft_front.k" valueReference="142" description="Internal (viscous) damping" causality="parameter" variability="fixed" initial="exact">
       <Real unit="N.m.s/rad" min="0" max="100000000" start="20"/>
     </ScalarVariable>
-    <ScalarVariable name="propshaft_front.phi_i" valueReference="141" description="Initial twist: the twist at which the shaft carries no torque is -phi_i" causality="parameter" variability="fixed" initial="exact">
+    <ScalarVariable name="propshaft_front.phi_i" valueReference="143" description="Initial twist: the twist at which the shaft carries no torque is -phi_i" causality="parameter" variability="fixed" initial="exact">
       <Real unit="rad" displayUnit="deg" min="-1000" max="1000" start="0"/>
     </ScalarVariable>
-    <ScalarVariable name="propshaft_middle.c" valueReference="142" description="Torsional stiffness" causality="parameter" variability="fixed" initial="exact">
+    <ScalarVariable name="propshaft_middle.c" valueReference="144" description="Torsional stiffness" causality="parameter" variability="fixed" initial="exact">
       <Real unit="N.m/rad" min="0" max="10000000000" start="20000"/>
     </ScalarVariable>
-    <ScalarVariable name="propshaft_middle.k" valueReference="143" description="Internal (viscous) damping" causality="parameter" variability="fixed" initial="exact">
+    <ScalarVariable name="propshaft_middle.k" valueReference="145" description="Internal (viscous) damping" causality="parameter" variability="fixed" initial="exact">
       <Real unit="N.m.s/rad" min="0" max="100000000" start="20"/>
     </ScalarVariable>
-    <ScalarVariable name="propshaft_middle.phi_i" valueReference="144" description="Initial twist: the twist at which the shaft carries no torque is -phi_i" causality="parameter" variability="fixed" initial="exact">
+    <ScalarVariable name="propshaft_middle.phi_i" valueReference="146" description="Initial twist: the twist at which the shaft carries no torque is -phi_i" causality="parameter" variability="fixed" initial="exact">
       <Real unit="rad" displayUnit="deg" min="-1000" max="1000" start="0"/>
     </ScalarVariable>
-    <ScalarVariable name="propshaft_rear.c" valueReference="145" description="Torsional stiffness" causality="parameter" variability="fixed" initial="exact">
+    <ScalarVariable name="propshaft_rear.c" valueReference="147" description="Torsional stiffness" causality="parameter" variability="fixed" initial="exact">
       <Real unit="N.m/rad" min="0" max="10000000000" start="20000"/>
     </ScalarVariable>
-    <ScalarVariable name="propshaft_rear.k" valueReference="146" description="Internal (viscous) damping" causality="parameter" variability="fixed" initial="exact">
+    <ScalarVariable name="propshaft_rear.k" valueReference="148" description="Internal (viscous) damping" causality="parameter" variability="fixed" initial="exact">
       <Real unit="N.m.s/rad" min="0" max="100000000" start="20"/>
     </ScalarVariable>
-    <ScalarVariable name="propshaft_rear.phi_i" valueReference="147" description="Initial twist: the twist at which the shaft carries no torque is -phi_i" causality="parameter" variability="fixed" initial="exact">
+    <ScalarVariable name="propshaft_rear.phi_i" valueReference="149" description="Initial twist: the twist at which the shaft carries no torque is -phi_i" causality="parameter" variability="fixed" initial="exact">
       <Real unit="rad" displayUnit="deg" min="-1000" max="1000" start="0"/>
     </ScalarVariable>
-    <ScalarVariable name="transfer.ratio" valueReference="148" description="Ratio i of pinion speed to carrier speed" causality="parameter" variability="fixed" initial="exact">
+    <ScalarVariable name="transfer.ratio" valueReference="150" description="Ratio i of pinion speed to carrier speed" causality="parameter" variability="fixed" initial="exact">
       <Real unit="1" min="0.05" max="50" start="1"/>
     </ScalarVariable>
-    <ScalarVariable name="transfer.efficiency" valueReference="149" description="Mesh efficiency; losses oppose the power flow" causality="parameter" variability="fixed" initial="exact">
+    <ScalarVariable name="transfer.efficiency" valueReference="151" description="Mesh efficiency; losses oppose the power flow" causality="parameter" variability="fixed" initial="exact">
       <Real unit="1" min="0.5" max="1" start="0.98"/>
     </ScalarVariable>
-    <ScalarVariable name="transfer.split" valueReference="150" description="Share s of the carrier torque sent to the left output (0.5 = open differential)" causality="parameter" variability="fixed" initial="exact">
+    <ScalarVariable name="transfer.split" valueReference="152" description="Share s of the carrier torque sent to the left output (0.5 = open differential)" causality="parameter" variability="fixed" initial="exact">
       <Real unit="1" min="0.01" max="0.99" start="0.3333333333333333"/>
     </ScalarVariable>
-    <ScalarVariable name="transfer.J_in" valueReference="151" description="Inertia of the input pinion" causality="parameter" variability="fixed" initial="exact">
+    <ScalarVariable name="transfer.J_in" valueReference="153" description="Inertia of the input pinion" causality="parameter" variability="fixed" initial="exact">
       <Real unit="kg.m2" min="1e-9" max="1000000" start="0.05"/>
     </ScalarVariable>
-    <ScalarVariable name="transfer.J_l" valueReference="152" description="Inertia of the left side shaft gear" causality="parameter" variability="fixed" initial="exact">
+    <ScalarVariable name="transfer.J_l" valueReference="154" description="Inertia of the left side shaft gear" causality="parameter" variability="fixed" initial="exact">
       <Real unit="kg.m2" min="1e-9" max="1000000" start="0.05"/>
     </ScalarVariable>
-    <ScalarVariable name="transfer.J_r" valueReference="153" description="Inertia of the right side shaft gear" causality="parameter" variability="fixed" initial="exact">
+    <ScalarVariable name="transfer.J_r" valueReference="155" description="Inertia of the right side shaft gear" causality="parameter" variability="fixed" initial="exact">
       <Real unit="kg.m2" min="1e-9" max="1000000" start="0.05"/>
     </ScalarVariable>
-    <ScalarVariable name="transfer.lock_torque" valueReference="154" description="Torque capacity of the closed lock between the two sides" causality="parameter" variability="fixed" initial="exact">
+    <ScalarVariable name="transfer.lock_torque" valueReference="156" description="Torque capacity of the closed lock between the two sides" causality="parameter" variability="fixed" initial="exact">
       <Real unit="N.m" min="0" max="100000000" start="50000"/>
     </ScalarVariable>
-    <ScalarVariable name="vehicle.mass" valueReference="155" description="Vehicle mass (including wheels)" causality="parameter" variability="fixed" initial="exact">
+    <ScalarVariable name="vehicle.mass" valueReference="157" description="Vehicle mass (including wheels)" causality="parameter" variability="fixed" initial="exact">
       <Real unit="kg" displayUnit="t" min="1" max="1000000" start="41000"/>
     </ScalarVariable>
-    <ScalarVariable name="vehicle.axles" valueReference="156" description="Number of axles (1-3)" causality="parameter" variability="fixed" initial="exact">
+    <ScalarVariable name="vehicle.axles" valueReference="158" description="Number of axles (1-3)" causality="parameter" variability="fixed" initial="exact">
       <Integer min="1" max="3" start="3"/>
     </ScalarVariable>
-    <ScalarVariable name="vehicle.x_axle_2" valueReference="157" description="Axle 2 position behind the front axle" causality="parameter" variability="fixed" initial="exact">
+    <ScalarVariable name="vehicle.x_axle_2" valueReference="159" description="Axle 2 position behind the front axle" causality="parameter" variability="fixed" initial="exact">
       <Real unit="m" min="0" max="50" start="3.7"/>
     </ScalarVariable>
-    <ScalarVariable name="vehicle.x_axle_3" valueReference="158" description="Axle 3 position behind the front axle" causality="parameter" variability="fixed" initial="exact">
+    <ScalarVariable name="vehicle.x_axle_3" valueReference="160" description="Axle 3 position behind the front axle" causality="parameter" variability="fixed" initial="exact">
       <Real unit="m" min="0" max="50" start="5.15"/>
     </ScalarVariable>
-    <ScalarVariable name="vehicle.x_cg" valueReference="159" description="Centre of gravity behind the front axle" causality="parameter" variability="fixed" initial="exact">
+    <ScalarVariable name="vehicle.x_cg" valueReference="161" description="Centre of gravity behind the front axle" causality="parameter" variability="fixed" initial="exact">
       <Real unit="m" min="0" max="50" start="2.9"/>
     </ScalarVariable>
-    <ScalarVariable name="vehicle.h_cg" valueReference="160" description="Centre of gravity height" causality="parameter" variability="fixed" initial="exact">
+    <ScalarVariable name="vehicle.h_cg" valueReference="162" description="Centre of gravity height" causality="parameter" variability="fixed" initial="exact">
       <Real unit="m" min="0" max="10" start="1.4"/>
     </ScalarVariable>
-    <ScalarVariable name="vehicle.f_roll" valueReference="161" description="Rolling resistance coefficient" causality="parameter" variability="fixed" initial="exact">
+    <ScalarVariable name="vehicle.f_roll" valueReference="163" description="Rolling resistance coefficient" causality="parameter" variability="fixed" initial="exact">
       <Real unit="1" min="0" max="0.5" start="0.008"/>
     </ScalarVariable>
-    <ScalarVariable name="vehicle.cd_a" valueReference="162" description="Drag coefficient times frontal area" causality="parameter" variability="fixed" initial="exact">
+    <ScalarVariable name="vehicle.cd_a" valueReference="164" description="Drag coefficient times frontal area" causality="parameter" variability="fixed" initial="exact">
       <Real unit="m2" min="0" max="100" start="5.25"/>
     </ScalarVariable>
-    <ScalarVariable name="vehicle.rho_air" valueReference="163" description="Air density" causality="parameter" variability="fixed" initial="exact">
+    <ScalarVariable name="vehicle.rho_air" valueReference="165" description="Air density" causality="parameter" variability="fixed" initial="exact">
       <Real unit="kg/m3" min="0" max="10" start="1.2"/>
     </ScalarVariable>
-    <ScalarVariable name="vehicle.g" valueReference="164" description="Gravitational acceleration" causality="parameter" variability="fixed" initial="exact">
+    <ScalarVariable name="vehicle.g" valueReference="166" description="Gravitational acceleration" causality="parameter" variability="fixed" initial="exact">
       <Real unit="m/s2" min="0" max="100" start="9.81"/>
     </ScalarVariable>
-    <ScalarVariable name="vehicle.v_start" valueReference="165" description="Initial vehicle speed" causality="parameter" variability="fixed" initial="exact">
+    <ScalarVariable name="vehicle.v_start" valueReference="167" description="Initial vehicle speed" causality="parameter" variability="fixed" initial="exact">
       <Real unit="m/s" displayUnit="km/h" min="-100" max="100" start="0"/>
     </ScalarVariable>
-    <ScalarVariable name="wheel_1l.J" valueReference="166" description="Inertia of wheel, tire and brake disc" causality="parameter" variability="fixed" initial="exact">
+    <ScalarVariable name="wheel_1l.J" valueReference="168" description="Inertia of wheel, tire and brake disc" causality="parameter" variability="fixed" initial="exact">
       <Real unit="kg.m2" min="1e-6" max="10000" start="14"/>
     </ScalarVariable>
-    <ScalarVariable name="wheel_1l.r_e" valueReference="167" description="Effective rolling radius" causality="parameter" variability="fixed" initial="exact">
+    <ScalarVariable name="wheel_1l.r_e" valueReference="169" description="Effective rolling radius" causality="parameter" variability="fixed" initial="exact">
       <Real unit="m" displayUnit="mm" min="0.05" max="3" start="0.52"/>
     </ScalarVariable>
-    <ScalarVariable name="wheel_1l.axle" valueReference="168" description="Axle the wheel is on (1 = front)" causality="parameter" variability="fixed" initial="exact">
+    <ScalarVariable name="wheel_1l.axle" valueReference="170" description="Axle the wheel is on (1 = front)" causality="parameter" variability="fixed" initial="exact">
       <Integer min="1" max="3" start="1"/>
     </ScalarVariable>
-    <ScalarVariable name="wheel_1l.brake.mu" valueReference="169" description="Brake pad friction coefficient" causality="parameter" variability="fixed" initial="exact">
+    <ScalarVariable name="wheel_1l.brake.mu" valueReference="171" description="Brake pad friction coefficient" causality="parameter" variability="fixed" initial="exact">
       <Real unit="1" min="0" max="2" start="0.4"/>
     </ScalarVariable>
-    <ScalarVariable name="wheel_1l.brake.R_m" valueReference="170" description="Brake mean friction radius" causality="parameter" variability="fixed" initial="exact">
+    <ScalarVariable name="wheel_1l.brake.R_m" valueReference="172" description="Brake mean friction radius" causality="parameter" variability="fixed" initial="exact">
       <Real unit="m" displayUnit="mm" min="0.001" max="2" start="0.18"/>
     </ScalarVariable>
-    <ScalarVariable name="wheel_1l.brake.surfaces" valueReference="171" description="Brake friction surfaces" causality="parameter" variability="fixed" initial="exact">
+    <ScalarVariable name="wheel_1l.brake.surfaces" valueReference="173" description="Brake friction surfaces" causality="parameter" variability="fixed" initial="exact">
       <Integer min="1" max="20" start="2"/>
     </ScalarVariable>
-    <ScalarVariable name="wheel_1l.brake.F_max" valueReference="172" description="Brake clamp force at full demand" causality="parameter" variability="fixed" initial="exact">
+    <ScalarVariable name="wheel_1l.brake.F_max" valueReference="174" description="Brake clamp force at full demand" causality="parameter" variability="fixed" initial="exact">
       <Real unit="N" displayUnit="kN" min="0" max="10000000" start="70000"/>
     </ScalarVariable>
-    <ScalarVariable name="wheel_1r.J" valueReference="173" description="Inertia of wheel, tire and brake disc" causality="parameter" variability="fixed" initial="exact">
+    <ScalarVariable name="wheel_1r.J" valueReference="175" description="Inertia of wheel, tire and brake disc" causality="parameter" variability="fixed" initial="exact">
       <Real unit="kg.m2" min="1e-6" max="10000" start="14"/>
     </ScalarVariable>
-    <ScalarVariable name="wheel_1r.r_e" valueReference="174" description="Effective rolling radius" causality="parameter" variability="fixed" initial="exact">
+    <ScalarVariable name="wheel_1r.r_e" valueReference="176" description="Effective rolling radius" causality="parameter" variability="fixed" initial="exact">
       <Real unit="m" displayUnit="mm" min="0.05" max="3" start="0.52"/>
     </ScalarVariable>
-    <ScalarVariable name="wheel_1r.axle" valueReference="175" description="Axle the wheel is on (1 = front)" causality="parameter" variability="fixed" initial="exact">
+    <ScalarVariable name="wheel_1r.axle" valueReference="177" description="Axle the wheel is on (1 = front)" causality="parameter" variability="fixed" initial="exact">
       <Integer min="1" max="3" start="1"/>
     </ScalarVariable>
-    <ScalarVariable name="wheel_1r.brake.mu" valueReference="176" description="Brake pad friction coefficient" causality="parameter" variability="fixed" initial="exact">
+    <ScalarVariable name="wheel_1r.brake.mu" valueReference="178" description="Brake pad friction coefficient" causality="parameter" variability="fixed" initial="exact">
       <Real unit="1" min="0" max="2" start="0.4"/>
     </ScalarVariable>
-    <ScalarVariable name="wheel_1r.brake.R_m" valueReference="177" description="Brake mean friction radius" causality="parameter" variability="fixed" initial="exact">
+    <ScalarVariable name="wheel_1r.brake.R_m" valueReference="179" description="Brake mean friction radius" causality="parameter" variability="fixed" initial="exact">
       <Real unit="m" displayUnit="mm" min="0.001" max="2" start="0.18"/>
     </ScalarVariable>
-    <ScalarVariable name="wheel_1r.brake.surfaces" valueReference="178" description="Brake friction surfaces" causality="parameter" variability="fixed" initial="exact">
+    <ScalarVariable name="wheel_1r.brake.surfaces" valueReference="180" description="Brake friction surfaces" causality="parameter" variability="fixed" initial="exact">
       <Integer min="1" max="20" start="2"/>
     </ScalarVariable>
-    <ScalarVariable name="wheel_1r.brake.F_max" valueReference="179" description="Brake clamp force at full demand" causality="parameter" variability="fixed" initial="exact">
+    <ScalarVariable name="wheel_1r.brake.F_max" valueReference="181" description="Brake clamp force at full demand" causality="parameter" variability="fixed" initial="exact">
       <Real unit="N" displayUnit="kN" min="0" max="10000000" start="70000"/>
     </ScalarVariable>
-    <ScalarVariable name="wheel_2l.J" valueReference="180" description="Inertia of wheel, tire and brake disc" causality="parameter" variability="fixed" initial="exact">
+    <ScalarVariable name="wheel_2l.J" valueReference="182" description="Inertia of wheel, tire and brake disc" causality="parameter" variability="fixed" initial="exact">
       <Real unit="kg.m2" min="1e-6" max="10000" start="14"/>
     </ScalarVariable>
-    <ScalarVariable name="wheel_2l.r_e" valueReference="181" description="Effective rolling radius" causality="parameter" variability="fixed" initial="exact">
+    <ScalarVariable name="wheel_2l.r_e" valueReference="183" description="Effective rolling radius" causality="parameter" variability="fixed" initial="exact">
       <Real unit="m" displayUnit="mm" min="0.05" max="3" start="0.52"/>
     </ScalarVariable>
-    <ScalarVariable name="wheel_2l.axle" valueReference="182" description="Axle the wheel is on (1 = front)" causality="parameter" variability="fixed" initial="exact">
+    <ScalarVariable name="wheel_2l.axle" valueReference="184" description="Axle the wheel is on (1 = front)" causality="parameter" variability="fixed" initial="exact">
       <Integer min="1" max="3" start="2"/>
     </ScalarVariable>
-    <ScalarVariable name="wheel_2l.brake.mu" valueReference="183" description="Brake pad friction coefficient" causality="parameter" variability="fixed" initial="exact">
+    <ScalarVariable name="wheel_2l.brake.mu" valueReference="185" description="Brake pad friction coefficient" causality="parameter" variability="fixed" initial="exact">
       <Real unit="1" min="0" max="2" start="0.4"/>
     </ScalarVariable>
-    <ScalarVariable name="wheel_2l.brake.R_m" valueReference="184" description="Brake mean friction radius" causality="parameter" variability="fixed" initial="exact">
+    <ScalarVariable name="wheel_2l.brake.R_m" valueReference="186" description="Brake mean friction radius" causality="parameter" variability="fixed" initial="exact">
       <Real unit="m" displayUnit="mm" min="0.001" max="2" start="0.18"/>
     </ScalarVariable>
-    <ScalarVariable name="wheel_2l.brake.surfaces" valueReference="185" description="Brake friction surfaces" causality="parameter" variability="fixed" initial="exact">
+    <ScalarVariable name="wheel_2l.brake.surfaces" valueReference="187" description="Brake friction surfaces" causality="parameter" variability="fixed" initial="exact">
       <Integer min="1" max="20" start="2"/>
     </ScalarVariable>
-    <ScalarVariable name="wheel_2l.brake.F_max" valueReference="186" description="Brake clamp force at full demand" causality="parameter" variability="fixed" initial="exact">
+    <ScalarVariable name="wheel_2l.brake.F_max" valueReference="188" description="Brake clamp force at full demand" causality="parameter" variability="fixed" initial="exact">
       <Real unit="N" displayUnit="kN" min="0" max="10000000" start="70000"/>
     </ScalarVariable>
-    <ScalarVariable name="wheel_2r.J" valueReference="187" description="Inertia of wheel, tire and brake disc" causality="parameter" variability="fixed" initial="exact">
+    <ScalarVariable name="wheel_2r.J" valueReference="189" description="Inertia of wheel, tire and brake disc" causality="parameter" variability="fixed" initial="exact">
       <Real unit="kg.m2" min="1e-6" max="10000" start="14"/>
     </ScalarVariable>
-    <ScalarVariable name="wheel_2r.r_e" valueReference="188" description="Effective rolling radius" causality="parameter" variability="fixed" initial="exact">
+    <ScalarVariable name="wheel_2r.r_e" valueReference="190" description="Effective rolling radius" causality="parameter" variability="fixed" initial="exact">
       <Real unit="m" displayUnit="mm" min="0.05" max="3" start="0.52"/>
     </ScalarVariable>
-    <ScalarVariable name="wheel_2r.axle" valueReference="189" description="Axle the wheel is on (1 = front)" causality="parameter" variability="fixed" initial="exact">
+    <ScalarVariable name="wheel_2r.axle" valueReference="191" description="Axle the wheel is on (1 = front)" causality="parameter" variability="fixed" initial="exact">
       <Integer min="1" max="3" start="2"/>
     </ScalarVariable>
-    <ScalarVariable name="wheel_2r.brake.mu" valueReference="190" description="Brake pad friction coefficient" causality="parameter" variability="fixed" initial="exact">
+    <ScalarVariable name="wheel_2r.brake.mu" valueReference="192" description="Brake pad friction coefficient" causality="parameter" variability="fixed" initial="exact">
       <Real unit="1" min="0" max="2" start="0.4"/>
     </ScalarVariable>
-    <ScalarVariable name="wheel_2r.brake.R_m" valueReference="191" description="Brake mean friction radius" causality="parameter" variability="fixed" initial="exact">
+    <ScalarVariable name="wheel_2r.brake.R_m" valueReference="193" description="Brake mean friction radius" causality="parameter" variability="fixed" initial="exact">
       <Real unit="m" displayUnit="mm" min="0.001" max="2" start="0.18"/>
     </ScalarVariable>
-    <ScalarVariable name="wheel_2r.brake.surfaces" valueReference="192" description="Brake friction surfaces" causality="parameter" variability="fixed" initial="exact">
+    <ScalarVariable name="wheel_2r.brake.surfaces" valueReference="194" description="Brake friction surfaces" causality="parameter" variability="fixed" initial="exact">
       <Integer min="1" max="20" start="2"/>
     </ScalarVariable>
-    <ScalarVariable name="wheel_2r.brake.F_max" valueReference="193" description="Brake clamp force at full demand" causality="parameter" variability="fixed" initial="exact">
+    <ScalarVariable name="wheel_2r.brake.F_max" valueReference="195" description="Brake clamp force at full demand" causality="parameter" variability="fixed" initial="exact">
       <Real unit="N" displayUnit="kN" min="0" max="10000000" start="70000"/>
     </ScalarVariable>
-    <ScalarVariable name="wheel_3l.J" valueReference="194" description="Inertia of wheel, tire and brake disc" causality="parameter" variability="fixed" initial="exact">
+    <ScalarVariable name="wheel_3l.J" valueReference="196" description="Inertia of wheel, tire and brake disc" causality="parameter" variability="fixed" initial="exact">
       <Real unit="kg.m2" min="1e-6" max="10000" start="14"/>
     </ScalarVariable>
-    <ScalarVariable name="wheel_3l.r_e" valueReference="195" description="Effective rolling radius" causality="parameter" variability="fixed" initial="exact">
+    <ScalarVariable name="wheel_3l.r_e" valueReference="197" description="Effective rolling radius" causality="parameter" variability="fixed" initial="exact">
       <Real unit="m" displayUnit="mm" min="0.05" max="3" start="0.52"/>
     </ScalarVariable>
-    <ScalarVariable name="wheel_3l.axle" valueReference="196" description="Axle the wheel is on (1 = front)" causality="parameter" variability="fixed" initial="exact">
+    <ScalarVariable name="wheel_3l.axle" valueReference="198" description="Axle the wheel is on (1 = front)" causality="parameter" variability="fixed" initial="exact">
       <Integer min="1" max="3" start="3"/>
     </ScalarVariable>
-    <ScalarVariable name="wheel_3l.brake.mu" valueReference="197" description="Brake pad friction coefficient" causality="parameter" variability="fixed" initial="exact">
+    <ScalarVariable name="wheel_3l.brake.mu" valueReference="199" description="Brake pad friction coefficient" causality="parameter" variability="fixed" initial="exact">
       <Real unit="1" min="0" max="2" start="0.4"/>
     </ScalarVariable>
-    <ScalarVariable name="wheel_3l.brake.R_m" valueReference="198" description="Brake mean friction radius" causality="parameter" variability="fixed" initial="exact">
+    <ScalarVariable name="wheel_3l.brake.R_m" valueReference="200" description="Brake mean friction radius" causality="parameter" variability="fixed" initial="exact">
       <Real unit="m" displayUnit="mm" min="0.001" max="2" start="0.18"/>
     </ScalarVariable>
-    <ScalarVariable name="wheel_3l.brake.surfaces" valueReference="199" description="Brake friction surfaces" causality="parameter" variability="fixed" initial="exact">
+    <ScalarVariable name="wheel_3l.brake.surfaces" valueReference="201" description="Brake friction surfaces" causality="parameter" variability="fixed" initial="exact">
       <Integer min="1" max="20" start="2"/>
     </ScalarVariable>
-    <ScalarVariable name="wheel_3l.brake.F_max" valueReference="200" description="Brake clamp force at full demand" causality="parameter" variability="fixed" initial="exact">
+    <ScalarVariable name="wheel_3l.brake.F_max" valueReference="202" description="Brake clamp force at full demand" causality="parameter" variability="fixed" initial="exact">
       <Real unit="N" displayUnit="kN" min="0" max="10000000" start="70000"/>
     </ScalarVariable>
-    <ScalarVariable name="wheel_3r.J" valueReference="201" description="Inertia of wheel, tire and brake disc" causality="parameter" variability="fixed" initial="exact">
+    <ScalarVariable name="wheel_3r.J" valueReference="203" description="Inertia of wheel, tire and brake disc" causality="parameter" variability="fixed" initial="exact">
       <Real unit="kg.m2" min="1e-6" max="10000" start="14"/>
     </ScalarVariable>
-    <ScalarVariable name="wheel_3r.r_e" valueReference="202" description="Effective rolling radius" causality="parameter" variability="fixed" initial="exact">
+    <ScalarVariable name="wheel_3r.r_e" valueReference="204" description="Effective rolling radius" causality="parameter" variability="fixed" initial="exact">
       <Real unit="m" displayUnit="mm" min="0.05" max="3" start="0.52"/>
     </ScalarVariable>
-    <ScalarVariable name="wheel_3r.axle" valueReference="203" description="Axle the wheel is on (1 = front)" causality="parameter" variability="fixed" initial="exact">
+    <ScalarVariable name="wheel_3r.axle" valueReference="205" description="Axle the wheel is on (1 = front)" causality="parameter" variability="fixed" initial="exact">
       <Integer min="1" max="3" start="3"/>
     </ScalarVariable>
-    <ScalarVariable name="wheel_3r.brake.mu" valueReference="204" description="Brake pad friction coefficient" causality="parameter" variability="fixed" initial="exact">
+    <ScalarVariable name="wheel_3r.brake.mu" valueReference="206" description="Brake pad friction coefficient" causality="parameter" variability="fixed" initial="exact">
       <Real unit="1" min="0" max="2" start="0.4"/>
     </ScalarVariable>
-    <ScalarVariable name="wheel_3r.brake.R_m" valueReference="205" description="Brake mean friction radius" causality="parameter" variability="fixed" initial="exact">
+    <ScalarVariable name="wheel_3r.brake.R_m" valueReference="207" description="Brake mean friction radius" causality="parameter" variability="fixed" initial="exact">
       <Real unit="m" displayUnit="mm" min="0.001" max="2" start="0.18"/>
     </ScalarVariable>
-    <ScalarVariable name="wheel_3r.brake.surfaces" valueReference="206" description="Brake friction surfaces" causality="parameter" variability="fixed" initial="exact">
+    <ScalarVariable name="wheel_3r.brake.surfaces" valueReference="208" description="Brake friction surfaces" causality="parameter" variability="fixed" initial="exact">
       <Integer min="1" max="20" start="2"/>
     </ScalarVariable>
-    <ScalarVariable name="wheel_3r.brake.F_max" valueReference="207" description="Brake clamp force at full demand" causality="parameter" variability="fixed" initial="exact">
+    <ScalarVariable name="wheel_3r.brake.F_max" valueReference="209" description="Brake clamp force at full demand" causality="parameter" variability="fixed" initial="exact">
       <Real unit="N" displayUnit="kN" min="0" max="10000000" start="70000"/>
     </ScalarVariable>
-    <ScalarVariable name="wheel_1l.tire" valueReference="208" description="Tire property file (.tir, PAC2002), relative to the description" causality="parameter" variability="fixed" initial="exact">
+    <ScalarVariable name="wheel_1l.tire" valueReference="210" description="Tire property file (.tir, PAC2002), relative to the description" causality="parameter" variability="fixed" initial="exact">
       <String start="315_80R22.5_pac2002.tir"/>
     </ScalarVariable>
-    <ScalarVariable name="wheel_1r.tire" valueReference="209" description="Tire property file (.tir, PAC2002), relative to the description" causality="parameter" variability="fixed" initial="exact">
+    <ScalarVariable name="wheel_1r.tire" valueReference="211" description="Tire property file (.tir, PAC2002), relative to the description" causality="parameter" variability="fixed" initial="exact">
       <String start="315_80R22.5_pac2002.tir"/>
     </ScalarVariable>
-    <ScalarVariable name="wheel_2l.tire" valueReference="210" description="Tire property file (.tir, PAC2002), relative to the description" causality="parameter" variability="fixed" initial="exact">
+    <ScalarVariable name="wheel_2l.tire" valueReference="212" description="Tire property file (.tir, PAC2002), relative to the description" causality="parameter" variability="fixed" initial="exact">
       <String start="315_80R22.5_pac2002.tir"/>
     </ScalarVariable>
-    <ScalarVariable name="wheel_2r.tire" valueReference="211" description="Tire property file (.tir, PAC2002), relative to the description" causality="parameter" variability="fixed" initial="exact">
+    <ScalarVariable name="wheel_2r.tire" valueReference="213" description="Tire property file (.tir, PAC2002), relative to the description" causality="parameter" variability="fixed" initial="exact">
       <String start="315_80R22.5_pac2002.tir"/>
     </ScalarVariable>
-    <ScalarVariable name="wheel_3l.tire" valueReference="212" description="Tire property file (.tir, PAC2002), relative to the description" causality="parameter" variability="fixed" initial="exact">
+    <ScalarVariable name="wheel_3l.tire" valueReference="214" description="Tire property file (.tir, PAC2002), relative to the description" causality="parameter" variability="fixed" initial="exact">
       <String start="315_80R22.5_pac2002.tir"/>
     </ScalarVariable>
-    <ScalarVariable name="wheel_3r.tire" valueReference="213" description="Tire property file (.tir, PAC2002), relative to the description" causality="parameter" variability="fixed" initial="exact">
+    <ScalarVariable name="wheel_3r.tire" valueReference="215" description="Tire property file (.tir, PAC2002), relative to the description" causality="parameter" variability="fixed" initial="exact">
       <String start="315_80R22.5_pac2002.tir"/>
     </ScalarVariable>
-    <ScalarVariable name="solver.internal_step" valueReference="214" description="Internal step of the fixed-step solver: a longer communication step is cut into equal substeps no longer than this; a shorter one is served from a whole internal step computed ahead, its outputs interpolated (an input set inside that step is applied at its instant)" causality="parameter" variability="fixed" initial="exact">
+    <ScalarVariable name="solver.internal_step" valueReference="216" description="Internal step of the fixed-step solver: a longer communication step is cut into equal substeps no longer than this; a shorter one is served from a whole internal step computed ahead, its outputs interpolated (an input set inside that step is applied at its instant)" causality="parameter" variability="fixed" initial="exact">
       <Real unit="s" displayUnit="ms" min="1e-6" max="0.1" start="0.004"/>
     </ScalarVariable>
-    <ScalarVariable name="solver.method" valueReference="215" description="Solver: 1 = extrapolated linearly implicit Euler (ode14x-like), 2 = classic RK4 (non-stiff models only)" causality="parameter" variability="fixed" initial="exact">
+    <ScalarVariable name="solver.method" valueReference="217" description="Solver: 1 = extrapolated linearly implicit Euler (ode14x-like), 2 = classic RK4 (non-stiff models only)" causality="parameter" variability="fixed" initial="exact">
       <Integer min="1" max="2" start="1"/>
     </ScalarVariable>
-    <ScalarVariable name="solver.order" valueReference="216" description="Extrapolation order of the implicit solver (substep counts 1..order)" causality="parameter" variability="fixed" initial="exact">
+    <ScalarVariable name="solver.order" valueReference="218" description="Extrapolation order of the implicit solver (substep counts 1..order)" causality="parameter" variability="fixed" initial="exact">
       <Integer min="1" max="6" start="2"/>
     </ScalarVariable>
-    <ScalarVariable name="external_control" valueReference="217" description="false: the built-in control block drives the vehicle (the paper&apos;s scenario); true: the command inputs do" causality="parameter" variability="fixed" initial="exact">
+    <ScalarVariable name="external_control" valueReference="219" description="false: the built-in control block drives the vehicle (the paper&apos;s scenario); true: the command inputs do" causality="parameter" variability="fixed" initial="exact">
       <Boolean start="false"/>
     </ScalarVariable>
-    <ScalarVariable name="throttle" valueReference="218" description="Throttle 0..1 (used when external_control)" causality="input" variability="continuous">
+    <ScalarVariable name="throttle" valueReference="220" description="Throttle 0..1 (used when external_control)" causality="input" variability="continuous">
       <Real unit="1" min="0" max="1" start="0"/>
     </ScalarVariable>
-    <ScalarVariable name="start" valueReference="219" description="Starter: 1 cranks a stopped engine, 0 releases it (used when external_control)" causality="input" variability="continuous">
+    <ScalarVariable name="start" valueReference="221" description="Starter: 1 cranks a stopped engine, 0 releases it (used when external_control)" causality="input" variability="continuous">
       <Real unit="1" min="0" max="1" start="0"/>
     </ScalarVariable>
-    <ScalarVariable name="clutch" valueReference="220" description="Clutch engagement 0 (open)..1 (closed) (used when external_control)" causality="input" variability="continuous">
+    <ScalarVariable name="clutch" valueReference="222" description="Clutch engagement 0 (open)..1 (closed) (used when external_control)" causality="input" variability="continuous">
       <Real unit="1" min="0" max="1" start="0"/>
     </ScalarVariable>
-    <ScalarVariable name="brake" valueReference="221" description="Brake demand 0..1 of every wheel (used when external_control)" causality="input" variability="continuous">
+    <ScalarVariable name="brake" valueReference="223" description="Brake demand 0..1 of every wheel (used when external_control)" causality="input" variability="continuous">
       <Real unit="1" min="0" max="1" start="0"/>
     </ScalarVariable>
-    <ScalarVariable name="diff_lock" valueReference="222" description="Lock of every differential 0..1 (used when external_control)" causality="input" variability="continuous">
+    <ScalarVariable name="diff_lock" valueReference="224" description="Lock of every differential 0..1 (used when external_control)" causality="input" variability="continuous">
       <Real unit="1" min="0" max="1" start="0"/>
     </ScalarVariable>
-    <ScalarVariable name="gear" valueReference="223" description="Gear: -1 reverse, 0 neutral, 1..7 forward (used when external_control)" causality="input" variability="discrete">
+    <ScalarVariable name="gear" valueReference="225" description="Gear: -1 reverse, 0 neutral, 1..7 forward (used when external_control)" causality="input" variability="discrete">
       <Integer min="-1" max="7" start="0"/>
     </ScalarVariable>
-    <ScalarVariable name="range" valueReference="224" description="Range: 0 normal, 1 reduced (used when external_control)" causality="input" variability="discrete">
+    <ScalarVariable name="range" valueReference="226" description="Range: 0 normal, 1 reduced (used when external_control)" causality="input" variability="discrete">
       <Integer min="0" max="1" start="0"/>
     </ScalarVariable>
-    <ScalarVariable name="slope" valueReference="225" description="Road slope, positive uphill" causality="input" variability="continuous">
+    <ScalarVariable name="slope" valueReference="227" description="Road slope, positive uphill" causality="input" variability="continuous">
       <Real unit="rad" displayUnit="deg" min="-0.8" max="0.8" start="0"/>
     </ScalarVariable>
-    <ScalarVariable name="bogie.speed_left" valueReference="226" description="Left output speed" causality="output" variability="continuous" initial="calculated">
+    <ScalarVariable name="bogie.speed_left" valueReference="228" description="Left output speed" causality="output" variability="continuous" initial="calculated">
       <Real unit="rad/s" displayUnit="rpm"/>
     </ScalarVariable>
-    <ScalarVariable name="bogie.speed_right" valueReference="227" description="Right output speed" causality="output" variability="continuous" initial="calculated">
+    <ScalarVariable name="bogie.speed_right" valueReference="229" description="Right output speed" causality="output" variability="continuous" initial="calculated">
       <Real unit="rad/s" displayUnit="rpm"/>
     </ScalarVariable>
-    <ScalarVariable name="clutch.slip" valueReference="228" description="Slip speed, driving minus driven side" causality="output" variability="continuous" initial="calculated">
+    <ScalarVariable name="clutch.slip" valueReference="230" description="Slip speed, driving minus driven side" causality="output" variability="continuous" initial="calculated">
       <Real unit="rad/s" displayUnit="rpm"/>
     </ScalarVariable>
-    <ScalarVariable name="clutch.torque" valueReference="229" description="Transmitted torque" causality="output" variability="continuous" initial="calculated">
+    <ScalarVariable name="clutch.torque" valueReference="231" description="Transmitted torque" causality="output" variability="continuous" initial="calculated">
       <Real unit="N.m"/>
     </ScalarVariable>
-    <ScalarVariable name="clutch.stuck" valueReference="230" description="1 when stuck, 0 when slipping or open" causality="output" variability="discrete" initial="calculated">
+    <ScalarVariable name="clutch.stuck" valueReference="232" description="1 when stuck, 0 when slipping or open" causality="output" variability="discrete" initial="calculated">
       <Integer/>
     </ScalarVariable>
-    <ScalarVariable name="control.phase" valueReference="231" description="Phase of the control sequence" causality="output" variability="discrete" initial="calculated">
+    <ScalarVariable name="control.phase" valueReference="233" description="Phase of the control sequence" causality="output" variability="discrete" initial="calculated">
       <Integer/>
     </ScalarVariable>
-    <ScalarVariable name="diff_front.speed_left" valueReference="232" description="Left output speed" causality="output" variability="continuous" initial="calculated">
+    <ScalarVariable name="diff_front.speed_left" valueReference="234" description="Left output speed" causality="output" variability="continuous" initial="calculated">
       <Real unit="rad/s" displayUnit="rpm"/>
     </ScalarVariable>
-    <ScalarVariable name="diff_front.speed_right" valueReference="233" description="Right output speed" causality="output" variability="continuous" initial="calculated">
+    <ScalarVariable name="diff_front.speed_right" valueReference="235" description="Right output speed" causality="output" variability="continuous" initial="calculated">
       <Real unit="rad/s" displayUnit="rpm"/>
     </ScalarVariable>
-    <ScalarVariable name="diff_middle.speed_left" valueReference="234" description="Left output speed" causality="output" variability="continuous" initial="calculated">
+    <ScalarVariable name="diff_middle.speed_left" valueReference="236" description="Left output speed" causality="output" variability="continuous" initial="calculated">
       <Real unit="rad/s" displayUnit="rpm"/>
     </ScalarVariable>
-    <ScalarVariable name="diff_middle.speed_right" valueReference="235" description="Right output speed" causality="output" variability="continuous" initial="calculated">
+    <ScalarVariable name="diff_middle.speed_right" valueReference="237" description="Right output speed" causality="output" variability="continuous" initial="calculated">
       <Real unit="rad/s" displayUnit="rpm"/>
     </ScalarVariable>
-    <ScalarVariable name="diff_rear.speed_left" valueReference="236" description="Left output speed" causality="output" variability="continuous" initial="calculated">
+    <ScalarVariable name="diff_rear.speed_left" valueReference="238" description="Left output speed" causality="output" variability="continuous" initial="calculated">
       <Real unit="rad/s" displayUnit="rpm"/>
     </ScalarVariable>
-    <ScalarVariable name="diff_rear.speed_right" valueReference="237" description="Right output speed" causality="output" variability="continuous" initial="calculated">
+    <ScalarVariable name="diff_rear.speed_right" valueReference="239" description="Right output speed" causality="output" variability="continuous" initial="calculated">
       <Real unit="rad/s" displayUnit="rpm"/>
     </ScalarVariable>
-    <ScalarVariable name="engine.speed" valueReference="238" description="Engine speed" causality="output" variability="continuous" initial="calculated">
+    <ScalarVariable name="engine.speed" valueReference="240" description="Engine speed" causality="output" variability="continuous" initial="calculated">
       <Real unit="rad/s" displayUnit="rpm"/>
     </ScalarVariable>
-    <ScalarVariable name="engine.torque" valueReference="239" description="Engine torque on the crank: the map with the governors while running; the starter&apos;s and the stopped engine&apos;s drag otherwise" causality="output" variability="continuous" initial="calculated">
+    <ScalarVariable name="engine.torque" valueReference="241" description="Engine torque on the crank: the map with the governors while running; the starter&apos;s and the stopped engine&apos;s drag otherwise" causality="output" variability="continuous" initial="calculated">
       <Real unit="N.m"/>
     </ScalarVariable>
-    <ScalarVariable name="engine.power" valueReference="240" description="Engine power" causality="output" variability="continuous" initial="calculated">
+    <ScalarVariable name="engine.power" valueReference="242" description="Engine power" causality="output" variability="continuous" initial="calculated">
       <Real unit="W" displayUnit="kW"/>
     </ScalarVariable>
-    <ScalarVariable name="engine.running" valueReference="241" description="1 while the engine runs, 0 when stalled or stopped" causality="output" variability="discrete" initial="calculated">
+    <ScalarVariable name="engine.running" valueReference="243" description="1 while the engine runs, 0 when stalled or stopped" causality="output" variability="discrete" initial="calculated">
       <Integer/>
     </ScalarVariable>
-    <ScalarVariable name="engine.overspeed" valueReference="242" description="1 while the crank turns faster than overspeed_factor × max_speed" causality="output" variability="discrete" initial="calculated">
+    <ScalarVariable name="engine.overspeed" valueReference="244" description="1 while the crank turns faster than overspeed_factor × max_speed" causality="output" variability="discrete" initial="calculated">
       <Integer/>
     </ScalarVariable>
-    <ScalarVariable name="gearbox.gear" valueReference="243" description="Engaged gear (-1 reverse, 0 neutral)" causality="output" variability="discrete" initial="calculated">
+    <ScalarVariable name="gearbox.gear" valueReference="245" description="Engaged gear (-1 reverse, 0 neutral)" causality="output" variability="discrete" initial="calculated">
       <Integer/>
     </ScalarVariable>
-    <ScalarVariable name="gearbox.speed_in" valueReference="244" description="Input shaft speed" causality="output" variability="continuous" initial="calculated">
+    <ScalarVariable name="gearbox.speed_in" valueReference="246" description="Input shaft speed" causality="output" variability="continuous" initial="calculated">
       <Real unit="rad/s" displayUnit="rpm"/>
     </ScalarVariable>
-    <ScalarVariable name="gearbox.speed_out" valueReference="245" description="Output shaft speed" causality="output" variability="continuous" initial="calculated">
+    <ScalarVariable name="gearbox.speed_out" valueReference="247" description="Output shaft speed" causality="output" variability="continuous" initial="calculated">
       <Real unit="rad/s" displayUnit="rpm"/>
     </ScalarVariable>
-    <ScalarVariable name="halfshaft_1l.T" valueReference="246" description="Shaft torque (eq. 1)" causality="output" variability="continuous" initial="calculated">
+    <ScalarVariable name="halfshaft_1l.T" valueReference="248" description="Shaft torque (eq. 1)" causality="output" variability="continuous" initial="calculated">
       <Real unit="N.m"/>
     </ScalarVariable>
-    <ScalarVariable name="halfshaft_1l.twist" valueReference="247" description="Twist" causality="output" variability="continuous" initial="calculated">
+    <ScalarVariable name="halfshaft_1l.twist" valueReference="249" description="Twist" causality="output" variability="continuous" initial="calculated">
       <Real unit="rad" displayUnit="deg"/>
     </ScalarVariable>
-    <ScalarVariable name="halfshaft_1r.T" valueReference="248" description="Shaft torque (eq. 1)" causality="output" variability="continuous" initial="calculated">
+    <ScalarVariable name="halfshaft_1r.T" valueReference="250" description="Shaft torque (eq. 1)" causality="output" variability="continuous" initial="calculated">
       <Real unit="N.m"/>
     </ScalarVariable>
-    <ScalarVariable name="halfshaft_1r.twist" valueReference="249" description="Twist" causality="output" variability="continuous" initial="calculated">
+    <ScalarVariable name="halfshaft_1r.twist" valueReference="251" description="Twist" causality="output" variability="continuous" initial="calculated">
       <Real unit="rad" displayUnit="deg"/>
     </ScalarVariable>
-    <ScalarVariable name="halfshaft_2l.T" valueReference="250" description="Shaft torque (eq. 1)" causality="output" variability="continuous" initial="calculated">
+    <ScalarVariable name="halfshaft_2l.T" valueReference="252" description="Shaft torque (eq. 1)" causality="output" variability="continuous" initial="calculated">
       <Real unit="N.m"/>
     </ScalarVariable>
-    <ScalarVariable name="halfshaft_2l.twist" valueReference="251" description="Twist" causality="output" variability="continuous" initial="calculated">
+    <ScalarVariable name="halfshaft_2l.twist" valueReference="253" description="Twist" causality="output" variability="continuous" initial="calculated">
       <Real unit="rad" displayUnit="deg"/>
     </ScalarVariable>
-    <ScalarVariable name="halfshaft_2r.T" valueReference="252" description="Shaft torque (eq. 1)" causality="output" variability="continuous" initial="calculated">
+    <ScalarVariable name="halfshaft_2r.T" valueReference="254" description="Shaft torque (eq. 1)" causality="output" variability="continuous" initial="calculated">
       <Real unit="N.m"/>
     </ScalarVariable>
-    <ScalarVariable name="halfshaft_2r.twist" valueReference="253" description="Twist" causality="output" variability="continuous" initial="calculated">
+    <ScalarVariable name="halfshaft_2r.twist" valueReference="255" description="Twist" causality="output" variability="continuous" initial="calculated">
       <Real unit="rad" displayUnit="deg"/>
     </ScalarVariable>
-    <ScalarVariable name="halfshaft_3l.T" valueReference="254" description="Shaft torque (eq. 1)" causality="output" variability="continuous" initial="calculated">
+    <ScalarVariable name="halfshaft_3l.T" valueReference="256" description="Shaft torque (eq. 1)" causality="output" variability="continuous" initial="calculated">
       <Real unit="N.m"/>
     </ScalarVariable>
-    <ScalarVariable name="halfshaft_3l.twist" valueReference="255" description="Twist" causality="output" variability="continuous" initial="calculated">
+    <ScalarVariable name="halfshaft_3l.twist" valueReference="257" description="Twist" causality="output" variability="continuous" initial="calculated">
       <Real unit="rad" displayUnit="deg"/>
     </ScalarVariable>
-    <ScalarVariable name="halfshaft_3r.T" valueReference="256" description="Shaft torque (eq. 1)" causality="output" variability="continuous" initial="calculated">
+    <ScalarVariable name="halfshaft_3r.T" valueReference="258" description="Shaft torque (eq. 1)" causality="output" variability="continuous" initial="calculated">
       <Real unit="N.m"/>
     </ScalarVariable>
-    <ScalarVariable name="halfshaft_3r.twist" valueReference="257" description="Twist" causality="output" variability="continuous" initial="calculated">
+    <ScalarVariable name="halfshaft_3r.twist" valueReference="259" description="Twist" causality="output" variability="continuous" initial="calculated">
       <Real unit="rad" displayUnit="deg"/>
     </ScalarVariable>
-    <ScalarVariable name="input_shaft.T" valueReference="258" description="Shaft torque (eq. 1)" causality="output" variability="continuous" initial="calculated">
+    <ScalarVariable name="input_shaft.T" valueReference="260" description="Shaft torque (eq. 1)" causality="output" variability="continuous" initial="calculated">
       <Real unit="N.m"/>
     </ScalarVariable>
-    <ScalarVariable name="input_shaft.twist" valueReference="259" description="Twist" causality="output" variability="continuous" initial="calculated">
+    <ScalarVariable name="input_shaft.twist" valueReference="261" description="Twist" causality="output" variability="continuous" initial="calculated">
       <Real unit="rad" displayUnit="deg"/>
     </ScalarVariable>
-    <ScalarVariable name="propshaft.T" valueReference="260" description="Shaft torque (eq. 1)" causality="output" variability="continuous" initial="calculated">
+    <ScalarVariable name="propshaft.T" valueReference="262" description="Shaft torque (eq. 1)" causality="output" variability="continuous" initial="calculated">
       <Real unit="N.m"/>
     </ScalarVariable>
-    <ScalarVariable name="propshaft.twist" valueReference="261" description="Twist" causality="output" variability="continuous" initial="calculated">
+    <ScalarVariable name="propshaft.twist" valueReference="263" description="Twist" causality="output" variability="continuous" initial="calculated">
       <Real unit="rad" displayUnit="deg"/>
     </ScalarVariable>
-    <ScalarVariable name="propshaft_back.T" valueReference="262" description="Shaft torque (eq. 1)" causality="output" variability="continuous" initial="calculated">
+    <ScalarVariable name="propshaft_back.T" valueReference="264" description="Shaft torque (eq. 1)" causality="output" variability="continuous" initial="calculated">
       <Real unit="N.m"/>
     </ScalarVariable>
-    <ScalarVariable name="propshaft_back.twist" valueReference="263" description="Twist" causality="output" variability="continuous" initial="calculated">
+    <ScalarVariable name="propshaft_back.twist" valueReference="265" description="Twist" causality="output" variability="continuous" initial="calculated">
       <Real unit="rad" displayUnit="deg"/>
     </ScalarVariable>
-    <ScalarVariable name="propshaft_front.T" valueReference="264" description="Shaft torque (eq. 1)" causality="output" variability="continuous" initial="calculated">
+    <ScalarVariable name="propshaft_front.T" valueReference="266" description="Shaft torque (eq. 1)" causality="output" variability="continuous" initial="calculated">
       <Real unit="N.m"/>
     </ScalarVariable>
-    <ScalarVariable name="propshaft_front.twist" valueReference="265" description="Twist" causality="output" variability="continuous" initial="calculated">
+    <ScalarVariable name="propshaft_front.twist" valueReference="267" description="Twist" causality="output" variability="continuous" initial="calculated">
       <Real unit="rad" displayUnit="deg"/>
     </ScalarVariable>
-    <ScalarVariable name="propshaft_middle.T" valueReference="266" description="Shaft torque (eq. 1)" causality="output" variability="continuous" initial="calculated">
+    <ScalarVariable name="propshaft_middle.T" valueReference="268" description="Shaft torque (eq. 1)" causality="output" variability="continuous" initial="calculated">
       <Real unit="N.m"/>
     </ScalarVariable>
-    <ScalarVariable name="propshaft_middle.twist" valueReference="267" description="Twist" causality="output" variability="continuous" initial="calculated">
+    <ScalarVariable name="propshaft_middle.twist" valueReference="269" description="Twist" causality="output" variability="continuous" initial="calculated">
       <Real unit="rad" displayUnit="deg"/>
     </ScalarVariable>
-    <ScalarVariable name="propshaft_rear.T" valueReference="268" description="Shaft torque (eq. 1)" causality="output" variability="continuous" initial="calculated">
+    <ScalarVariable name="propshaft_rear.T" valueReference="270" description="Shaft torque (eq. 1)" causality="output" variability="continuous" initial="calculated">
       <Real unit="N.m"/>
     </ScalarVariable>
-    <ScalarVariable name="propshaft_rear.twist" valueReference="269" description="Twist" causality="output" variability="continuous" initial="calculated">
+    <ScalarVariable name="propshaft_rear.twist" valueReference="271" description="Twist" causality="output" variability="continuous" initial="calculated">
       <Real unit="rad" displayUnit="deg"/>
     </ScalarVariable>
-    <ScalarVariable name="transfer.speed_left" valueReference="270" description="Left output speed" causality="output" variability="continuous" initial="calculated">
+    <ScalarVariable name="transfer.speed_left" valueReference="272" description="Left output speed" causality="output" variability="continuous" initial="calculated">
       <Real unit="rad/s" displayUnit="rpm"/>
     </ScalarVariable>
-    <ScalarVariable name="transfer.speed_right" valueReference="271" description="Right output speed" causality="output" variability="continuous" initial="calculated">
+    <ScalarVariable name="transfer.speed_right" valueReference="273" description="Right output speed" causality="output" variability="continuous" initial="calculated">
       <Real unit="rad/s" displayUnit="rpm"/>
     </ScalarVariable>
-    <ScalarVariable name="vehicle.speed" valueReference="272" description="Vehicle speed" causality="output" variability="continuous" initial="calculated">
+    <ScalarVariable name="vehicle.speed" valueReference="274" description="Vehicle speed" causality="output" variability="continuous" initial="calculated">
       <Real unit="m/s" displayUnit="km/h"/>
     </ScalarVariable>
-    <ScalarVariable name="vehicle.distance" valueReference="273" description="Distance travelled (odometer: never decreases)" causality="output" variability="continuous" initial="calculated">
+    <ScalarVariable name="vehicle.distance" valueReference="275" description="Distance travelled (odometer: never decreases)" causality="output" variability="continuous" initial="calculated">
       <Real unit="m"/>
     </ScalarVariable>
-    <ScalarVariable name="vehicle.position" valueReference="274" description="Position along the road from the start (signed: rolling back lowers it)" causality="output" variability="continuous" initial="calculated">
+    <ScalarVariable name="vehicle.position" valueReference="276" description="Position along the road from the start (signed: rolling back lowers it)" causality="output" variability="continuous" initial="calculated">
       <Real unit="m"/>
     </ScalarVariable>
-    <ScalarVariable name="vehicle.acceleration" valueReference="275" description="Longitudinal acceleration" causality="output" variability="continuous" initial="calculated">
+    <ScalarVariable name="vehicle.acceleration" valueReference="277" description="Longitudinal acceleration" causality="output" variability="continuous" initial="calculated">
       <Real unit="m/s2"/>
     </ScalarVariable>
-    <ScalarVariable name="vehicle.axle[1].Fz" valueReference="276" description="Vertical load of axle 1: the sum of the loads its tires used in the last step" causality="output" variability="continuous" initial="calculated">
+    <ScalarVariable name="vehicle.axle[1].Fz" valueReference="278" description="Vertical load of axle 1: the sum of the loads its tires used in the last step" causality="output" variability="continuous" initial="calculated">
       <Real unit="N" displayUnit="kN"/>
     </ScalarVariable>
-    <ScalarVariable name="vehicle.axle[2].Fz" valueReference="277" description="Vertical load of axle 2: the sum of the loads its tires used in the last step" causality="output" variability="continuous" initial="calculated">
+    <ScalarVariable name="vehicle.axle[2].Fz" valueReference="279" description="Vertical load of axle 2: the sum of the loads its tires used in the last step" causality="output" variability="continuous" initial="calculated">
       <Real unit="N" displayUnit="kN"/>
     </ScalarVariable>
-    <ScalarVariable name="vehicle.axle[3].Fz" valueReference="278" description="Vertical load of axle 3: the sum of the loads its tires used in the last step" causality="output" variability="continuous" initial="calculated">
+    <ScalarVariable name="vehicle.axle[3].Fz" valueReference="280" description="Vertical load of axle 3: the sum of the loads its tires used in the last step" causality="output" variability="continuous" initial="calculated">
       <Real unit="N" displayUnit="kN"/>
     </ScalarVariable>
-    <ScalarVariable name="vehicle.brake_torque" valueReference="279" description="Sum of the wheels&apos; brake torques, positive against forward rotation (negative while the brakes hold the vehicle against rolling back): the control block&apos;s brake_torque input" causality="output" variability="continuous" initial="calculated">
+    <ScalarVariable name="vehicle.brake_torque" valueReference="281" description="Sum of the wheels&apos; brake torques, positive against forward rotation (negative while the brakes hold the vehicle against rolling back): the control block&apos;s brake_torque input" causality="output" variability="continuous" initial="calculated">
       <Real unit="N.m"/>
     </ScalarVariable>
-    <ScalarVariable name="wheel_1l.speed" valueReference="280" description="Wheel speed" causality="output" variability="continuous" initial="calculated">
+    <ScalarVariable name="wheel_1l.speed" valueReference="282" description="Wheel speed" causality="output" variability="continuous" initial="calculated">
       <Real unit="rad/s" displayUnit="rpm"/>
     </ScalarVariable>
-    <ScalarVariable name="wheel_1l.Fx" valueReference="281" description="Longitudinal tire force" causality="output" variability="continuous" initial="calculated">
+    <ScalarVariable name="wheel_1l.Fx" valueReference="283" description="Longitudinal tire force" causality="output" variability="continuous" initial="calculated">
       <Real unit="N" displayUnit="kN"/>
     </ScalarVariable>
-    <ScalarVariable name="wheel_1l.slip" valueReference="282" description="Transient longitudinal slip" causality="output" variability="continuous" initial="calculated">
+    <ScalarVariable name="wheel_1l.slip" valueReference="284" description="Transient longitudinal slip" causality="output" variability="continuous" initial="calculated">
       <Real unit="1" displayUnit="%"/>
     </ScalarVariable>
-    <ScalarVariable name="wheel_1l.Fz" valueReference="283" description="Vertical tire load" causality="output" variability="continuous" initial="calculated">
+    <ScalarVariable name="wheel_1l.Fz" valueReference="285" description="Vertical tire load" causality="output" variability="continuous" initial="calculated">
       <Real unit="N" displayUnit="kN"/>
     </ScalarVariable>
-    <ScalarVariable name="wheel_1l.brake_torque" valueReference="284" description="Brake torque" causality="output" variability="continuous" initial="calculated">
+    <ScalarVariable name="wheel_1l.brake_torque" valueReference="286" description="Brake torque" causality="output" variability="continuous" initial="calculated">
       <Real unit="N.m"/>
     </ScalarVariable>
-    <ScalarVariable name="wheel_1r.speed" valueReference="285" description="Wheel speed" causality="output" variability="continuous" initial="calculated">
+    <ScalarVariable name="wheel_1r.speed" valueReference="287" description="Wheel speed" causality="output" variability="continuous" initial="calculated">
       <Real unit="rad/s" displayUnit="rpm"/>
     </ScalarVariable>
-    <ScalarVariable name="wheel_1r.Fx" valueReference="286" description="Longitudinal tire force" causality="output" variability="continuous" initial="calculated">
+    <ScalarVariable name="wheel_1r.Fx" valueReference="288" description="Longitudinal tire force" causality="output" variability="continuous" initial="calculated">
       <Real unit="N" displayUnit="kN"/>
     </ScalarVariable>
-    <ScalarVariable name="wheel_1r.slip" valueReference="287" description="Transient longitudinal slip" causality="output" variability="continuous" initial="calculated">
+    <ScalarVariable name="wheel_1r.slip" valueReference="289" description="Transient longitudinal slip" causality="output" variability="continuous" initial="calculated">
       <Real unit="1" displayUnit="%"/>
     </ScalarVariable>
-    <ScalarVariable name="wheel_1r.Fz" valueReference="288" description="Vertical tire load" causality="output" variability="continuous" initial="calculated">
+    <ScalarVariable name="wheel_1r.Fz" valueReference="290" description="Vertical tire load" causality="output" variability="continuous" initial="calculated">
       <Real unit="N" displayUnit="kN"/>
     </ScalarVariable>
-    <ScalarVariable name="wheel_1r.brake_torque" valueReference="289" description="Brake torque" causality="output" variability="continuous" initial="calculated">
+    <ScalarVariable name="wheel_1r.brake_torque" valueReference="291" description="Brake torque" causality="output" variability="continuous" initial="calculated">
       <Real unit="N.m"/>
     </ScalarVariable>
-    <ScalarVariable name="wheel_2l.speed" valueReference="290" description="Wheel speed" causality="output" variability="continuous" initial="calculated">
+    <ScalarVariable name="wheel_2l.speed" valueReference="292" description="Wheel speed" causality="output" variability="continuous" initial="calculated">
       <Real unit="rad/s" displayUnit="rpm"/>
     </ScalarVariable>
-    <ScalarVariable name="wheel_2l.Fx" valueReference="291" description="Longitudinal tire force" causality="output" variability="continuous" initial="calculated">
+    <ScalarVariable name="wheel_2l.Fx" valueReference="293" description="Longitudinal tire force" causality="output" variability="continuous" initial="calculated">
       <Real unit="N" displayUnit="kN"/>
     </ScalarVariable>
-    <ScalarVariable name="wheel_2l.slip" valueReference="292" description="Transient longitudinal slip" causality="output" variability="continuous" initial="calculated">
+    <ScalarVariable name="wheel_2l.slip" valueReference="294" description="Transient longitudinal slip" causality="output" variability="continuous" initial="calculated">
       <Real unit="1" displayUnit="%"/>
     </ScalarVariable>
-    <ScalarVariable name="wheel_2l.Fz" valueReference="293" description="Vertical tire load" causality="output" variability="continuous" initial="calculated">
+    <ScalarVariable name="wheel_2l.Fz" valueReference="295" description="Vertical tire load" causality="output" variability="continuous" initial="calculated">
       <Real unit="N" displayUnit="kN"/>
     </ScalarVariable>
-    <ScalarVariable name="wheel_2l.brake_torque" valueReference="294" description="Brake torque" causality="output" variability="continuous" initial="calculated">
+    <ScalarVariable name="wheel_2l.brake_torque" valueReference="296" description="Brake torque" causality="output" variability="continuous" initial="calculated">
       <Real unit="N.m"/>
     </ScalarVariable>
-    <ScalarVariable name="wheel_2r.speed" valueReference="295" description="Wheel speed" causality="output" variability="continuous" initial="calculated">
+    <ScalarVariable name="wheel_2r.speed" valueReference="297" description="Wheel speed" causality="output" variability="continuous" initial="calculated">
       <Real unit="rad/s" displayUnit="rpm"/>
     </ScalarVariable>
-    <ScalarVariable name="wheel_2r.Fx" valueReference="296" description="Longitudinal tire force" causality="output" variability="continuous" initial="calculated">
+    <ScalarVariable name="wheel_2r.Fx" valueReference="298" description="Longitudinal tire force" causality="output" variability="continuous" initial="calculated">
       <Real unit="N" displayUnit="kN"/>
     </ScalarVariable>
-    <ScalarVariable name="wheel_2r.slip" valueReference="297" description="Transient longitudinal slip" causality="output" variability="continuous" initial="calculated">
+    <ScalarVariable name="wheel_2r.slip" valueReference="299" description="Transient longitudinal slip" causality="output" variability="continuous" initial="calculated">
       <Real unit="1" displayUnit="%"/>
     </ScalarVariable>
-    <ScalarVariable name="wheel_2r.Fz" valueReference="298" description="Vertical tire load" causality="output" variability="continuous" initial="calculated">
+    <ScalarVariable name="wheel_2r.Fz" valueReference="300" description="Vertical tire load" causality="output" variability="continuous" initial="calculated">
       <Real unit="N" displayUnit="kN"/>
     </ScalarVariable>
-    <ScalarVariable name="wheel_2r.brake_torque" valueReference="299" description="Brake torque" causality="output" variability="continuous" initial="calculated">
+    <ScalarVariable name="wheel_2r.brake_torque" valueReference="301" description="Brake torque" causality="output" variability="continuous" initial="calculated">
       <Real unit="N.m"/>
     </ScalarVariable>
-    <ScalarVariable name="wheel_3l.speed" valueReference="300" description="Wheel speed" causality="output" variability="continuous" initial="calculated">
+    <ScalarVariable name="wheel_3l.speed" valueReference="302" description="Wheel speed" causality="output" variability="continuous" initial="calculated">
       <Real unit="rad/s" displayUnit="rpm"/>
     </ScalarVariable>
-    <ScalarVariable name="wheel_3l.Fx" valueReference="301" description="Longitudinal tire force" causality="output" variability="continuous" initial="calculated">
+    <ScalarVariable name="wheel_3l.Fx" valueReference="303" description="Longitudinal tire force" causality="output" variability="continuous" initial="calculated">
       <Real unit="N" displayUnit="kN"/>
     </ScalarVariable>
-    <ScalarVariable name="wheel_3l.slip" valueReference="302" description="Transient longitudinal slip" causality="output" variability="continuous" initial="calculated">
+    <ScalarVariable name="wheel_3l.slip" valueReference="304" description="Transient longitudinal slip" causality="output" variability="continuous" initial="calculated">
       <Real unit="1" displayUnit="%"/>
     </ScalarVariable>
-    <ScalarVariable name="wheel_3l.Fz" valueReference="303" description="Vertical tire load" causality="output" variability="continuous" initial="calculated">
+    <ScalarVariable name="wheel_3l.Fz" valueReference="305" description="Vertical tire load" causality="output" variability="continuous" initial="calculated">
       <Real unit="N" displayUnit="kN"/>
     </ScalarVariable>
-    <ScalarVariable name="wheel_3l.brake_torque" valueReference="304" description="Brake torque" causality="output" variability="continuous" initial="calculated">
+    <ScalarVariable name="wheel_3l.brake_torque" valueReference="306" description="Brake torque" causality="output" variability="continuous" initial="calculated">
       <Real unit="N.m"/>
     </ScalarVariable>
-    <ScalarVariable name="wheel_3r.speed" valueReference="305" description="Wheel speed" causality="output" variability="continuous" initial="calculated">
+    <ScalarVariable name="wheel_3r.speed" valueReference="307" description="Wheel speed" causality="output" variability="continuous" initial="calculated">
       <Real unit="rad/s" displayUnit="rpm"/>
     </ScalarVariable>
-    <ScalarVariable name="wheel_3r.Fx" valueReference="306" description="Longitudinal tire force" causality="output" variability="continuous" initial="calculated">
+    <ScalarVariable name="wheel_3r.Fx" valueReference="308" description="Longitudinal tire force" causality="output" variability="continuous" initial="calculated">
       <Real unit="N" displayUnit="kN"/>
     </ScalarVariable>
-    <ScalarVariable name="wheel_3r.slip" valueReference="307" description="Transient longitudinal slip" causality="output" variability="continuous" initial="calculated">
+    <ScalarVariable name="wheel_3r.slip" valueReference="309" description="Transient longitudinal slip" causality="output" variability="continuous" initial="calculated">
       <Real unit="1" displayUnit="%"/>
     </ScalarVariable>
-    <ScalarVariable name="wheel_3r.Fz" valueReference="308" description="Vertical tire load" causality="output" variability="continuous" initial="calculated">
+    <ScalarVariable name="wheel_3r.Fz" valueReference="310" description="Vertical tire load" causality="output" variability="continuous" initial="calculated">
       <Real unit="N" displayUnit="kN"/>
     </ScalarVariable>
-    <ScalarVariable name="wheel_3r.brake_torque" valueReference="309" description="Brake torque" causality="output" variability="continuous" initial="calculated">
+    <ScalarVariable name="wheel_3r.brake_torque" valueReference="311" description="Brake torque" causality="output" variability="continuous" initial="calculated">
       <Real unit="N.m"/>
     </ScalarVariable>
-    <ScalarVariable name="energy.engine_work" valueReference="310" description="Work the engine delivered to the crank since the start" causality="output" variability="continuous" initial="calculated">
+    <ScalarVariable name="energy.engine_work" valueReference="312" description="Work the engine delivered to the crank since the start" causality="output" variability="continuous" initial="calculated">
       <Real unit="J" displayUnit="kJ"/>
     </ScalarVariable>
-    <ScalarVariable name="energy.external_work" valueReference="311" description="Work of external torque sources since the start" causality="output" variability="continuous" initial="calculated">
+    <ScalarVariable name="energy.external_work" valueReference="313" description="Work of external torque sources since the start" causality="output" variability="continuous" initial="calculated">
       <Real unit="J" displayUnit="kJ"/>
     </ScalarVariable>
-    <ScalarVariable name="energy.kinetic" valueReference="312" description="Kinetic energy gained since the start" causality="output" variability="continuous" initial="calculated">
+    <ScalarVariable name="energy.kinetic" valueReference="314" description="Kinetic energy gained since the start" causality="output" variability="continuous" initial="calculated">
       <Real unit="J" displayUnit="kJ"/>
     </ScalarVariable>
-    <ScalarVariable name="energy.clutch" valueReference="313" description="Energy dissipated in clutch slip and lock-up" causality="output" variability="continuous" initial="calculated">
+    <ScalarVariable name="energy.clutch" valueReference="315" description="Energy dissipated in clutch slip and lock-up" causality="output" variability="continuous" initial="calculated">
       <Real unit="J" displayUnit="kJ"/>
     </ScalarVariable>
-    <ScalarVariable name="energy.gears" valueReference="314" description="Energy lost in gear meshes, differentials and their locks" causality="output" variability="continuous" initial="calculated">
+    <ScalarVariable name="energy.gears" valueReference="316" description="Energy lost in gear meshes, differentials and their locks" causality="output" variability="continuous" initial="calculated">
       <Real unit="J" displayUnit="kJ"/>
     </ScalarVariable>
-    <ScalarVariable name="energy.tire_slip" valueReference="315" description="Energy dissipated in tire slip" causality="output" variability="continuous" initial="calculated">
+    <ScalarVariable name="energy.tire_slip" valueReference="317" description="Energy dissipated in tire slip" causality="output" variability="continuous" initial="calculated">
       <Real unit="J" displayUnit="kJ"/>
     </ScalarVariable>
-    <ScalarVariable name="energy.rolling" valueReference="316" description="Energy lost to rolling resistance" causality="output" variability="continuous" initial="calculated">
+    <ScalarVariable name="energy.rolling" valueReference="318" description="Energy lost to rolling resistance" causality="output" variability="continuous" initial="calculated">
       <Real unit="J" displayUnit="kJ"/>
     </ScalarVariable>
-    <ScalarVariable name="energy.air" valueReference="317" description="Energy lost to air drag" causality="output" variability="continuous" initial="calculated">
+    <ScalarVariable name="energy.air" valueReference="319" description="Energy lost to air drag" causality="output" variability="continuous" initial="calculated">
       <Real unit="J" displayUnit="kJ"/>
     </ScalarVariable>
-    <ScalarVariable name="energy.brakes" valueReference="318" description="Energy dissipated in the brakes" causality="output" variability="continuous" initial="calculated">
+    <ScalarVariable name="energy.brakes" valueReference="320" description="Energy dissipated in the brakes" causality="output" variability="continuous" initial="calculated">
       <Real unit="J" displayUnit="kJ"/>
     </ScalarVariable>
-    <ScalarVariable name="energy.shafts" valueReference="319" description="Energy dissipated in shaft damping" causality="output" variability="continuous" initial="calculated">
+    <ScalarVariable name="energy.shafts" valueReference="321" description="Energy dissipated in shaft damping" causality="output" variability="continuous" initial="calculated">
       <Real unit="J" displayUnit="kJ"/>
     </ScalarVariable>
-    <ScalarVariable name="energy.grade" valueReference="320" description="Potential energy gained on the slope" causality="output" variability="continuous" initial="calculated">
+    <ScalarVariable name="energy.grade" valueReference="322" description="Potential energy gained on the slope" causality="output" variability="continuous" initial="calculated">
       <Real unit="J" displayUnit="kJ"/>
     </ScalarVariable>
-    <ScalarVariable name="energy.stored" valueReference="321" description="Elastic energy stored in shafts, tires and stuck couplings (change since the start)" causality="output" variability="continuous" initial="calculated">
+    <ScalarVariable name="energy.stored" valueReference="323" description="Elastic energy stored in shafts, tires and stuck couplings (change since the start)" causality="output" variability="continuous" initial="calculated">
       <Real unit="J" displayUnit="kJ"/>
     </ScalarVariable>
-    <ScalarVariable name="energy.balance" valueReference="322" description="Residual of the energy audit (engine + external work minus everything above)" causality="output" variability="continuous" initial="calculated">
+    <ScalarVariable name="energy.balance" valueReference="324" description="Residual of the energy audit (engine + external work minus everything above)" causality="output" variability="continuous" initial="calculated">
       <Real unit="J" displayUnit="kJ"/>
     </ScalarVariable>
   </ModelVariables>
   <ModelStructure>
     <Outputs>
-      <Unknown index="227" dependencies=""/>
-      <Unknown index="228" dependencies=""/>
       <Unknown index="229" dependencies=""/>
       <Unknown index="230" dependencies=""/>
       <Unknown index="231" dependencies=""/>
@@ -1149,10 +1153,10 @@
       <Unknown index="321" dependencies=""/>
       <Unknown index="322" dependencies=""/>
       <Unknown index="323" dependencies=""/>
+      <Unknown index="324" dependencies=""/>
+      <Unknown index="325" dependencies=""/>
     </Outputs>
     <InitialUnknowns>
-      <Unknown index="227"/>
-      <Unknown index="228"/>
       <Unknown index="229"/>
       <Unknown index="230"/>
       <Unknown index="231"/>
@@ -1248,6 +1252,8 @@
       <Unknown index="321"/>
       <Unknown index="322"/>
       <Unknown index="323"/>
+      <Unknown index="324"/>
+      <Unknown index="325"/>
     </InitialUnknowns>
   </ModelStructure>
 </fmiModelDescription>

@@ -140,6 +140,10 @@ crate::params! {
             "Clutch slip speed up to which the clutch counts as locked";
         shift_unload_time: "s", default 0.3, range [0.0, 100.0],
             "Time the throttle takes to fall from 1 to 0 at the start of a shift, the clutch kept closed; the gear comes out (then the clutch opens) once the clutch torque has reversed, at the latest this time after the throttle reached 0";
+        launch_hold_speed: "rad/s" (display "rpm"), default 600.0 * RPM, range [0.0, 1e4],
+            "Engine speed below which the clutch closes more slowly when moving off, and stops closing at launch_open_speed (0: the clutch closes on schedule whatever the engine does)";
+        launch_open_speed: "rad/s" (display "rpm"), default 500.0 * RPM, range [0.0, 1e4],
+            "Engine speed below which the clutch opens again when moving off, ten times as fast as it closes on schedule from 100 rpm below (the driver keeps the engine from stalling)";
     }
 }
 
@@ -148,14 +152,41 @@ impl Relations for ControlParams {
         if self.n_gears.fract() != 0.0 {
             return Err(format!("parameter 'n_gears' = {} must be a whole number", self.n_gears));
         }
+        if self.launch_hold_speed > 0.0 && self.launch_open_speed >= self.launch_hold_speed {
+            return Err(format!(
+                "parameter 'launch_open_speed' = {} rpm must be below launch_hold_speed = {} rpm (or set \
+                 launch_hold_speed = 0 to close the clutch on schedule)",
+                self.launch_open_speed / RPM,
+                self.launch_hold_speed / RPM
+            ));
+        }
         Ok(())
     }
 }
+
+/// How much faster than its schedule the clutch opens again when the engine is pulled 100 rpm
+/// below `launch_open_speed` at moving off (negative: opening).
+const LAUNCH_OPEN_RATE: f64 = -10.0;
 
 impl ControlParams {
     /// The top gear, `n_gears` (a whole number).
     pub fn top_gear(&self) -> i32 {
         self.n_gears as i32
+    }
+
+    /// The rate at which the launch's clutch ramp advances at engine speed `w`, relative to its
+    /// schedule: 1 down to `launch_hold_speed`, falling linearly to 0 at `launch_open_speed`
+    /// (the clutch held), and below it opening, up to ten times as fast as it closes from
+    /// 100 rpm below: an engine pulled down falls to its stall speed within a tenth of a
+    /// second, which a driver's foot answers faster than the clutch was let in.
+    pub fn launch_rate(&self, w: f64) -> f64 {
+        if self.launch_hold_speed <= 0.0 || w >= self.launch_hold_speed {
+            return 1.0;
+        }
+        if w >= self.launch_open_speed {
+            return (w - self.launch_open_speed) / (self.launch_hold_speed - self.launch_open_speed);
+        }
+        (-LAUNCH_OPEN_RATE * (w - self.launch_open_speed) / (100.0 * RPM)).max(LAUNCH_OPEN_RATE)
     }
 }
 
@@ -312,6 +343,14 @@ pub struct Controller {
     /// In ShiftOpen: the instant of the torque reversal, from which the gearbox is in neutral
     /// and the clutch opens (None while the driveline unloads).
     open_start: Option<f64>,
+    /// In Launch: how far the clutch ramp has fallen behind its schedule (s) at the last
+    /// update, because the engine speed fell below `launch_hold_speed`; exactly 0 while it
+    /// has not.
+    launch_lag: f64,
+    /// In Launch: the ramp's rate since the last update ([`ControlParams::launch_rate`]).
+    launch_rate: f64,
+    /// In Launch: the time of the last update (s), from which the rate holds.
+    launch_since: f64,
 }
 
 /// Slack on time comparisons (s), so that a scheduled event at t = k·h is not missed by rounding.
@@ -355,6 +394,9 @@ impl Controller {
             throttle_from: 0.0,
             locked_since: None,
             open_start: None,
+            launch_lag: 0.0,
+            launch_rate: 1.0,
+            launch_since: 0.0,
         }
     }
 
@@ -391,6 +433,16 @@ impl Controller {
     /// the clutch opens (None while the driveline unloads).
     pub fn open_start(&self) -> Option<f64> {
         self.open_start
+    }
+
+    /// In Launch: how far the clutch ramp is behind its schedule at `t` (s), at the rate since
+    /// the last update; never more than the time since the phase started (the clutch open).
+    fn lag_at(&self, t: f64) -> f64 {
+        if self.launch_rate == 1.0 {
+            return self.launch_lag;
+        }
+        let lag = self.launch_lag + (t - self.launch_since).max(0.0) * (1.0 - self.launch_rate);
+        lag.min(t - self.phase_start).max(0.0)
     }
 
     fn enter(&mut self, phase: Phase, start: f64) {
@@ -433,7 +485,7 @@ impl Controller {
         };
         match self.phase {
             Phase::Stand => Some(p.start_delay),
-            Phase::Launch => Some(s + p.launch_time),
+            Phase::Launch => Some(s + p.launch_time + self.launch_lag),
             Phase::Drive => {
                 let pull = if self.gear < p.top_gear() { self.pull_end() } else { None };
                 first(&[Some(self.rise_end()), pull])
@@ -517,6 +569,9 @@ impl Controller {
                 Phase::Stand => {
                     if due(p.start_delay) {
                         self.enter(Phase::Launch, p.start_delay);
+                        self.launch_lag = 0.0;
+                        self.launch_rate = 1.0;
+                        self.launch_since = p.start_delay;
                         continue;
                     }
                 }
@@ -525,8 +580,14 @@ impl Controller {
                     if self.hill_hold && (met || m.brake_torque >= 0.0) {
                         self.hill_hold = false;
                     }
-                    if due(s + p.launch_time) {
-                        self.enter(Phase::Drive, s + p.launch_time);
+                    // The driver watches the engine: the ramp falls behind its schedule while
+                    // the engine speed is below launch_hold_speed.
+                    self.launch_lag = self.lag_at(t);
+                    self.launch_since = t;
+                    self.launch_rate = p.launch_rate(m.engine_speed);
+                    let end = s + p.launch_time + self.launch_lag;
+                    if self.launch_rate == 1.0 && due(end) {
+                        self.enter(Phase::Drive, end);
                         self.throttle_from = p.launch_throttle;
                         self.locked_since = None;
                         continue;
@@ -607,7 +668,7 @@ impl Controller {
         let hold = if self.hill_hold { p.brake_level } else { 0.0 };
         let (throttle, clutch, gear, brake) = match self.phase {
             Phase::Stand => (0.0, 0.0, 1, p.brake_level),
-            Phase::Launch => (p.launch_throttle, ramp(e, p.launch_time), 1, hold),
+            Phase::Launch => (p.launch_throttle, ramp(e - self.lag_at(t), p.launch_time), 1, hold),
             Phase::Drive => {
                 (pedal(self.throttle_from, p.drive_throttle, e, p.throttle_rise_time), 1.0, self.gear, hold)
             }
@@ -642,6 +703,36 @@ impl Controller {
 #[cfg(test)]
 mod tests {
     use super::*;
+
+    #[test]
+    fn the_launch_clutch_slows_holds_and_opens_as_the_engine_is_pulled_down() {
+        let p = ControlParams::default();
+        let rate = |rpm: f64| p.launch_rate(rpm * RPM);
+        assert_eq!([rate(650.0), rate(600.0), rate(500.0), rate(400.0), rate(300.0)], [1.0, 1.0, 0.0, -10.0, -10.0]);
+        assert!((rate(550.0) - 0.5).abs() < 1e-12 && (rate(450.0) + 5.0).abs() < 1e-12);
+        let off = ControlParams { launch_hold_speed: 0.0, ..p };
+        assert_eq!(off.launch_rate(0.0), 1.0);
+        // Launch at 1 s; the engine idles for 0.3 s, then is held at 550 rpm for 0.2 s (the
+        // ramp at half its rate), then at 500 rpm (held), then pulled to 400 rpm (opening at
+        // ten times its closing rate).
+        let mut c = Controller::new(p);
+        let clutch = |c: &Controller, t: f64| c.commands(t).clutch;
+        c.update(1.0, &Measured::speeds(700.0 * RPM, 0.0));
+        c.update(1.3, &Measured::speeds(550.0 * RPM, 0.0));
+        assert!((clutch(&c, 1.3) - 0.3 / 1.5).abs() < 1e-12);
+        c.update(1.5, &Measured::speeds(500.0 * RPM, 0.0));
+        assert!((clutch(&c, 1.5) - 0.4 / 1.5).abs() < 1e-12, "{}", clutch(&c, 1.5));
+        assert!((clutch(&c, 1.6) - 0.4 / 1.5).abs() < 1e-12, "held");
+        c.update(1.6, &Measured::speeds(400.0 * RPM, 0.0));
+        assert!((clutch(&c, 1.62) - (0.4 - 0.2) / 1.5).abs() < 1e-12, "{}", clutch(&c, 1.62));
+        assert_eq!(clutch(&c, 1.7), 0.0, "open, not below");
+        // The launch ends once the ramp, lagged, is complete: not at 2.5 s.
+        c.update(1.7, &Measured::speeds(700.0 * RPM, 0.0));
+        c.update(2.5, &Measured::speeds(700.0 * RPM, 0.0));
+        assert_eq!(c.phase(), Phase::Launch);
+        c.update(3.2, &Measured::speeds(700.0 * RPM, 0.0));
+        assert_eq!(c.phase(), Phase::Drive);
+    }
 
     #[test]
     fn defaults_agree_with_the_specs() {

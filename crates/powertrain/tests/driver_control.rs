@@ -252,9 +252,9 @@ fn the_hill_hold_keeps_the_truck_from_rolling_back_on_a_12_percent_slope() {
     let slope = powertrain::math::atan(0.12);
     let p = ControlParams::default();
     let first_shift = |run: &[Step]| run.iter().position(|s| s.phase == Phase::ShiftOpen).unwrap();
-    // On 12 % the driver lets the clutch in over 3 s: with the flat road's 1.5 s it lugs the
-    // engine below its stall speed and stalls it, as it would a real truck's (see below).
-    let hill = run("vehicle6x6", slope, &[("control.launch_time", 3.0)], Some(12.0));
+    // The default 1.5 s launch: the driver lets the clutch in more slowly while the engine is
+    // below launch_hold_speed (see below).
+    let hill = run("vehicle6x6", slope, &[], Some(12.0));
     let launch = hill.iter().position(|s| s.phase == Phase::Launch).unwrap();
     let shift = first_shift(&hill);
     let x0 = hill[launch - 1].x;
@@ -272,6 +272,10 @@ fn the_hill_hold_keeps_the_truck_from_rolling_back_on_a_12_percent_slope() {
     assert!(hill[..launch].iter().all(|s| s.brake == p.brake_level), "held while standing");
     assert!(hill[launch..].iter().take_while(|s| s.t < release.t).all(|s| s.brake == p.brake_level));
     assert!(release.t < p.start_delay + 3.0, "released during the launch, at {} s", release.t);
+    // The engine stays above its 300 rpm stall speed (engine.rs, StallParams) to the upshift.
+    let lowest = hill[launch..shift].iter().map(|s| s.engine).fold(f64::INFINITY, f64::min);
+    eprintln!("12 %: engine down to {:.0} rpm from the launch to the first upshift", lowest / RPM);
+    assert!(lowest > 300.0 * RPM, "engine down to {} rpm", lowest / RPM);
     assert!(back <= 0.005, "rolled back {} mm", 1e3 * back);
     assert!(hill[shift].x - x0 > 1.0, "moves off: {} m", hill[shift].x - x0);
     // Without brakes it rolls back at once (a check that the slope acts as assumed).
@@ -280,22 +284,49 @@ fn the_hill_hold_keeps_the_truck_from_rolling_back_on_a_12_percent_slope() {
     assert!(x_launch < -0.05, "without brakes the truck stands at {x_launch} m at the launch");
 }
 
-#[test]
-fn the_flat_road_launch_on_12_percent_stalls_the_engine_as_a_truck_would() {
-    // The 1.5 s clutch ramp pulls the engine down faster than the truck gathers speed on the
-    // slope: it stalls (the stall model, engine.rs), and the launch does not go on.
+/// The launch on 12 % with the clutch let in on schedule or with the driver watching the engine
+/// speed, up to the first upshift (8 s at most): the lowest engine speed, whether it stalled,
+/// and the distance travelled.
+fn launch_on_12_percent(watch: bool) -> (f64, bool, f64) {
     let path = path("vehicle6x6");
     let desc = description("vehicle6x6");
-    let mut a = Assembly::new(&desc, &powertrain::assembly::NoOverrides, path.parent().unwrap()).unwrap();
+    let off = Params([("control.launch_hold_speed", 0.0)].into_iter().collect());
+    let on = Params(BTreeMap::new());
+    let mut a = Assembly::new(&desc, if watch { &on } else { &off }, path.parent().unwrap()).unwrap();
     a.external.slope = powertrain::math::atan(0.12);
     let names: Vec<String> = a.interface().outputs.iter().map(|o| o.name.clone()).collect();
-    let running = names.iter().position(|n| n == "engine.running").unwrap();
+    let col = |n: &str| names.iter().position(|x| x == n).unwrap();
+    let (running, x) = (col("engine.running"), col("vehicle.position"));
     let mut out = vec![0.0; names.len()];
-    let mut stalled = false;
-    while a.time() < 6.0 {
+    let (mut stalled, mut lowest) = (false, f64::INFINITY);
+    while a.time() < 8.0 {
         a.step().unwrap();
         a.outputs(&mut out);
+        let phase = a.controller().unwrap().phase();
+        if phase == Phase::ShiftOpen {
+            break;
+        }
         stalled |= out[running] == 0.0;
+        if phase != Phase::Stand {
+            lowest = lowest.min(a.engine_speed());
+        }
     }
-    assert!(stalled, "the engine stalls on 12 % with the 1.5 s launch");
+    (lowest, stalled, out[x])
+}
+
+#[test]
+fn on_12_percent_the_clutch_let_in_on_schedule_stalls_the_engine_and_watching_it_does_not() {
+    // The 1.5 s clutch ramp pulls the engine down faster than the loaded truck gathers speed on
+    // the slope: it stalls (the stall model, engine.rs) and the truck stays. A driver lets the
+    // clutch in more slowly below launch_hold_speed (600 rpm), holds it at launch_open_speed
+    // (500 rpm) and opens it below: the engine stays above its 300 rpm stall speed and the
+    // truck moves off to its first upshift.
+    let (lowest, stalled, x) = launch_on_12_percent(false);
+    eprintln!("on schedule: engine down to {:.0} rpm, stalled {stalled}, {x:.2} m", lowest / RPM);
+    assert!(stalled, "the engine stalls on 12 % with the clutch let in on schedule");
+    let (lowest, stalled, x) = launch_on_12_percent(true);
+    eprintln!("watching the engine: down to {:.0} rpm, stalled {stalled}, {x:.2} m at the first upshift", lowest / RPM);
+    assert!(!stalled);
+    assert!(lowest > 300.0 * RPM && lowest < ControlParams::default().launch_hold_speed, "{} rpm", lowest / RPM);
+    assert!(x > 1.0, "moved off {x} m");
 }

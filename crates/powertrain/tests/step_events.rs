@@ -88,11 +88,13 @@ fn the_control_block_names_its_scheduled_events() {
     let mut c = Controller::new(p);
     let speeds = Measured::speeds;
     assert_eq!(c.next_event(), Some(p.start_delay));
-    c.update(p.start_delay, &speeds(0.0, 0.0));
+    // The engine idles (70 rad/s, 668 rpm: above launch_hold_speed, so the clutch closes on
+    // schedule).
+    c.update(p.start_delay, &speeds(70.0, 0.0));
     assert_eq!(c.phase(), Phase::Launch);
     assert_eq!(c.next_event(), Some(p.start_delay + p.launch_time));
     let drive = p.start_delay + p.launch_time;
-    c.update(drive, &speeds(0.0, 0.0));
+    c.update(drive, &speeds(70.0, 0.0));
     assert_eq!(c.phase(), Phase::Drive);
     // The throttle's rise to the drive throttle ends, then the pull before an upshift.
     let rise = drive + (p.drive_throttle - p.launch_throttle) * p.throttle_rise_time;

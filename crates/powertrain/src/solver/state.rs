@@ -43,7 +43,7 @@ use serde::{Deserialize, Serialize};
 ///
 /// 6: the network's element enum holds the block elements in one variant (`Element::Block`),
 /// so an element's serialized form changed (version 5 held them as variants of their own).
-pub const VERSION: u16 = 10;
+pub const VERSION: u16 = 11;
 const FRAME: usize = 4 + 2 + 4;
 
 /// Writes `value` framed with `tag`, [`VERSION`] and its length.
