@@ -89,7 +89,7 @@ interval = 0.5
 METRICS = ["top_speed", "distance", "t_1", "engine_energy", "work_per_m", "distance_after_1", "min_gear",
            "since_top_speed"]
 COLUMNS = ["run_id", "index", "axle_ratio", "payload", "control.start_delay", *METRICS,
-           "status", "message", "wall_time", "loop_time", "cpu_time", "worker", "finished"]
+           "status", "message", "wall_time", "loop_time", "cpu_time", "loop", "worker", "finished"]
 
 
 def sweep(*args, env=None, timeout=120):
@@ -184,6 +184,7 @@ def test_rows_columns_and_metrics_equal_direct_fmpy_runs(two_workers, vehicle):
     assert all(r["message"] is None and r["wall_time"] > r["loop_time"] > 0 for r in rows)
     assert all(0 < r["cpu_time"] < 10 * r["wall_time"] for r in rows)
     assert all(r["worker"].startswith("tcp://127.0.0.1:") for r in rows)
+    assert {r["loop"] for r in rows} == {"native"}  # the default where a C compiler is found
     study = study_mod.load(study_path)
     outputs = ["vehicle.speed", "vehicle.distance", "engine.power", "energy.engine_work", "gearbox.gear"]
     by_id = {r["run_id"]: r for r in rows}
@@ -209,10 +210,12 @@ def test_rows_columns_and_metrics_equal_direct_fmpy_runs(two_workers, vehicle):
     assert ts.num_rows == 8 * (round(STOP / 0.5) + 1)
 
 
-def test_metrics_bit_identical_on_one_local_worker(two_workers, tmp_path):
-    study_path, _, table = two_workers
+def test_metrics_bit_identical_on_one_local_worker_with_the_python_loop(two_workers, tmp_path):
+    """The same study on a LocalCluster of one worker, stepped by the Python loop instead of the
+    native one: the same metrics and time series, bit for bit."""
+    study_path, out2, table = two_workers
     out = tmp_path / "one"
-    done = sweep("run", study_path, "--workers", "1", "--out", out, "--no-progress")
+    done = sweep("run", study_path, "--workers", "1", "--loop", "python", "--out", out, "--no-progress")
     assert done.returncode == 0, done.stdout + done.stderr
     assert "LocalCluster of 1 workers" in done.stdout
     one = pq.read_table(out / "results.parquet")
@@ -220,8 +223,17 @@ def test_metrics_bit_identical_on_one_local_worker(two_workers, tmp_path):
     b = {r["run_id"]: r for r in one.to_pylist()}
     assert set(a) == set(b) and len(a) == 8
     assert len({r["worker"] for r in b.values()}) == 1
+    assert {r["loop"] for r in a.values()} == {"native"} and {r["loop"] for r in b.values()} == {"python"}
     for rid in a:
         assert list(bits([a[rid][m] for m in METRICS])) == list(bits([b[rid][m] for m in METRICS]))
+    ts_a = ds.dataset(out2 / "timeseries", format="parquet", partitioning="hive").to_table().to_pylist()
+    ts_b = ds.dataset(out / "timeseries", format="parquet", partitioning="hive").to_table().to_pylist()
+    key = lambda r: (r["run_id"], r["time"])  # noqa: E731
+    ts_a, ts_b = sorted(ts_a, key=key), sorted(ts_b, key=key)
+    assert len(ts_a) == len(ts_b) == 8 * 11
+    assert [(r["run_id"], r["gearbox.gear"]) for r in ts_a] == [(r["run_id"], r["gearbox.gear"]) for r in ts_b]
+    assert list(bits([r["vehicle.speed"] for r in ts_a])) == list(bits([r["vehicle.speed"] for r in ts_b]))
+    assert max(r["gearbox.gear"] for r in ts_a) >= 1 and max(r["vehicle.speed"] for r in ts_a) > 1.0
 
 
 def test_plot_and_info(two_workers, tmp_path):
@@ -236,6 +248,7 @@ def test_plot_and_info(two_workers, tmp_path):
     info = sweep("info", out)
     assert info.returncode == 0, info.stderr
     assert "status     ok 8" in info.stdout and "top_speed" in info.stdout
+    assert "loop       native 8" in info.stdout
 
 
 def test_resume_after_an_interrupted_study(vehicle, scheduler, tmp_path):
@@ -293,19 +306,25 @@ max = "vehicle.speed"
 
 def test_refused_and_failed_variants_are_stored_with_the_fmu_message(vehicle, scheduler, tmp_path):
     study = write_study(tmp_path, vehicle, text=FAULTS)
-    out = tmp_path / "out"
-    done = sweep("run", study, "--scheduler", scheduler, "--out", out, "--no-progress")
-    assert done.returncode == 1, done.stdout + done.stderr
-    assert "5 of 6 runs did not succeed" in done.stderr
-    assert "outside the range" in done.stderr or "outside its range" in done.stderr
-    rows = {(r["clutch.r_i"], r["solver.method"]): r for r in pq.read_table(out / "results.parquet").to_pylist()}
+    by_loop = {}
+    for loop in ("native", "python"):
+        out = tmp_path / loop
+        done = sweep("run", study, "--scheduler", scheduler, "--out", out, "--no-progress", "--loop", loop)
+        assert done.returncode == 1, done.stdout + done.stderr
+        assert "5 of 6 runs did not succeed" in done.stderr
+        assert "outside the range" in done.stderr or "outside its range" in done.stderr
+        assert "warning:" in done.stderr and "outside its range [0, 2]" in done.stderr
+        by_loop[loop] = {(r["clutch.r_i"], r["solver.method"]): r for r in pq.read_table(out / "results.parquet").to_pylist()}
+    rows = by_loop["native"]
     assert len(rows) == 6
     ok = rows[(0.125, 1)]
-    assert ok["status"] == "ok" and ok["top_speed"] > 0
+    assert ok["status"] == "ok" and ok["top_speed"] > 0 and ok["loop"] == "native"
     failed = rows[(0.125, 2)]  # RK4 at a 20 ms internal step: the stiff driveline blows up
     assert failed["status"] == "failed" and math.isnan(failed["top_speed"])
     assert failed["message"].startswith("fmi2DoStep at t = ")
     assert "the state became non-finite" in failed["message"]
+    t_failed = float(failed["message"].removeprefix("fmi2DoStep at t = ").split(" s ")[0])
+    assert 0 < t_failed < 3.0
     for method in (1, 2):
         init = rows[(0.3, method)]  # accepted by fmi2SetReal, refused by the model at initialization
         assert init["status"] == "refused"
@@ -313,7 +332,12 @@ def test_refused_and_failed_variants_are_stored_with_the_fmu_message(vehicle, sc
         rng = rows[(2.5, method)]
         assert rng["status"] == "refused"
         assert "fmi2SetReal" in rng["message"] and "2.5 is outside its range [0, 2]" in rng["message"]
-    assert "warning:" in done.stderr and "outside its range [0, 2]" in done.stderr
+    # the Python loop stops at the same step with the same message and the same metric
+    py = by_loop["python"]
+    assert py[(0.125, 1)]["loop"] == "python"
+    for key, r in rows.items():
+        assert (py[key]["status"], py[key]["message"]) == (r["status"], r["message"]), key
+        assert list(bits([py[key]["top_speed"]])) == list(bits([r["top_speed"]])), key
 
 
 def test_a_worker_that_dies_has_its_run_retried(vehicle, tmp_path):
@@ -326,6 +350,67 @@ def test_a_worker_that_dies_has_its_run_retried(vehicle, tmp_path):
     assert marker.exists(), "the worker did not crash"
     rows = pq.read_table(tmp_path / "out" / "results.parquet").to_pylist()
     assert len(rows) == 8 and {r["status"] for r in rows} == {"ok"}
+
+
+def test_native_loop_is_built_once_into_the_cache(tmp_path):
+    """Four threads asking for the library at once: one compile (under the lock), one library,
+    no temporary files left; a later call finds it without compiling."""
+    import threading
+
+    from powertrain_sweep import native
+
+    cc = native.compiler()
+    assert cc is not None, "no C compiler (cc) on the PATH"
+    cache = tmp_path / "cache"
+    paths, errors = [], []
+
+    def build():
+        try:
+            paths.append(native.build(cache, cc))
+        except Exception as e:  # pragma: no cover - reported below
+            errors.append(e)
+
+    threads = [threading.Thread(target=build) for _ in range(4)]
+    for t in threads:
+        t.start()
+    for t in threads:
+        t.join()
+    assert not errors and len(paths) == 4 and len(set(paths)) == 1
+    lib = paths[0]
+    assert lib.name == native.library_name(cc) and lib.name.startswith("steploop-") and lib.stat().st_size > 1000
+    assert sorted(p.name for p in cache.iterdir()) == sorted([lib.name, lib.name + ".lock"])
+    mtime = lib.stat().st_mtime_ns
+    assert native.build(cache, cc) == lib and lib.stat().st_mtime_ns == mtime
+
+
+def test_without_a_compiler_the_python_loop_runs(vehicle, tmp_path, monkeypatch):
+    """CC names no compiler: `auto` runs the Python loop (and says why), with the native loop's
+    metrics and time series; `native` is an error of the run."""
+    import dataclasses
+
+    from powertrain_sweep import native, runner, worker
+
+    study = study_mod.load(write_study(tmp_path, vehicle, stop=2.0))
+    job = runner.make_job(study)
+    settings = study.variants[5].settings
+    monkeypatch.setenv("POWERTRAIN_SWEEP_CACHE", str(tmp_path / "cache"))
+    monkeypatch.setattr(native, "_loaded", {})
+    fast = worker.instance(job).run(job, settings)
+    assert fast["status"] == "ok" and fast["loop"] == "native" and "loop_note" not in fast
+    monkeypatch.setenv("CC", str(tmp_path / "no-such-cc"))
+    monkeypatch.setattr(native, "_loaded", {})
+    slow = worker.instance(job).run(job, settings)
+    assert slow["status"] == "ok" and slow["loop"] == "python"
+    assert slow["loop_note"] == f"the Python loop ran: no C compiler ({tmp_path / 'no-such-cc'}) on the PATH"
+    assert list(bits(list(slow["metrics"].values()))) == list(bits(list(fast["metrics"].values())))
+    assert slow["metrics"]["top_speed"] > 0 and slow["metrics"]["distance"] > 0
+    assert slow["timeseries"].keys() == fast["timeseries"].keys() == {"time", "vehicle.speed", "gearbox.gear"}
+    for k in fast["timeseries"]:
+        assert slow["timeseries"][k].tobytes() == fast["timeseries"][k].tobytes(), k
+    assert len(fast["timeseries"]["time"]) == 5
+    strict = worker.instance(job).run(dataclasses.replace(job, loop="native"), settings)
+    assert strict["status"] == "error" and strict["metrics"] == {}
+    assert strict["message"].startswith("the native loop was asked for: no C compiler")
 
 
 # (text replaced, its replacement, the text on the line the error must name, the message)

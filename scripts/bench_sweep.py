@@ -1,18 +1,21 @@
 """Benchmark of the `sweep` command (python/powertrain_sweep) on vehicle6x6.
 
     .venv/bin/python scripts/bench_sweep.py [--fmu PATH] [--runs 200] [--stop-time 100]
-        [--memory-runs 1000] [--memory-stop-time 2] [--write BENCHMARKS.md]
+        [--memory-runs 1000] [--memory-stop-time 2] [--loop auto|native|python] [--write BENCHMARKS.md]
 
 (a) Throughput: RUNS variants of vehicle6x6 (a Latin hypercube over axle ratio 3.5..5.5 and
     mass 20..41 t, seed 1; the built-in scenario over STOP-TIME s at the default 20 ms
     communication step and 4 ms internal step; the study's metrics are those of
     studies/axle_ratio_payload.toml) on a LocalCluster of 1 worker, then of 2 workers; runs/s
     from the first submission to the last result stored (cluster start-up not counted), and
-    the workers' CPU time over their wall time (below 100 %: they waited for a core).
+    the workers' CPU time over their wall time (below 100 %: they waited for a core). The
+    workers step in the loop --loop asks for (`sweep run --loop`; default auto: the native loop
+    of steploop.c where a C compiler is found, else the Python loop); which one ran is printed.
 (b) Per-run overhead, everything but fmi2DoStep: every 2nd variant run on one worker twice,
     back to back on the same instance, as the study runs it and as the bare steps (reset,
-    parameters, initialization, then fmi2DoStep alone: `Job.bare`), alternating which goes
-    first; overhead = 1 - (the bare loop's CPU time) / (the study run's CPU time), the median
+    parameters, initialization, then fmi2DoStep alone: `Job.bare`, in the same kind of loop as
+    the study's, so that the reference calls fmi2DoStep as cheaply as that loop can: a native
+    loop of nothing but the steps against a native study loop), alternating which goes first; overhead = 1 - (the bare loop's CPU time) / (the study run's CPU time), the median
     over the pairs (robust to the bursts of other processes on a shared machine), split into
     the part before and after the loop (reset, parameters, initialization, final values,
     metrics) and the reading of the outputs at every point. CPU time of the worker thread, so
@@ -45,6 +48,8 @@ import time
 
 REPO = pathlib.Path(__file__).resolve().parent.parent
 SECTION = "## Parameter studies on Dask"
+LOOPS = {"native": "native loop (`steploop.c`, built with the system C compiler, called once a run)",
+         "python": "Python loop (a cffi call per `fmi2DoStep` and per read)"}
 
 STUDY = """\
 name = "bench"
@@ -95,7 +100,7 @@ def load_study(tmp: pathlib.Path, fmu, runs, stop, seed=1):
     return study_mod.load(path)
 
 
-def run_on(study, workers: int, out: pathlib.Path, client=None):
+def run_on(study, workers: int, out: pathlib.Path, client=None, loop="auto"):
     """(summary, rows) of the study on a fresh LocalCluster of `workers` (or on `client`)."""
     from powertrain_sweep import runner
     from powertrain_sweep.store import Store, read_rows
@@ -107,7 +112,7 @@ def run_on(study, workers: int, out: pathlib.Path, client=None):
         client, cluster = runner.connect(None, workers)
     try:
         client.wait_for_workers(workers, timeout=120)
-        summary = runner.run(study, store, client, progress=False, log=lambda *a: None)
+        summary = runner.run(study, store, client, progress=False, log=lambda *a: None, loop=loop)
     finally:
         if own:
             client.close()
@@ -126,6 +131,8 @@ def main() -> int:
     ap.add_argument("--stop-time", type=float, default=100.0)
     ap.add_argument("--memory-runs", type=int, default=1000)
     ap.add_argument("--memory-stop-time", type=float, default=2.0)
+    ap.add_argument("--loop", choices=("auto", "native", "python"), default="auto",
+                    help="the workers' stepping loop (as `sweep run --loop`; the bare reference steps run in the same)")
     ap.add_argument("--write", type=pathlib.Path, action="append", default=[],
                     help="replace or add the section in this file (may be repeated: BENCHMARKS.md and "
                          "bench/before-after.md, which scripts/bench appends to the tables it writes)")
@@ -140,9 +147,11 @@ def main() -> int:
     tmp = pathlib.Path(tempfile.mkdtemp(prefix="bench-sweep-"))
     study = load_study(tmp, args.fmu, args.runs, args.stop_time)
     results = {}
+    loops = set()
     for n in (1, 2):
         print(f"bench_sweep: {args.runs} runs of {args.stop_time:g} s on {n} worker{'s' if n > 1 else ''} ...", flush=True)
-        summary, rows = run_on(study, n, tmp / f"w{n}")
+        summary, rows = run_on(study, n, tmp / f"w{n}", loop=args.loop)
+        loops |= {r["loop"] for r in rows}
         rows = rows[1:]  # not the first run: it extracts and instantiates the FMU (in a worker)
         walls = [r["wall_time"] for r in rows]
         results[n] = {
@@ -166,7 +175,7 @@ def main() -> int:
     client, cluster = runner.connect(None, 1)
     try:
         client.wait_for_workers(1, timeout=120)
-        job = runner.make_job(study)
+        job = runner.make_job(study, args.loop)
         bare = dataclasses.replace(job, bare=True)
         jf, bf = client.scatter([job, bare], broadcast=True, hash=False)
         client.submit(worker.run_paired, jf, bf, study.variants[0].settings, False, pure=False).result()  # warm-up
@@ -178,6 +187,11 @@ def main() -> int:
     bad = [f["message"] or b["message"] for f, b in pairs if f["status"] != "ok" or b["status"] != "ok"]
     if bad:
         raise SystemExit(f"bench_sweep: {len(bad)} paired runs failed, e.g. {bad[0]}")
+    loops |= {f["loop"] for f, _ in pairs} | {b["loop"] for _, b in pairs}
+    if len(loops) != 1:
+        raise SystemExit(f"bench_sweep: the runs did not all step in the same loop: {sorted(loops)}")
+    (loop,) = loops
+    print(f"  stepping loop: {loop} (the study runs and the bare steps)", flush=True)
     full_cpu = sum(f["cpu_time"] for f, _ in pairs)
     full_loop_cpu = sum(f["loop_cpu"] for f, _ in pairs)
     bare_cpu = sum(b["loop_cpu"] for _, b in pairs)
@@ -209,11 +223,11 @@ def main() -> int:
     try:
         client.wait_for_workers(2, timeout=120)
         warm = load_study(tmp, args.fmu, 10, args.memory_stop_time, seed=2)
-        run_on(warm, 2, tmp / "m10", client=client)
+        run_on(warm, 2, tmp / "m10", client=client, loop=args.loop)
         rss10 = client.run(worker.memory_rss)
         rest = load_study(tmp, args.fmu, args.memory_runs - 10, args.memory_stop_time, seed=3)
         t0 = time.monotonic()
-        run_on(rest, 2, tmp / "m1000", client=client)
+        run_on(rest, 2, tmp / "m1000", client=client, loop=args.loop)
         mem_elapsed = time.monotonic() - t0
         rss_end = client.run(worker.memory_rss)
     finally:
@@ -230,7 +244,8 @@ def main() -> int:
 
     r1, r2 = results[1], results[2]
     cmd = "`.venv/bin/python scripts/bench_sweep.py" + (f" --runs {args.runs}" if args.runs != 200 else "") + (
-        f" --stop-time {args.stop_time:g}" if args.stop_time != 100 else "") + ("".join(f" --write {w}" for w in args.write) + "`")
+        f" --stop-time {args.stop_time:g}" if args.stop_time != 100 else "") + (
+        f" --loop {args.loop}" if args.loop != "auto" else "") + ("".join(f" --write {w}" for w in args.write) + "`")
     worst = max(growth.values()) if growth else float("nan")
     lines = [
         SECTION,
@@ -239,10 +254,11 @@ def main() -> int:
         f"load average before {load_before}, after {load_after}). {args.runs} variants of vehicle6x6 (a Latin hypercube "
         f"over axle ratio 3.5–5.5 and mass 20–41 t), each the built-in scenario over {args.stop_time:g} s at the default "
         f"20 ms communication step and 4 ms internal step, with the five metrics of `studies/axle_ratio_payload.toml`, "
-        f"on a LocalCluster of single-threaded worker processes; runs/s from the first submission to the last result "
+        f"on a LocalCluster of single-threaded worker processes stepping in the {LOOPS[loop]}; runs/s from the "
+        f"first submission to the last result "
         f"stored. The overhead is everything but `fmi2DoStep`: {ov['n']} of the variants were run on one worker both "
-        f"as the study runs them and as the bare steps (reset, parameters, initialization, `fmi2DoStep` alone), back "
-        f"to back on the same instance, and it is the difference of the worker thread's CPU time (which the time "
+        f"as the study runs them and as the bare steps (reset, parameters, initialization, `fmi2DoStep` alone, in the "
+        f"same {loop} loop), back to back on the same instance, and it is the difference of the worker thread's CPU time (which the time "
         f"spent waiting for a core on this shared machine does not inflate; by wall time beside it).",
         "",
         "| target | measured | |",

@@ -1,6 +1,7 @@
 """The `sweep` command.
 
     sweep run STUDY.toml [--scheduler ADDRESS] [--workers N] [--out DIR] [--resume] [--fmu PATH]
+              [--loop auto|native|python]
     sweep plot DIR [--to PLOTDIR] [--metric NAME]...
     sweep info DIR
 
@@ -29,6 +30,9 @@ def main(argv=None) -> int:
     r.add_argument("--out", metavar="DIR", help="results folder (default: out/sweep/<study name>)")
     r.add_argument("--resume", action="store_true", help="continue a study in DIR: skip the runs stored")
     r.add_argument("--fmu", metavar="PATH", help="run this .fmu (or description .toml) instead of the study's `fmu`")
+    r.add_argument("--loop", choices=("auto", "native", "python"), default="auto",
+                   help="the workers' stepping loop: native (C, built on first use with the C compiler), python, "
+                        "or auto (default): native where it can be built, else python")
     r.add_argument("--no-progress", action="store_true", help="no progress bar")
     p = sub.add_parser("plot", help="plot a study's metrics", description="Draws each metric against each varied parameter (and a map for two) as PNGs.")
     p.add_argument("dir", help="the results folder of `sweep run`")
@@ -98,7 +102,7 @@ def cmd_run(args) -> int:
             print(f"sweep: on {where}")
         else:
             client = None
-        summary = runner.run(study, store, client, progress=not args.no_progress) if client else None
+        summary = runner.run(study, store, client, progress=not args.no_progress, loop=args.loop) if client else None
     except KeyboardInterrupt:
         _err("sweep run: interrupted; the runs finished are stored, continue with --resume")
         return 130
@@ -193,6 +197,11 @@ def cmd_info(args) -> int:
             share = sum(r["cpu_time"] for r in cpu) / sum(r["wall_time"] for r in cpu) if cpu else float("nan")
             print(f"runs       wall time per run in the worker: median {walls[len(walls) // 2] * 1e3:.1f} ms, "
                   f"{inloop * 100:.1f} % of it in the stepping loop; CPU time {share * 100:.0f} % of the wall time")
+        loops = {}
+        for r in ok:
+            loops[r.get("loop") or "unknown"] = loops.get(r.get("loop") or "unknown", 0) + 1
+        print("loop       " + ", ".join(f"{k} {v}" for k, v in sorted(loops.items()))
+              + " (the workers' stepping loop: native C or Python)")
         workers = {}
         for r in ok:
             workers[r.get("worker")] = workers.get(r.get("worker"), 0) + 1

@@ -44,7 +44,7 @@ class Summary:
         return sum(n for s, n in self.counts.items() if s != "ok")
 
 
-def make_job(study: Study) -> Job:
+def make_job(study: Study, loop: str = "auto") -> Job:
     fmu = study.fmu_path.read_bytes()
     every, initial, final = metrics_mod.needs(study.metrics)
     variables = study.model.variables
@@ -69,6 +69,7 @@ def make_job(study: Study) -> Job:
         ts_every=study.ts_every,
         metrics=list(study.metrics),
         discrete=discrete,
+        loop=loop,
     )
 
 
@@ -83,6 +84,7 @@ def _row(study: Study, variant, result: dict) -> dict:
     row["wall_time"] = result.get("wall_time")
     row["loop_time"] = result.get("loop_time")
     row["cpu_time"] = result.get("cpu_time")
+    row["loop"] = result.get("loop")
     row["worker"] = result.get("worker")
     row["finished"] = time.time()
     return row
@@ -115,8 +117,9 @@ def dashboard_link(client) -> str | None:
         return None
 
 
-def run(study: Study, store: Store, client, progress: bool = True, log=print) -> Summary:
-    """Runs the variants not yet in `store` on `client`'s cluster."""
+def run(study: Study, store: Store, client, progress: bool = True, log=print, loop: str = "auto") -> Summary:
+    """Runs the variants not yet in `store` on `client`'s cluster; `loop`: the workers'
+    stepping loop (worker.Job.loop)."""
     from distributed import as_completed
 
     done = store.done()
@@ -135,7 +138,8 @@ def run(study: Study, store: Store, client, progress: bool = True, log=print) ->
     client.wait_for_workers(1, timeout=120)
     nthreads = sum(client.nthreads().values())
     summary.workers = len(client.nthreads())
-    job_future = client.scatter(make_job(study), broadcast=True, hash=False)
+    job_future = client.scatter(make_job(study, loop), broadcast=True, hash=False)
+    notes = set()
     token = uuid.uuid4().hex[:8]
     pending = iter(todo)
     inflight = {}
@@ -164,6 +168,14 @@ def run(study: Study, store: Store, client, progress: bool = True, log=print) ->
                 status = "lost" if isinstance(result, KilledWorker) else "error"
                 result = {"status": status, "message": f"{type(result).__name__}: {result}", "metrics": {}}
             row = _row(study, variant, result)
+            note = result.get("loop_note")
+            if note and note not in notes:  # a worker without the native loop: said once
+                notes.add(note)
+                msg = f"sweep: warning: {row['worker']}: {note}"
+                if bar is not None:
+                    bar.write(msg, file=sys.stderr)
+                else:
+                    print(msg, file=sys.stderr)
             store.add(row, result.get("timeseries"))
             counts[row["status"]] = counts.get(row["status"], 0) + 1
             if row["status"] != "ok":

@@ -2,7 +2,8 @@
 
     DIR/study.json            the study (name, FMU, parameters, metrics, design)
     DIR/results.parquet       one row per run: run_id, index, every parameter, every metric,
-                              status, message, wall_time, loop_time, cpu_time, worker,
+                              status, message, wall_time, loop_time, cpu_time, loop
+                              (native or python: the stepping loop that ran), worker,
                               finished
     DIR/journal.jsonl         the runs finished since results.parquet was last written, one
                               JSON line each, appended and flushed as each run finishes
@@ -54,6 +55,7 @@ def schema_for(description: dict) -> pa.Schema:
         pa.field("wall_time", pa.float64()),
         pa.field("loop_time", pa.float64()),
         pa.field("cpu_time", pa.float64()),
+        pa.field("loop", pa.string()),
         pa.field("worker", pa.string()),
         pa.field("finished", pa.float64()),
     ]

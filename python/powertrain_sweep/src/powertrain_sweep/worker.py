@@ -5,15 +5,18 @@ workers need no shared file system) into a temporary folder, extracts it, reads 
 instantiates it once (fmpy's `FMU2Slave` with a logger callback that keeps the FMU's messages).
 Every run then is `fmi2Reset`, the parameters set (one `fmi2Set*` call per type), setup and
 initialization, the `fmi2DoStep` loop at the communication step with the outputs the metrics
-need read at every point into a preallocated array, the final values, and the metrics. The loop
-calls the library's `fmi2DoStep`/`fmi2Get*` through cffi (ABI mode: no compiler; a call costs a
-third of a ctypes call, which matters when the outputs are read at every point of a 17 us
-step) with pointers into arrays kept from run to run; the rest goes through fmpy. `loop_time` is the
-time of the loop (the steps and the outputs read at every point), `wall_time` the whole run in
-the worker (with the reset, the parameters, the initialization, the final values and the
-metrics) and `cpu_time` the CPU time of the worker thread in it. The steps are not timed one by
-one (two clock reads a step would cost 1 % of a run): scripts/bench_sweep.py measures the time
-outside `fmi2DoStep` against runs of the bare steps (`Job.bare`).
+need read at every point into a preallocated array (and the time-series outputs every
+`ts_every` points), the final values, and the metrics. The loop is native by default:
+steploop.c (built on first use, see native.py) called once a run through cffi in ABI mode with
+the library's own `fmi2DoStep`/`fmi2Get*` as function pointers, so that the interpreter costs
+nothing per step. Where it cannot be built (no C compiler), or with `Job.loop = "python"`, the
+same calls in the same order are made from a Python loop through cffi (a call costs a third of
+a ctypes call); both give the same bits, and the run's `loop` says which ran. The rest goes
+through fmpy. `loop_time` is the time of the loop (the steps and the outputs read in it),
+`wall_time` the whole run in the worker (with the reset, the parameters, the initialization,
+the final values and the metrics) and `cpu_time` the CPU time of the worker thread in it. The
+steps are not timed one by one: scripts/bench_sweep.py measures the time outside `fmi2DoStep`
+against runs of the bare steps (`Job.bare`, in the same kind of loop).
 
 A variant the FMU refuses (an `fmi2Set*` or the initialization returns an error: a parameter out
 of its range, an inconsistent description) is returned with status "refused", a step that fails
@@ -39,6 +42,7 @@ import cffi
 import numpy as np
 
 from . import metrics as metrics_mod
+from . import native
 
 STATUS_LABELS = ["OK", "Warning", "Discard", "Error", "Fatal", "Pending"]
 
@@ -64,6 +68,7 @@ class Job:
     metrics: list
     discrete: set
     bare: bool = False  # the benchmark's reference runs: the steps only (no outputs, no metrics)
+    loop: str = "auto"  # "native" (steploop.c), "python", or "auto": native where it can be built
 
 
 _local = threading.local()
@@ -84,6 +89,7 @@ _ffi.cdef("""
     int fmi2GetInteger(void *c, const unsigned int *vr, size_t n, int *value);
     int fmi2GetBoolean(void *c, const unsigned int *vr, size_t n, int *value);
 """)
+_ffi.cdef(native.CDEF)
 
 
 class _Reader:
@@ -105,13 +111,19 @@ class _Reader:
         """A pointer to `row` of a C-contiguous (rows, n) array of this reader's type."""
         return _ffi.cast(self.ctype, array.ctypes.data) + row * self.n
 
-    def buffer(self, rows: int):
-        """The (rows, n) array and its row pointers."""
+    def buffer(self, rows: int) -> np.ndarray:
+        """The (rows, n) array, kept from run to run."""
         if self.buf is None or self.buf.shape[0] != rows:
             self.buf = np.empty((rows, self.n), dtype=self.dtype)
+            self.rows = []
+        return self.buf
+
+    def row_pointers(self) -> list:
+        """A pointer to each row of the buffer (for the Python loop), made once."""
+        if not self.rows:
             base = self.ptr(self.buf)
-            self.rows = [base + k * self.n for k in range(rows)]
-        return self.buf, self.rows
+            self.rows = [base + k * self.n for k in range(self.buf.shape[0])]
+        return self.rows
 
 
 class Instance:
@@ -258,11 +270,9 @@ class Instance:
         n, h = job.n_steps, job.step
         times = _times(job)
         every = self.readers(job, job.every, "every")
-        bufs = []
-        for r in every:
-            b, rows = r.buffer(n + 1)
-            r.fn(comp, r.vra, r.nv, rows[0])
-            bufs.append((b, rows))
+        bufs = [r.buffer(n + 1) for r in every]
+        for r, b in zip(every, bufs):
+            r.fn(comp, r.vra, r.nv, r.ptr(b))
         initial = self._read_now(job, job.initial, "initial", comp)
         ts_readers = self.readers(job, job.ts_outputs, "ts") if job.ts_every else []
         m = job.ts_every
@@ -271,56 +281,29 @@ class Instance:
         for r, b in zip(ts_readers, ts_bufs):
             r.fn(comp, r.vra, r.nv, r.ptr(b))
         # -- the steps ------------------------------------------------------------------------
-        do_step = self.do_step
+        lib, why = native.load(_ffi) if job.loop != "python" else (None, "loop = python asked")
+        if lib is None and job.loop == "native":
+            return self._fail(result, "error", f"the native loop was asked for: {why}", None, t_begin)
+        result["loop"] = "python" if lib is None else "native"
+        if lib is None and job.loop == "auto":
+            result["loop_note"] = f"the Python loop ran: {why}"
         pc = time.perf_counter
-        chunk = m if m else n
-        k = 0
-        failed_at = None
         loop_begin, loop_cpu = pc(), time.thread_time()
-        if job.bare:  # the benchmark's reference: the same steps, nothing else
-            for j, tj in zip(range(n), times):
-                st = do_step(comp, tj, h, 1)
-                if st > 1:
-                    failed_at = (j, st)
-                    break
-            k = n
-        elif len(every) == 1:
-            f0, a0, n0, rows0 = every[0].fn, every[0].vra, every[0].nv, bufs[0][1]
-        calls = [(r.fn, r.vra, r.nv, rows) for r, (_, rows) in zip(every, bufs)]
-        while k < n:
-            end = min(k + chunk, n)
-            if not every:
-                for j, tj in zip(range(k, end), times[k:end]):
-                    st = do_step(comp, tj, h, 1)
-                    if st > 1:
-                        failed_at = (j, st)
-                        break
-            elif len(every) == 1:
-                for j, tj, row in zip(range(k, end), times[k:end], rows0[k + 1 : end + 1]):
-                    st = do_step(comp, tj, h, 1)
-                    if st > 1:
-                        failed_at = (j, st)
-                        break
-                    f0(comp, a0, n0, row)
-            else:
-                for j, tj in zip(range(k, end), times[k:end]):
-                    st = do_step(comp, tj, h, 1)
-                    if st > 1:
-                        failed_at = (j, st)
-                        break
-                    for fn, vra, nv, rows in calls:
-                        fn(comp, vra, nv, rows[j + 1])
-            if failed_at is not None:
-                break
-            k = end
-            if m and k % m == 0:
-                for r, b in zip(ts_readers, ts_bufs):
-                    r.fn(comp, r.vra, r.nv, r.ptr(b, k // m))
+        if lib is not None:
+            failed_at = self._native_loop(lib, job, every, bufs, ts_readers, ts_bufs, comp)
+        else:
+            failed_at = self._python_loop(job, times, every, bufs, ts_readers, ts_bufs, comp)
         result["loop_time"] = pc() - loop_begin
         result["loop_cpu"] = time.thread_time() - loop_cpu
         if failed_at is not None:
-            j, st = failed_at
-            msg = f"fmi2DoStep at t = {times[j]:.10g} s (step {h:g} s) returned {STATUS_LABELS[st] if st < 6 else st}"
+            j, st, what = failed_at
+            label = STATUS_LABELS[st] if st < 6 else st
+            if what is None:
+                msg = f"fmi2DoStep at t = {times[j]:.10g} s (step {h:g} s) returned {label}"
+            else:
+                fn = "fmi2GetReal" if what.dtype == np.float64 else "fmi2GetInteger/Boolean"
+                msg = (f"{fn} of {', '.join(what.names)} after the step at t = {times[j]:.10g} s "
+                       f"(step {h:g} s) returned {label}")
             logged = self.logged()
             return self._fail(result, "failed", f"{msg}: {logged}" if logged else msg, st, t_begin)
         if job.bare:
@@ -331,9 +314,9 @@ class Instance:
         if finals is None or initial is None:
             return self._fail(result, "failed", f"fmi2Get* of the outputs failed: {self.logged()}", 3, t_begin)
         # -- metrics --------------------------------------------------------------------------
-        t = job.start_time + np.arange(n + 1) * h
+        t = _points(job)
         series = {}
-        for r, (b, _) in zip(every, bufs):
+        for r, b in zip(every, bufs):
             for c, name in enumerate(r.names):
                 series[name] = b[:, c] if r.dtype == np.float64 else b[:, c].astype(np.float64)
         values = dict(finals)
@@ -348,6 +331,80 @@ class Instance:
         result["wall_time"] = time.perf_counter() - t_begin
         result["cpu_time"] = time.thread_time() - result.pop("cpu_begin")
         return result
+
+    def _python_loop(self, job, times, every, bufs, ts_readers, ts_bufs, comp):
+        """The steps in Python: None, or (step, status, None if fmi2DoStep else the reader) of
+        the first call that returned more than fmi2Warning."""
+        do_step = self.do_step
+        n, h, m = job.n_steps, job.step, job.ts_every
+        if job.bare:  # the benchmark's reference: the same steps, nothing else
+            for j, tj in zip(range(n), times):
+                st = do_step(comp, tj, h, 1)
+                if st > 1:
+                    return j, st, None
+            return None
+        chunk = m if m else n
+        calls = [(r, r.fn, r.vra, r.nv, r.row_pointers()) for r in every]
+        if len(calls) == 1:
+            r0, f0, a0, n0, rows0 = calls[0]
+        k = 0
+        while k < n:
+            end = min(k + chunk, n)
+            if not calls:
+                for j, tj in zip(range(k, end), times[k:end]):
+                    st = do_step(comp, tj, h, 1)
+                    if st > 1:
+                        return j, st, None
+            elif len(calls) == 1:
+                for j, tj, row in zip(range(k, end), times[k:end], rows0[k + 1 : end + 1]):
+                    st = do_step(comp, tj, h, 1)
+                    if st > 1:
+                        return j, st, None
+                    st = f0(comp, a0, n0, row)
+                    if st > 1:
+                        return j, st, r0
+            else:
+                for j, tj in zip(range(k, end), times[k:end]):
+                    st = do_step(comp, tj, h, 1)
+                    if st > 1:
+                        return j, st, None
+                    for r, fn, vra, nv, rows in calls:
+                        st = fn(comp, vra, nv, rows[j + 1])
+                        if st > 1:
+                            return j, st, r
+            k = end
+            if m and k % m == 0:
+                for r, b in zip(ts_readers, ts_bufs):
+                    st = r.fn(comp, r.vra, r.nv, r.ptr(b, k // m))
+                    if st > 1:
+                        return k - 1, st, r
+        return None
+
+    def _native_loop(self, lib, job, every, bufs, ts_readers, ts_bufs, comp):
+        """The steps in steploop.c (one call), the same calls in the same order as
+        _python_loop; the same result."""
+        n = job.n_steps
+        times = _ffi.cast("const double *", _times_array(job).ctypes.data)
+        out = _ffi.new("int[2]")
+        if job.bare:
+            j = lib.sweep_bare_steps(self.do_step, comp, times, job.step, 0, n, out)
+            return None if j == n else (j, out[0], None)
+        specs = [(r, b, 1) for r, b in zip(every, bufs)]
+        if job.ts_every:
+            specs += [(r, b, job.ts_every) for r, b in zip(ts_readers, ts_bufs)]
+        if len(specs) > native.MAX_READERS:
+            raise RuntimeError(f"{len(specs)} groups of outputs to read; the native loop takes {native.MAX_READERS}")
+        arr = _ffi.new("struct sweep_reader[]", max(1, len(specs)))
+        for a, (r, b, e) in zip(arr, specs):
+            if r.dtype == np.float64:
+                a.kind, a.get_real = 0, r.fn
+            else:
+                a.kind, a.get_int = 1, r.fn
+            a.vr, a.n, a.base, a.every = r.vra, r.n, _ffi.cast("void *", b.ctypes.data), e
+        j = lib.sweep_steps(self.do_step, comp, times, job.step, 0, n, arr, len(specs), out, out + 1)
+        if j == n:
+            return None
+        return j, out[0], None if out[1] == 0 else specs[out[1] - 1][0]
 
     def _read_now(self, job, names, key, comp):
         out = {}
@@ -380,6 +437,28 @@ def _times(job: Job) -> list[float]:
         _times_cache.clear()
         _times_cache[key] = t
     return t
+
+
+def _points(job: Job) -> np.ndarray:
+    """The communication points start + k h, k = 0 .. n, as the metrics get them (read-only,
+    made once per experiment)."""
+    key = ("points", job.start_time, job.step, job.n_steps)
+    a = _times_cache.get(key)
+    if a is None:
+        a = job.start_time + np.arange(job.n_steps + 1) * job.step
+        a.flags.writeable = False
+        _times_cache[key] = a
+    return a
+
+
+def _times_array(job: Job) -> np.ndarray:
+    """_times(job) as a float64 array (the same values, for the native loop)."""
+    key = (job.start_time, job.step, job.n_steps)
+    a = _times_cache.get(("array", key))
+    if a is None:
+        a = np.array(_times(job), dtype=np.float64)
+        _times_cache[("array", key)] = a
+    return a
 
 
 def instance(job: Job) -> Instance:
