@@ -15,13 +15,16 @@
     back to back on the same instance, as the study runs it and as the bare steps (reset,
     parameters, initialization, then fmi2DoStep alone: `Job.bare`, in the same kind of loop as
     the study's, so that the reference calls fmi2DoStep as cheaply as that loop can: a native
-    loop of nothing but the steps against a native study loop), alternating which goes first; overhead = 1 - (the bare loop's CPU time) / (the study run's CPU time), the median
-    over the pairs (robust to the bursts of other processes on a shared machine), split into
-    the part before and after the loop (reset, parameters, initialization, final values,
-    metrics) and the reading of the outputs at every point. CPU time of the worker thread, so
-    that the time the worker waits for a core on a shared machine does not count; the same
-    from wall times beside it. End to end on one worker: the elapsed time per run of (a) over
-    the bare steps' wall time.
+    loop of nothing but the steps against a native study loop), alternating which goes first;
+    overhead = 1 - (the bare loop's CPU time) / (the study run's CPU time), the median over the
+    pairs (robust to the bursts of other processes on a shared machine), split into the part
+    before and after the loop (reset, parameters, initialization, final values, metrics) and
+    the reading of the outputs at every point. CPU time of the worker thread, so that the time
+    the worker waits for a core on a shared machine does not count; the same from wall times
+    beside it. After the two, each variant is also run with the Python loop (the fallback
+    without a C compiler), whose overhead against the same bare steps is printed too (and its
+    metrics checked equal). End to end on one worker: the elapsed time per run of (a) over the
+    bare steps' wall time.
 (c) Worker memory: resident set of each worker process of a 2-worker LocalCluster after 10
     runs and after MEMORY-RUNS runs (short runs of MEMORY-STOP-TIME s: what grows per run is
     what the reuse of the instance leaks, whatever the run's length).
@@ -177,14 +180,17 @@ def main() -> int:
         client.wait_for_workers(1, timeout=120)
         job = runner.make_job(study, args.loop)
         bare = dataclasses.replace(job, bare=True)
-        jf, bf = client.scatter([job, bare], broadcast=True, hash=False)
+        pyjob = dataclasses.replace(job, loop="python")
+        jf, bf, pf = client.scatter([job, bare, pyjob], broadcast=True, hash=False)
         client.submit(worker.run_paired, jf, bf, study.variants[0].settings, False, pure=False).result()  # warm-up
-        pairs = [client.submit(worker.run_paired, jf, bf, v.settings, i % 2 == 1, pure=False).result()
-                 for i, v in enumerate(study.variants[::2])]
+        triples = [client.submit(worker.run_paired, jf, bf, v.settings, i % 2 == 1, pf, pure=False).result()
+                   for i, v in enumerate(study.variants[::2])]
+        pairs = [(f, b) for f, b, _ in triples]
     finally:
         client.close()
         cluster.close()
-    bad = [f["message"] or b["message"] for f, b in pairs if f["status"] != "ok" or b["status"] != "ok"]
+    bad = [f["message"] or b["message"] or p["message"] for f, b, p in triples
+           if f["status"] != "ok" or b["status"] != "ok" or p["status"] != "ok"]
     if bad:
         raise SystemExit(f"bench_sweep: {len(bad)} paired runs failed, e.g. {bad[0]}")
     loops |= {f["loop"] for f, _ in pairs} | {b["loop"] for _, b in pairs}
@@ -207,11 +213,18 @@ def main() -> int:
         "run_cpu": full_cpu / len(pairs),
         "bare_cpu": bare_cpu / len(pairs),
         "n": len(pairs),
+        # the Python loop (the fallback) against the same reference; the same metrics
+        "python": med(1 - b["loop_cpu"] / p["cpu_time"] for _, b, p in triples),
+        "python_same": all(f["metrics"] == p["metrics"] for f, _, p in triples),
     }
+    if not ov["python_same"]:
+        raise SystemExit("bench_sweep: the Python loop's metrics differ from the study loop's")
     print(f"  outside fmi2DoStep: {ov['cpu'] * 100:.2f} % of the CPU time of a run ({ov['fixed'] * 100:.2f} % before and "
           f"after the loop, {ov['reads'] * 100:.2f} % reading the outputs in it; medians over the pairs; from the sums "
           f"{ov['cpu_sums'] * 100:.2f} %); by wall time {ov['wall'] * 100:.2f} %",
           flush=True)
+    if loop != "python":
+        print(f"  the Python loop against the same bare steps: {ov['python'] * 100:.2f} % (the same metrics)", flush=True)
     per_run = results[1]["elapsed"] / args.runs
     dask = per_run - results[1]["wall_mean"]
     print(f"  outside the worker's runs on 1 worker (Dask, the client): {dask * 1e3:.2f} ms per run "
@@ -268,8 +281,10 @@ def main() -> int:
         f"| per-run overhead ≤ 5 % of a run (everything but `fmi2DoStep`) | {ov['cpu'] * 100:.2f} % of "
         f"{ov['run_cpu'] * 1e3:.1f} ms CPU ({ov['fixed'] * 100:.2f} % reset, parameters, initialization, final values "
         f"and metrics; {ov['reads'] * 100:.2f} % reading the outputs at every point; medians over the pairs, from the "
-        f"sums of CPU times {ov['cpu_sums'] * 100:.2f} %); by wall time {ov['wall'] * 100:.2f} % "
-        f"| {met(ov['cpu'] <= 0.05)} |",
+        f"sums of CPU times {ov['cpu_sums'] * 100:.2f} %); by wall time {ov['wall'] * 100:.2f} %"
+        + (f"; the Python loop (the fallback without a C compiler) against the same bare steps "
+           f"{ov['python'] * 100:.2f} %, with the same metrics" if loop != "python" else "")
+        + f" | {met(ov['cpu'] <= 0.05)} |",
         f"| worker memory after {args.memory_runs} runs within 50 MB of after 10 | {worst:+.1f} MB at most | {met(worst <= 50)} |",
         "",
         "| workers | runs/s | run in the worker, median [ms] | CPU time per run, mean [ms] | worker CPU time / wall time | workers used |",

@@ -516,15 +516,17 @@ def memory_rss() -> int:
     return psutil.Process().memory_info().rss
 
 
-def run_paired(job: Job, bare: Job, settings, bare_first: bool) -> tuple[dict, dict]:
+def run_paired(job: Job, bare: Job, settings, bare_first: bool, python: Job | None = None) -> tuple:
     """For the benchmark: one variant run as a study runs it and as bare steps, back to back on
-    the same instance (in the order given), as (full result, bare result)."""
+    the same instance (in the order given), as (full result, bare result); with `python` (the
+    job with the Python loop) also run that way after the two, as a third result."""
     inst = instance(job)
-    if bare_first:
-        b = inst.run(bare, settings)
-        f = inst.run(job, settings)
-    else:
-        f = inst.run(job, settings)
-        b = inst.run(bare, settings)
-    f.pop("timeseries", None)
-    return f, b
+    first, last = (bare, job) if bare_first else (job, bare)
+    a = inst.run(first, settings)
+    z = inst.run(last, settings)
+    p = inst.run(python, settings) if python is not None else None
+    f, b = (z, a) if bare_first else (a, z)
+    for r in (f, p):
+        if r is not None:
+            r.pop("timeseries", None)
+    return (f, b) if python is None else (f, b, p)
