@@ -13,7 +13,7 @@ T_max = μ·F·R_m·N,            F = demand·F_max
 rotating:    T_b = T_max·sign(ω)                  (against the rotation)
 standstill:  T_b = T_drive  while |T_drive| ≤ T_max (held, never driven backwards)";
 
-use crate::assembly::system_kinds::WHEEL_J;
+use crate::assembly::system_kinds::{WHEEL_ANGLE, WHEEL_J, WHEEL_SPEED};
 use crate::params::Relations;
 use crate::params::{spec, ParamSpec, SignalSpec, PHI_START, SOLVER_PARAMS, W_START};
 use crate::solver::coupling::friction_torque;
@@ -131,18 +131,8 @@ impl Standalone for BrakedWheel {
             ),
         ],
         outputs: &[
-            Output::state(SignalSpec {
-                name: "w",
-                unit: "rad/s",
-                display_unit: Some("rpm"),
-                description: "Wheel speed",
-            }),
-            Output::state(SignalSpec {
-                name: "phi",
-                unit: "rad",
-                display_unit: Some("deg"),
-                description: "Wheel angle",
-            }),
+            Output::state(WHEEL_SPEED),
+            Output::state(WHEEL_ANGLE),
             Output::real(
                 SignalSpec {
                     name: "T_b",

@@ -13,7 +13,7 @@ use crate::brake::{BrakeHandle, BrakeParams};
 use crate::control::{ControlParams, Controller};
 use crate::elements::{Block, Network};
 use crate::longitudinal::{Odometer, RoadLoad, VehicleParams};
-use crate::params::ParamSpec;
+use crate::params::{ParamSpec, SignalSpec};
 use crate::solver::{BodyId, Coupling, ElementId, Mode, Ports};
 use crate::tire::{MfLongitudinal, TirFile, TireElement};
 
@@ -40,6 +40,12 @@ pub const WHEEL_R_E: ParamSpec = ParamSpec {
     integer: false,
     description: "Effective rolling radius",
 };
+
+/// A wheel FMU's speed and angle outputs (the Brake's and the Tire's).
+pub const WHEEL_SPEED: SignalSpec =
+    SignalSpec { name: "w", unit: "rad/s", display_unit: Some("rpm"), description: "Wheel speed" };
+pub const WHEEL_ANGLE: SignalSpec =
+    SignalSpec { name: "phi", unit: "rad", display_unit: Some("deg"), description: "Wheel angle" };
 
 pub const WHEEL_PARAMS: &[ParamSpec] = &[
     WHEEL_J,

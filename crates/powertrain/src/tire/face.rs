@@ -2,6 +2,7 @@
 //! drive torque and a brake (a friction coupling to the ground).
 
 use super::{MfLongitudinal, TirFile, TireElement, EQUATIONS};
+use crate::assembly::system_kinds::{WHEEL_ANGLE, WHEEL_SPEED};
 use crate::elements::{Block, Network, NetworkBuilder};
 use crate::params::{spec, ParamSpec, SignalSpec, PHI_START, SOLVER_PARAMS, W_START};
 use crate::solver::{BodyId, Coupling, ElemState, ElementId, Ports};
@@ -160,18 +161,8 @@ impl Standalone for StandaloneTire {
             ),
         ],
         outputs: &[
-            Output::state(SignalSpec {
-                name: "w",
-                unit: "rad/s",
-                display_unit: Some("rpm"),
-                description: "Wheel speed",
-            }),
-            Output::state(SignalSpec {
-                name: "phi",
-                unit: "rad",
-                display_unit: Some("deg"),
-                description: "Wheel angle",
-            }),
+            Output::state(WHEEL_SPEED),
+            Output::state(WHEEL_ANGLE),
             Output::real(
                 SignalSpec {
                     name: "Fx",
