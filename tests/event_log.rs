@@ -1,6 +1,6 @@
 //! The vehicle FMU's event log as an importer sees it: with `logEvents` enabled the default run
 //! logs every gear, the clutch's locks and the stop, each with its simulation time; with the
-//! category off nothing is logged.
+//! category off nothing is logged. The Engine FMU logs its stalls and starts.
 
 use abi_tests::*;
 use fmi2::ffi::Status;
@@ -56,4 +56,50 @@ fn the_default_run_logs_its_gears_clutch_and_stop_under_log_events() {
 fn nothing_is_logged_when_the_category_is_off() {
     assert!(default_run_events(true, &["logStatusWarning"]).is_empty());
     assert!(default_run_events(false, &[]).is_empty());
+}
+
+/// The messages logged under `logEvents` in the steps of `h` from `t0` until `running` is
+/// `until` (at most `n` steps), with the inputs set, and the time reached.
+fn block_events(i: &Instance, inputs: &[(&str, f64)], t0: f64, h: f64, n: usize, until: f64) -> (Vec<String>, f64) {
+    for &(name, x) in inputs {
+        assert_eq!(i.set(name, x), Status::Ok);
+    }
+    let mut events = Vec::new();
+    let mut t = t0;
+    for _ in 0..n {
+        assert_eq!(i.step(t, h), Status::Ok, "{}", last_error());
+        t += h;
+        events.extend(take_messages().into_iter().filter(|m| m.category == "logEvents").map(|m| m.text));
+        if i.get("running") == until {
+            break;
+        }
+    }
+    (events, t)
+}
+
+/// `model` (an engine block) braked to a stall, then started unloaded: each logged under
+/// `logEvents` once, at the step it happened in.
+fn logs_stall_and_start(model: &str) {
+    let i = Instance::new(model);
+    let events = CString::new("logEvents").unwrap();
+    let status = unsafe { (i.api.fmi2SetDebugLogging)(i.c, 1, 1, &events.as_ptr()) };
+    assert_eq!(status, Status::Ok, "{}", last_error());
+    assert_eq!(i.setup(0.0, None), Status::Ok);
+    assert_eq!(i.enter(), Status::Ok);
+    assert_eq!(i.exit(), Status::Ok);
+    take_messages();
+    let h = 1e-3;
+    let (stalled, t) = block_events(&i, &[("u", 0.0), ("T_out", 3000.0)], 0.0, h, 500, 0.0);
+    assert_eq!(stalled.len(), 1, "{model}: {stalled:?}");
+    assert!(stalled[0].ends_with(" s: engine: stalled"), "{model}: {stalled:?}");
+    assert!((t - h..=t).contains(&time_of(&stalled[0])), "{model} at {t}: {stalled:?}");
+    let (started, t) = block_events(&i, &[("T_out", 0.0), ("start", 1.0)], t, h, 2000, 1.0);
+    assert_eq!(started.len(), 1, "{model}: {started:?}");
+    assert!(started[0].ends_with(" s: engine: started"), "{model}: {started:?}");
+    assert!((t - h..=t).contains(&time_of(&started[0])), "{model} at {t}: {started:?}");
+}
+
+#[test]
+fn the_engine_logs_its_stall_and_start() {
+    logs_stall_and_start("Engine");
 }

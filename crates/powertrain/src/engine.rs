@@ -452,6 +452,16 @@ pub enum EngineEvent {
     Start,
 }
 
+impl EngineEvent {
+    /// How the event is logged (`logEvents`) after its time.
+    pub fn logged(self) -> &'static str {
+        match self {
+            EngineEvent::Stall => "engine: stalled",
+            EngineEvent::Start => "engine: started",
+        }
+    }
+}
+
 /// Whether an engine runs, and what decides its next stall or start ([`StallParams`]): the
 /// state machine the Engine block and the piston engine share.
 #[derive(Clone, Copy, Debug, PartialEq, Eq, Serialize, Deserialize)]
@@ -873,7 +883,12 @@ pub struct Engine {
     handle: EngineHandle,
     load: ElementId,
     j: f64,
+    /// Stalls and starts not yet taken ([`Self::take_events`]), with their times (s).
+    events: Vec<(f64, EngineEvent)>,
 }
+
+/// How many stalls and starts [`Engine`] keeps until they are taken (more are dropped).
+const EVENT_CAPACITY: usize = 16;
 
 impl Engine {
     /// A running engine with the default stall and start parameters.
@@ -908,7 +923,7 @@ impl Engine {
         let handle = EngineHandle::add(&mut b, "engine", crank, map, stall);
         let load = b.torque("T_out", Ports::one(crank, -1.0));
         let net = b.build(internal_step, method)?;
-        let mut e = Engine { net, handle, load, j };
+        let mut e = Engine { net, handle, load, j, events: Vec::with_capacity(EVENT_CAPACITY) };
         e.handle.update(&mut e.net);
         e.net.settle_modes();
         Ok(e)
@@ -1001,14 +1016,29 @@ impl Engine {
         self.set_throttle(throttle);
         self.net.set_torque(self.load, load_torque);
         self.net.save_undo();
+        let n_events = self.events.len();
         for _ in 0..substeps {
             if let Err(e) = self.net.step() {
                 self.net.undo();
+                self.events.truncate(n_events);
                 return Err(e.into());
             }
-            self.handle.update(&mut self.net);
+            if let Some(e) = self.handle.update(&mut self.net) {
+                if self.events.len() < EVENT_CAPACITY {
+                    self.events.push((self.net.time(), e));
+                }
+            }
         }
         Ok(())
+    }
+
+    /// The stalls and starts since the last call, each with its time (s, the network's time
+    /// at the end of the internal step it happened in), in order.
+    pub fn take_events(&mut self, mut f: impl FnMut(f64, EngineEvent)) {
+        for &(t, e) in &self.events {
+            f(t, e);
+        }
+        self.events.clear();
     }
 }
 
@@ -1232,6 +1262,12 @@ impl Standalone for Engine {
         self.set_step_size(h / n as f64);
         self.set_start(inputs[2] >= 0.5);
         Engine::advance(self, inputs[0], inputs[1], n)
+    }
+
+    fn take_events(&mut self, end: f64, f: &mut dyn FnMut(f64, &str)) {
+        // The engine's clock counts its internal steps from 0; the importer's from its start.
+        let offset = end - self.net.time();
+        Engine::take_events(self, |t, e| f(t + offset, e.logged()));
     }
 
     fn outputs(&mut self, inputs: &[f64], out: &mut [f64]) {

@@ -124,7 +124,8 @@ pub struct StringParam {
 }
 
 /// Everything a block's FMU declares. Its variables come in this order: the parameter groups,
-/// the String parameters, the inputs, the outputs.
+/// the String parameters, the inputs, the outputs (with [`Face::earlier`], the variables of the
+/// earlier interface in this order, then those added since in this order).
 #[derive(Clone, Copy, Debug)]
 pub struct Face {
     /// The model name (`Retarder`): the FMU is `<model_name>.fmu`.
@@ -148,6 +149,20 @@ pub struct Face {
     /// The default experiment: stop time and communication step (s).
     pub stop_time: f64,
     pub step: f64,
+    /// For an interface that gained variables after it was published: how many of the
+    /// parameter groups, inputs and outputs it had. Those come first, so that they keep their
+    /// value references; the block sees its inputs and outputs in declaration order all the
+    /// same.
+    pub earlier: Option<Earlier>,
+}
+
+/// The extent of an earlier interface ([`Face::earlier`]): the first `params` parameter groups
+/// (with the String parameters), `inputs` inputs and `outputs` outputs of a [`Face`].
+#[derive(Clone, Copy, Debug)]
+pub struct Earlier {
+    pub params: usize,
+    pub inputs: usize,
+    pub outputs: usize,
 }
 
 impl Face {
@@ -166,6 +181,7 @@ impl Face {
         tag: *b"____",
         stop_time: 1.0,
         step: 1e-3,
+        earlier: None,
     };
 
     /// Every parameter, in declaration order.
@@ -244,6 +260,12 @@ pub trait Standalone: Clone + Send + Sync + 'static {
             None => Ok(()),
         }
     }
+
+    /// Passes the events of the steps taken since the last call (a stall, a start) to `f`,
+    /// each with its time on the importer's clock and what happened (`"engine: stalled"`), and
+    /// forgets them; `end` is the importer's time at the end of the last step. No allocation.
+    /// By default a block has none.
+    fn take_events(&mut self, _end: f64, _f: &mut dyn FnMut(f64, &str)) {}
 
     /// The saved-state bytes of `block` (`None` before it is built): by default its network's
     /// state under [`Face::tag`].

@@ -10,9 +10,9 @@
 //! block's saved state.
 
 use crate::iface;
-use fmi2::{Log, Model, ModelInfo, Values};
-use powertrain::params::checked_substeps;
-use powertrain::standalone::{Face, Params, Standalone, ValueType};
+use fmi2::{Log, Model, ModelBuilder, ModelInfo, Values};
+use powertrain::params::{checked_substeps, ParamSpec};
+use powertrain::standalone::{Earlier, Face, Input, Output, Params, Standalone, ValueType};
 use std::marker::PhantomData;
 use std::sync::Arc;
 
@@ -20,13 +20,37 @@ use std::sync::Arc;
 pub fn info<S: Standalone>() -> Result<ModelInfo, String> {
     let f: &Face = &S::FACE;
     let mut b = iface::builder(f.model_name, f.description, &iface::doc(f.title, f.equations, f.notes));
-    for group in f.params {
-        iface::params(&mut b, group);
+    // The variables of the earlier interface first, then those added since (Face::earlier).
+    let e = f.earlier.unwrap_or(Earlier { params: f.params.len(), inputs: f.inputs.len(), outputs: f.outputs.len() });
+    variables(&mut b, f, &f.params[..e.params], true, &f.inputs[..e.inputs], &f.outputs[..e.outputs]);
+    variables(&mut b, f, &f.params[e.params..], false, &f.inputs[e.inputs..], &f.outputs[e.outputs..]);
+    for (path, text) in f.resources {
+        b.resource(path, text.as_bytes().to_vec());
     }
-    for s in f.strings {
-        b.string(s.name, s.description).parameter().start_str(s.default);
+    b.default_experiment(0.0, f.stop_time, Some(f.step));
+    iface::fmu_state(&mut b);
+    b.build()
+}
+
+/// Declares parameter groups, the String parameters (with `strings`), inputs and outputs of
+/// `f`, in this order.
+fn variables(
+    b: &mut ModelBuilder,
+    f: &Face,
+    params: &[&[ParamSpec]],
+    strings: bool,
+    inputs: &[Input],
+    outputs: &[Output],
+) {
+    for group in params {
+        iface::params(b, group);
     }
-    for i in f.inputs {
+    if strings {
+        for s in f.strings {
+            b.string(s.name, s.description).parameter().start_str(s.default);
+        }
+    }
+    for i in inputs {
         let mut v = match i.kind {
             ValueType::Real => {
                 let v = b.real(i.signal.name, i.signal.description).input().unit(i.signal.unit).start(i.start);
@@ -46,9 +70,9 @@ pub fn info<S: Standalone>() -> Result<ModelInfo, String> {
         }
         let _ = v;
     }
-    for o in f.outputs {
+    for o in outputs {
         match o.kind {
-            ValueType::Real => iface::output(&mut b, &o.signal, o.depends_on),
+            ValueType::Real => iface::output(b, &o.signal, o.depends_on),
             ValueType::Integer => {
                 b.integer(o.signal.name, o.signal.description).output().depends_on(o.depends_on);
             }
@@ -57,12 +81,6 @@ pub fn info<S: Standalone>() -> Result<ModelInfo, String> {
             }
         }
     }
-    for (path, text) in f.resources {
-        b.resource(path, text.as_bytes().to_vec());
-    }
-    b.default_experiment(0.0, f.stop_time, Some(f.step));
-    iface::fmu_state(&mut b);
-    b.build()
 }
 
 /// A new instance of block `S` for `info` (as given by [`info`]).
@@ -186,12 +204,19 @@ impl<S: Standalone> Model for FaceFmu<S> {
         self.write_outputs(v);
         Ok(())
     }
-    fn do_step(&mut self, v: &mut Values, time: f64, h: f64, _log: &mut dyn Log) -> Result<(), String> {
+    fn do_step(&mut self, v: &mut Values, time: f64, h: f64, log: &mut dyn Log) -> Result<(), String> {
         // Refuse a step with too many substeps before changing anything.
         let n = checked_substeps(h, v.real(self.vrs.step))?;
         let s = self.sim.as_mut().ok_or("the model is not initialized")?;
         self.vrs.read_inputs(v, &mut s.inputs);
         s.block.advance(&s.inputs, time, h, n)?;
+        // Formatted only when the importer listens (logEvents), so that a step allocates nothing.
+        let listening = log.events_enabled();
+        s.block.take_events(time + h, &mut |t, what| {
+            if listening {
+                log.info(&format!("t = {t:.6} s: {what}"));
+            }
+        });
         self.write_outputs(v);
         Ok(())
     }
