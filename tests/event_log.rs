@@ -1,6 +1,6 @@
 //! The vehicle FMU's event log as an importer sees it: with `logEvents` enabled the default run
 //! logs every gear, the clutch's locks and the stop, each with its simulation time; with the
-//! category off nothing is logged. The Engine FMU logs its stalls and starts.
+//! category off nothing is logged. The Engine and PistonEngine FMUs log their stalls and starts.
 
 use abi_tests::*;
 use fmi2::ffi::Status;
@@ -102,4 +102,9 @@ fn logs_stall_and_start(model: &str) {
 #[test]
 fn the_engine_logs_its_stall_and_start() {
     logs_stall_and_start("Engine");
+}
+
+#[test]
+fn the_piston_engine_logs_its_stall_and_start() {
+    logs_stall_and_start("PistonEngine");
 }

@@ -4,8 +4,6 @@
 use fmi2::meta::ModelBuilder;
 use fmi2::ModelInfo;
 use powertrain::params::{ParamSpec, SignalSpec};
-use powertrain::solver::state::{decode, encode, NetworkState};
-use powertrain::solver::{BlockElement, Network};
 
 pub const AUTHOR: &str = "powertrain-fmu contributors";
 pub const TOOL: &str = concat!("powertrain-fmu ", env!("CARGO_PKG_VERSION"));
@@ -74,28 +72,4 @@ pub fn doc(title: &str, equations: &str, notes: &str) -> String {
         "<h2>{title}</h2>\n<pre class=\"equations\">\n{}\n</pre>\n<p>{notes}</p>\n",
         equations.replace('&', "&amp;").replace('<', "&lt;").replace('>', "&gt;")
     )
-}
-
-/// The FMU-state bytes of a model whose evolving state is one network (`None` before it is
-/// initialized), under a four-byte model tag.
-pub fn save_network<B: BlockElement>(tag: &[u8; 4], net: Option<&Network<B>>, out: &mut Vec<u8>) -> Result<(), String> {
-    encode(tag, &net.map(|n| n.state()), out)
-}
-
-/// Restores bytes written by [`save_network`]: the model is rebuilt from its parameters by
-/// `build` (the runtime has restored them) and its network takes the saved state.
-pub fn restore_network<M, B: BlockElement>(
-    tag: &[u8; 4],
-    bytes: &[u8],
-    build: impl FnOnce() -> Result<M, String>,
-    network: impl FnOnce(&mut M) -> &mut Network<B>,
-) -> Result<Option<M>, String> {
-    match decode::<Option<NetworkState<B>>>(tag, bytes)? {
-        Some(state) => {
-            let mut model = build()?;
-            network(&mut model).set_state(state)?;
-            Ok(Some(model))
-        }
-        None => Ok(None),
-    }
 }

@@ -21,7 +21,6 @@ use fmi2::{ModelInfo, Registry, StaticModel};
 use std::sync::Arc;
 
 static SHAFT: StaticModel = StaticModel::new(blocks::shaft::info, blocks::shaft::make);
-static PISTON_ENGINE: StaticModel = StaticModel::new(blocks::piston::info, blocks::piston::make);
 
 const TIRE_315: (&str, &str) = ("315_80R22.5_pac2002.tir", include_str!("../../../vehicles/315_80R22.5_pac2002.tir"));
 
@@ -42,14 +41,13 @@ static DESCRIBED: DescribedModel = DescribedModel::from_resources();
 macro_rules! registry {
     ($($standalone:ty),* $(,)?) => {
 pub static REGISTRY: Registry = &[
-    // blocks: those with a standalone face, then the others
+    // blocks: those with a standalone face, then the Shaft
     $({
         static MODEL: StaticModel =
             StaticModel::new(blocks::standalone::info::<$standalone>, blocks::standalone::make::<$standalone>);
         &MODEL
     },)*
     &SHAFT,
-    &PISTON_ENGINE,
     // vehicle presets
     &VEHICLE6X6,
     &VEHICLE4X2,

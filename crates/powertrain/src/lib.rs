@@ -80,6 +80,7 @@ macro_rules! standalone_blocks {
             $crate::control::StandaloneControl,
             $crate::brake::BrakedWheel,
             $crate::retarder::Retarder,
+            $crate::piston::PistonEngine,
         }
     };
 }

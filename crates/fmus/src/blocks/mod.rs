@@ -11,28 +11,10 @@
 //!
 //! Every block FMU is declared by its block's standalone face in the powertrain crate
 //! (`powertrain::standalone`, listed in `powertrain::standalone_blocks!`) and served by
-//! standalone.rs, with two exceptions that have files here: the Shaft, whose state is its
+//! standalone.rs, with one exception that has its file here: the Shaft, whose state is its
 //! co-simulation coupling's history (no internal step, and a torque that follows the inputs
 //! until the first step although it has no direct feedthrough), implements `fmi2::Model`
-//! itself; the Piston engine is a [`Block`] served by [`BlockFmu`] (block_fmu.rs). Shared here
-//! besides: parameter values looked up by name and the solver.
+//! itself.
 
-mod block_fmu;
-pub mod piston;
 pub mod shaft;
 pub mod standalone;
-
-pub(crate) use block_fmu::{Block, BlockFmu};
-
-use fmi2::{ModelInfo, Values};
-use powertrain::Method;
-
-/// The solver every block FMU uses.
-pub(crate) const METHOD: Method = powertrain::standalone::METHOD;
-
-/// The Real value of the variable called `name` (NaN if there is none, which the parameter
-/// check refuses by name). For building a block: `info.vr` searches the variables, so the
-/// steps use value references resolved at instantiation.
-pub(crate) fn real_by_name<'a>(info: &'a ModelInfo, v: &'a Values) -> impl Fn(&str) -> f64 + Copy + 'a {
-    move |name| info.vr(name).map_or(f64::NAN, |r| v.number(r))
-}

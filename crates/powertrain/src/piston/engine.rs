@@ -307,6 +307,10 @@ impl PistonEngine {
             }
         }
     }
+    /// Sets the load torque at the flywheel (also done by [`Self::advance`]).
+    pub fn set_load_torque(&mut self, t: f64) {
+        self.net.set_torque(self.load, t);
+    }
 
     /// Advances by `substeps` internal steps with throttle and load torque held. The starter's
     /// torque is held over each internal step at its value at the step's start; the engine

@@ -130,6 +130,7 @@ mod config;
 mod cylinder;
 mod cylinder_map;
 mod engine;
+mod face;
 mod gas;
 mod kinematics;
 mod layout;
@@ -142,7 +143,9 @@ pub use engine::PistonEngine;
 pub use gas::GasModel;
 pub use kinematics::Geometry;
 pub use layout::{CylinderPlace, Layout};
-pub use params::{stall_defaults, stall_from_lookup, stall_params, INPUTS, OUTPUTS, PARAMS, STARTER_TORQUE};
+pub use params::{
+    stall_defaults, stall_from_lookup, INPUTS, MAP_PARAMS, OUTPUTS, PARAMS, STALL_PARAMS, STARTER_TORQUE,
+};
 
 const DEG: f64 = PI / 180.0;
 const FOUR_PI: f64 = 4.0 * PI;

@@ -2,7 +2,7 @@
 //! ([`OUTPUTS`]), with their units, defaults and ranges.
 
 use super::DEG;
-use crate::engine::{StallParams, RPM, STALL_PARAMS};
+use crate::engine::{self, StallParams, RPM};
 use crate::params::{spec, ParamSpec, SignalSpec};
 
 /// The piston engine's default starter torque at standstill (N·m): it must carry the crank
@@ -10,27 +10,28 @@ use crate::params::{spec, ParamSpec, SignalSpec};
 /// friction (80 N·m). See the module documentation of [`crate::piston`].
 pub const STARTER_TORQUE: f64 = 2000.0;
 
-/// The stall and start parameters of the piston engine: the Engine block's ([`STALL_PARAMS`])
-/// without `T_drag` (the stopped piston engine's drag is its friction and the compression of its
-/// cylinders), with the starter torque of [`STARTER_TORQUE`].
-pub fn stall_params() -> Vec<ParamSpec> {
-    STALL_PARAMS
-        .iter()
-        .filter(|p| p.name != "T_drag")
-        .map(|p| if p.name == "T_starter" { ParamSpec { default: STARTER_TORQUE, ..*p } } else { *p })
-        .collect()
-}
+/// The stall and start parameters of the piston engine: the Engine block's
+/// ([`engine::STALL_PARAMS`]) without `T_drag` (the stopped piston engine's drag is its friction
+/// and the compression of its cylinders), with the starter torque of [`STARTER_TORQUE`].
+pub const STALL_PARAMS: &[ParamSpec] = {
+    let e = engine::STALL_PARAMS;
+    &[e[0], e[1], ParamSpec { default: STARTER_TORQUE, ..e[3] }, e[4]]
+};
 
-/// [`StallParams`] from the values of [`stall_params`] looked up by name (`T_drag`, which the
+/// The Engine map parameters the piston engine takes besides [`engine::TABLE_PARAMS`]: the Engine
+/// block's [`engine::PARAMS`] without `J`, `w_start` and `phi_start` (the speed-dependent fuel
+/// and governors).
+pub const MAP_PARAMS: &[ParamSpec] = engine::PARAMS.split_at(6).0.split_at(1).1;
+
+/// [`StallParams`] from the values of [`STALL_PARAMS`] looked up by name (`T_drag`, which the
 /// piston engine does not use, at its default).
 pub fn stall_from_lookup(get: impl Fn(&str) -> f64) -> Result<StallParams, String> {
-    StallParams::from_lookup(|n| if n == "T_drag" { spec(STALL_PARAMS, n).default } else { get(n) })
+    StallParams::from_lookup(|n| if n == "T_drag" { spec(engine::STALL_PARAMS, n).default } else { get(n) })
 }
 
 /// The piston engine's default stall and start parameters.
 pub fn stall_defaults() -> StallParams {
-    let specs = stall_params();
-    stall_from_lookup(|n| spec(&specs, n).default).expect("the defaults are valid")
+    stall_from_lookup(|n| spec(STALL_PARAMS, n).default).expect("the defaults are valid")
 }
 
 pub const PARAMS: &[ParamSpec] = &[
