@@ -61,6 +61,19 @@ impl Error {
     pub fn unsupported(message: impl Into<String>) -> Error {
         Error::new(ErrorKind::Unsupported, message)
     }
+    pub fn argument(message: impl Into<String>) -> Error {
+        Error::new(ErrorKind::Argument, message)
+    }
+    /// An error a model returned (`crate::Model`), given the runtime's `message`: a bad
+    /// argument or an unsupported function stays so, anything else is the model's failure (a
+    /// model cannot make its instance unusable or speak for the call state).
+    pub(crate) fn of_model(&self, message: String) -> Error {
+        let kind = match self.kind {
+            ErrorKind::Argument | ErrorKind::Unsupported => self.kind,
+            _ => ErrorKind::Model,
+        };
+        Error::new(kind, message)
+    }
     /// The status the call returns ([`ErrorKind::status`]).
     pub fn status(&self) -> Status {
         self.kind.status()
@@ -82,6 +95,13 @@ impl From<String> for Error {
 impl From<&str> for Error {
     fn from(message: &str) -> Error {
         Error::new(ErrorKind::Argument, message)
+    }
+}
+
+/// The message alone, for code that speaks in messages.
+impl From<Error> for String {
+    fn from(e: Error) -> String {
+        e.message
     }
 }
 

@@ -5,6 +5,7 @@
 //! min/max) and calls the model only at initialization, at each `fmi2DoStep` and when an
 //! output with direct feedthrough is read after an input changed.
 
+use crate::error::Error;
 use crate::meta::ModelInfo;
 use std::path::Path;
 use std::sync::{Arc, Mutex, MutexGuard, OnceLock};
@@ -148,22 +149,24 @@ pub trait Log {
     }
 }
 
-/// A running model. Errors are messages for the importer's logger; the runtime turns them into
+/// A running model. An error says what failed — the caller's bad argument (a parameter value
+/// the model refuses: [`crate::ErrorKind::Argument`]) or the model itself (a failed step:
+/// [`crate::ErrorKind::Model`]) — with the message for the importer's logger; the runtime turns it into
 /// `fmi2Error` and keeps the instance at its last good state (each method says what it must
-/// leave unchanged on `Err`).
+/// leave unchanged on `Err`). A message alone (`?` on a `String`) is a bad argument.
 pub trait Model: Send {
     /// `fmi2EnterInitializationMode`: parameters (and inputs) are set; outputs may be read.
-    fn enter_initialization(&mut self, _values: &mut Values, _log: &mut dyn Log) -> Result<(), String> {
+    fn enter_initialization(&mut self, _values: &mut Values, _log: &mut dyn Log) -> Result<(), Error> {
         Ok(())
     }
     /// `fmi2ExitInitializationMode`: check parameters that depend on each other, build the
     /// internal state and compute every output.
-    fn exit_initialization(&mut self, values: &mut Values, log: &mut dyn Log) -> Result<(), String>;
+    fn exit_initialization(&mut self, values: &mut Values, log: &mut dyn Log) -> Result<(), Error>;
     /// Advance from `time` by `step` (> 0). Must not allocate. On `Err` the model's own state
     /// and `values` must be as before the call: compute into locals, commit at the end, and
     /// write outputs into `values` only once the step has succeeded (the runtime keeps no copy
     /// of either, so that a step costs no per-variable copying).
-    fn do_step(&mut self, values: &mut Values, time: f64, step: f64, log: &mut dyn Log) -> Result<(), String>;
+    fn do_step(&mut self, values: &mut Values, time: f64, step: f64, log: &mut dyn Log) -> Result<(), Error>;
     /// Recompute outputs with direct feedthrough after inputs changed (called before a get).
     fn update_outputs(&mut self, _values: &mut Values) {}
     /// Called before `fmi2Get*` reads the values of `vrs` (already checked, after
@@ -173,15 +176,15 @@ pub trait Model: Send {
     /// A copy of the whole model state (FMU state and rollback).
     fn box_clone(&self) -> Box<dyn Model>;
     /// The model state as bytes (FMU state serialization), without the runtime's header.
-    fn serialize(&self, _out: &mut Vec<u8>) -> Result<(), String> {
-        Err("this model cannot serialize its state".to_string())
+    fn serialize(&self, _out: &mut Vec<u8>) -> Result<(), Error> {
+        Err(Error::unsupported("this model cannot serialize its state"))
     }
     /// Restore the model state from bytes written by `serialize`. `values` are the values of
     /// the same FMU state, already restored (parameters included), so a model may rebuild its
     /// internal objects from them as `exit_initialization` does and then overwrite the dynamic
     /// state from `bytes`. On `Err` the runtime discards `self`.
-    fn deserialize(&mut self, _values: &Values, _bytes: &[u8]) -> Result<(), String> {
-        Err("this model cannot deserialize a state".to_string())
+    fn deserialize(&mut self, _values: &Values, _bytes: &[u8]) -> Result<(), Error> {
+        Err(Error::unsupported("this model cannot deserialize a state"))
     }
 }
 

@@ -776,7 +776,7 @@ pub unsafe fn enter_initialization_mode(c: fmi2Component) -> Status {
         inst.backup.copy_from(&inst.values);
         if let Err(e) = inst.model.enter_initialization(&mut inst.values, &mut inst.log) {
             inst.values.copy_from(&inst.backup);
-            return Err(Error::model(format!("model {}: {e}", inst.info.model_name)));
+            return Err(e.of_model(format!("model {}: {e}", inst.info.model_name)));
         }
         inst.state = State::InitializationMode;
         inst.log.trace(|| "fmi2EnterInitializationMode".to_string());
@@ -795,7 +795,7 @@ pub unsafe fn exit_initialization_mode(c: fmi2Component) -> Status {
         inst.backup.copy_from(&inst.values);
         if let Err(e) = inst.model.exit_initialization(&mut inst.values, &mut inst.log) {
             inst.values.copy_from(&inst.backup);
-            return Err(Error::model(format!("model {}: {e}", inst.info.model_name)));
+            return Err(e.of_model(format!("model {}: {e}", inst.info.model_name)));
         }
         inst.state = State::StepComplete;
         inst.dirty = false;
@@ -1267,7 +1267,7 @@ pub unsafe fn do_step(
         // (the `Model::do_step` contract), which keeps a step free of per-variable copies.
         if let Err(e) = inst.model.do_step(&mut inst.values, planned.start, h, &mut inst.log) {
             let start = show(planned.start);
-            return Err(Error::model(format!(
+            return Err(e.of_model(format!(
                 "model {} failed in the step from {start} by {}: {e}; the instance stays at time {start}",
                 inst.info.model_name,
                 show(h)

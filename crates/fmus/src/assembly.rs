@@ -478,14 +478,14 @@ impl AssemblyFmu {
     }
 
     /// The assembly with the parameter and solver values in `v`.
-    fn build(&self, v: &Values) -> Result<Assembly, String> {
+    fn build(&self, v: &Values) -> powertrain::error::Result<Assembly> {
         let mut desc = self.src.desc.clone();
         desc.solver.internal_step = v.real(self.internal_step);
         desc.solver.method = if v.integer(self.method) == 2 { "rk4".into() } else { "implicit".into() };
         desc.solver.order = v.integer(self.order).clamp(1, powertrain::solver::MAX_ORDER as i32) as usize;
         let ov = ValuesOverrides { values: v, params: &self.params, strings: &self.strings };
         let src = self.src.clone();
-        Ok(Assembly::with_files(&desc, &ov, &|n| src.read(n))?)
+        Assembly::with_files(&desc, &ov, &|n| src.read(n))
     }
 
     /// Writes every output of the state just built (at initialization the solver is not ahead).
@@ -521,8 +521,8 @@ impl AssemblyFmu {
 }
 
 impl Model for AssemblyFmu {
-    fn exit_initialization(&mut self, v: &mut Values, _log: &mut dyn Log) -> Result<(), String> {
-        self.asm = Some(self.build(v)?);
+    fn exit_initialization(&mut self, v: &mut Values, _log: &mut dyn Log) -> Result<(), fmi2::Error> {
+        self.asm = Some(self.build(v).map_err(iface::build_error)?);
         self.read_inputs(v);
         // A vehicle standing on a slope with its brakes held starts in equilibrium; the first
         // step settles it again if its inputs changed in between.
@@ -533,7 +533,7 @@ impl Model for AssemblyFmu {
         Ok(())
     }
 
-    fn do_step(&mut self, v: &mut Values, time: f64, h: f64, log: &mut dyn Log) -> Result<(), String> {
+    fn do_step(&mut self, v: &mut Values, time: f64, h: f64, log: &mut dyn Log) -> Result<(), fmi2::Error> {
         let internal = v.real(self.internal_step);
         // Refuse a step with too many substeps before changing anything.
         powertrain::params::checked_substeps(h, internal)?;
@@ -541,7 +541,7 @@ impl Model for AssemblyFmu {
         let a = self.asm.as_mut().ok_or("the model is not initialized")?;
         // The outputs are written when they are read (prepare_get): a master that reads three
         // of a hundred does not pay for the others.
-        a.advance(h, internal)?;
+        a.advance(h, internal).map_err(iface::step_error)?;
         // Formatted only when the importer listens (logEvents), so that a step allocates nothing.
         let listening = log.events_enabled();
         // A warning (abuse: an overspeed) is formatted and passed always: it makes the step's
@@ -578,22 +578,22 @@ impl Model for AssemblyFmu {
         }
     }
 
-    fn serialize(&self, out: &mut Vec<u8>) -> Result<(), String> {
+    fn serialize(&self, out: &mut Vec<u8>) -> Result<(), fmi2::Error> {
         let state = match &self.asm {
             Some(a) => {
                 let mut bytes = Vec::new();
-                a.save_state(&mut bytes)?;
+                a.save_state(&mut bytes).map_err(iface::step_error)?;
                 Some(bytes)
             }
             None => None,
         };
-        encode(b"ASMF", &state, out)
+        Ok(encode(b"ASMF", &state, out)?)
     }
-    fn deserialize(&mut self, v: &Values, bytes: &[u8]) -> Result<(), String> {
+    fn deserialize(&mut self, v: &Values, bytes: &[u8]) -> Result<(), fmi2::Error> {
         self.asm = match decode::<Option<Vec<u8>>>(b"ASMF", bytes)? {
             Some(state) => {
-                let mut a = self.build(v)?;
-                a.restore_state(&state)?;
+                let mut a = self.build(v).map_err(iface::build_error)?;
+                a.restore_state(&state).map_err(iface::build_error)?;
                 Some(a)
             }
             None => None,

@@ -2,7 +2,7 @@
 //! block's interface has one source.
 
 use fmi2::meta::ModelBuilder;
-use fmi2::ModelInfo;
+use fmi2::{ErrorKind, ModelInfo};
 use powertrain::params::{ParamSpec, SignalSpec};
 
 pub const AUTHOR: &str = "powertrain-fmu contributors";
@@ -72,4 +72,28 @@ pub fn doc(title: &str, equations: &str, notes: &str) -> String {
         "<h2>{title}</h2>\n<pre class=\"equations\">\n{}\n</pre>\n<p>{notes}</p>\n",
         equations.replace('&', "&amp;").replace('<', "&lt;").replace('>', "&gt;")
     )
+}
+
+/// A library error at the FMU boundary, by what it says of the call: a refused parameter value
+/// or description is the caller's bad argument ([`ErrorKind::Argument`]), a failed step the
+/// model's failure ([`ErrorKind::Model`]); the rest is `other`. The message is the library's.
+fn to_fmi(e: powertrain::Error, other: ErrorKind) -> fmi2::Error {
+    let kind = match e {
+        powertrain::Error::Param(_) | powertrain::Error::Description(_) => ErrorKind::Argument,
+        powertrain::Error::Step { .. } => ErrorKind::Model,
+        powertrain::Error::State(_) | powertrain::Error::Other(_) => other,
+    };
+    fmi2::Error::new(kind, e.to_string())
+}
+
+/// A model that could not be built (initialization, restoring an FMU state): what it was built
+/// from is the importer's (parameter values that contradict each other too), unless a step
+/// failed.
+pub fn build_error(e: powertrain::Error) -> fmi2::Error {
+    to_fmi(e, ErrorKind::Argument)
+}
+
+/// A step that failed: the model's failure unless it refused a parameter or description.
+pub fn step_error(e: powertrain::Error) -> fmi2::Error {
+    to_fmi(e, ErrorKind::Model)
 }

@@ -1,6 +1,6 @@
 //! The block models through the `Model` interface the runtime drives: every block initializes
 //! and steps with its default values, and a bad parameter is refused at initialization with a
-//! message naming it.
+//! message naming it, as the caller's bad argument (a failed step is the model's failure).
 
 use fmi2::{Log, Model, ModelInfo, Value, Values};
 use std::sync::Arc;
@@ -101,4 +101,30 @@ fn gearbox_gear_changes_take_effect_at_the_next_step() {
     assert_eq!(get(&v, "ratio_engaged"), Value::Real(3.0));
     let (Value::Real(w_in), Value::Real(w_out)) = (get(&v, "w_in"), get(&v, "w_out")) else { panic!() };
     assert!((w_in / w_out - 3.0).abs() < 1e-6, "{w_in} / {w_out}");
+}
+
+#[test]
+fn a_refused_parameter_is_a_bad_argument_and_a_failed_step_the_models_failure() {
+    let fail = |name, changes: &[(&str, Value)], inputs: &[(&str, f64)]| {
+        let step = || -> Result<(), fmi2::Error> {
+            let (info, mut m, mut v) = model(name);
+            for (n, x) in changes {
+                set(&info, &mut v, n, x.clone());
+            }
+            m.enter_initialization(&mut v, &mut NoLog)?;
+            m.exit_initialization(&mut v, &mut NoLog)?;
+            for &(n, x) in inputs {
+                set(&info, &mut v, n, Value::Real(x));
+            }
+            m.do_step(&mut v, 0.0, 1e-2, &mut NoLog)
+        };
+        step().expect_err(name)
+    };
+    for name in ["Engine", "PistonEngine"] {
+        let e = fail(name, &[("w_start", Value::Real(1e9))], &[]);
+        assert_eq!(e.kind, fmi2::ErrorKind::Argument, "{name}: {e}");
+        assert!(e.message.starts_with("parameter 'w_start' = "), "{name}: {e}");
+        let e = fail(name, &[], &[("T_out", f64::NAN)]);
+        assert_eq!(e.kind, fmi2::ErrorKind::Model, "{name}: {e}");
+    }
 }

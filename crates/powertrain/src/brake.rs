@@ -160,7 +160,7 @@ impl Standalone for BrakedWheel {
         ..Face::BASE
     };
 
-    fn build(params: &dyn Params, inputs: &[f64]) -> Result<BrakedWheel, String> {
+    fn build(params: &dyn Params, inputs: &[f64]) -> crate::error::Result<BrakedWheel> {
         let value = |name: &str| params.value(name);
         let p = BrakeParams::from_lookup(value)?;
         let [j, w0, phi0] = [0, 1, 2].map(|i| WHEEL_PARAMS[i].check(value(WHEEL_PARAMS[i].name)));

@@ -353,7 +353,7 @@ impl Standalone for StandaloneClutch {
         ..Face::BASE
     };
 
-    fn build(params: &dyn Params, inputs: &[f64]) -> Result<StandaloneClutch, String> {
+    fn build(params: &dyn Params, inputs: &[f64]) -> crate::error::Result<StandaloneClutch> {
         let p = ClutchParams::from_lookup(|n| params.value(n))?;
         let w_1 = spec(START_PARAMS, "w_1_start").check(params.value("w_1_start"))?;
         let w_2 = spec(START_PARAMS, "w_2_start").check(params.value("w_2_start"))?;

@@ -785,7 +785,7 @@ impl Standalone for StandaloneControl {
     };
 
     /// The controller, updated once at t = 0 with the initial inputs.
-    fn build(p: &dyn Params, inputs: &[f64]) -> Result<StandaloneControl, String> {
+    fn build(p: &dyn Params, inputs: &[f64]) -> crate::error::Result<StandaloneControl> {
         let params = ControlParams::from_lookup(|n| p.value(n))?;
         spec(UPDATE_PARAMS, "internal_step").check(p.value("internal_step"))?;
         let mut ctrl = Controller::new(params);
@@ -799,7 +799,7 @@ impl Standalone for StandaloneControl {
 
     /// Updates the controller at the end of each of the `n` substeps, with the inputs held,
     /// counting time from the first step's communication time.
-    fn advance(&mut self, inputs: &[f64], time: f64, h: f64, n: usize) -> Result<(), String> {
+    fn advance(&mut self, inputs: &[f64], time: f64, h: f64, n: usize) -> crate::error::Result<()> {
         let m = measured(inputs);
         let base = time - *self.start.get_or_insert(time);
         let hs = h / n as f64;
@@ -828,7 +828,7 @@ impl Standalone for StandaloneControl {
     fn save(block: Option<&Self>, out: &mut Vec<u8>) -> Result<(), String> {
         encode(&Self::FACE.tag, &(block.map(|b| &b.ctrl), block.and_then(|b| b.start)), out)
     }
-    fn restore(bytes: &[u8], build: &dyn Fn() -> Result<Self, String>) -> Result<Option<Self>, String> {
+    fn restore(bytes: &[u8], build: &dyn Fn() -> crate::error::Result<Self>) -> Result<Option<Self>, String> {
         let (ctrl, start): (Option<Controller>, Option<f64>) = decode(&Self::FACE.tag, bytes)?;
         match ctrl {
             Some(ctrl) => {

@@ -212,7 +212,7 @@ impl Standalone for StandaloneDifferential {
         ..Face::BASE
     };
 
-    fn build(params: &dyn Params, inputs: &[f64]) -> Result<StandaloneDifferential, String> {
+    fn build(params: &dyn Params, inputs: &[f64]) -> crate::error::Result<StandaloneDifferential> {
         let p = DifferentialParams::from_lookup(|n| params.value(n))?;
         let w = spec(START_PARAMS, "w_start").check(params.value("w_start"))?;
         let step = spec(SOLVER_PARAMS, "internal_step").check(params.value("internal_step"))?;

@@ -49,7 +49,7 @@ pub trait DynoEngine {
     /// Speed of the flange the dynamometer holds (rad/s).
     fn flange_speed(&self) -> f64;
     /// Advances by `substeps` internal steps with the throttle and the load torque held.
-    fn advance(&mut self, throttle: f64, load_torque: f64, substeps: usize) -> Result<(), String>;
+    fn advance(&mut self, throttle: f64, load_torque: f64, substeps: usize) -> crate::error::Result<()>;
     /// The internal step (s).
     fn step_size(&self) -> f64;
     /// Total rotating inertia seen at the flange at low frequency (kg·m²).
@@ -70,7 +70,7 @@ impl DynoEngine for Engine {
     fn flange_speed(&self) -> f64 {
         self.speed()
     }
-    fn advance(&mut self, throttle: f64, load_torque: f64, substeps: usize) -> Result<(), String> {
+    fn advance(&mut self, throttle: f64, load_torque: f64, substeps: usize) -> crate::error::Result<()> {
         Engine::advance(self, throttle, load_torque, substeps)
     }
     fn step_size(&self) -> f64 {
@@ -273,7 +273,7 @@ impl<E: DynoEngine> Dynamometer<E> {
 
     /// One internal step of the engine with the dynamometer's load. Returns the measurement
     /// when this step completed a window.
-    pub fn step(&mut self, throttle: f64) -> Result<Option<Measurement>, String> {
+    pub fn step(&mut self, throttle: f64) -> crate::error::Result<Option<Measurement>> {
         let h = self.engine.step_size();
         let w0 = self.engine.flange_speed();
         let cap = self.params.max_torque;
@@ -520,7 +520,7 @@ impl Standalone for Dynamometer<Engine> {
         ..Face::BASE
     };
 
-    fn build(p: &dyn Params, inputs: &[f64]) -> Result<Self, String> {
+    fn build(p: &dyn Params, inputs: &[f64]) -> crate::error::Result<Self> {
         let map = EngineMap::from_params(|n| p.value(n))?;
         let step = spec(SOLVER_PARAMS, "internal_step").check(p.value("internal_step"))?;
         let engine = Engine::new(map, p.value("J"), p.value("w_start"), p.value("phi_start"), step, METHOD)?;
@@ -547,7 +547,7 @@ impl Standalone for Dynamometer<Engine> {
 
     /// The dynamometer's own steps (its load torque is computed at each), undone together on
     /// failure.
-    fn advance(&mut self, inputs: &[f64], _time: f64, h: f64, n: usize) -> Result<(), String> {
+    fn advance(&mut self, inputs: &[f64], _time: f64, h: f64, n: usize) -> crate::error::Result<()> {
         self.engine_mut().set_step_size(h / n as f64);
         self.set_inputs(inputs);
         let undo = self.save_undo();
@@ -592,7 +592,7 @@ impl Standalone for Dynamometer<Engine> {
         };
         encode(&Self::FACE.tag, &state, out)
     }
-    fn restore(bytes: &[u8], build: &dyn Fn() -> Result<Self, String>) -> Result<Option<Self>, String> {
+    fn restore(bytes: &[u8], build: &dyn Fn() -> crate::error::Result<Self>) -> Result<Option<Self>, String> {
         Ok(match decode::<Option<Vec<u8>>>(&Self::FACE.tag, bytes)? {
             Some(state) => {
                 let mut d = build()?;

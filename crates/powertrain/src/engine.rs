@@ -1012,7 +1012,7 @@ impl Engine {
     /// Advances by `substeps` internal steps with throttle and load torque held; the engine
     /// stalls or starts at internal-step boundaries. A failed step leaves the engine as before
     /// the first.
-    pub fn advance(&mut self, throttle: f64, load_torque: f64, substeps: usize) -> Result<(), String> {
+    pub fn advance(&mut self, throttle: f64, load_torque: f64, substeps: usize) -> crate::error::Result<()> {
         self.set_throttle(throttle);
         self.net.set_torque(self.load, load_torque);
         self.net.save_undo();
@@ -1021,7 +1021,7 @@ impl Engine {
             if let Err(e) = self.net.step() {
                 self.net.undo();
                 self.events.truncate(n_events);
-                return Err(e.into());
+                return Err(e);
             }
             if let Some(e) = self.handle.update(&mut self.net) {
                 if self.events.len() < EVENT_CAPACITY {
@@ -1244,11 +1244,11 @@ impl Standalone for Engine {
         ..Face::BASE
     };
 
-    fn build(p: &dyn Params, _inputs: &[f64]) -> Result<Engine, String> {
+    fn build(p: &dyn Params, _inputs: &[f64]) -> crate::error::Result<Engine> {
         let map = EngineMap::from_params(|n| p.value(n))?;
         let stall = StallParams::from_lookup(|n| p.value(n))?;
         let step = crate::params::spec(SOLVER_PARAMS, "internal_step").check(p.value("internal_step"))?;
-        Engine::with_stall(map, stall, p.value("J"), p.value("w_start"), p.value("phi_start"), step, METHOD)
+        Ok(Engine::with_stall(map, stall, p.value("J"), p.value("w_start"), p.value("phi_start"), step, METHOD)?)
     }
 
     fn set_inputs(&mut self, inputs: &[f64]) {
@@ -1258,7 +1258,7 @@ impl Standalone for Engine {
     }
 
     /// The engine's own steps (its stall and start are updated after each).
-    fn advance(&mut self, inputs: &[f64], _time: f64, h: f64, n: usize) -> Result<(), String> {
+    fn advance(&mut self, inputs: &[f64], _time: f64, h: f64, n: usize) -> crate::error::Result<()> {
         self.set_step_size(h / n as f64);
         self.set_start(inputs[2] >= 0.5);
         Engine::advance(self, inputs[0], inputs[1], n)

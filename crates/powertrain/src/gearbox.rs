@@ -570,7 +570,7 @@ impl<M: GearboxModel> Standalone for StandaloneGearbox<M> {
 
     const FACE: Face = M::FACE;
 
-    fn build(params: &dyn Params, inputs: &[f64]) -> Result<Self, String> {
+    fn build(params: &dyn Params, inputs: &[f64]) -> crate::error::Result<Self> {
         let p = GearboxParams::from_lookup(M::KIND, |n| params.value(n))?;
         let w_out = spec(START_PARAMS, "w_out_start").check(params.value("w_out_start"))?;
         let w_in_neutral = spec(START_PARAMS, "w_in_start").check(params.value("w_in_start"))?;
@@ -620,7 +620,7 @@ impl<M: GearboxModel> Standalone for StandaloneGearbox<M> {
         let state = block.map(|s| (s.net.state(), s.gearbox.gear(), s.gearbox.range()));
         encode(&M::FACE.tag, &state, out)
     }
-    fn restore(bytes: &[u8], build: &dyn Fn() -> Result<Self, String>) -> Result<Option<Self>, String> {
+    fn restore(bytes: &[u8], build: &dyn Fn() -> crate::error::Result<Self>) -> Result<Option<Self>, String> {
         type Saved = Option<(NetworkState<crate::elements::Block>, i32, i32)>;
         Ok(match decode::<Saved>(&M::FACE.tag, bytes)? {
             Some((state, gear, range)) => {

@@ -83,7 +83,7 @@ impl Inertia {
     }
 
     /// Advances by `substeps` internal steps with the torques held.
-    pub fn advance(&mut self, t_1: f64, t_2: f64, substeps: usize) -> Result<(), String> {
+    pub fn advance(&mut self, t_1: f64, t_2: f64, substeps: usize) -> crate::error::Result<()> {
         self.net.set_torque(self.drive, t_1);
         self.net.set_torque(self.load, t_2);
         // A failed step leaves the network as before it (solver/state.rs).
@@ -125,8 +125,8 @@ impl Standalone for Inertia {
     };
     const BUILD_AT_ENTER: bool = false;
 
-    fn build(p: &dyn Params, _inputs: &[f64]) -> Result<Inertia, String> {
-        Inertia::new(p.value("J"), p.value("w_start"), p.value("phi_start"), p.value("internal_step"), METHOD)
+    fn build(p: &dyn Params, _inputs: &[f64]) -> crate::error::Result<Inertia> {
+        Ok(Inertia::new(p.value("J"), p.value("w_start"), p.value("phi_start"), p.value("internal_step"), METHOD)?)
     }
 
     fn unbuilt_outputs(p: &dyn Params, inputs: &[f64], out: &mut [f64]) -> bool {

@@ -356,7 +356,7 @@ impl Standalone for StandaloneVehicle {
         ..Face::BASE
     };
 
-    fn build(params: &dyn Params, inputs: &[f64]) -> Result<StandaloneVehicle, String> {
+    fn build(params: &dyn Params, inputs: &[f64]) -> crate::error::Result<StandaloneVehicle> {
         let p = VehicleParams::from_lookup(|n| params.value(n))?;
         let step = spec(SOLVER_PARAMS, "internal_step").check(params.value("internal_step"))?;
         let mut b = crate::elements::NetworkBuilder::new();

@@ -257,7 +257,7 @@ impl Standalone for Retarder {
         ..Face::BASE
     };
 
-    fn build(params: &dyn Params, inputs: &[f64]) -> Result<Retarder, String> {
+    fn build(params: &dyn Params, inputs: &[f64]) -> crate::error::Result<Retarder> {
         let value = |name: &str| params.value(name);
         let p = RetarderParams::from_lookup(value)?;
         let w0 = spec(START_PARAMS, "w_start").check(value("w_start"))?;

@@ -226,7 +226,7 @@ pub trait Standalone: Clone + Send + Sync + 'static {
     /// [`Face::strings`]; the values are not yet range-checked) and its inputs (in
     /// [`Face::inputs`] order). The error names the bad parameter, its value and the allowed
     /// range.
-    fn build(p: &dyn Params, inputs: &[f64]) -> Result<Self, String>;
+    fn build(p: &dyn Params, inputs: &[f64]) -> crate::error::Result<Self>;
 
     /// The outputs while the block is not built (see [`Standalone::BUILD_AT_ENTER`]), written
     /// to `out`; `false` (the default) keeps the outputs as they are.
@@ -250,7 +250,7 @@ pub trait Standalone: Clone + Send + Sync + 'static {
 
     /// Holds `inputs` and advances over the communication step from `time` to `time + h` in
     /// `n` equal internal steps; a failed step leaves the block as before.
-    fn advance(&mut self, inputs: &[f64], _time: f64, h: f64, n: usize) -> Result<(), String> {
+    fn advance(&mut self, inputs: &[f64], _time: f64, h: f64, n: usize) -> crate::error::Result<()> {
         self.set_inputs(inputs);
         match self.network_mut() {
             Some(net) => {
@@ -275,7 +275,7 @@ pub trait Standalone: Clone + Send + Sync + 'static {
 
     /// The block of bytes written by [`Standalone::save`]: built by `build` (from the
     /// parameters of the same saved state) and given the saved state.
-    fn restore(bytes: &[u8], build: &dyn Fn() -> Result<Self, String>) -> Result<Option<Self>, String> {
+    fn restore(bytes: &[u8], build: &dyn Fn() -> crate::error::Result<Self>) -> Result<Option<Self>, String> {
         match decode::<Option<NetworkState<Self::Elem>>>(&Self::FACE.tag, bytes)? {
             Some(state) => {
                 let mut block = build()?;

@@ -17,7 +17,7 @@ fn retarder(changes: &[(&str, f64)], w_start: f64, fill: f64) -> Result<Retarder
         }
         PARAMS.iter().chain(START_PARAMS).chain(SOLVER_PARAMS).find(|p| p.name == name).unwrap().default
     };
-    Retarder::build(&value, &[0.0, fill])
+    Ok(Retarder::build(&value, &[0.0, fill])?)
 }
 
 /// The shaft speed after `t` s of spin-down with `fill`, at the default 1 ms step.

@@ -56,9 +56,9 @@ pub struct Integrator {
 }
 
 impl Model for Integrator {
-    fn exit_initialization(&mut self, values: &mut Values, _log: &mut dyn Log) -> Result<(), String> {
+    fn exit_initialization(&mut self, values: &mut Values, _log: &mut dyn Log) -> Result<(), fmi2::Error> {
         if values.real(vr::X0) > 1e6 {
-            return Err("x0 is too large".to_string());
+            return Err(fmi2::Error::argument("x0 is too large"));
         }
         self.x = values.real(vr::X0);
         self.n = 0;
@@ -70,14 +70,14 @@ impl Model for Integrator {
         Ok(())
     }
 
-    fn do_step(&mut self, values: &mut Values, time: f64, step: f64, log: &mut dyn Log) -> Result<(), String> {
+    fn do_step(&mut self, values: &mut Values, time: f64, step: f64, log: &mut dyn Log) -> Result<(), fmi2::Error> {
         let end = time + step;
         if end > values.real(vr::PANIC_AT) {
             panic!("deliberate panic at {end}");
         }
         // Fail before writing anything (the Model::do_step contract).
         if end > values.real(vr::FAIL_AT) {
-            return Err(format!("deliberate failure at {end}"));
+            return Err(fmi2::Error::model(format!("deliberate failure at {end}")));
         }
         let u = values.real(vr::U);
         if u > 100.0 {
@@ -103,15 +103,15 @@ impl Model for Integrator {
         Box::new(self.clone())
     }
 
-    fn serialize(&self, out: &mut Vec<u8>) -> Result<(), String> {
+    fn serialize(&self, out: &mut Vec<u8>) -> Result<(), fmi2::Error> {
         out.extend_from_slice(&self.x.to_le_bytes());
         out.extend_from_slice(&self.n.to_le_bytes());
         Ok(())
     }
 
-    fn deserialize(&mut self, _values: &Values, bytes: &[u8]) -> Result<(), String> {
+    fn deserialize(&mut self, _values: &Values, bytes: &[u8]) -> Result<(), fmi2::Error> {
         if bytes.len() != 12 {
-            return Err(format!("expected 12 bytes, got {}", bytes.len()));
+            return Err(fmi2::Error::argument(format!("expected 12 bytes, got {}", bytes.len())));
         }
         self.x = f64::from_le_bytes(bytes[..8].try_into().unwrap());
         self.n = i32::from_le_bytes(bytes[8..].try_into().unwrap());

@@ -97,18 +97,18 @@ impl ShaftFmu {
 }
 
 impl Model for ShaftFmu {
-    fn enter_initialization(&mut self, v: &mut Values, _log: &mut dyn Log) -> Result<(), String> {
+    fn enter_initialization(&mut self, v: &mut Values, _log: &mut dyn Log) -> Result<(), fmi2::Error> {
         self.restart(v);
         Ok(())
     }
-    fn exit_initialization(&mut self, v: &mut Values, _log: &mut dyn Log) -> Result<(), String> {
+    fn exit_initialization(&mut self, v: &mut Values, _log: &mut dyn Log) -> Result<(), fmi2::Error> {
         let r = |i: usize| v.real(self.vr[i]);
-        Shaft::new(r(C), r(K), r(PHI_I))?;
-        shaft::COUPLING_PARAMS[0].check(r(H_START))?;
+        Shaft::new(r(C), r(K), r(PHI_I)).map_err(fmi2::Error::argument)?;
+        shaft::COUPLING_PARAMS[0].check(r(H_START)).map_err(|e| iface::build_error(e.into()))?;
         self.restart(v);
         Ok(())
     }
-    fn do_step(&mut self, v: &mut Values, _time: f64, h: f64, _log: &mut dyn Log) -> Result<(), String> {
+    fn do_step(&mut self, v: &mut Values, _time: f64, h: f64, _log: &mut dyn Log) -> Result<(), fmi2::Error> {
         let s = self.shaft(v);
         let (theta, dw) = self.inputs(&s, v);
         let mut coupling = self.coupling;
@@ -117,7 +117,7 @@ impl Model for ShaftFmu {
             // the values, not of whether a get has read it since they were set).
             coupling = StepCoupling::new(&s, v.real(self.vr[H_START]), theta, dw);
         }
-        let torque = coupling.step(&s, theta, dw, h)?;
+        let torque = coupling.step(&s, theta, dw, h).map_err(fmi2::Error::model)?;
         self.coupling = coupling;
         v.set_real(self.vr[T], torque);
         Ok(())
@@ -129,10 +129,10 @@ impl Model for ShaftFmu {
             self.restart(v);
         }
     }
-    fn serialize(&self, out: &mut Vec<u8>) -> Result<(), String> {
-        encode(b"SHFT", &self.coupling, out)
+    fn serialize(&self, out: &mut Vec<u8>) -> Result<(), fmi2::Error> {
+        Ok(encode(b"SHFT", &self.coupling, out)?)
     }
-    fn deserialize(&mut self, _v: &Values, bytes: &[u8]) -> Result<(), String> {
+    fn deserialize(&mut self, _v: &Values, bytes: &[u8]) -> Result<(), fmi2::Error> {
         self.coupling = decode::<StepCoupling>(b"SHFT", bytes)?;
         Ok(())
     }

@@ -165,7 +165,7 @@ impl<S: Clone> Clone for FaceFmu<S> {
 }
 
 impl<S: Standalone> FaceFmu<S> {
-    fn build(&self, v: &Values) -> Result<Sim<S>, String> {
+    fn build(&self, v: &Values) -> powertrain::error::Result<Sim<S>> {
         let mut inputs = vec![0.0; self.vrs.inputs.len()];
         self.vrs.read_inputs(v, &mut inputs);
         let block = S::build(&ByName { vrs: &self.vrs, values: v }, &inputs)?;
@@ -192,24 +192,24 @@ impl<S: Standalone> FaceFmu<S> {
 }
 
 impl<S: Standalone> Model for FaceFmu<S> {
-    fn enter_initialization(&mut self, v: &mut Values, _log: &mut dyn Log) -> Result<(), String> {
+    fn enter_initialization(&mut self, v: &mut Values, _log: &mut dyn Log) -> Result<(), fmi2::Error> {
         if S::BUILD_AT_ENTER {
             self.sim = self.build(v).ok();
         }
         self.write_outputs(v);
         Ok(())
     }
-    fn exit_initialization(&mut self, v: &mut Values, _log: &mut dyn Log) -> Result<(), String> {
-        self.sim = Some(self.build(v)?);
+    fn exit_initialization(&mut self, v: &mut Values, _log: &mut dyn Log) -> Result<(), fmi2::Error> {
+        self.sim = Some(self.build(v).map_err(iface::build_error)?);
         self.write_outputs(v);
         Ok(())
     }
-    fn do_step(&mut self, v: &mut Values, time: f64, h: f64, log: &mut dyn Log) -> Result<(), String> {
+    fn do_step(&mut self, v: &mut Values, time: f64, h: f64, log: &mut dyn Log) -> Result<(), fmi2::Error> {
         // Refuse a step with too many substeps before changing anything.
         let n = checked_substeps(h, v.real(self.vrs.step))?;
         let s = self.sim.as_mut().ok_or("the model is not initialized")?;
         self.vrs.read_inputs(v, &mut s.inputs);
-        s.block.advance(&s.inputs, time, h, n)?;
+        s.block.advance(&s.inputs, time, h, n).map_err(iface::step_error)?;
         // Formatted only when the importer listens (logEvents), so that a step allocates nothing.
         let listening = log.events_enabled();
         s.block.take_events(time + h, &mut |t, what| {
@@ -228,10 +228,10 @@ impl<S: Standalone> Model for FaceFmu<S> {
             self.write_outputs(v);
         }
     }
-    fn serialize(&self, out: &mut Vec<u8>) -> Result<(), String> {
-        S::save(self.sim.as_ref().map(|s| &s.block), out)
+    fn serialize(&self, out: &mut Vec<u8>) -> Result<(), fmi2::Error> {
+        Ok(S::save(self.sim.as_ref().map(|s| &s.block), out)?)
     }
-    fn deserialize(&mut self, v: &Values, bytes: &[u8]) -> Result<(), String> {
+    fn deserialize(&mut self, v: &Values, bytes: &[u8]) -> Result<(), fmi2::Error> {
         let sim = S::restore(bytes, &|| self.build(v).map(|s| s.block))?;
         self.sim = sim.map(|block| Sim {
             block,

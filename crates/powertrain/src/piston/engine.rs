@@ -316,7 +316,7 @@ impl PistonEngine {
     /// torque is held over each internal step at its value at the step's start; the engine
     /// stalls or starts at internal-step ends. A failed step leaves the engine as before the
     /// first.
-    pub fn advance(&mut self, throttle: f64, load_torque: f64, substeps: usize) -> Result<(), String> {
+    pub fn advance(&mut self, throttle: f64, load_torque: f64, substeps: usize) -> crate::error::Result<()> {
         self.set_throttle(throttle);
         self.net.set_torque(self.load, load_torque);
         self.net.save_undo();
@@ -328,7 +328,7 @@ impl PistonEngine {
             if let Err(e) = self.net.step() {
                 self.net.undo();
                 self.events.truncate(n_events);
-                return Err(e.into());
+                return Err(e);
             }
             self.update_running();
         }
@@ -340,7 +340,7 @@ impl DynoEngine for PistonEngine {
     fn flange_speed(&self) -> f64 {
         self.speed()
     }
-    fn advance(&mut self, throttle: f64, load_torque: f64, substeps: usize) -> Result<(), String> {
+    fn advance(&mut self, throttle: f64, load_torque: f64, substeps: usize) -> crate::error::Result<()> {
         PistonEngine::advance(self, throttle, load_torque, substeps)
     }
     fn step_size(&self) -> f64 {

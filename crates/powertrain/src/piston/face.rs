@@ -54,7 +54,7 @@ impl Standalone for PistonEngine {
         ..Face::BASE
     };
 
-    fn build(p: &dyn Params, _inputs: &[f64]) -> Result<PistonEngine, String> {
+    fn build(p: &dyn Params, _inputs: &[f64]) -> crate::error::Result<PistonEngine> {
         let v = |n: &str| spec(PARAMS, n).check(p.value(n));
         let mut cfg = PistonConfig::default_v8();
         cfg.engine = EngineMap::from_params(|n| p.value(n))?;
@@ -81,7 +81,7 @@ impl Standalone for PistonEngine {
         cfg.c_damper = v("c_damper")?;
         cfg.k_damper = v("k_damper")?;
         cfg.stall = stall_from_lookup(|n| p.value(n))?;
-        PistonEngine::new(&cfg, v("w_start")?, v("internal_step")?, METHOD)
+        Ok(PistonEngine::new(&cfg, v("w_start")?, v("internal_step")?, METHOD)?)
     }
 
     fn set_inputs(&mut self, inputs: &[f64]) {
@@ -91,7 +91,7 @@ impl Standalone for PistonEngine {
     }
 
     /// The engine's own steps (its stall and start are updated after each).
-    fn advance(&mut self, inputs: &[f64], _time: f64, h: f64, n: usize) -> Result<(), String> {
+    fn advance(&mut self, inputs: &[f64], _time: f64, h: f64, n: usize) -> crate::error::Result<()> {
         self.set_step_size(h / n as f64);
         self.set_start(inputs[2] >= 0.5);
         PistonEngine::advance(self, inputs[0], inputs[1], n)

@@ -329,12 +329,12 @@ impl<B: BlockElement> Network<B> {
 
     /// Runs `substeps` internal steps; if one fails, the network is put back as before the
     /// first and the error returned.
-    pub fn steps_or_undo(&mut self, substeps: usize) -> Result<(), String> {
+    pub fn steps_or_undo(&mut self, substeps: usize) -> crate::error::Result<()> {
         self.save_undo();
         for _ in 0..substeps {
             if let Err(e) = self.step() {
                 self.undo();
-                return Err(e.into());
+                return Err(e);
             }
         }
         Ok(())

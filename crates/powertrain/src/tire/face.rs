@@ -196,7 +196,7 @@ impl Standalone for StandaloneTire {
         ..Face::BASE
     };
 
-    fn build(params: &dyn Params, inputs: &[f64]) -> Result<StandaloneTire, String> {
+    fn build(params: &dyn Params, inputs: &[f64]) -> crate::error::Result<StandaloneTire> {
         let [j, r_e, w0, phi0] =
             ["J", "r_e", "w_start", "phi_start"].map(|name| spec(WHEEL_PARAMS, name).check(params.value(name)));
         let step = spec(TIRE_SOLVER_PARAMS, "internal_step").check(params.value("internal_step"))?;
