@@ -50,20 +50,22 @@ crate::params! {
 }
 
 impl Relations for ClutchParams {
-    fn relations(&self) -> Result<(), String> {
+    fn relations(&self) -> crate::error::Result<()> {
         if self.r_i >= self.r_o {
             return Err(format!(
                 "parameter 'r_i' = {} m must be below 'r_o' = {} m",
                 readable(self.r_i),
                 readable(self.r_o)
-            ));
+            )
+            .into());
         }
         if self.mu_s < self.mu_k {
             return Err(format!(
                 "parameter 'mu_s' = {} must not be below 'mu_k' = {}",
                 readable(self.mu_s),
                 readable(self.mu_k)
-            ));
+            )
+            .into());
         }
         Ok(())
     }

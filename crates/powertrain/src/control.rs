@@ -150,9 +150,9 @@ crate::params! {
 }
 
 impl Relations for ControlParams {
-    fn relations(&self) -> Result<(), String> {
+    fn relations(&self) -> crate::error::Result<()> {
         if self.n_gears.fract() != 0.0 {
-            return Err(format!("parameter 'n_gears' = {} must be a whole number", self.n_gears));
+            return Err(format!("parameter 'n_gears' = {} must be a whole number", self.n_gears).into());
         }
         if self.launch_hold_speed > 0.0 && self.launch_open_speed >= self.launch_hold_speed {
             return Err(format!(
@@ -160,7 +160,8 @@ impl Relations for ControlParams {
                  launch_hold_speed = 0 to close the clutch on schedule)",
                 self.launch_open_speed / RPM,
                 self.launch_hold_speed / RPM
-            ));
+            )
+            .into());
         }
         Ok(())
     }
@@ -1018,10 +1019,12 @@ mod tests {
         assert_eq!(ControlParams::from_lookup(|n| d.value(n).unwrap()).unwrap(), d);
         assert!(ControlParams::from_lookup(|n| if n == "launch_time" { f64::NAN } else { d.value(n).unwrap() })
             .unwrap_err()
+            .to_string()
             .contains("'launch_time'"));
         let e =
             ControlParams::from_lookup(|n| if n == "n_gears" { 2.5 } else { crate::params::spec(PARAMS, n).default })
-                .unwrap_err();
+                .unwrap_err()
+                .to_string();
         assert!(e.contains("whole number"), "{e}");
     }
 }

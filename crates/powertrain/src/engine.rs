@@ -419,12 +419,13 @@ crate::params! {
 }
 
 impl Relations for StallParams {
-    fn relations(&self) -> Result<(), String> {
+    fn relations(&self) -> crate::error::Result<()> {
         if self.w_fire >= self.w_starter {
             return Err(format!(
                 "parameter 'w_fire' = {} rad/s must be below 'w_starter' = {} rad/s (the starter could never fire it)",
                 self.w_fire, self.w_starter
-            ));
+            )
+            .into());
         }
         Ok(())
     }

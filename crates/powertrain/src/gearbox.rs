@@ -357,7 +357,7 @@ fn kind(k: GearboxKind) -> KindSpec {
     }
 }
 
-fn place(p: &mut Place, kind: GearboxKind) -> Result<Box<dyn BlockRuntime>, String> {
+fn place(p: &mut Place, kind: GearboxKind) -> crate::error::Result<Box<dyn BlockRuntime>> {
     let params = GearboxParams::from_lookup(kind, |n| p.value(n)).map_err(|e| p.error(e))?;
     let (input, output) = (p.body(0), p.body(1));
     let h = GearboxHandle::attach(p.builder, p.name, params, 0, input, output);

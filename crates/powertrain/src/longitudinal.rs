@@ -51,20 +51,22 @@ crate::params! {
 }
 
 impl Relations for VehicleParams {
-    fn relations(&self) -> Result<(), String> {
+    fn relations(&self) -> crate::error::Result<()> {
         if self.axles.fract() != 0.0 {
-            return Err(format!("parameter 'axles' = {} must be a whole number in [1, 3]", self.axles));
+            return Err(format!("parameter 'axles' = {} must be a whole number in [1, 3]", self.axles).into());
         }
         let (axles, [_, x_2, x_3]) = (self.axle_count(), self.axle_positions());
         if axles >= 2 && x_2 <= 0.0 {
-            return Err(format!("parameter 'x_axle_2' = {x_2} m must be behind the front axle (> 0)"));
+            return Err(format!("parameter 'x_axle_2' = {x_2} m must be behind the front axle (> 0)").into());
         }
         if axles == 3 && x_3 <= x_2 {
-            return Err(format!("parameter 'x_axle_3' = {x_3} m must be behind axle 2 ('x_axle_2' = {x_2} m)"));
+            return Err(format!("parameter 'x_axle_3' = {x_3} m must be behind axle 2 ('x_axle_2' = {x_2} m)").into());
         }
         let last = self.axle_positions()[axles - 1];
         if axles >= 2 && self.x_cg > last {
-            return Err(format!("parameter 'x_cg' = {} m must lie within the wheelbase [0, {}] m", self.x_cg, last));
+            return Err(
+                format!("parameter 'x_cg' = {} m must lie within the wheelbase [0, {}] m", self.x_cg, last).into()
+            );
         }
         Ok(())
     }
@@ -242,7 +244,7 @@ mod tests {
     #[test]
     fn inconsistent_geometry_is_refused_by_name() {
         let p = VehicleParams { x_axle_3: 3.0, ..VehicleParams::defaults() }; // ahead of x_axle_2 = 3.70
-        let e = p.validate().unwrap_err();
+        let e = p.validate().unwrap_err().to_string();
         assert!(e.contains("'x_axle_3'") && e.contains("'x_axle_2'"), "{e}");
     }
 }

@@ -52,9 +52,10 @@ impl ParamSpec {
 }
 
 /// Relations between a block's parameters that their ranges do not express (clutch
-/// `r_i < r_o`), checked by the `from_lookup` that [`params!`] generates after the ranges.
+/// `r_i < r_o`), checked by the `from_lookup` that [`params!`] generates after the ranges; the
+/// error is the message naming the parameters ([`crate::Error::Other`]).
 pub trait Relations {
-    fn relations(&self) -> Result<(), String> {
+    fn relations(&self) -> crate::error::Result<()> {
         Ok(())
     }
 }
@@ -64,8 +65,9 @@ pub trait Relations {
 /// field per row, with
 ///
 /// - `from_lookup(value)`: each value by its parameter's name, checked against its spec (rows
-///   in order, the first error returned), then against [`Relations::relations`], which the
-///   block implements (an empty `impl` keeps the default: no relations);
+///   in order, the first error returned: [`crate::Error::Param`]), then against
+///   [`Relations::relations`], which the block implements (an empty `impl` keeps the default:
+///   no relations);
 /// - `defaults()`: the checked defaults;
 /// - `value(name)`: the field of the parameter called `name`;
 /// - `validate()`: `from_lookup` over the fields (for a struct built by hand).
@@ -91,7 +93,7 @@ pub trait Relations {
 /// assert_eq!((PARAMS[1].name, PARAMS[1].display_unit), ("R_m", Some("mm")));
 /// let pad = Pad::from_lookup(|name| if name == "mu" { 0.3 } else { 0.2 }).unwrap();
 /// assert_eq!((pad.mu, pad.r_m), (0.3, 0.2));
-/// assert!(Pad::from_lookup(|_| 3.0).unwrap_err().contains("'mu'"));
+/// assert!(matches!(Pad::from_lookup(|_| 3.0), Err(powertrain::Error::Param(e)) if e.name == "mu"));
 /// ```
 #[macro_export]
 macro_rules! params {
@@ -130,7 +132,7 @@ macro_rules! params {
 
         impl $name {
             /// Each value by its parameter's name, checked against its spec, then the relations.
-            pub fn from_lookup(value: impl Fn(&str) -> f64) -> Result<$name, String> {
+            pub fn from_lookup(value: impl Fn(&str) -> f64) -> $crate::error::Result<$name> {
                 let check = |name: &str| $crate::params::spec($specs, name).check(value(name));
                 let p = $name { $($field: check($crate::params!(@name $field $($pname)?))?,)* };
                 $crate::params::Relations::relations(&p)?;
@@ -150,7 +152,7 @@ macro_rules! params {
             }
 
             /// Checks every field against its spec, then the relations.
-            pub fn validate(&self) -> Result<(), String> {
+            pub fn validate(&self) -> $crate::error::Result<()> {
                 $name::from_lookup(|name| self.value(name).unwrap_or(f64::NAN)).map(|_| ())
             }
         }

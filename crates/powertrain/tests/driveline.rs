@@ -23,7 +23,7 @@ fn clutch_radius_options_equal_their_formulas() {
     let (s, k) = p.capacity(1.0);
     assert!((k - 0.27 * 22000.0 * 0.17 * 2.0).abs() < 1e-9);
     assert!((s - 0.30 * 22000.0 * 0.17 * 2.0).abs() < 1e-9);
-    let bad = ClutchParams { r_o: 0.1, r_i: 0.2, ..p }.validate().unwrap_err();
+    let bad = ClutchParams { r_o: 0.1, r_i: 0.2, ..p }.validate().unwrap_err().to_string();
     assert!(bad.contains("'r_i'") && bad.contains("'r_o'"), "{bad}");
 }
 

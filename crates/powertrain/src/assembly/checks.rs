@@ -39,7 +39,7 @@ pub fn warnings(desc: &Description) -> Result<Vec<String>, Error> {
             continue;
         }
         let p = ClutchParams::from_lookup(|n| value(&b.name, n).unwrap_or(f64::NAN))
-            .map_err(|e| desc.error_at(b.span.clone(), &e))?;
+            .map_err(|e| desc.error_at(b.span.clone(), &e.to_string()))?;
         let (_, kinetic) = p.capacity(1.0);
         for &(engine, peak) in &engines {
             if kinetic < peak {

@@ -102,7 +102,7 @@ pub struct KindSpec {
     /// [`BlockRuntime::outputs`] writes them in this order.
     pub outputs: fn(block: &str, value: Value) -> Vec<OutputDef>,
     /// Places the block in the assembly's network.
-    pub place: fn(&mut Place) -> Result<Box<dyn BlockRuntime>, String>,
+    pub place: fn(&mut Place) -> crate::error::Result<Box<dyn BlockRuntime>>,
 }
 
 pub fn real(block: &str, name: &str, unit: &'static str, display_unit: Option<&'static str>, d: &str) -> OutputDef {
@@ -280,7 +280,7 @@ pub struct Place<'a> {
     pub controller: &'a mut Option<Controller>,
     /// Wheels placed on each axle so far.
     pub wheels_per_axle: &'a mut [usize; 3],
-    pub(super) error_at_block: &'a dyn Fn(&str) -> String,
+    pub(super) error_at_block: &'a dyn Fn(&str) -> crate::Error,
 }
 
 impl Place<'_> {
@@ -294,7 +294,7 @@ impl Place<'_> {
         self.bodies[local]
     }
     /// The body compliance end `end` meets, or an error naming the block.
-    pub fn end(&self, end: usize, what: &str) -> Result<BodyId, String> {
+    pub fn end(&self, end: usize, what: &str) -> crate::error::Result<BodyId> {
         self.ends.get(end).copied().flatten().ok_or_else(|| self.error_at_block(what))
     }
     /// Books element `e` under energy category `c`.
@@ -306,11 +306,11 @@ impl Place<'_> {
     }
     /// `e` as an error of this block, at its lines in the description:
     /// "FILE:LINE: block 'NAME': e".
-    pub fn error(&self, e: impl std::fmt::Display) -> String {
+    pub fn error(&self, e: impl std::fmt::Display) -> crate::Error {
         (self.error_at_block)(&format!("block '{}': {e}", self.name))
     }
     /// `e` as an error at the block's lines in the description: "FILE:LINE: block 'NAME': e".
-    pub fn error_at_block(&self, e: &str) -> String {
+    pub fn error_at_block(&self, e: &str) -> crate::Error {
         (self.error_at_block)(&format!("block '{}': {e}", self.name))
     }
 }

@@ -171,7 +171,7 @@ pub fn wheel() -> KindSpec {
     }
 }
 
-fn place_wheel(p: &mut Place) -> Result<Box<dyn BlockRuntime>, String> {
+fn place_wheel(p: &mut Place) -> crate::error::Result<Box<dyn BlockRuntime>> {
     let (vp, vbody) = p.vehicle.expect("checked: a vehicle exists");
     let axle = p.value("axle");
     if axle.fract() != 0.0 || axle as usize > vp.axle_count() {
@@ -297,7 +297,7 @@ pub(super) fn vehicle_body(
     Ok((p, builder.body("vehicle", p.mass, p.v_start, 0.0)))
 }
 
-fn place_vehicle(p: &mut Place) -> Result<Box<dyn BlockRuntime>, String> {
+fn place_vehicle(p: &mut Place) -> crate::error::Result<Box<dyn BlockRuntime>> {
     let (params, body) = p.vehicle.expect("the vehicle body is made first");
     let air = p.builder.block(
         "air",

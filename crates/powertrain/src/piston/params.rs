@@ -25,7 +25,7 @@ pub const MAP_PARAMS: &[ParamSpec] = engine::PARAMS.split_at(6).0.split_at(1).1;
 
 /// [`StallParams`] from the values of [`STALL_PARAMS`] looked up by name (`T_drag`, which the
 /// piston engine does not use, at its default).
-pub fn stall_from_lookup(get: impl Fn(&str) -> f64) -> Result<StallParams, String> {
+pub fn stall_from_lookup(get: impl Fn(&str) -> f64) -> crate::error::Result<StallParams> {
     StallParams::from_lookup(|n| if n == "T_drag" { spec(engine::STALL_PARAMS, n).default } else { get(n) })
 }
 

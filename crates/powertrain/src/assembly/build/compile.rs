@@ -246,7 +246,7 @@ impl Assembly {
             let bodies: Vec<BodyId> = (0..c.spec.inertias.len()).map(|local| body(bi, local)).collect();
             let n_ends = c.spec.ports.iter().filter(|p| matches!(p.kind, PortKind::End(_))).count();
             let ends: Vec<Option<BodyId>> = (0..n_ends).map(|e| end_at.get(&(bi, e)).map(|&i| body_of[i])).collect();
-            let error_at_block = |e: &str| desc.error_at(c.block.span.clone(), e).to_string();
+            let error_at_block = |e: &str| desc.error_at(c.block.span.clone(), e);
             let mut place = Place {
                 name: &c.block.name,
                 spec: &c.spec,
