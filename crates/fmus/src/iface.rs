@@ -2,10 +2,8 @@
 //! block's interface has one source.
 
 use fmi2::meta::ModelBuilder;
-use fmi2::ModelInfo;
+use fmi2::{ErrorKind, ModelInfo};
 use powertrain::params::{ParamSpec, SignalSpec};
-use powertrain::solver::state::{decode, encode, NetworkState};
-use powertrain::solver::{BlockElement, Network};
 
 pub const AUTHOR: &str = "powertrain-fmu contributors";
 pub const TOOL: &str = concat!("powertrain-fmu ", env!("CARGO_PKG_VERSION"));
@@ -76,26 +74,26 @@ pub fn doc(title: &str, equations: &str, notes: &str) -> String {
     )
 }
 
-/// The FMU-state bytes of a model whose evolving state is one network (`None` before it is
-/// initialized), under a four-byte model tag.
-pub fn save_network<B: BlockElement>(tag: &[u8; 4], net: Option<&Network<B>>, out: &mut Vec<u8>) -> Result<(), String> {
-    encode(tag, &net.map(|n| n.state()), out)
+/// A library error at the FMU boundary, by what it says of the call: a refused parameter value
+/// or description is the caller's bad argument ([`ErrorKind::Argument`]), a failed step the
+/// model's failure ([`ErrorKind::Model`]); the rest is `other`. The message is the library's.
+fn to_fmi(e: powertrain::Error, other: ErrorKind) -> fmi2::Error {
+    let kind = match e {
+        powertrain::Error::Param(_) | powertrain::Error::Description(_) => ErrorKind::Argument,
+        powertrain::Error::Step { .. } => ErrorKind::Model,
+        powertrain::Error::State(_) | powertrain::Error::Other(_) => other,
+    };
+    fmi2::Error::new(kind, e.to_string())
 }
 
-/// Restores bytes written by [`save_network`]: the model is rebuilt from its parameters by
-/// `build` (the runtime has restored them) and its network takes the saved state.
-pub fn restore_network<M, B: BlockElement>(
-    tag: &[u8; 4],
-    bytes: &[u8],
-    build: impl FnOnce() -> Result<M, String>,
-    network: impl FnOnce(&mut M) -> &mut Network<B>,
-) -> Result<Option<M>, String> {
-    match decode::<Option<NetworkState<B>>>(tag, bytes)? {
-        Some(state) => {
-            let mut model = build()?;
-            network(&mut model).set_state(state)?;
-            Ok(Some(model))
-        }
-        None => Ok(None),
-    }
+/// A model that could not be built (initialization, restoring an FMU state): what it was built
+/// from is the importer's (parameter values that contradict each other too), unless a step
+/// failed.
+pub fn build_error(e: powertrain::Error) -> fmi2::Error {
+    to_fmi(e, ErrorKind::Argument)
+}
+
+/// A step that failed: the model's failure unless it refused a parameter or description.
+pub fn step_error(e: powertrain::Error) -> fmi2::Error {
+    to_fmi(e, ErrorKind::Model)
 }

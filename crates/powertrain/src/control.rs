@@ -150,9 +150,9 @@ crate::params! {
 }
 
 impl Relations for ControlParams {
-    fn relations(&self) -> Result<(), String> {
+    fn relations(&self) -> crate::error::Result<()> {
         if self.n_gears.fract() != 0.0 {
-            return Err(format!("parameter 'n_gears' = {} must be a whole number", self.n_gears));
+            return Err(format!("parameter 'n_gears' = {} must be a whole number", self.n_gears).into());
         }
         if self.launch_hold_speed > 0.0 && self.launch_open_speed >= self.launch_hold_speed {
             return Err(format!(
@@ -160,7 +160,8 @@ impl Relations for ControlParams {
                  launch_hold_speed = 0 to close the clutch on schedule)",
                 self.launch_open_speed / RPM,
                 self.launch_hold_speed / RPM
-            ));
+            )
+            .into());
         }
         Ok(())
     }
@@ -785,7 +786,7 @@ impl Standalone for StandaloneControl {
     };
 
     /// The controller, updated once at t = 0 with the initial inputs.
-    fn build(p: &dyn Params, inputs: &[f64]) -> Result<StandaloneControl, String> {
+    fn build(p: &dyn Params, inputs: &[f64]) -> crate::error::Result<StandaloneControl> {
         let params = ControlParams::from_lookup(|n| p.value(n))?;
         spec(UPDATE_PARAMS, "internal_step").check(p.value("internal_step"))?;
         let mut ctrl = Controller::new(params);
@@ -799,7 +800,7 @@ impl Standalone for StandaloneControl {
 
     /// Updates the controller at the end of each of the `n` substeps, with the inputs held,
     /// counting time from the first step's communication time.
-    fn advance(&mut self, inputs: &[f64], time: f64, h: f64, n: usize) -> Result<(), String> {
+    fn advance(&mut self, inputs: &[f64], time: f64, h: f64, n: usize) -> crate::error::Result<()> {
         let m = measured(inputs);
         let base = time - *self.start.get_or_insert(time);
         let hs = h / n as f64;
@@ -828,7 +829,7 @@ impl Standalone for StandaloneControl {
     fn save(block: Option<&Self>, out: &mut Vec<u8>) -> Result<(), String> {
         encode(&Self::FACE.tag, &(block.map(|b| &b.ctrl), block.and_then(|b| b.start)), out)
     }
-    fn restore(bytes: &[u8], build: &dyn Fn() -> Result<Self, String>) -> Result<Option<Self>, String> {
+    fn restore(bytes: &[u8], build: &dyn Fn() -> crate::error::Result<Self>) -> Result<Option<Self>, String> {
         let (ctrl, start): (Option<Controller>, Option<f64>) = decode(&Self::FACE.tag, bytes)?;
         match ctrl {
             Some(ctrl) => {
@@ -1018,10 +1019,12 @@ mod tests {
         assert_eq!(ControlParams::from_lookup(|n| d.value(n).unwrap()).unwrap(), d);
         assert!(ControlParams::from_lookup(|n| if n == "launch_time" { f64::NAN } else { d.value(n).unwrap() })
             .unwrap_err()
+            .to_string()
             .contains("'launch_time'"));
         let e =
             ControlParams::from_lookup(|n| if n == "n_gears" { 2.5 } else { crate::params::spec(PARAMS, n).default })
-                .unwrap_err();
+                .unwrap_err()
+                .to_string();
         assert!(e.contains("whole number"), "{e}");
     }
 }

@@ -419,12 +419,13 @@ crate::params! {
 }
 
 impl Relations for StallParams {
-    fn relations(&self) -> Result<(), String> {
+    fn relations(&self) -> crate::error::Result<()> {
         if self.w_fire >= self.w_starter {
             return Err(format!(
                 "parameter 'w_fire' = {} rad/s must be below 'w_starter' = {} rad/s (the starter could never fire it)",
                 self.w_fire, self.w_starter
-            ));
+            )
+            .into());
         }
         Ok(())
     }
@@ -450,6 +451,16 @@ impl StallParams {
 pub enum EngineEvent {
     Stall,
     Start,
+}
+
+impl EngineEvent {
+    /// How the event is logged (`logEvents`) after its time.
+    pub fn logged(self) -> &'static str {
+        match self {
+            EngineEvent::Stall => "engine: stalled",
+            EngineEvent::Start => "engine: started",
+        }
+    }
 }
 
 /// Whether an engine runs, and what decides its next stall or start ([`StallParams`]): the
@@ -873,7 +884,12 @@ pub struct Engine {
     handle: EngineHandle,
     load: ElementId,
     j: f64,
+    /// Stalls and starts not yet taken ([`Self::take_events`]), with their times (s).
+    events: Vec<(f64, EngineEvent)>,
 }
+
+/// How many stalls and starts [`Engine`] keeps until they are taken (more are dropped).
+const EVENT_CAPACITY: usize = 16;
 
 impl Engine {
     /// A running engine with the default stall and start parameters.
@@ -908,7 +924,7 @@ impl Engine {
         let handle = EngineHandle::add(&mut b, "engine", crank, map, stall);
         let load = b.torque("T_out", Ports::one(crank, -1.0));
         let net = b.build(internal_step, method)?;
-        let mut e = Engine { net, handle, load, j };
+        let mut e = Engine { net, handle, load, j, events: Vec::with_capacity(EVENT_CAPACITY) };
         e.handle.update(&mut e.net);
         e.net.settle_modes();
         Ok(e)
@@ -997,18 +1013,33 @@ impl Engine {
     /// Advances by `substeps` internal steps with throttle and load torque held; the engine
     /// stalls or starts at internal-step boundaries. A failed step leaves the engine as before
     /// the first.
-    pub fn advance(&mut self, throttle: f64, load_torque: f64, substeps: usize) -> Result<(), String> {
+    pub fn advance(&mut self, throttle: f64, load_torque: f64, substeps: usize) -> crate::error::Result<()> {
         self.set_throttle(throttle);
         self.net.set_torque(self.load, load_torque);
         self.net.save_undo();
+        let n_events = self.events.len();
         for _ in 0..substeps {
             if let Err(e) = self.net.step() {
                 self.net.undo();
-                return Err(e.into());
+                self.events.truncate(n_events);
+                return Err(e);
             }
-            self.handle.update(&mut self.net);
+            if let Some(e) = self.handle.update(&mut self.net) {
+                if self.events.len() < EVENT_CAPACITY {
+                    self.events.push((self.net.time(), e));
+                }
+            }
         }
         Ok(())
+    }
+
+    /// The stalls and starts since the last call, each with its time (s, the network's time
+    /// at the end of the internal step it happened in), in order.
+    pub fn take_events(&mut self, mut f: impl FnMut(f64, EngineEvent)) {
+        for &(t, e) in &self.events {
+            f(t, e);
+        }
+        self.events.clear();
     }
 }
 
@@ -1214,11 +1245,11 @@ impl Standalone for Engine {
         ..Face::BASE
     };
 
-    fn build(p: &dyn Params, _inputs: &[f64]) -> Result<Engine, String> {
+    fn build(p: &dyn Params, _inputs: &[f64]) -> crate::error::Result<Engine> {
         let map = EngineMap::from_params(|n| p.value(n))?;
         let stall = StallParams::from_lookup(|n| p.value(n))?;
         let step = crate::params::spec(SOLVER_PARAMS, "internal_step").check(p.value("internal_step"))?;
-        Engine::with_stall(map, stall, p.value("J"), p.value("w_start"), p.value("phi_start"), step, METHOD)
+        Ok(Engine::with_stall(map, stall, p.value("J"), p.value("w_start"), p.value("phi_start"), step, METHOD)?)
     }
 
     fn set_inputs(&mut self, inputs: &[f64]) {
@@ -1228,10 +1259,16 @@ impl Standalone for Engine {
     }
 
     /// The engine's own steps (its stall and start are updated after each).
-    fn advance(&mut self, inputs: &[f64], _time: f64, h: f64, n: usize) -> Result<(), String> {
+    fn advance(&mut self, inputs: &[f64], _time: f64, h: f64, n: usize) -> crate::error::Result<()> {
         self.set_step_size(h / n as f64);
         self.set_start(inputs[2] >= 0.5);
         Engine::advance(self, inputs[0], inputs[1], n)
+    }
+
+    fn take_events(&mut self, end: f64, f: &mut dyn FnMut(f64, &str)) {
+        // The engine's clock counts its internal steps from 0; the importer's from its start.
+        let offset = end - self.net.time();
+        Engine::take_events(self, |t, e| f(t + offset, e.logged()));
     }
 
     fn outputs(&mut self, inputs: &[f64], out: &mut [f64]) {
