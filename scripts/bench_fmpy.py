@@ -210,7 +210,11 @@ def main():
     L.append("Written by `scripts/bench` (the Rust half is `bench/`, the fmpy half `scripts/bench_fmpy.py`). "
              f"Every figure is the median of {a.runs} runs. Wall-clock times on a machine shared with other builds: "
              "on this 2-core machine single runs of the same benchmark were seen to vary by up to ±30 % when other "
-             "processes ran, so compare figures taken at a similar load average.\n")
+             "processes ran, so compare figures taken at a similar load average. "
+             + (f"Both halves ran pinned to CPU {os.environ['BENCH_PINNED_CPU']} (taskset): unpinned, the 6x6's "
+                "100 s run took either about 3.3 or about 5.2 µs per step from one run to the next on this virtual "
+                "machine, the slow runs being those the scheduler moved between cores.\n"
+                if os.environ.get("BENCH_PINNED_CPU") else "\n"))
     L.append("## Machine\n")
     L.append("| | |\n|---|---|")
     for k, label in [("cpu", "CPU"), ("cores", "cores"), ("os", "OS"), ("rustc", "rustc"), ("python", "Python"),
