@@ -11,11 +11,6 @@ impl Log for NoLog {
     fn info(&mut self, _: &str) {}
 }
 
-/// The block FMUs without a standalone face (those with one are added from
-/// `fmus::standalone_examples`).
-const BLOCKS: &[&str] =
-    &["Engine", "Dynamometer", "Gearbox7R", "Gearbox5R", "Gearbox1", "Tire", "LongitudinalDynamics", "Control"];
-
 fn model(name: &str) -> (Arc<ModelInfo>, Box<dyn Model>, Values) {
     for m in fmus::REGISTRY {
         if let Ok(info) = m.info(None) {
@@ -48,8 +43,14 @@ fn init(name: &str, changes: &[(&str, Value)]) -> Result<Initialized, String> {
 
 #[test]
 fn every_block_initializes_and_steps_with_its_defaults() {
-    let standalone = fmus::standalone_examples().into_iter().map(|(name, _)| name);
-    for name in BLOCKS.iter().copied().chain(standalone) {
+    // Every block with a standalone face: all block FMUs but the Shaft.
+    let blocks: Vec<&str> = fmus::standalone_examples().into_iter().map(|(name, _)| name).collect();
+    for name in
+        ["Engine", "Dynamometer", "Gearbox7R", "Gearbox5R", "Gearbox1", "Tire", "LongitudinalDynamics", "Control"]
+    {
+        assert!(blocks.contains(&name), "{name} has no standalone face: {blocks:?}");
+    }
+    for name in blocks {
         let (mut m, mut v, info) = init(name, &[]).unwrap_or_else(|e| panic!("{name}: {e}"));
         for k in 0..20 {
             m.do_step(&mut v, k as f64 * 1e-2, 1e-2, &mut NoLog).unwrap_or_else(|e| panic!("{name}: {e}"));
