@@ -2,27 +2,11 @@
 //! and steps with its default values, and a bad parameter is refused at initialization with a
 //! message naming it, as the caller's bad argument (a failed step is the model's failure).
 
-use fmi2::{Log, Model, ModelInfo, Value, Values};
+mod common;
+
+use common::{model, NoLog};
+use fmi2::{Model, ModelInfo, Value, Values};
 use std::sync::Arc;
-
-struct NoLog;
-impl Log for NoLog {
-    fn warning(&mut self, _: &str) {}
-    fn info(&mut self, _: &str) {}
-}
-
-fn model(name: &str) -> (Arc<ModelInfo>, Box<dyn Model>, Values) {
-    for m in fmus::REGISTRY {
-        if let Ok(info) = m.info(None) {
-            if info.model_name == name {
-                let model = m.instantiate(&info, None).unwrap();
-                let values = Values::from_info(&info);
-                return (info, model, values);
-            }
-        }
-    }
-    panic!("no model {name}");
-}
 
 fn set(info: &ModelInfo, v: &mut Values, name: &str, x: Value) {
     *v.slot_mut(info.vr(name).unwrap()).unwrap() = x;

@@ -9,14 +9,10 @@
 //!
 //! `CONVERGENCE_TABLE=1` prints the values of every case.
 
-use fmi2::{Log, Model, ModelInfo, Value, Values};
-use std::sync::Arc;
+mod common;
 
-struct NoLog;
-impl Log for NoLog {
-    fn warning(&mut self, _: &str) {}
-    fn info(&mut self, _: &str) {}
-}
+use common::{model, NoLog};
+use fmi2::{Value, Values};
 
 /// The inputs of a case at a communication point (held over the step that starts there).
 type Inputs = fn(f64) -> Vec<(&'static str, Value)>;
@@ -33,19 +29,6 @@ struct Case {
     /// the stop time (for a value that is zero there, a stopped wheel), and whether it is
     /// continuous and compared over the whole run.
     outputs: &'static [(&'static str, f64, bool)],
-}
-
-fn model(name: &str) -> (Arc<ModelInfo>, Box<dyn Model>, Values) {
-    for m in fmus::REGISTRY {
-        if let Ok(info) = m.info(None) {
-            if info.model_name == name {
-                let model = m.instantiate(&info, None).unwrap();
-                let values = Values::from_info(&info);
-                return (info, model, values);
-            }
-        }
-    }
-    panic!("no model {name}");
 }
 
 /// The default internal step of `name` (the start value of its `internal_step` parameter).
