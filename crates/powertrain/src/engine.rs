@@ -65,7 +65,7 @@ T_s(ω)    = T_starter·clamp(1 − ω/ω_starter, 0, 1);  fires (runs) at ω �
 
 use crate::assembly::kinds::{integer, mass, real, BlockRuntime, Category, Change, Command, KindSpec, Role, SignalDef};
 use crate::assembly::{Assembly, Commands};
-use crate::params::{readable, ParamSpec, Relations, SignalSpec, SOLVER_PARAMS};
+use crate::params::{readable, ParamSpec, Relations, SignalSpec, PHI_START, SOLVER_PARAMS, W_START};
 use crate::solver::{
     BlockElement, BodyId, Coupling, ElemEval, ElemJac, ElemState, ElementId, ElementPhysics, Method, Network,
     NetworkBuilder, Ports,
@@ -753,26 +753,8 @@ pub const PARAMS: &[ParamSpec] = &[
         integer: false,
         description: "Idle governor gain K: fuel fraction added per relative speed deficit below idle",
     },
-    ParamSpec {
-        name: "w_start",
-        unit: "rad/s",
-        display_unit: Some("rpm"),
-        default: 650.0 * RPM,
-        min: -1e4,
-        max: 1e4,
-        integer: false,
-        description: "Initial crank speed",
-    },
-    ParamSpec {
-        name: "phi_start",
-        unit: "rad",
-        display_unit: Some("deg"),
-        default: 0.0,
-        min: -1e9,
-        max: 1e9,
-        integer: false,
-        description: "Initial crank angle",
-    },
+    ParamSpec { default: 650.0 * RPM, min: -1e4, max: 1e4, description: "Initial crank speed", ..W_START },
+    ParamSpec { description: "Initial crank angle", ..PHI_START },
 ];
 
 macro_rules! table_point {
