@@ -706,15 +706,9 @@ impl Controller {
 /// The update period of the Control FMU's state machine (same name as the solver step of the
 /// other blocks).
 pub const UPDATE_PARAMS: &[ParamSpec] = &[ParamSpec {
-    name: "internal_step",
-    unit: "s",
-    display_unit: Some("ms"),
-    default: 1e-3,
-    min: 1e-7,
-    max: 1.0,
-    integer: false,
     description: "Update period: a communication step is cut into equal substeps no longer than this and the \
                   controller is updated at the end of each",
+    ..crate::params::SOLVER_PARAMS[0]
 }];
 
 /// The Control block's own FMU: the controller, the communication time of its first step (it

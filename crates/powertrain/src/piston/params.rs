@@ -3,7 +3,7 @@
 
 use super::DEG;
 use crate::engine::{self, StallParams, RPM};
-use crate::params::{spec, ParamSpec, SignalSpec};
+use crate::params::{spec, ParamSpec, SignalSpec, SOLVER_PARAMS, W_START};
 
 /// The piston engine's default starter torque at standstill (N·m): it must carry the crank
 /// over the compression of the stopped engine (up to 1483 N·m for the default V8) and its
@@ -255,25 +255,12 @@ pub const PARAMS: &[ParamSpec] = &[
         integer: false,
         description: "Damping of the torsional damper",
     },
+    ParamSpec { default: 650.0 * RPM, min: -1e4, max: 1e4, description: "Initial speed of every body", ..W_START },
     ParamSpec {
-        name: "w_start",
-        unit: "rad/s",
-        display_unit: Some("rpm"),
-        default: 650.0 * RPM,
-        min: -1e4,
-        max: 1e4,
-        integer: false,
-        description: "Initial speed of every body",
-    },
-    ParamSpec {
-        name: "internal_step",
-        unit: "s",
-        display_unit: Some("ms"),
         default: 5e-5,
-        min: 1e-7,
         max: 1e-2,
-        integer: false,
         description: "Internal step (keep it below about 1 deg of crank angle at the highest speed)",
+        ..SOLVER_PARAMS[0]
     },
 ];
 
