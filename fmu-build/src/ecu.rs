@@ -15,7 +15,7 @@
 //! drives the vehicle as its built-in control does, up to the co-simulation's sampling: the
 //! control sees the vehicle at the communication points and its commands are held over a step.
 
-use crate::ssp::{block_values, Component, Link, Plan, Value};
+use crate::ssp::{block_values, ssp_step, Component, Link, Plan, Value};
 use fmi2::ModelInfo;
 use powertrain::assembly::{Description, Interface};
 use std::sync::Arc;
@@ -45,13 +45,7 @@ pub fn plan(desc: &Description, vehicle: &ModelInfo, models: &[Arc<ModelInfo>]) 
     let engine = need("engine")?;
     let clutch = need("clutch")?;
     let body = need("vehicle")?;
-    let step = match &desc.ssp.step_size {
-        Some(h) if !(h.get_ref().is_finite() && *h.get_ref() > 0.0) => {
-            return Err(desc.error_at(h.span(), &format!("[ssp] step_size = {} s must be positive", h.get_ref())))
-        }
-        Some(h) => *h.get_ref(),
-        None => DEFAULT_STEP,
-    };
+    let step = ssp_step(desc, DEFAULT_STEP)?;
     let control_info =
         models.iter().find(|m| m.model_name == "Control").ok_or_else(|| "no shipped model 'Control'".to_string())?;
     let v = vehicle.model_name.clone();

@@ -219,13 +219,7 @@ pub fn shaft_step_limit(c: f64, k: f64, j_reduced: f64) -> f64 {
 /// parameter and port exists), with `models` the shipped interfaces.
 pub fn plan(desc: &Description, models: &[Arc<ModelInfo>]) -> Result<Plan, powertrain::Error> {
     let interface = Interface::of(desc)?;
-    let step = match &desc.ssp.step_size {
-        Some(h) if !(h.get_ref().is_finite() && *h.get_ref() > 0.0) => {
-            return Err(desc.error_at(h.span(), &format!("[ssp] step_size = {} s must be positive", h.get_ref())))
-        }
-        Some(h) => *h.get_ref(),
-        None => desc.experiment.step_size,
-    };
+    let step = ssp_step(desc, desc.experiment.step_size)?;
     let mut components = Vec::new();
     for b in &desc.blocks {
         let Some(fmu) = block_fmu(&b.kind) else {
@@ -383,6 +377,18 @@ pub fn plan(desc: &Description, models: &[Arc<ModelInfo>]) -> Result<Plan, power
         stop_time: desc.experiment.stop_time,
         step,
     })
+}
+
+/// The SSP's communication step: the description's `[ssp] step_size` (refused at its line
+/// unless positive and finite), else `default`.
+pub fn ssp_step(desc: &Description, default: f64) -> Result<f64, powertrain::Error> {
+    match &desc.ssp.step_size {
+        Some(h) if !(h.get_ref().is_finite() && *h.get_ref() > 0.0) => {
+            Err(desc.error_at(h.span(), &format!("[ssp] step_size = {} s must be positive", h.get_ref())))
+        }
+        Some(h) => Ok(*h.get_ref()),
+        None => Ok(default),
+    }
 }
 
 /// The parameter values of block `b` of `desc` (given or default) bound to the parameters of its
