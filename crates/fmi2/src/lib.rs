@@ -42,5 +42,5 @@ pub const STANDARD_LOG_CATEGORIES: &[(&str, &str)] = &[
     ("logStatusDiscard", "Calls that return fmi2Discard"),
     ("logStatusError", "Calls that return fmi2Error"),
     ("logStatusFatal", "Calls that return fmi2Fatal"),
-    ("logAll", "Every call with its arguments"),
+    ("logAll", "Every call with its arguments (only once fmi2SetDebugLogging enables it or all categories)"),
 ];

@@ -9,8 +9,9 @@
 //!   category is enabled: model warnings (`logStatusWarning`, the call then returns
 //!   `fmi2Warning`), model events (`logEvents`) and call traces (`logAll`, formatted only
 //!   when enabled, so a disabled trace costs no allocation).
-//! - `fmi2SetDebugLogging(on, 0, NULL)` enables (or disables) every category; with names it
-//!   enables exactly those; an unknown name is an error and changes nothing.
+//! - With `loggingOn` at `fmi2Instantiate` every category but the call trace is enabled;
+//!   `fmi2SetDebugLogging(on, 0, NULL)` enables (or disables) every category, `logAll` too;
+//!   with names it enables exactly those; an unknown name is an error and changes nothing.
 //! - The logger is called as `logger(env, instanceName, status, category, "%s", message)`:
 //!   the message is an argument of a constant format, never the format itself. The category
 //!   is never NULL. NUL bytes in a message are dropped.
@@ -109,7 +110,10 @@ impl Logger {
             categories: info
                 .log_categories
                 .iter()
-                .map(|c| Category { name: c.name.clone(), c_name: c_string(&c.name), enabled: true })
+                // The call trace is verbose and formats a message at every call (libcosim
+                // instantiates with loggingOn and would get one per fmi2DoStep): it is on only
+                // once fmi2SetDebugLogging asks for it, by name or for all categories.
+                .map(|c| Category { name: c.name.clone(), c_name: c_string(&c.name), enabled: c.name != CATEGORY_ALL })
                 .collect(),
             last_error: String::new(),
             warned: false,

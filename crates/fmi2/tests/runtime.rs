@@ -347,9 +347,18 @@ fn reset_returns_to_the_instantiated_state() {
 fn logging_follows_set_debug_logging() {
     take_messages();
     let f = Fmu::new(&INTEGRATOR, true);
+    // loggingOn enables every category but the call trace, which is asked for explicitly.
     let trace = take_messages();
-    assert!(trace.iter().any(|m| m.category == "logAll" && m.text.contains("fmi2Instantiate")), "{trace:?}");
+    assert!(trace.iter().all(|m| m.category != "logAll"), "{trace:?}");
+    assert_eq!(f.setup(0.0, None), Status::Ok);
+    assert!(take_messages().is_empty());
+    assert_eq!(unsafe { rt::reset(f.c) }, Status::Ok);
+    assert_eq!(unsafe { rt::set_debug_logging(f.c, 1, 0, null()) }, Status::Ok);
+    assert_eq!(f.setup(0.0, None), Status::Ok);
+    let trace = take_messages();
+    assert!(trace.iter().any(|m| m.category == "logAll" && m.text.contains("fmi2SetupExperiment")), "{trace:?}");
     assert!(trace.iter().all(|m| m.instance == "inst" && m.env == ENV));
+    assert_eq!(unsafe { rt::reset(f.c) }, Status::Ok);
 
     unsafe {
         let cats = [c"logStatusWarning".as_ptr(), c"logNoSuchThing".as_ptr()];
@@ -402,6 +411,7 @@ fn logging_follows_set_debug_logging() {
 fn traced_calls_read_as_plain_text() {
     take_messages();
     let texts = |f: &Fmu, stop: Option<f64>| {
+        assert_eq!(unsafe { rt::set_debug_logging(f.c, 1, 0, null()) }, Status::Ok);
         assert_eq!(f.setup(0.0, stop), Status::Ok);
         assert_eq!(f.enter(), Status::Ok);
         assert_eq!(f.exit(), Status::Ok);
