@@ -19,7 +19,7 @@ use crate::assembly::kinds::{mass, real, BlockRuntime, Category, Command, KindSp
 use crate::assembly::{Assembly, Commands};
 use crate::params::{spec, ParamSpec, Relations, SignalSpec, SOLVER_PARAMS};
 use crate::solver::{BlockElement, BodyId, Coupling, ElementId, Network, NetworkBuilder, Ports};
-use crate::standalone::{angle, speed, torque, Face, Input, Output, Params, Standalone, METHOD};
+use crate::standalone::{angle, energy, speed, torque, Face, Input, Output, Params, Standalone, METHOD};
 
 crate::params! {
     pub const PARAMS;
@@ -207,6 +207,7 @@ impl Standalone for StandaloneDifferential {
                 "T_right",
                 "Torque the differential (mesh and lock) transmits to the right output, at the end of the last step",
             )),
+            energy("E_loss", "Energy lost in the mesh (its efficiency) and the lock since the start"),
         ],
         tag: *b"DIFF",
         ..Face::BASE
@@ -247,6 +248,7 @@ impl Standalone for StandaloneDifferential {
         out[5] = net.angle(d.right);
         out[6] = mesh.torque[1] + lock.torque[0];
         out[7] = mesh.torque[2] + lock.torque[1];
+        out[8] = net.dissipated(d.mesh, 0.0) + net.dissipated(d.lock, 0.0);
     }
 
     fn network(&self) -> Option<&crate::elements::Network> {

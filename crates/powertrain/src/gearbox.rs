@@ -27,7 +27,7 @@ use crate::assembly::{Assembly, Commands};
 use crate::params::{spec, ParamSpec, SignalSpec, SOLVER_PARAMS};
 use crate::solver::state::{decode, encode, NetworkState};
 use crate::solver::{BlockElement, BodyId, Coupling, ElementId, Network, NetworkBuilder, Ports};
-use crate::standalone::{angle, speed, torque, Face, Input, Output, Params, Standalone, ValueType, METHOD};
+use crate::standalone::{angle, energy, speed, torque, Face, Input, Output, Params, Standalone, ValueType, METHOD};
 use std::marker::PhantomData;
 
 macro_rules! ratio {
@@ -459,7 +459,7 @@ pub const START_PARAMS: &[ParamSpec] = &[
 const T_IN: SignalSpec = torque("T_in", "Torque driving the input shaft");
 const T_OUT: SignalSpec = torque("T_out", "Load torque resisting at the output shaft");
 const GEAR_DESCRIPTION: &str = "Selected gear: -1 reverse, 0 neutral, 1..n forward";
-const OUTPUTS: [Output; 6] = [
+const OUTPUTS: [Output; 7] = [
     speed("w_in", "Speed of the input shaft"),
     angle("phi_in", "Angle of the input shaft"),
     speed("w_out", "Speed of the output shaft"),
@@ -471,6 +471,7 @@ const OUTPUTS: [Output; 6] = [
         display_unit: None,
         description: "Engaged total ratio w_in/w_out (negative in reverse, 0 in neutral)",
     }),
+    energy("E_loss", "Energy lost in the mesh (its efficiency) and at gear engagements since the start"),
 ];
 
 /// The face of one gearbox model: its name, what it is, its gear (and range) documentation,
@@ -606,6 +607,7 @@ impl<M: GearboxModel> Standalone for StandaloneGearbox<M> {
         out[3] = net.angle(g.output);
         out[4] = f64::from(g.gear());
         out[5] = g.ratio().unwrap_or(0.0);
+        out[6] = net.dissipated(g.mesh, 0.0);
     }
 
     fn network(&self) -> Option<&crate::elements::Network> {

@@ -36,12 +36,21 @@ pub const INPUTS: &[SignalSpec] = &[
     SignalSpec { name: "w_2", unit: "rad/s", display_unit: Some("rpm"), description: "Speed of end 2" },
 ];
 
-pub const OUTPUTS: &[SignalSpec] = &[SignalSpec {
-    name: "T",
-    unit: "N.m",
-    display_unit: None,
-    description: "Shaft torque, eq. 1, held over the next communication step: loads end 1, drives end 2",
-}];
+pub const OUTPUTS: &[SignalSpec] = &[
+    SignalSpec {
+        name: "T",
+        unit: "N.m",
+        display_unit: None,
+        description: "Shaft torque, eq. 1, held over the next communication step: loads end 1, drives end 2",
+    },
+    SignalSpec {
+        name: "E_loss",
+        unit: "J",
+        display_unit: Some("kJ"),
+        description: "Energy the damping k has dissipated: the work of the damping part k·Δω of each torque held \
+                      over a step against the twist over that step, up to the last input point",
+    },
+];
 
 impl Shaft {
     pub fn new(c: f64, k: f64, phi_i: f64) -> Result<Shaft, String> {
@@ -109,6 +118,12 @@ pub struct StepCoupling {
     /// θ_n and Δω_n of the last step (the inputs it held).
     theta: f64,
     dw: f64,
+    /// The damping parts k·Δω of the torques held over the step ending at the last input point
+    /// and over the one after it.
+    damping: [f64; 2],
+    /// The damping's work since the start (J): Σ damping·(θ_(n+1) − θ_n) over the steps whose
+    /// ends have been inputs.
+    loss: f64,
 }
 
 impl StepCoupling {
@@ -117,7 +132,12 @@ impl StepCoupling {
     /// φ_i + φ_1 − φ_2 at the start).
     pub fn new(shaft: &Shaft, h_start: f64, theta: f64, dw: f64) -> StepCoupling {
         let start = shaft.c * (theta + 0.5 * h_start * dw) + shaft.k * dw;
-        StepCoupling { start, started: false, y: [0.0; 4], theta, dw }
+        StepCoupling { start, started: false, y: [0.0; 4], theta, dw, damping: [shaft.k * dw, 0.0], loss: 0.0 }
+    }
+
+    /// The energy the damping has dissipated since the start (J).
+    pub fn damping_loss(&self) -> f64 {
+        self.loss
     }
 
     /// Whether no step has been taken: the torque still follows the inputs (see [`Self::new`]).
@@ -136,6 +156,16 @@ impl StepCoupling {
     pub fn step(&mut self, shaft: &Shaft, theta: f64, dw: f64, h: f64) -> Result<f64, String> {
         let mut next = *self;
         let mut made_up = 0.0;
+        if next.started {
+            // The step that ended at these inputs held the torque whose damping part is
+            // damping[0]; the torque computed now is held over the step after the next one.
+            next.loss += next.damping[0] * (theta - next.theta);
+            next.damping = [next.damping[1], shaft.k * dw];
+        } else {
+            // The first step holds the start torque (its damping part from the start inputs);
+            // the torque computed now is held over the second.
+            next.damping = [next.damping[0], shaft.k * dw];
+        }
         if !next.started {
             // The past as steady turning at the speeds of the start: y_{−j} the twist at the
             // middle of step −j, θ_{−1} one step back. The masses held the start torque over

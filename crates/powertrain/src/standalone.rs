@@ -105,6 +105,12 @@ pub const fn torque(name: &'static str, description: &'static str) -> SignalSpec
     SignalSpec { name, unit: "N.m", display_unit: None, description }
 }
 
+/// An energy state output (J, shown in kJ): what a block has dissipated since the start, for
+/// an energy audit across the components of a co-simulation.
+pub const fn energy(name: &'static str, description: &'static str) -> Output {
+    Output::state(SignalSpec { name, unit: "J", display_unit: Some("kJ"), description })
+}
+
 /// A speed state output (rad/s, shown in rpm).
 pub const fn speed(name: &'static str, description: &'static str) -> Output {
     Output::state(SignalSpec { name, unit: "rad/s", display_unit: Some("rpm"), description })

@@ -194,3 +194,34 @@ fn a_chain_is_stable_while_its_highest_mode_is_within_the_step_limit() {
         }
     }
 }
+
+#[test]
+fn the_damping_loss_closes_the_energy_books_of_a_damped_oscillator() {
+    // J_1 = J_2 = 1 kg.m2, c = 1e4 N.m/rad, k = 10 N.m.s/rad (the FMUs' defaults), one inertia
+    // at 10 rad/s: the oscillation decays at k/J_reduced = 20 1/s to both turning at 5 rad/s
+    // (momentum), so the damping takes 50 − 25 = 25 J. At every point the kinetic and elastic
+    // energy plus the loss the coupling books is the 50 J of the start.
+    let (j, h) = ([1.0, 1.0], 1e-3);
+    let shaft = Shaft::new(1e4, 10.0, 0.0).unwrap();
+    let mut m = [Inertia::new(j[0], 10.0, 0.0, h, METHOD).unwrap(), Inertia::new(j[1], 0.0, 0.0, h, METHOD).unwrap()];
+    let mut coupling = StepCoupling::new(&shaft, h, 0.0, 10.0);
+    let mut torque = coupling.start_torque();
+    let mut worst = 0.0f64;
+    for _ in 0..2000 {
+        let (theta, dw) = (shaft.twist(m[0].angle(), m[1].angle()), m[0].speed() - m[1].speed());
+        let next = coupling.step(&shaft, theta, dw, h).unwrap();
+        let stored =
+            0.5 * j[0] * m[0].speed().powi(2) + 0.5 * j[1] * m[1].speed().powi(2) + 0.5 * shaft.c * theta * theta;
+        // The loss is booked up to the last input point: the points' energies and it add up.
+        worst = worst.max(((stored + coupling.damping_loss()) / 50.0 - 1.0).abs());
+        for (i, mass) in m.iter_mut().enumerate() {
+            let (t_1, t_2) = if i == 0 { (0.0, torque) } else { (torque, 0.0) };
+            mass.advance(t_1, t_2, 1).unwrap();
+        }
+        torque = next;
+    }
+    let loss = coupling.damping_loss();
+    println!("2 s: damping loss {loss:.4} J (25 J exact), energy books within {:.3} % of 50 J", 100.0 * worst);
+    assert!((loss / 25.0 - 1.0).abs() < 1e-3, "{loss}");
+    assert!(worst < 2e-3, "stored + loss off 50 J by {worst}");
+}

@@ -36,7 +36,9 @@ pub fn info() -> Result<ModelInfo, String> {
              0.2 % at h²·c/J = 0.02 (the defaults at h = 1 ms). The torque depends on the inputs of \
              the previous points only (no direct feedthrough), so a master may step every FMU at \
              once (Jacobi); before the first step it follows the inputs (T_0 above, for a first \
-             step of h_start). The shaft has no internal step.",
+             step of h_start). The shaft has no internal step. E_loss books the damping's work \
+             (the damping part k·Δω of each torque held over a step times the twist over that \
+             step), for an energy audit across the components.",
         ),
     );
     iface::params(&mut b, shaft::PARAMS);
@@ -55,7 +57,7 @@ pub fn info() -> Result<ModelInfo, String> {
 /// The Shaft FMU: its value references and the coupling's state.
 #[derive(Clone)]
 struct ShaftFmu {
-    vr: [u32; 9],
+    vr: [u32; 10],
     coupling: StepCoupling,
 }
 
@@ -68,9 +70,10 @@ const W_1: usize = 5;
 const PHI_2: usize = 6;
 const W_2: usize = 7;
 const T: usize = 8;
+const E_LOSS: usize = 9;
 
 pub fn make(info: &Arc<ModelInfo>) -> Result<Box<dyn Model>, String> {
-    let vr = iface::vrs(info, ["c", "k", "phi_i", "h_start", "phi_1", "w_1", "phi_2", "w_2", "T"])?;
+    let vr = iface::vrs(info, ["c", "k", "phi_i", "h_start", "phi_1", "w_1", "phi_2", "w_2", "T", "E_loss"])?;
     let coupling = StepCoupling::new(&Shaft { c: 0.0, k: 0.0, phi_i: 0.0 }, 0.0, 0.0, 0.0);
     Ok(Box::new(ShaftFmu { vr, coupling }))
 }
@@ -93,6 +96,7 @@ impl ShaftFmu {
         let (theta, dw) = self.inputs(&s, v);
         self.coupling = StepCoupling::new(&s, v.real(self.vr[H_START]), theta, dw);
         v.set_real(self.vr[T], self.coupling.start_torque());
+        v.set_real(self.vr[E_LOSS], 0.0);
     }
 }
 
@@ -120,6 +124,7 @@ impl Model for ShaftFmu {
         let torque = coupling.step(&s, theta, dw, h).map_err(fmi2::Error::model)?;
         self.coupling = coupling;
         v.set_real(self.vr[T], torque);
+        v.set_real(self.vr[E_LOSS], coupling.damping_loss());
         Ok(())
     }
     /// Until the first step the torque follows the inputs (the start torque); after, it is the
