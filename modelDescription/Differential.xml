@@ -1,10 +1,15 @@
 <?xml version="1.0" encoding="UTF-8"?>
-<fmiModelDescription fmiVersion="2.0" modelName="Differential" guid="{d5a02551-5c7f-0ab5-db49-ba10820d2ef6}" description="Differential (or transfer case with asymmetric split) with a lock: pinion and two side shafts (Kučera &amp; Píštěk eqs. 3-4)" author="powertrain-fmu contributors" version="0.1.0" generationTool="powertrain-fmu 0.1.0" license="MIT" generationDateAndTime="1970-01-01T00:00:00Z" variableNamingConvention="structured" numberOfEventIndicators="0">
+<fmiModelDescription fmiVersion="2.0" modelName="Differential" guid="{d1e12834-9741-70b3-64a2-45f5ff9b8641}" description="Differential (or transfer case with asymmetric split) with a lock: pinion and two side shafts (Kučera &amp; Píštěk eqs. 3-4)" author="powertrain-fmu contributors" version="0.1.0" generationTool="powertrain-fmu 0.1.0" license="MIT" generationDateAndTime="1970-01-01T00:00:00Z" variableNamingConvention="structured" numberOfEventIndicators="0">
   <CoSimulation modelIdentifier="Differential" needsExecutionTool="false" canHandleVariableCommunicationStepSize="true" canInterpolateInputs="false" maxOutputDerivativeOrder="0" canRunAsynchronuously="false" canBeInstantiatedOnlyOncePerProcess="false" canNotUseMemoryManagementFunctions="true" canGetAndSetFMUstate="true" canSerializeFMUstate="true" providesDirectionalDerivative="false"/>
   <UnitDefinitions>
     <Unit name="1">
       <BaseUnit/>
       <DisplayUnit name="%" factor="100"/>
+    </Unit>
+    <Unit name="J">
+      <BaseUnit kg="1" m="2" s="-2"/>
+      <DisplayUnit name="kJ" factor="0.001"/>
+      <DisplayUnit name="MJ" factor="1e-6"/>
     </Unit>
     <Unit name="N.m">
       <BaseUnit kg="1" m="2" s="-2"/>
@@ -33,7 +38,7 @@
     <Category name="logStatusDiscard" description="Calls that return fmi2Discard"/>
     <Category name="logStatusError" description="Calls that return fmi2Error"/>
     <Category name="logStatusFatal" description="Calls that return fmi2Fatal"/>
-    <Category name="logAll" description="Every call with its arguments"/>
+    <Category name="logAll" description="Every call with its arguments (only once fmi2SetDebugLogging enables it or all categories)"/>
   </LogCategories>
   <DefaultExperiment startTime="0" stopTime="1" stepSize="0.001"/>
   <ModelVariables>
@@ -100,6 +105,9 @@
     <ScalarVariable name="T_right" valueReference="20" description="Torque the differential (mesh and lock) transmits to the right output, at the end of the last step" causality="output" variability="continuous" initial="calculated">
       <Real unit="N.m"/>
     </ScalarVariable>
+    <ScalarVariable name="E_loss" valueReference="21" description="Energy lost in the mesh (its efficiency) and the lock since the start" causality="output" variability="continuous" initial="calculated">
+      <Real unit="J" displayUnit="kJ"/>
+    </ScalarVariable>
   </ModelVariables>
   <ModelStructure>
     <Outputs>
@@ -111,6 +119,7 @@
       <Unknown index="19" dependencies=""/>
       <Unknown index="20" dependencies=""/>
       <Unknown index="21" dependencies=""/>
+      <Unknown index="22" dependencies=""/>
     </Outputs>
     <InitialUnknowns>
       <Unknown index="14"/>
@@ -121,6 +130,7 @@
       <Unknown index="19"/>
       <Unknown index="20"/>
       <Unknown index="21"/>
+      <Unknown index="22"/>
     </InitialUnknowns>
   </ModelStructure>
 </fmiModelDescription>

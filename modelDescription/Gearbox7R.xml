@@ -1,10 +1,15 @@
 <?xml version="1.0" encoding="UTF-8"?>
-<fmiModelDescription fmiVersion="2.0" modelName="Gearbox7R" guid="{5ebe3268-02c3-2216-ffd2-87d15b8c4ded}" description="Transmission with 7 forward gears and reverse with a normal and a reduced range (14 forward ratios): input and output shafts joined by the engaged gear mesh (Kučera &amp; Píštěk §2.5)" author="powertrain-fmu contributors" version="0.1.0" generationTool="powertrain-fmu 0.1.0" license="MIT" generationDateAndTime="1970-01-01T00:00:00Z" variableNamingConvention="structured" numberOfEventIndicators="0">
+<fmiModelDescription fmiVersion="2.0" modelName="Gearbox7R" guid="{0972c358-76f2-e631-963a-47a858038258}" description="Transmission with 7 forward gears and reverse with a normal and a reduced range (14 forward ratios): input and output shafts joined by the engaged gear mesh (Kučera &amp; Píštěk §2.5)" author="powertrain-fmu contributors" version="0.1.0" generationTool="powertrain-fmu 0.1.0" license="MIT" generationDateAndTime="1970-01-01T00:00:00Z" variableNamingConvention="structured" numberOfEventIndicators="0">
   <CoSimulation modelIdentifier="Gearbox7R" needsExecutionTool="false" canHandleVariableCommunicationStepSize="true" canInterpolateInputs="false" maxOutputDerivativeOrder="0" canRunAsynchronuously="false" canBeInstantiatedOnlyOncePerProcess="false" canNotUseMemoryManagementFunctions="true" canGetAndSetFMUstate="true" canSerializeFMUstate="true" providesDirectionalDerivative="false"/>
   <UnitDefinitions>
     <Unit name="1">
       <BaseUnit/>
       <DisplayUnit name="%" factor="100"/>
+    </Unit>
+    <Unit name="J">
+      <BaseUnit kg="1" m="2" s="-2"/>
+      <DisplayUnit name="kJ" factor="0.001"/>
+      <DisplayUnit name="MJ" factor="1e-6"/>
     </Unit>
     <Unit name="N.m">
       <BaseUnit kg="1" m="2" s="-2"/>
@@ -33,7 +38,7 @@
     <Category name="logStatusDiscard" description="Calls that return fmi2Discard"/>
     <Category name="logStatusError" description="Calls that return fmi2Error"/>
     <Category name="logStatusFatal" description="Calls that return fmi2Fatal"/>
-    <Category name="logAll" description="Every call with its arguments"/>
+    <Category name="logAll" description="Every call with its arguments (only once fmi2SetDebugLogging enables it or all categories)"/>
   </LogCategories>
   <DefaultExperiment startTime="0" stopTime="1" stepSize="0.001"/>
   <ModelVariables>
@@ -115,6 +120,9 @@
     <ScalarVariable name="ratio_engaged" valueReference="25" description="Engaged total ratio w_in/w_out (negative in reverse, 0 in neutral)" causality="output" variability="continuous" initial="calculated">
       <Real unit="1"/>
     </ScalarVariable>
+    <ScalarVariable name="E_loss" valueReference="26" description="Energy lost in the mesh (its efficiency) and at gear engagements since the start" causality="output" variability="continuous" initial="calculated">
+      <Real unit="J" displayUnit="kJ"/>
+    </ScalarVariable>
   </ModelVariables>
   <ModelStructure>
     <Outputs>
@@ -124,6 +132,7 @@
       <Unknown index="24" dependencies=""/>
       <Unknown index="25" dependencies=""/>
       <Unknown index="26" dependencies=""/>
+      <Unknown index="27" dependencies=""/>
     </Outputs>
     <InitialUnknowns>
       <Unknown index="21"/>
@@ -132,6 +141,7 @@
       <Unknown index="24"/>
       <Unknown index="25"/>
       <Unknown index="26"/>
+      <Unknown index="27"/>
     </InitialUnknowns>
   </ModelStructure>
 </fmiModelDescription>

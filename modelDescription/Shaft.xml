@@ -1,7 +1,12 @@
 <?xml version="1.0" encoding="UTF-8"?>
-<fmiModelDescription fmiVersion="2.0" modelName="Shaft" guid="{558d99d4-a41b-a704-9cf9-3dde5317acef}" description="Torsional shaft T = c·(φ_i + φ_1 − φ_2) + k·(ω_1 − ω_2) (Kučera &amp; Píštěk eq. 1), coupled for co-simulation: T is held over the next communication step" author="powertrain-fmu contributors" version="0.1.0" generationTool="powertrain-fmu 0.1.0" license="MIT" generationDateAndTime="1970-01-01T00:00:00Z" variableNamingConvention="structured" numberOfEventIndicators="0">
+<fmiModelDescription fmiVersion="2.0" modelName="Shaft" guid="{fcf5d44f-7ff3-3758-8b3e-ee80b5a8e1be}" description="Torsional shaft T = c·(φ_i + φ_1 − φ_2) + k·(ω_1 − ω_2) (Kučera &amp; Píštěk eq. 1), coupled for co-simulation: T is held over the next communication step" author="powertrain-fmu contributors" version="0.1.0" generationTool="powertrain-fmu 0.1.0" license="MIT" generationDateAndTime="1970-01-01T00:00:00Z" variableNamingConvention="structured" numberOfEventIndicators="0">
   <CoSimulation modelIdentifier="Shaft" needsExecutionTool="false" canHandleVariableCommunicationStepSize="true" canInterpolateInputs="false" maxOutputDerivativeOrder="0" canRunAsynchronuously="false" canBeInstantiatedOnlyOncePerProcess="false" canNotUseMemoryManagementFunctions="true" canGetAndSetFMUstate="true" canSerializeFMUstate="true" providesDirectionalDerivative="false"/>
   <UnitDefinitions>
+    <Unit name="J">
+      <BaseUnit kg="1" m="2" s="-2"/>
+      <DisplayUnit name="kJ" factor="0.001"/>
+      <DisplayUnit name="MJ" factor="1e-6"/>
+    </Unit>
     <Unit name="N.m">
       <BaseUnit kg="1" m="2" s="-2"/>
       <DisplayUnit name="kN.m" factor="0.001"/>
@@ -33,7 +38,7 @@
     <Category name="logStatusDiscard" description="Calls that return fmi2Discard"/>
     <Category name="logStatusError" description="Calls that return fmi2Error"/>
     <Category name="logStatusFatal" description="Calls that return fmi2Fatal"/>
-    <Category name="logAll" description="Every call with its arguments"/>
+    <Category name="logAll" description="Every call with its arguments (only once fmi2SetDebugLogging enables it or all categories)"/>
   </LogCategories>
   <DefaultExperiment startTime="0" stopTime="1" stepSize="0.001"/>
   <ModelVariables>
@@ -64,13 +69,18 @@
     <ScalarVariable name="T" valueReference="8" description="Shaft torque, eq. 1, held over the next communication step: loads end 1, drives end 2" causality="output" variability="continuous" initial="calculated">
       <Real unit="N.m"/>
     </ScalarVariable>
+    <ScalarVariable name="E_loss" valueReference="9" description="Energy the damping k has dissipated: the work of the damping part k·Δω of each torque held over a step against the twist over that step, up to the last input point" causality="output" variability="continuous" initial="calculated">
+      <Real unit="J" displayUnit="kJ"/>
+    </ScalarVariable>
   </ModelVariables>
   <ModelStructure>
     <Outputs>
       <Unknown index="9" dependencies=""/>
+      <Unknown index="10" dependencies=""/>
     </Outputs>
     <InitialUnknowns>
       <Unknown index="9"/>
+      <Unknown index="10"/>
     </InitialUnknowns>
   </ModelStructure>
 </fmiModelDescription>

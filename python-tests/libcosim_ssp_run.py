@@ -3,14 +3,16 @@ resources/, the SSV parameter sets, the connections' linear transformations and 
 default experiment's fixed-step annotation) and prints the observed values as JSON. Run by
 test_ssp.py in a subprocess, so that a crash in libcosim cannot take pytest down.
 
-Usage: python libcosim_ssp_run.py SPEC.json, SPEC having ssp (the .ssp file), steps, and observe
+Usage: python libcosim_ssp_run.py SPEC.json, SPEC having ssp (the .ssp file), steps, observe
 ([[component, variable], ...] for Real variables, [component, variable, "integer"] for Integer
-ones). Prints {"values": [[...] after each step],
-"time_ns": [...]}. Exits non-zero with a message when the SSP does not load or a step fails.
+ones) and optionally every (sample every that many steps, default 1). Prints {"values": [[...]
+after each sample],
+"time_ns": [...], "step_wall": seconds spent stepping}. Exits non-zero with a message when the SSP does not load or a step fails.
 """
 
 import json
 import sys
+import time
 
 from libcosimpy.CosimExecution import CosimExecution
 from libcosimpy.CosimLogging import CosimLogLevel, log_output_level
@@ -43,12 +45,14 @@ def main() -> None:
         read = observer.last_integer_values if kind == ["integer"] else observer.last_real_values
         refs.append((slaves[component], variables[component][variable], read))
     values, times = [], []
-    for k in range(spec["steps"]):
-        if not execution.step():
-            sys.exit(f"step {k + 1} failed")
+    every = int(spec.get("every", 1))
+    start = time.perf_counter()
+    for k in range(0, spec["steps"], every):
+        if not execution.step(step_count=min(every, spec["steps"] - k)):
+            sys.exit(f"a step after step {k} failed")
         values.append([read(slave_index=i, variable_references=[r])[0] for i, r, read in refs])
         times.append(execution.status().current_time)
-    json.dump({"values": values, "time_ns": times}, sys.stdout)
+    json.dump({"values": values, "time_ns": times, "step_wall": time.perf_counter() - start}, sys.stdout)
 
 
 if __name__ == "__main__":

@@ -1,8 +1,10 @@
 """SSPs of block FMUs (`fmu-build --ssp`): the generated SystemStructure.ssd and SSV files valid
 against the SSP schemas, the undamped two-mass oscillator keeping its energy and momentum in
 libcosim (its own SSP loader) and in a plain Jacobi master on fmpy, a driveline SSP following the
-assembly FMU of the same description, and the refusals (file and line for bad descriptions,
-libcosim's message for a broken SSP).
+assembly FMU of the same description, the 6x6 truck as an SSP of block FMUs and sub-assemblies
+(and partitioned) against the monolithic vehicle6x6.fmu with an energy audit over its
+components, the truck in a loop with the Control FMU as its ECU, and the refusals (file and line
+for bad descriptions, libcosim's message for a broken SSP).
 
 The SSPs are written by the fmu-build binary of the build (`cargo run --release -p fmu-build --
 all` builds it and the library it packages) into the test's temporary folder.
@@ -257,16 +259,16 @@ def test_driveline_ssp_follows_the_assembly_fmu(driveline, tmp_path):
 # Refusals
 
 
+TRUCK_TEXT = (REPO / "vehicles" / "vehicle6x6.toml").read_text()
+
 REFUSED = {
-    "wheel": (
-        OSCILLATOR.read_text().replace('[blocks.j2]\ntype = "inertia"', '[blocks.j2]\ntype = "inertia"\n\n[blocks.w]\ntype = "wheel"\naxle = 1\n\n[blocks.vehicle]\ntype = "vehicle"\naxles = 1')
-        .replace('["shaft.b", "j2.a"],', '["shaft.b", "j2.a"],\n  ["j2.b", "w.hub"],'),
-        "type 'vehicle' has no block FMU yet",
+    "partition cutting a rigid joint": (
+        TRUCK_TEXT.replace("[ssp]\n", '[ssp]\npartitions = { a = ["engine"], b = ["clutch"] }\n'),
+        "block 'clutch' is joined without a shaft to block 'engine' of partition 'a'",
     ),
-    "flanges joined": (
-        OSCILLATOR.read_text().replace('["shaft.b", "j2.a"],', '["shaft.b", "j2.a"],\n  ["j2.b", "j3.a"],')
-        + '\n[blocks.j3]\ntype = "inertia"\n',
-        "joins two mass flanges",
+    "partition holding a shaft but not its end": (
+        TRUCK_TEXT.replace("[ssp]\n", '[ssp]\npartitions = { a = ["engine", "input_shaft"] }\n'),
+        "partition 'a' holds shaft 'input_shaft' but not block 'gearbox' at its end",
     ),
     "step too long": (
         OSCILLATOR.read_text() + "\n[ssp]\nstep_size = 0.01\n",
@@ -403,3 +405,202 @@ def test_ecu_in_the_loop_reproduces_the_built_in_control_run(ecu_ssp, tmp_path):
     assert worst_shift <= 0.1
     assert worst_speed < 0.005
     assert abs(cosim[-1, 0]) < 0.01 and cosim[:, 3].max() > 1e4, "it brakes to a stop"
+
+
+# ------------------------------------------------------------------------------------------
+# The 6x6 truck as an SSP: block FMUs (and its partitioned variant) against the monolithic FMU
+
+PARTITIONS = (
+    'partitions = { powertrain = ["engine", "clutch", "input_shaft", "gearbox"], '
+    'axles = ["transfer", "propshaft_front", "propshaft_rear", "bogie", "propshaft_middle", "propshaft_back", '
+    '"diff_front", "diff_middle", "diff_rear"], body = ["vehicle"] }\n'
+)
+ENERGY_BOOKS = ["kinetic", "clutch", "gears", "tire_slip", "rolling", "air", "brakes", "shafts", "grade", "stored"]
+
+
+@pytest.fixture(scope="module")
+def truck_ssp(work):
+    """vehicles/vehicle6x6.toml as an SSP: one component per block, the engine with the clutch
+    and the body with its wheels sub-assemblies, the Control FMU (step 0.25 ms, its [ssp])."""
+    return write_ssp(TRUCK, work / "truck")
+
+
+@pytest.fixture(scope="module")
+def partitioned_ssp(work):
+    """The truck in three partitions (engine, clutch and gearbox | axles | body) cut through
+    the propshaft and the six half-shafts."""
+    folder = work / "partitioned"
+    folder.mkdir()
+    desc = folder / "vehicle6x6_partitioned.toml"
+    desc.write_text(TRUCK_TEXT.replace('name = "vehicle6x6"', 'name = "vehicle6x6_partitioned"')
+                    .replace("[ssp]\n", "[ssp]\n" + PARTITIONS))
+    shutil.copy(REPO / "vehicles" / "315_80R22.5_pac2002.tir", folder)
+    return write_ssp(desc, folder / "out")
+
+
+def ssp_parts(ssp):
+    """(component → model, component → {parameter: value}) of an SSP."""
+    ns = {"ssd": "http://ssp-standard.org/SSP1/SystemStructureDescription",
+          "ssv": "http://ssp-standard.org/SSP1/SystemStructureParameterValues"}
+    with zipfile.ZipFile(ssp) as z:
+        ssd = etree.fromstring(z.read("SystemStructure.ssd"))
+        models = {c.get("name"): pathlib.Path(c.get("source")).stem for c in ssd.iterfind(".//ssd:Component", ns)}
+        params = {}
+        for n in (n for n in z.namelist() if n.endswith(".ssv")):
+            doc = etree.fromstring(z.read(n))
+            params[doc.get("name")] = {p.get("name"): float(p[0].get("value")) for p in doc.iterfind(".//ssv:Parameter", ns)
+                                       if p[0].get("value") not in ("true", "false")}
+    return models, params
+
+
+class Audit:
+    """The energy books of every component of a truck SSP, read at the sampled points: each
+    sub-assembly's own audit (kinetic, stored and every dissipation it books), each gearbox and
+    differential FMU's kinetic energy and E_loss, each shaft's elastic energy ½·c·θ² (θ from its
+    inputs) and E_loss (its damping). Their sum against the engine's work: what the couplings
+    made or lost."""
+
+    def __init__(self, ssp):
+        self.models, self.params = ssp_parts(ssp)
+        self.observe, self.terms = [], []
+
+        def at(comp, var):
+            self.observe.append([comp, var])
+            return len(self.observe) - 1
+
+        for comp, model in self.models.items():
+            p = self.params.get(comp, {})
+            if model.startswith("vehicle6x6"):
+                self.terms.append(("books", [at(comp, f"energy.{b}") for b in ENERGY_BOOKS]))
+                if any(k.startswith("engine.") for k in p):
+                    self.engine = at(comp, "energy.engine_work")
+            elif model == "Shaft":
+                assert p.get("phi_i", 0.0) == 0.0
+                self.terms.append(("shaft", (p["c"], at(comp, "phi_1"), at(comp, "phi_2"), at(comp, "E_loss"))))
+            elif model.startswith("Gearbox") or model == "Differential":
+                ports = [("J_in", "w_in"), ("J_out", "w_out")] if model.startswith("Gearbox") else \
+                    [("J_in", "w_in"), ("J_l", "w_l"), ("J_r", "w_r")]
+                assert all(v == 0.0 for k, v in p.items() if k.endswith("_start")), f"{comp} starts at rest"
+                self.terms.append(("block", ([(p[j], at(comp, w)) for j, w in ports], at(comp, "E_loss"))))
+            else:
+                assert model == "Control", model
+
+    def residual(self, values):
+        """(engine work, engine work minus the sum of the books) at every point."""
+        total = np.zeros(len(values))
+        for kind, t in self.terms:
+            if kind == "books":
+                total += values[:, t].sum(axis=1)
+            elif kind == "shaft":
+                c, p1, p2, loss = t
+                total += 0.5 * c * (values[:, p1] - values[:, p2]) ** 2 + values[:, loss]
+            else:
+                ports, loss = t
+                total += sum(0.5 * j * values[:, w] ** 2 for j, w in ports) + values[:, loss]
+        work = values[:, self.engine]
+        return work, work - total
+
+
+def compare_with_the_monolithic_run(ssp, body, engine, stop, tmp_path):
+    """Runs the truck SSP in libcosim at its own step for `stop` s, sampled every 20 ms, against
+    the monolithic vehicle6x6.fmu at its default 20 ms communication step; prints and returns
+    the figures of issue 15 and the energy audit."""
+    audit = Audit(ssp)
+    with zipfile.ZipFile(ssp) as z:
+        h = float(etree.fromstring(z.read("SystemStructure.ssd")).find(".//{*}FixedStepAlgorithm").get("baseStepSize"))
+    every = int(round(0.02 / h))
+    observed = [[body, "vehicle.speed"], [engine, "engine.speed"], ["control", "gear", "integer"]] + audit.observe
+    spec = tmp_path / "libcosim_spec.json"
+    spec.write_text(json.dumps({"ssp": str(ssp), "steps": int(round(stop / h)), "every": every, "observe": observed}))
+    proc = subprocess.run([sys.executable, str(HERE / "libcosim_ssp_run.py"), str(spec)], capture_output=True,
+                          text=True, timeout=900)
+    assert proc.returncode == 0, f"{proc.stdout[-2000:]}\n{proc.stderr[-4000:]}"
+    out = json.loads(proc.stdout)
+    values, t = np.array(out["values"]), np.array(out["time_ns"]) * 1e-9
+    names = ["vehicle.speed", "engine.speed", "gearbox.gear", "control.phase"]
+    mono = fmpy.simulate_fmu(str(fmu_dir() / "vehicle6x6.fmu"), stop_time=stop, output_interval=0.02, output=names)
+    n = len(t)
+    np.testing.assert_allclose(t, mono["time"][1 : n + 1], rtol=0, atol=1e-9)
+    ref = np.column_stack([mono[x][1 : n + 1] for x in names])
+    gears, ref_gears = gear_changes(t, values[:, 2]), gear_changes(t, ref[:, 2])
+    print("gear changes, SSP:      ", [(round(a, 3), g) for a, g in gears])
+    print("gear changes, assembly: ", [(round(a, 3), g) for a, g in ref_gears])
+    # The engine speed away from the control's events: each shift, and the start of braking
+    # (phase 6), where the clutch opens and the engine falls to idle within 0.1 s; both are
+    # triggered by thresholds (the engine speed reaching ω_up, ω_brake) that a difference of
+    # 0.05 % in speed moves by tens of milliseconds.
+    shifts = np.array([a for a, _ in ref_gears])
+    braking = t[np.nonzero(np.diff(ref[:, 3]) != 0)[0] + 1][ref[1:, 3][np.diff(ref[:, 3]) != 0] == 6]
+    events = np.concatenate([shifts, braking])
+    far = np.all(np.abs(t[:, None] - shifts[None, :]) > 0.2, axis=1)
+    far_events = np.all(np.abs(t[:, None] - events[None, :]) > 0.2, axis=1)
+    v_span, w_span = np.ptp(ref[:, 0]), np.ptp(ref[:, 1])
+    dv, dw = values[:, 0] - ref[:, 0], values[:, 1] - ref[:, 1]
+
+    def stop_time(v):
+        return t[np.nonzero(v > 0.01)[0][-1] + 1]
+
+    work, residual = audit.residual(values[:, 3:])
+    figures = {
+        "gears": [g for _, g in gears], "ref_gears": [g for _, g in ref_gears],
+        "shift": max(abs(a - b) for (a, _), (b, _) in zip(gears, ref_gears)),
+        "v": np.max(np.abs(dv)) / v_span,
+        "w_rms": np.sqrt(np.mean(dw ** 2)) / w_span,
+        "w_far": np.max(np.abs(dw[far])) / w_span,
+        "w_far_events": np.max(np.abs(dw[far_events])) / w_span,
+        "braking": list(braking),
+        "stop": abs(stop_time(values[:, 0]) - stop_time(ref[:, 0])),
+        "audit": np.max(np.abs(residual)) / work[-1],
+    }
+    print(f"{ssp.name} in libcosim at {h * 1e3:g} ms against the assembly FMU, {stop:g} s: gears within "
+          f"{figures['shift'] * 1e3:.0f} ms; vehicle speed within {100 * figures['v']:.3f} % of its range "
+          f"{v_span * 3.6:.1f} km/h; engine speed {100 * figures['w_rms']:.3f} % RMS and within "
+          f"{100 * figures['w_far']:.2f} % more than 0.2 s from a shift, {100 * figures['w_far_events']:.2f} % more than "
+          f"0.2 s from a shift and the start of braking at {figures['braking']} s (of {w_span * 30 / np.pi:.0f} rpm); "
+          f"stops {figures['stop'] * 1e3:.0f} ms apart; energy audit over {len(audit.terms)} components closes to "
+          f"{figures['audit']:.1e} of the engine work {work[-1] / 1e6:.2f} MJ")
+    return figures
+
+
+def check_truck_figures(f):
+    assert f["gears"] == f["ref_gears"]
+    engaged = [g for g in f["ref_gears"] if g > 0]
+    assert engaged[-6:] == [2, 3, 4, 5, 6, 7], "every upshift"
+    assert f["shift"] <= 0.1
+    assert f["v"] < 0.01
+    assert f["w_rms"] < 0.005
+    assert len(f["braking"]) == 1
+    assert f["w_far_events"] < 0.03
+    assert f["stop"] <= 0.2
+    assert f["audit"] < 0.01
+
+
+def test_truck_ssp_of_block_fmus_reproduces_the_monolithic_run_and_closes_its_energy_books(truck_ssp, tmp_path):
+    check_truck_figures(compare_with_the_monolithic_run(truck_ssp, "vehicle", "clutch_engine", 100.0, tmp_path))
+
+
+def test_partitioned_truck_ssp_reproduces_the_monolithic_run_and_closes_its_energy_books(partitioned_ssp, tmp_path):
+    """Through the start, every shift, the braking and the stop (at 73 s) into the first 3 s of
+    the hold. Not the whole hold: there the axle partition's propshafts, solved inside its FMU
+    next to the half-shafts' cuts, swing up (an energy error of 0.1 % of the engine work by 90 s
+    and growing); fmu-build warns of such partitions (docs/design.md)."""
+    check_truck_figures(compare_with_the_monolithic_run(partitioned_ssp, "body", "powertrain", 76.0, tmp_path))
+
+
+@pytest.mark.parametrize("which", ["truck", "partitioned"])
+def test_truck_ssps_validate_against_the_ssp_schemas(which, truck_ssp, partitioned_ssp):
+    ssp = truck_ssp if which == "truck" else partitioned_ssp
+    ssd_schema, ssv_schema = schema("SystemStructureDescription.xsd"), schema("SystemStructureParameterValues.xsd")
+    models, _ = ssp_parts(ssp)
+    with zipfile.ZipFile(ssp) as z:
+        ssd = etree.fromstring(z.read("SystemStructure.ssd"))
+        assert ssd_schema.validate(ssd), ssd_schema.error_log
+        for n in (n for n in z.namelist() if n.endswith(".ssv")):
+            assert ssv_schema.validate(etree.fromstring(z.read(n))), f"{n}: {ssv_schema.error_log}"
+        # Each sub-assembly is an FMU packaged like fmu-build --from's: its description inside.
+        for comp, model in models.items():
+            if model.startswith("vehicle6x6"):
+                with zipfile.ZipFile(z.open(f"resources/{model}.fmu")) as fmu:
+                    assert "resources/model.toml" in fmu.namelist()
+    expected = {"truck": 21, "partitioned": 11}[which]
+    assert len(models) == expected, models

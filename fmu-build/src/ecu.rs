@@ -15,21 +15,18 @@
 //! drives the vehicle as its built-in control does, up to the co-simulation's sampling: the
 //! control sees the vehicle at the communication points and its commands are held over a step.
 
-use crate::ssp::{block_values, ssp_step, Component, Link, Plan, Value};
+use crate::ssp::{block_values, given_step, Component, Link, Plan, Value, CONTROL};
 use fmi2::ModelInfo;
 use powertrain::assembly::{Description, Interface};
 use std::sync::Arc;
 
-/// The communication step of the loop when the description's `[ssp] step_size` does not give
-/// one. The control's decisions are taken at the communication points, and a fixed-step
+/// The communication step of the loop when the description's `[ssp] ecu_step_size` does not
+/// give one. The control's decisions are taken at the communication points, and a fixed-step
 /// master of Jacobi type (libcosim's) hands each side the other's outputs of the point before,
 /// so a command reaches the vehicle one step after the measurement it answers; the delays add
 /// up over the run. At 1 ms the truck's gears engage within 0.02 s of the built-in control's;
 /// at 10 ms, a typical ECU task period, up to 0.11 s later by 7th gear.
 pub const DEFAULT_STEP: f64 = 1e-3;
-
-/// The name of the control component.
-pub const CONTROL: &str = "control";
 
 /// The ECU-in-the-loop plan of `desc`, whose monolithic FMU is `vehicle` (`models` holds the
 /// shipped block models, Control among them).
@@ -45,7 +42,7 @@ pub fn plan(desc: &Description, vehicle: &ModelInfo, models: &[Arc<ModelInfo>]) 
     let engine = need("engine")?;
     let clutch = need("clutch")?;
     let body = need("vehicle")?;
-    let step = ssp_step(desc, DEFAULT_STEP)?;
+    let step = given_step(desc, &desc.ssp.ecu_step_size, "ecu_step_size", DEFAULT_STEP)?;
     let control_info =
         models.iter().find(|m| m.model_name == "Control").ok_or_else(|| "no shipped model 'Control'".to_string())?;
     let v = vehicle.model_name.clone();
@@ -85,5 +82,6 @@ pub fn plan(desc: &Description, vehicle: &ModelInfo, models: &[Arc<ModelInfo>]) 
         start_time: desc.experiment.start_time,
         stop_time: desc.experiment.stop_time,
         step,
+        warnings: Vec::new(),
     })
 }

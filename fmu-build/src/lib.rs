@@ -15,6 +15,7 @@ pub mod ecu;
 pub mod golden;
 pub mod inspect;
 pub mod package;
+pub mod partition;
 pub mod ssp;
 pub mod workspace;
 

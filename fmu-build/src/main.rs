@@ -25,17 +25,18 @@ usage:
       vehicles/*.toml) as DIR/<name>.fmu (default DIR: target/fmu); a bad description is
       reported with its file, line and item, and nothing is written
   fmu-build --ssp FILE.toml [--out DIR] [--no-build] [--binary PLATFORM=PATH]...
-      write DIR/<name>.ssp: the assembly described in FILE.toml as an SSP 1.0 of block FMUs
-      (SystemStructure.ssd, each block FMU under resources/, each block's parameters as an
-      SSV parameter set), one component per block, every connection from a shaft end to a
-      mass flange; the step is [ssp] step_size (default: the experiment's), checked against
-      the shafts' stability limit at every mass they meet; block types without a block FMU of their own (wheel,
-      vehicle, control, torque) and flanges joined directly are refused with file and line
+      write DIR/<name>.ssp: the assembly described in FILE.toml as an SSP 1.0 of FMUs
+      (SystemStructure.ssd, each FMU under resources/, each component's parameters as an
+      SSV parameter set): one block FMU per block; blocks joined without a shaft (the engine
+      and the clutch), the vehicle body with its wheels and the [ssp] partitions as
+      sub-assembly FMUs cut only through shafts; the control block as the Control FMU driving
+      every component's commands; the step is [ssp] step_size (default: the experiment's),
+      checked against the shafts' stability limit at every mass they meet
   fmu-build --ssp FILE.toml --ecu [--out DIR] [--no-build] [--binary PLATFORM=PATH]...
       write DIR/<name>_ecu.ssp: the vehicle FMU of FILE.toml with external_control = true,
       driven by the Control FMU (with the description's control parameters) as an ECU in the
       loop: engine speed, vehicle speed, clutch slip and torque and the brake torque to the
-      control; throttle, clutch, gear and brake back; step [ssp] step_size (default 1 ms)
+      control; throttle, clutch, gear and brake back; step [ssp] ecu_step_size (default 1 ms)
   fmu-build inspect FMU...
       list each FMU's libraries: size, needed system libraries, newest glibc symbol version,
       debug sections; exit non-zero if a linux64 library needs more than glibc 2.17 or
@@ -261,20 +262,24 @@ fn from(file: &std::path::Path, out: Option<PathBuf>, build: bool, extra: Vec<Bi
 /// ([`fmu_build::ecu`]) instead of its blocks.
 fn ssp(file: &std::path::Path, out: Option<PathBuf>, build: bool, extra: Vec<Binary>, ecu: bool) -> Result<(), String> {
     let vehicle = fmus::described_model(file)?;
-    let text = powertrain::assembly::desc::read_text(file, "description")?;
-    let desc = powertrain::assembly::Description::parse(&text, &file.display().to_string())?;
+    let mut src = fmus::assembly::Source::load(file)?;
+    // Errors name the file as given.
+    src.desc.file = file.display().to_string();
+    let desc = &src.desc;
     let mut models = models()?;
     let plan = if ecu {
-        let plan = fmu_build::ecu::plan(&desc, &vehicle, &models)?;
+        let plan = fmu_build::ecu::plan(desc, &vehicle, &models)?;
         // The vehicle is the description's model (its resources carry the description), which
         // for a shipped preset replaces the shipped one of the same name.
         models.retain(|m| m.model_name != vehicle.model_name);
         models.push(std::sync::Arc::new(vehicle));
         plan
     } else {
-        ssp::plan(&desc, &models)?
+        let (plan, assemblies) = ssp::plan(&src, &models)?;
+        models.extend(assemblies);
+        plan
     };
-    for warning in powertrain::assembly::checks::warnings(&desc)? {
+    for warning in powertrain::assembly::checks::warnings(desc)?.iter().chain(&plan.warnings) {
         eprintln!("fmu-build: warning: {warning}");
     }
     let problems = ssp::check(&plan, &models);

@@ -17,8 +17,10 @@
 //! FMU of their own yet (the wheel, the vehicle body, the control block, the external torque).
 //! Errors name the description's file and line, like those of `--from`.
 
+use crate::partition;
 use fmi2::meta::{Causality, VarKind};
 use fmi2::ModelInfo;
+use fmus::assembly::Source;
 use powertrain::assembly::desc::{line_of, BlockDesc, Description};
 use powertrain::assembly::kinds::{self, PortKind};
 use powertrain::assembly::Interface;
@@ -134,14 +136,6 @@ pub const BLOCK_FMUS: &[BlockFmu] = &[
 /// on the mass at that end: it loads end 1 and drives end 2).
 pub const SHAFT_ENDS: [(&str, &str, &str, f64); 2] = [("a", "phi_1", "w_1", -1.0), ("b", "phi_2", "w_2", 1.0)];
 
-/// The block types without a block FMU, and why.
-const NO_FMU: &[(&str, &str)] = &[
-    ("wheel", "a wheel joins a tire, a brake and the wheel's inertia and acts on the vehicle body by its axle"),
-    ("vehicle", "the vehicle body sums the tire forces of its axles"),
-    ("control", "the control block drives the vehicle's commands, which are not connections of the description"),
-    ("torque", "an external torque is a signal of the assembly FMU"),
-];
-
 /// A value bound to a component's variable by its parameter set.
 #[derive(Clone, Debug, PartialEq)]
 pub enum Value {
@@ -179,6 +173,8 @@ pub struct Plan {
     pub stop_time: f64,
     /// The communication step of the default experiment.
     pub step: f64,
+    /// What the export cannot vouch for (printed by `fmu-build`).
+    pub warnings: Vec<String>,
 }
 
 impl Plan {
@@ -215,50 +211,108 @@ pub fn shaft_step_limit(c: f64, k: f64, j_reduced: f64) -> f64 {
     (-k + (k * k + 4.0 * 2.15 * c * j_reduced).sqrt()) / (2.0 * 2.15 * c)
 }
 
-/// The system of block FMUs of `desc` (already checked as an assembly: every block type,
-/// parameter and port exists), with `models` the shipped interfaces.
-pub fn plan(desc: &Description, models: &[Arc<ModelInfo>]) -> Result<Plan, powertrain::Error> {
+/// The system of block FMUs and sub-assemblies ([`crate::partition`]) of the description of
+/// `src` (already checked as an assembly: every block type, parameter and port exists), with
+/// `models` the shipped interfaces; with the interfaces of its sub-assemblies, which are not
+/// among them.
+pub fn plan(src: &Source, models: &[Arc<ModelInfo>]) -> Result<(Plan, Vec<Arc<ModelInfo>>), powertrain::Error> {
+    let desc = &src.desc;
     let interface = Interface::of(desc)?;
     let step = ssp_step(desc, desc.experiment.step_size)?;
+    let groups = partition::groups(desc, |kind| block_fmu(kind).is_some())?;
+    let group_of = |block: &str| groups.iter().find(|g| g.blocks.iter().any(|b| b == block));
+    let control = desc.blocks.iter().find(|b| b.kind == "control");
     let mut components = Vec::new();
-    for b in &desc.blocks {
-        let Some(fmu) = block_fmu(&b.kind) else {
-            let why = NO_FMU.iter().find(|(k, _)| *k == b.kind).map_or("", |(_, why)| why);
-            let takes: Vec<&str> = BLOCK_FMUS.iter().map(|f| f.kind).collect();
-            return Err(desc.error_at(
-                b.kind_span.clone(),
-                &format!(
-                    "block '{}': type '{}' has no block FMU yet ({why}); the SSP export takes the types {}",
-                    b.name,
-                    b.kind,
-                    takes.join(", ")
-                ),
-            ));
-        };
+    let mut assemblies: Vec<Arc<ModelInfo>> = Vec::new();
+    let mut links = Vec::new();
+    // (the Control FMU's output, component, input) for every signal the control block drives.
+    let mut commands: Vec<(&'static str, String, String)> = Vec::new();
+    for g in &groups {
+        if g.assembly {
+            let text = partition::description(desc, g, step)?;
+            let sub = Description::parse(&text, &format!("{} (sub-assembly {})", desc.file, g.name))?;
+            let sub_interface = Interface::of(&sub)?;
+            // The files its blocks name (the tire files of its wheels), as `Source::load` reads them.
+            let files = src
+                .files
+                .iter()
+                .filter(|(name, _)| sub_interface.strings.iter().any(|s| &s.value == name))
+                .cloned()
+                .collect();
+            let info = fmus::assembly::info(&Source { desc: sub, files })?;
+            let mut values = Vec::new();
+            for p in &sub_interface.params {
+                values.push((
+                    p.name.clone(),
+                    match p.spec.integer {
+                        true => Value::Integer(p.value as i32),
+                        false => Value::Real { value: p.value, unit: var_unit(&info, &p.name) },
+                    },
+                ));
+            }
+            for name in &g.blocks {
+                let b = desc.block(name).expect("a block of the description");
+                let kind =
+                    kinds::kind(&b.kind).ok_or_else(|| format!("block type '{}' is not in the catalog", b.kind))?;
+                for s in kind.signals {
+                    if let (true, Some(out)) =
+                        (partition::driven_by_control(desc, b, s.name, s.command), partition::control_output(s.command))
+                    {
+                        // `block.signal`, or `block.signal_command` beside an output `signal`.
+                        let base = format!("{name}.{}", s.name);
+                        let input = sub_interface
+                            .inputs
+                            .iter()
+                            .find(|i| i.name == base || i.name == format!("{base}_command"))
+                            .ok_or_else(|| format!("sub-assembly {}: no input for signal {base}", g.name))?;
+                        commands.push((out, g.name.clone(), input.name.clone()));
+                    }
+                }
+            }
+            components.push(Component { name: g.name.clone(), model: info.model_name.clone(), values });
+            assemblies.push(Arc::new(info));
+            continue;
+        }
+        let b = desc.block(&g.blocks[0]).expect("a block of the description");
+        let fmu = block_fmu(&b.kind).expect("a group of one block without a block FMU is a sub-assembly");
         let info = model(models, fmu.model)?;
         let kind = kinds::kind(&b.kind).ok_or_else(|| format!("block type '{}' is not in the catalog", b.kind))?;
         let mut values = block_values(desc, &interface, b, info, fmu.assembly_only)?;
         let unit_of = |name: &str| var_unit(info, name);
-        // Its signals: constants become the start values of the FMU's inputs.
+        // Its signals: constants become the start values of the FMU's inputs; the control
+        // block's commands come from the Control FMU.
         for s in kind.signals {
             let Some(&(_, input)) = fmu.signals.iter().find(|(n, _)| *n == s.name) else {
                 return Err(format!("block type '{}': signal '{}' has no FMU input", b.kind, s.name).into());
             };
             let entry = b.entries.iter().find(|(k, _, _)| k == s.name);
-            let constant = match entry {
-                None => Some(s.default),
-                Some((_, toml::Value::Float(x), _)) => Some(*x),
-                Some((_, toml::Value::Integer(i), _)) => Some(*i as f64),
-                Some((_, toml::Value::String(x), _)) if x == "input" => None,
-                Some((_, _, span)) => {
-                    return Err(desc.error_at(
-                        span.clone(),
-                        &format!(
-                            "block '{}': signal '{}' is not a constant; the SSP export takes constant signals \
-                             (the FMU input's start value) and \"input\" (left for the user to connect)",
-                            b.name, s.name
-                        ),
-                    ))
+            let constant = if partition::driven_by_control(desc, b, s.name, s.command) {
+                match (partition::control_output(s.command), input) {
+                    (Some(out), Some(input)) => {
+                        commands.push((out, b.name.clone(), input.to_string()));
+                        None
+                    }
+                    (Some(_), None) => None,
+                    // The commands the control block does not give, as under it in the assembly.
+                    (None, _) => Some(0.0),
+                }
+            } else {
+                match entry {
+                    None => Some(s.default),
+                    Some((_, toml::Value::Float(x), _)) => Some(*x),
+                    Some((_, toml::Value::Integer(i), _)) => Some(*i as f64),
+                    Some((_, toml::Value::String(x), _)) if x == "input" => None,
+                    Some((_, _, span)) => {
+                        return Err(desc.error_at(
+                            span.clone(),
+                            &format!(
+                                "block '{}': signal '{}' is not a constant; the SSP export takes constant signals \
+                                 (the FMU input's start value), \"input\" (left for the user to connect) and \
+                                 \"control\" (the Control FMU's command)",
+                                b.name, s.name
+                            ),
+                        ))
+                    }
                 }
             };
             if let (None, Some((_, _, span)), Some(x)) = (input, entry, constant) {
@@ -293,8 +347,8 @@ pub fn plan(desc: &Description, models: &[Arc<ModelInfo>]) -> Result<Plan, power
         components.push(Component { name: b.name.clone(), model: fmu.model.to_string(), values });
     }
 
-    // Connections: each joins a shaft end and a mass flange.
-    let mut links = Vec::new();
+    // Connections: inside a sub-assembly they are its own; every other joins a shaft end and a
+    // mass flange, of a block FMU or of a sub-assembly (at its external torque of that end).
     let mut flange_taken: BTreeMap<(String, String), usize> = BTreeMap::new();
     let mut end_taken: BTreeMap<(String, String), usize> = BTreeMap::new();
     for c in &desc.connections {
@@ -305,6 +359,10 @@ pub fn plan(desc: &Description, models: &[Arc<ModelInfo>]) -> Result<Plan, power
             Ok((b.to_string(), p.to_string(), kind))
         };
         let (a, b) = (side(&c.a)?, side(&c.b)?);
+        let (ga, gb) = (group_of(&a.0), group_of(&b.0));
+        if ga.is_some() && ga == gb && ga.is_some_and(|g| g.assembly) {
+            continue;
+        }
         let (end, mass) = match (a.2 == "shaft", b.2 == "shaft") {
             (true, false) => (a, b),
             (false, true) => (b, a),
@@ -314,61 +372,72 @@ pub fn plan(desc: &Description, models: &[Arc<ModelInfo>]) -> Result<Plan, power
                     &format!("connection {} – {}: joins two shaft ends; a shaft end meets a mass flange", c.a, c.b),
                 ))
             }
-            (false, false) => {
-                return Err(desc.error_at(
-                    c.span.clone(),
-                    &format!(
-                        "connection {} – {}: joins two mass flanges, which the assembly FMU makes one rigid body; \
-                         block FMUs exchange torques, speeds and angles only through a compliance: put a shaft \
-                         between them",
-                        c.a, c.b
-                    ),
-                ))
-            }
+            (false, false) => unreachable!("blocks joined without a shaft are one sub-assembly"),
         };
-        let fmu = block_fmu(&mass.2).expect("every block type was checked above");
-        let fl = fmu.flanges.iter().find(|f| f.port == mass.1).ok_or_else(|| {
-            desc.error_at(c.span.clone(), &format!("block '{}': port '{}' is not a mass flange", mass.0, mass.1))
-        })?;
         let &(_, angle_in, speed_in, sign) = SHAFT_ENDS
             .iter()
             .find(|(p, ..)| *p == end.1)
             .ok_or_else(|| desc.error_at(c.span.clone(), &format!("shaft '{}' has no end '{}'", end.0, end.1)))?;
-        for (taken, key, what) in [
-            (&mut flange_taken, (mass.0.clone(), mass.1.clone()), "flange"),
-            (&mut end_taken, (end.0.clone(), end.1.clone()), "shaft end"),
-        ] {
-            if let Some(first) = taken.insert(key.clone(), line) {
+        if let Some(taken) = end_taken.insert((end.0.clone(), end.1.clone()), line) {
+            return Err(desc.error_at(
+                c.span.clone(),
+                &format!("shaft end {}.{} is connected a second time (first on line {taken})", end.0, end.1),
+            ));
+        }
+        let g = group_of(&mass.0).expect("every block but the control block is in a component");
+        let (component, speed, angle, torque, factor) = if g.assembly {
+            let cut = format!("{}_{}", end.0, end.1);
+            (g.name.clone(), format!("{cut}.w"), format!("{cut}.phi"), format!("{cut}.torque"), sign)
+        } else {
+            let fmu = block_fmu(&mass.2).expect("a block FMU");
+            let fl = fmu.flanges.iter().find(|f| f.port == mass.1).ok_or_else(|| {
+                desc.error_at(c.span.clone(), &format!("block '{}': port '{}' is not a mass flange", mass.0, mass.1))
+            })?;
+            if let Some(first) = flange_taken.insert((mass.0.clone(), mass.1.clone()), line) {
                 return Err(desc.error_at(
                     c.span.clone(),
                     &format!(
-                        "{what} {}.{} is connected a second time (first on line {first}); its FMU takes one \
-                         torque per flange: join the shafts through an inertia",
-                        key.0, key.1
+                        "flange {}.{} is connected a second time (first on line {first}); its FMU takes one torque \
+                         per flange: join the shafts through an inertia",
+                        mass.0, mass.1
                     ),
                 ));
             }
-        }
-        links.push(Link {
-            from: (mass.0.clone(), fl.speed.to_string()),
-            to: (end.0.clone(), speed_in.to_string()),
-            factor: 1.0,
-        });
-        links.push(Link {
-            from: (mass.0.clone(), fl.angle.to_string()),
-            to: (end.0.clone(), angle_in.to_string()),
-            factor: 1.0,
-        });
-        let factor = if fl.drives { sign } else { -sign };
-        links.push(Link {
-            from: (end.0.clone(), "T".to_string()),
-            to: (mass.0.clone(), fl.torque.to_string()),
-            factor,
-        });
+            let factor = if fl.drives { sign } else { -sign };
+            (mass.0.clone(), fl.speed.to_string(), fl.angle.to_string(), fl.torque.to_string(), factor)
+        };
+        links.push(Link { from: (component.clone(), speed), to: (end.0.clone(), speed_in.to_string()), factor: 1.0 });
+        links.push(Link { from: (component.clone(), angle), to: (end.0.clone(), angle_in.to_string()), factor: 1.0 });
+        links.push(Link { from: (end.0.clone(), "T".to_string()), to: (component, torque), factor });
     }
 
-    check_step(desc, &interface, step)?;
-    Ok(Plan {
+    if let Some(control) = control {
+        let (component, control_links) = control_component(desc, &interface, control, &groups, models)?;
+        components.push(component);
+        links.extend(control_links);
+        for (out, comp, input) in commands {
+            links.push(Link { from: (CONTROL.to_string(), out.to_string()), to: (comp, input), factor: 1.0 });
+        }
+    }
+
+    // Shafts inside a sub-assembly are solved there, not exchanged.
+    check_step(desc, &interface, step, |shaft| group_of(shaft).is_some_and(|g| g.assembly))?;
+    let mut warnings = Vec::new();
+    for g in groups.iter().filter(|g| g.assembly) {
+        let shafts: Vec<&str> =
+            g.blocks.iter().filter(|b| desc.block(b).is_some_and(|b| b.kind == "shaft")).map(|b| b.as_str()).collect();
+        if !shafts.is_empty() && !partition::cuts(desc, g).is_empty() {
+            warnings.push(format!(
+                "sub-assembly '{}' holds shafts ({}) and is cut through shafts outside it: a compliance solved \
+                 inside an FMU next to a cut is outside the coupling's stability condition (the 6x6's axle \
+                 partition runs its start, shifts and stop at 0.25 ms but its propshafts and side gears swing \
+                 up in the hold that follows; docs/design.md, \"Sub-assemblies and partitions\")",
+                g.name,
+                shafts.join(", ")
+            ));
+        }
+    }
+    let plan = Plan {
         name: desc.name.clone(),
         description: desc.description.clone(),
         components,
@@ -376,15 +445,77 @@ pub fn plan(desc: &Description, models: &[Arc<ModelInfo>]) -> Result<Plan, power
         start_time: desc.experiment.start_time,
         stop_time: desc.experiment.stop_time,
         step,
-    })
+        warnings,
+    };
+    Ok((plan, assemblies))
+}
+
+/// The name of the Control FMU's component.
+pub const CONTROL: &str = "control";
+
+/// The Control FMU of the control block `control`, and its measurements: the engine's and
+/// the vehicle's speed, the clutch's slip and torque, the wheels' brake torque (as the
+/// control block measures them in the assembly).
+fn control_component(
+    desc: &Description,
+    interface: &Interface,
+    control: &BlockDesc,
+    groups: &[partition::Group],
+    models: &[Arc<ModelInfo>],
+) -> Result<(Component, Vec<Link>), powertrain::Error> {
+    let info = model(models, "Control")?;
+    let values = block_values(desc, interface, control, info, &[])?;
+    let block = |kind: &str| {
+        desc.blocks.iter().find(|b| b.kind == kind).ok_or_else(|| {
+            desc.error_at(
+                control.span.clone(),
+                &format!(
+                    "block '{}': the control block measures a block of type '{kind}' (the description has none)",
+                    control.name
+                ),
+            )
+        })
+    };
+    // (block type, its output in an assembly, its output as a block FMU, the Control input)
+    let measured = [
+        ("engine", "speed", Some("w"), "w_engine"),
+        ("vehicle", "speed", None, "v_vehicle"),
+        ("clutch", "slip", Some("slip"), "clutch_slip"),
+        ("clutch", "torque", Some("T_c"), "clutch_torque"),
+        ("vehicle", "brake_torque", None, "brake_torque"),
+    ];
+    let mut links = Vec::new();
+    for (kind, output, block_output, input) in measured {
+        let b = block(kind)?;
+        let g =
+            groups.iter().find(|g| g.blocks.contains(&b.name)).expect("every block but the control is in a component");
+        let from = match (g.assembly, block_output) {
+            (true, _) => format!("{}.{output}", b.name),
+            (false, Some(o)) => o.to_string(),
+            (false, None) => unreachable!("the vehicle body is a sub-assembly"),
+        };
+        links.push(Link { from: (g.name.clone(), from), to: (CONTROL.to_string(), input.to_string()), factor: 1.0 });
+    }
+    Ok((Component { name: CONTROL.to_string(), model: info.model_name.clone(), values }, links))
 }
 
 /// The SSP's communication step: the description's `[ssp] step_size` (refused at its line
 /// unless positive and finite), else `default`.
 pub fn ssp_step(desc: &Description, default: f64) -> Result<f64, powertrain::Error> {
-    match &desc.ssp.step_size {
+    given_step(desc, &desc.ssp.step_size, "step_size", default)
+}
+
+/// A step of the `[ssp]` section, `key` (refused at its line unless positive and finite), else
+/// `default`.
+pub fn given_step(
+    desc: &Description,
+    step: &Option<toml::Spanned<f64>>,
+    key: &str,
+    default: f64,
+) -> Result<f64, powertrain::Error> {
+    match step {
         Some(h) if !(h.get_ref().is_finite() && *h.get_ref() > 0.0) => {
-            Err(desc.error_at(h.span(), &format!("[ssp] step_size = {} s must be positive", h.get_ref())))
+            Err(desc.error_at(h.span(), &format!("[ssp] {key} = {} s must be positive", h.get_ref())))
         }
         Some(h) => Ok(*h.get_ref()),
         None => Ok(default),
@@ -426,49 +557,74 @@ pub fn block_values(
 }
 
 /// The step against the stability of every mass the shafts meet. For one shaft between two
-/// inertias the condition is h·k/J + 2.15·h²·c/J < 1 with J the reduced inertia; for any
-/// network of masses and shafts the highest mode is bounded (Gershgorin's theorem on J⁻¹·K) by
-/// the largest 2·Σc/J_i over the mass bodies i, Σc the stiffnesses of the shafts at body i, so
-/// each body is checked with J = J_i/2 and the sums of its shafts' c and k: for two equal
-/// inertias that is the exact condition, otherwise a safe one (inertias joined rigidly inside a
-/// block, a gear pair, only lower the frequencies).
-fn check_step(desc: &Description, interface: &Interface, step: f64) -> Result<(), powertrain::Error> {
+/// inertias the condition is h·k/J + 2.15·h²·c/J < 1 with J the reduced inertia. For a network
+/// of masses and shafts the highest mode ω² of J⁻¹·K is that of the symmetric J^(-1/2)·K·J^(-1/2),
+/// which Gershgorin's theorem bounds by the largest row sum over the bodies i:
+/// Σ_shafts c·(1/J_i + 1/√(J_i·J_j)), j the body at the shaft's other end; the damping likewise.
+/// So each body is checked with h·k_i + 2.15·h²·c_i < 1 for these sums: for two equal inertias on
+/// one shaft the sum is c/J_reduced, the exact condition; for unequal ones it is a little above
+/// c/J_reduced, and for chains a bound (inertias joined rigidly inside a block, a gear pair, are
+/// constraints, which do not raise the highest frequency).
+fn check_step(
+    desc: &Description,
+    interface: &Interface,
+    step: f64,
+    inside: impl Fn(&str) -> bool,
+) -> Result<(), powertrain::Error> {
     let value =
         |block: &str, p: &str| interface.params.iter().find(|d| d.name == format!("{block}.{p}")).map(|d| d.value);
-    /// A mass body the shafts meet: its inertia, Σc, Σk and the shafts' names.
-    type Body = (f64, f64, f64, Vec<String>);
-    let mut bodies: BTreeMap<(String, usize), Body> = BTreeMap::new();
+    // The mass body at a port: (block, body index, inertia).
+    let body_at = |port: &str| -> Option<(String, usize, f64)> {
+        let (mb, mp) = port.split_once('.')?;
+        let spec = kinds::kind(&desc.block(mb)?.kind)?;
+        let PortKind::Mass(i) = spec.ports.iter().find(|p| p.name == mp)?.kind else { return None };
+        Some((mb.to_string(), i, value(mb, spec.inertias.get(i)?)?))
+    };
+    // Every shaft's two end bodies.
+    let mut ends: BTreeMap<String, Vec<(String, usize, f64)>> = BTreeMap::new();
     for c in &desc.connections {
         for (here, there) in [(&c.a, &c.b), (&c.b, &c.a)] {
-            let (Some((sb, _)), Some((mb, mp))) = (here.split_once('.'), there.split_once('.')) else { continue };
-            if desc.block(sb).map(|x| x.kind.as_str()) != Some("shaft") {
+            let Some((sb, _)) = here.split_once('.') else { continue };
+            if desc.block(sb).map(|x| x.kind.as_str()) != Some("shaft") || inside(sb) {
                 continue;
             }
-            let Some(spec) = desc.block(mb).and_then(|m| kinds::kind(&m.kind)) else { continue };
-            let Some(PortKind::Mass(i)) = spec.ports.iter().find(|p| p.name == mp).map(|p| p.kind) else { continue };
-            let Some(j) = spec.inertias.get(i).and_then(|n| value(mb, n)) else { continue };
-            let entry = bodies.entry((mb.to_string(), i)).or_insert((j, 0.0, 0.0, Vec::new()));
-            entry.1 += value(sb, "c").unwrap_or(0.0);
-            entry.2 += value(sb, "k").unwrap_or(0.0);
-            entry.3.push(sb.to_string());
+            if let Some(body) = body_at(there) {
+                ends.entry(sb.to_string()).or_default().push(body);
+            }
         }
     }
-    for ((block, _), (j, c, k, shafts)) in &bodies {
-        let limit = shaft_step_limit(2.0 * c, 2.0 * k, *j);
+    /// A mass body the shafts meet: its inertia, the row sums of stiffness and damping, the shafts.
+    type Body = (f64, f64, f64, Vec<String>);
+    let mut bodies: BTreeMap<(String, usize), Body> = BTreeMap::new();
+    for (shaft, at) in &ends {
+        let (c, k) = (value(shaft, "c").unwrap_or(0.0), value(shaft, "k").unwrap_or(0.0));
+        for (n, (block, i, j)) in at.iter().enumerate() {
+            // The other end's inertia (every shaft end meets a mass; were one missing, the
+            // equal-inertia bound).
+            let other = at.iter().enumerate().find(|(m, _)| *m != n).map_or(*j, |(_, o)| o.2);
+            let row = 1.0 / j + 1.0 / (j * other).sqrt();
+            let entry = bodies.entry((block.clone(), *i)).or_insert((*j, 0.0, 0.0, Vec::new()));
+            entry.1 += c * row;
+            entry.2 += k * row;
+            entry.3.push(shaft.clone());
+        }
+    }
+    for ((block, _), (j, c_row, k_row, shafts)) in &bodies {
+        let limit = shaft_step_limit(*c_row, *k_row, 1.0);
         if step >= limit {
             let b = desc.block(block).expect("a block of the description");
             return Err(desc.error_at(
                 b.span.clone(),
                 &format!(
                     "block '{block}': the co-simulation step of {} s is too long for the shafts that meet its \
-                     inertia of {} kg.m2 ({}: c = {} N.m/rad, k = {} N.m.s/rad in all): the masses and shafts are \
-                     stable for 2·h·k/J + 2.15·2·h²·c/J < 1, i.e. a step below {} s; give [ssp] step_size \
-                     (docs/design.md, \"Co-simulation of block FMUs\")",
+                     inertia of {} kg.m2 ({}): the masses and shafts are stable for h·Σk·r + 2.15·h²·Σc·r < 1, \
+                     r = 1/J + 1/√(J·J_other) (Σc·r = {} 1/s², Σk·r = {} 1/s), i.e. a step below {} s; give \
+                     [ssp] step_size (docs/design.md, \"Co-simulation of block FMUs\")",
                     fmi2::xml::real(step),
                     short(*j),
                     shafts.join(", "),
-                    short(*c),
-                    short(*k),
+                    short(*c_row),
+                    short(*k_row),
                     short(limit)
                 ),
             ));
@@ -652,11 +808,15 @@ pub fn ssd(plan: &Plan, models: &[Arc<ModelInfo>], generated_at: i64) -> Result<
     }
     let _ = writeln!(out, "  </ssd:System>");
     units_element(&mut out, "  ", "ssd", &units, models);
+    // libcosim's fixed-step algorithm: no worker threads (numWorkerThreads = 0 steps the
+    // components in the master's thread). A block FMU's step takes microseconds, less than
+    // handing it to a worker thread and back: with libcosim's default pool the 6x6 ran 3.5x
+    // slower on 2 cores, with the same results.
     let _ = writeln!(
         out,
         "  <ssd:DefaultExperiment startTime=\"{}\" stopTime=\"{}\">\n    <ssd:Annotations>\n      \
          <ssc:Annotation type=\"com.opensimulationplatform\">\n        <osp:Algorithm>\n          \
-         <osp:FixedStepAlgorithm baseStepSize=\"{}\"/>\n        </osp:Algorithm>\n      </ssc:Annotation>\n    \
+         <osp:FixedStepAlgorithm baseStepSize=\"{}\" numWorkerThreads=\"0\"/>\n        </osp:Algorithm>\n      </ssc:Annotation>\n    \
          </ssd:Annotations>\n  </ssd:DefaultExperiment>",
         fmi2::xml::real(plan.start_time),
         fmi2::xml::real(plan.stop_time),

@@ -5,6 +5,7 @@
 
 use fmi2::meta::{Causality, VarKind};
 use fmu_build::ssp::{self, Plan, Value, BLOCK_FMUS, SHAFT_ENDS};
+use fmus::assembly::Source;
 use powertrain::assembly::Description;
 use std::path::PathBuf;
 use std::sync::Arc;
@@ -18,8 +19,27 @@ fn repo() -> PathBuf {
 }
 
 fn plan_of(text: &str) -> Result<Plan, String> {
+    plan_with(text).map(|(plan, _)| plan)
+}
+
+/// The plan of a description that names no files, and the interfaces of its sub-assemblies.
+fn plan_with(text: &str) -> Result<(Plan, Vec<Arc<fmi2::ModelInfo>>), String> {
     let desc = Description::parse(text, "test.toml")?;
-    Ok(ssp::plan(&desc, &models())?)
+    Ok(ssp::plan(&Source { desc, files: vec![] }, &models())?)
+}
+
+/// The shipped 6x6 truck's description with `extra` in its `[ssp]` section.
+fn with_ssp(extra: &str) -> String {
+    let text = std::fs::read_to_string(repo().join("vehicles/vehicle6x6.toml")).unwrap();
+    assert!(text.contains("\n[ssp]\n"));
+    text.replacen("\n[ssp]\n", &format!("\n[ssp]\n{extra}"), 1)
+}
+
+/// The shipped 6x6 truck with `extra` in its `[ssp]` section, its plan and its sub-assemblies' interfaces.
+fn truck_plan(extra: &str) -> Result<(Plan, Vec<Arc<fmi2::ModelInfo>>), String> {
+    let mut src = Source::load(&repo().join("vehicles/vehicle6x6.toml"))?;
+    src.desc = Description::parse(&with_ssp(extra), "vehicle6x6.toml")?;
+    Ok(ssp::plan(&src, &models())?)
 }
 
 fn oscillator() -> String {
@@ -99,7 +119,7 @@ fn the_ssd_and_ssv_texts_name_every_component_connector_unit_and_value() {
         "<ssd:Connection startElement=\"shaft\" startConnector=\"T\" endElement=\"j1\" endConnector=\"T_1\">\n        <ssc:LinearTransformation factor=\"-1\"/>",
         "<ssc:Unit name=\"N.m\">\n      <ssc:BaseUnit kg=\"1\" m=\"2\" s=\"-2\"/>",
         "<ssd:DefaultExperiment startTime=\"0\" stopTime=\"10\">",
-        "<osp:FixedStepAlgorithm baseStepSize=\"0.001\"/>",
+        "<osp:FixedStepAlgorithm baseStepSize=\"0.001\" numWorkerThreads=\"0\"/>",
     ] {
         assert!(ssd.contains(needed), "the SSD lacks {needed}:\n{ssd}");
     }
@@ -236,24 +256,12 @@ fn descriptions_the_export_cannot_take_are_refused_with_file_and_line() {
     let osc = oscillator();
     let cases: Vec<(String, &str, &str)> = vec![
         (
-            osc.replace("[\"shaft.b\", \"j2.a\"],", "[\"shaft.b\", \"j2.a\"],\n  [\"j2.b\", \"j3.a\"],")
-                + "\n[blocks.j3]\ntype = \"inertia\"\n",
-            "test.toml:10: connection j2.b – j3.a: joins two mass flanges",
-            "put a shaft between them",
-        ),
-        (
             osc.clone() + "\n[ssp]\nstep_size = 0.01\n",
             "test.toml:16: block 'j1': the co-simulation step of 0.01 s is too long for the shafts that meet its \
-             inertia of 1 kg.m2 (shaft: c = 10000 N.m/rad, k = 0 N.m.s/rad in all)",
-            "a step below 0.005648 s",
+             inertia of 1 kg.m2 (shaft)",
+            "(Σc·r = 20000 1/s², Σk·r = 0 1/s), i.e. a step below 0.005648 s",
         ),
         (osc.clone() + "\n[ssp]\nstep_size = -1.0\n", "test.toml:28: [ssp] step_size = -1 s must be positive", ""),
-        (
-            osc.replace("[blocks.j2]", "[blocks.torque]\ntype = \"torque\"\ntorque = 1.0\n\n[blocks.j2]")
-                .replace("[\"shaft.b\", \"j2.a\"],", "[\"shaft.b\", \"j2.a\"],\n  [\"torque.flange\", \"j2.b\"],"),
-            "block 'torque': type 'torque' has no block FMU yet (an external torque is a signal of the assembly FMU)",
-            "the SSP export takes the types inertia, shaft, engine, clutch",
-        ),
         (
             osc.replace(
                 "[\"shaft.b\", \"j2.a\"],",
@@ -321,4 +329,198 @@ fn the_ecu_loop_joins_the_vehicle_and_the_control_fmu_by_what_the_control_measur
     let no_control = Description::parse(&text, "vehicle6x6.toml").unwrap();
     let err = fmu_build::ecu::plan(&no_control, &all[0], &all).unwrap_err().to_string();
     assert!(err.contains("needs a block of type 'control'"), "{err}");
+}
+
+/// The 6x6 truck: the engine and the clutch (joined flange to flange) and the vehicle body
+/// with its six wheels are sub-assemblies, every other block its block FMU, the control block
+/// the Control FMU, which drives the commands of every component and measures what the
+/// built-in control measures.
+#[test]
+fn the_truck_is_block_fmus_two_sub_assemblies_and_the_control_fmu() {
+    let (plan, assemblies) = truck_plan("").unwrap();
+    assert_eq!(plan.step, 0.00025);
+    let of = |model: &str| plan.components.iter().filter(|c| c.model == model).count();
+    assert_eq!((of("Shaft"), of("Differential"), of("Gearbox7R"), of("Control")), (12, 5, 1, 1));
+    assert_eq!(plan.components.len(), 21);
+    let names: Vec<&str> = assemblies.iter().map(|m| m.model_name.as_str()).collect();
+    assert_eq!(names, ["vehicle6x6_clutch_engine", "vehicle6x6_vehicle"]);
+    let mut all = models();
+    all.extend(assemblies.iter().cloned());
+    assert_eq!(ssp::check(&plan, &all), Vec::<String>::new());
+    let from = |comp: &str, var: &str| -> Vec<(String, String, f64)> {
+        plan.links
+            .iter()
+            .filter(|l| l.from.0 == comp && l.from.1 == var)
+            .map(|l| (l.to.0.clone(), l.to.1.clone(), l.factor))
+            .collect()
+    };
+    let to = |comp: &str, var: &str| -> Vec<(String, String)> {
+        plan.links.iter().filter(|l| l.to.0 == comp && l.to.1 == var).map(|l| l.from.clone()).collect()
+    };
+    let pair = |a: &str, b: &str| (a.to_string(), b.to_string());
+    // The commands.
+    assert_eq!(from("control", "throttle"), [("clutch_engine".into(), "engine.throttle".into(), 1.0)]);
+    assert_eq!(from("control", "clutch"), [("clutch_engine".into(), "clutch.engagement".into(), 1.0)]);
+    assert_eq!(from("control", "gear"), [("gearbox".into(), "gear".into(), 1.0)]);
+    let brakes = from("control", "brake");
+    assert_eq!(brakes.len(), 6, "{brakes:?}");
+    assert!(brakes.iter().all(|(c, v, _)| c == "vehicle" && v.starts_with("wheel_") && v.ends_with(".brake")));
+    // The measurements.
+    assert_eq!(to("control", "w_engine"), [pair("clutch_engine", "engine.speed")]);
+    assert_eq!(to("control", "clutch_slip"), [pair("clutch_engine", "clutch.slip")]);
+    assert_eq!(to("control", "clutch_torque"), [pair("clutch_engine", "clutch.torque")]);
+    assert_eq!(to("control", "v_vehicle"), [pair("vehicle", "vehicle.speed")]);
+    assert_eq!(to("control", "brake_torque"), [pair("vehicle", "vehicle.brake_torque")]);
+    // A cut: the input shaft's end a meets the clutch's output flange in the sub-assembly,
+    // which takes the shaft's torque on an external torque block of that end (the shaft
+    // loads its end a: factor −1) and gives the flange's motion back; a half-shaft loads the
+    // side gear at its end a (the load input T_r: +1) and drives its wheel (+1).
+    assert_eq!(
+        from("input_shaft", "T"),
+        [("clutch_engine".into(), "input_shaft_a.torque".into(), -1.0), ("gearbox".into(), "T_in".into(), 1.0)]
+    );
+    assert_eq!(to("input_shaft", "w_1"), [pair("clutch_engine", "input_shaft_a.w")]);
+    assert_eq!(to("input_shaft", "phi_1"), [pair("clutch_engine", "input_shaft_a.phi")]);
+    assert_eq!(
+        from("halfshaft_2r", "T"),
+        [("diff_middle".into(), "T_r".into(), 1.0), ("vehicle".into(), "halfshaft_2r_b.torque".into(), 1.0)]
+    );
+    // Every shaft end is connected once, every input of the system has one source.
+    let mut inputs: Vec<_> = plan.links.iter().map(|l| l.to.clone()).collect();
+    inputs.sort();
+    let n = inputs.len();
+    inputs.dedup();
+    assert_eq!(inputs.len(), n, "an input with two sources");
+    assert_eq!(plan.links.len(), 12 * 6 + 3 + 6 + 5, "3 links per shaft end, 9 commands, 5 measurements");
+}
+
+/// A sub-assembly's description: its blocks as given, the connections among them, an external
+/// torque where each shaft outside meets it, its control-driven signals as inputs and its
+/// solver no coarser than the SSP's step.
+#[test]
+fn a_sub_assembly_is_described_by_its_blocks_its_cuts_and_its_command_inputs() {
+    let src = Source::load(&repo().join("vehicles/vehicle6x6.toml")).unwrap();
+    let groups = fmu_build::partition::groups(&src.desc, |k| BLOCK_FMUS.iter().any(|b| b.kind == k)).unwrap();
+    let g = groups.iter().find(|g| g.name == "clutch_engine").unwrap();
+    assert_eq!((g.blocks.clone(), g.assembly), (vec!["clutch".to_string(), "engine".to_string()], true));
+    let text = fmu_build::partition::description(&src.desc, g, 0.00025).unwrap();
+    let t: toml::Table = toml::from_str(&text).unwrap();
+    assert_eq!(t["name"].as_str(), Some("vehicle6x6_clutch_engine"));
+    assert_eq!(t["solver"]["internal_step"].as_float(), Some(0.00025), "the truck's 4 ms step is cut to the SSP's");
+    assert_eq!(t["solver"]["order"].as_integer(), Some(2));
+    let connect: Vec<Vec<&str>> = t["connect"]
+        .as_array()
+        .unwrap()
+        .iter()
+        .map(|c| c.as_array().unwrap().iter().map(|p| p.as_str().unwrap()).collect())
+        .collect();
+    assert_eq!(connect, [vec!["engine.flange", "clutch.in"], vec!["input_shaft_a.flange", "clutch.out"]]);
+    let blocks = t["blocks"].as_table().unwrap();
+    assert_eq!(blocks["engine"]["J"].as_float(), Some(3.5));
+    assert_eq!(blocks["engine"]["throttle"].as_str(), Some("input"));
+    assert_eq!(blocks["engine"]["start"].as_float(), Some(0.0), "the control block does not start the engine");
+    assert_eq!(blocks["clutch"]["engagement"].as_str(), Some("input"));
+    assert_eq!(blocks["clutch"]["F_max"].as_float(), Some(30000.0));
+    assert_eq!(blocks["input_shaft_a"]["type"].as_str(), Some("torque"));
+    assert_eq!(blocks["input_shaft_a"]["torque"].as_str(), Some("input"));
+    assert!(!blocks.contains_key("control") && !t.contains_key("ssp"));
+    // It is a description the assembly builds.
+    let sub = Description::parse(&text, "sub.toml").unwrap();
+    let itf = powertrain::assembly::Interface::of(&sub).unwrap();
+    let inputs: Vec<&str> = itf.inputs.iter().map(|i| i.name.as_str()).collect();
+    assert_eq!(inputs, ["clutch.engagement", "engine.throttle", "input_shaft_a.torque"]);
+    // The body with its wheels: six cuts, the slope an input of its own.
+    let g = groups.iter().find(|g| g.name == "vehicle").unwrap();
+    assert_eq!(g.blocks.len(), 7);
+    let cuts = fmu_build::partition::cuts(&src.desc, g);
+    assert_eq!(cuts.len(), 6);
+    assert!(cuts.iter().all(|c| c.end == "b" && c.name == format!("{}_b", c.shaft) && c.flange.ends_with(".hub")));
+    let sub =
+        Description::parse(&fmu_build::partition::description(&src.desc, g, 0.00025).unwrap(), "sub.toml").unwrap();
+    let itf = powertrain::assembly::Interface::of(&sub).unwrap();
+    assert!(itf.inputs.iter().any(|i| i.name == "vehicle.slope"));
+    assert_eq!(itf.inputs.iter().filter(|i| i.name.ends_with(".brake")).count(), 6);
+}
+
+/// `[ssp] partitions`: the issue's three sub-assemblies (engine, clutch and gearbox | axles |
+/// body), cut through the propshaft and the six half-shafts; and the partitions refused.
+#[test]
+fn partitions_group_blocks_into_sub_assemblies_cut_only_through_shafts() {
+    let parts = "partitions = { powertrain = [\"engine\", \"clutch\", \"input_shaft\", \"gearbox\"], axles = [\"transfer\", \
+                 \"propshaft_front\", \"propshaft_rear\", \"bogie\", \"propshaft_middle\", \"propshaft_back\", \"diff_front\", \
+                 \"diff_middle\", \"diff_rear\"], body = [\"vehicle\"] }\n";
+    let (plan, assemblies) = truck_plan(parts).unwrap();
+    let names: Vec<&str> = plan.components.iter().map(|c| c.name.as_str()).collect();
+    assert_eq!(plan.components.len(), 11, "{names:?}");
+    for n in ["powertrain", "axles", "body", "propshaft", "halfshaft_1l", "control"] {
+        assert!(names.contains(&n), "{n} in {names:?}");
+    }
+    assert_eq!(assemblies.len(), 3);
+    let mut all = models();
+    all.extend(assemblies.iter().cloned());
+    assert_eq!(ssp::check(&plan, &all), Vec::<String>::new());
+    // The gearbox's gear input beside its output `gear` (the gear engaged), an Integer.
+    let link = plan.links.iter().find(|l| l.from == ("control".to_string(), "gear".to_string())).unwrap();
+    assert_eq!(link.to, ("powertrain".to_string(), "gearbox.gear_command".to_string()));
+    let powertrain = all.iter().find(|m| m.model_name == "vehicle6x6_powertrain").unwrap();
+    let gear = powertrain.variables.iter().find(|v| v.name == "gearbox.gear_command").unwrap();
+    assert!(matches!(gear.kind, VarKind::Integer { .. }) && gear.causality == Causality::Input);
+    // The body takes its wheels with it.
+    assert_eq!(plan.components.iter().filter(|c| c.name.starts_with("wheel")).count(), 0);
+    // Partitions that solve shafts next to their cuts are outside the coupling's analysis.
+    assert_eq!(plan.warnings.len(), 2, "{:?}", plan.warnings);
+    assert!(plan.warnings[0].starts_with("sub-assembly 'axles' holds shafts (propshaft_back,"), "{:?}", plan.warnings);
+    assert!(plan.warnings[1].starts_with("sub-assembly 'powertrain' holds shafts (input_shaft)"));
+    assert!(truck_plan("").unwrap().0.warnings.is_empty());
+
+    let line = |needle: &str, extra: &str| with_ssp(extra).lines().position(|l| l.contains(needle)).unwrap() + 1;
+    for (extra, needle, expected) in [
+        ("partitions = { a = [\"engine\", \"nothing\"] }\n", "partitions", "partition 'a': no block 'nothing'"),
+        (
+            "partitions = { a = [\"engine\"], b = [\"clutch\"] }\n",
+            "partitions",
+            "partition 'b': block 'clutch' is joined without a shaft to block 'engine' of partition 'a'",
+        ),
+        (
+            "partitions = { a = [\"engine\"], b = [\"engine\"] }\n",
+            "partitions",
+            "block 'engine' is already in partition 'a'",
+        ),
+        ("partitions = { a = [\"control\"] }\n", "partitions", "the control block 'control' is the SSP's Control FMU"),
+        ("partitions = { a = [] }\n", "partitions", "partition 'a' has no blocks"),
+        (
+            "partitions = { a = [\"engine\", \"input_shaft\"] }\n",
+            "[\"input_shaft.b\", \"gearbox.in\"]",
+            "partition 'a' holds shaft 'input_shaft' but not block 'gearbox' at its end",
+        ),
+    ] {
+        let e = truck_plan(extra).unwrap_err();
+        let at = format!("vehicle6x6.toml:{}:", line(needle, extra));
+        assert!(e.starts_with(&at) && e.contains(expected), "expected «{at} … {expected}», got: {e}");
+    }
+}
+
+/// Flanges joined directly and an external torque on a flange are one rigid body of the
+/// assembly: together a sub-assembly, named by its blocks.
+#[test]
+fn blocks_joined_without_a_shaft_are_one_sub_assembly() {
+    let osc = oscillator();
+    let text = osc.replace(
+        "[\"shaft.b\", \"j2.a\"],",
+        "[\"shaft.b\", \"j2.a\"],\n  [\"j2.b\", \"j3.a\"],\n  [\"push.flange\", \"j3.b\"],",
+    ) + "\n[blocks.j3]\ntype = \"inertia\"\nJ = 2.0\n\n[blocks.push]\ntype = \"torque\"\ntorque = 1.5\n";
+    let (plan, assemblies) = plan_with(&text).unwrap();
+    let names: Vec<(&str, &str)> = plan.components.iter().map(|c| (c.name.as_str(), c.model.as_str())).collect();
+    assert_eq!(names, [("j1", "Inertia"), ("j2_j3_push", "oscillator_j2_j3_push"), ("shaft", "Shaft")]);
+    let info = &assemblies[0];
+    let start = |name: &str| match &info.variables.iter().find(|v| v.name == name).unwrap().kind {
+        VarKind::Real { start, .. } => *start,
+        _ => None,
+    };
+    assert_eq!(start("j3.J"), Some(2.0));
+    let values = &plan.components[1].values;
+    assert!(values.contains(&("j3.J".to_string(), Value::Real { value: 2.0, unit: Some("kg.m2".to_string()) })));
+    let link =
+        plan.links.iter().find(|l| l.from == ("shaft".to_string(), "T".to_string()) && l.to.0 == "j2_j3_push").unwrap();
+    assert_eq!((link.to.1.as_str(), link.factor), ("shaft_b.torque", 1.0));
 }

@@ -276,7 +276,11 @@ fn interface(src: &Source, known: Option<&str>) -> Result<ModelInfo, String> {
             .range(-0.8, 0.8);
     }
     for i in &itf.inputs {
-        b.real(&i.name, i.description).input().unit(i.unit).start(i.start);
+        if i.integer {
+            b.integer(&i.name, i.description).input().start(i.start);
+        } else {
+            b.real(&i.name, i.description).input().unit(i.unit).start(i.start);
+        }
     }
     for o in &itf.outputs {
         match o.ty {
@@ -397,7 +401,8 @@ struct AssemblyFmu {
     order: u32,
     external_control: Option<u32>,
     commands: Option<[u32; 8]>,
-    inputs: Vec<u32>,
+    /// Value reference of every own input, and whether it is an Integer.
+    inputs: Vec<(u32, bool)>,
     outputs: Vec<(u32, ValueType)>,
     /// Value reference → index into `outputs` (outputs are computed when they are read).
     output_of: Arc<Vec<Option<u32>>>,
@@ -453,7 +458,7 @@ impl AssemblyFmu {
         } else {
             (None, None)
         };
-        let inputs = itf.inputs.iter().map(|i| vr_of(&i.name)).collect::<Result<_, _>>()?;
+        let inputs = itf.inputs.iter().map(|i| Ok((vr_of(&i.name)?, i.integer))).collect::<Result<_, String>>()?;
         let outputs: Vec<(u32, ValueType)> =
             itf.outputs.iter().map(|o| Ok((vr_of(&o.name)?, o.ty))).collect::<Result<_, String>>()?;
         let mut output_of = vec![None; outputs.iter().map(|&(vr, _)| vr as usize + 1).max().unwrap_or(0)];
@@ -514,8 +519,8 @@ impl AssemblyFmu {
             a.external.range = if range == NO_INPUT { 0 } else { v.integer(range) };
             a.external.slope = v.real(slope);
         }
-        for (i, vr) in self.inputs.iter().enumerate() {
-            a.set_input(i, v.real(*vr));
+        for (i, &(vr, integer)) in self.inputs.iter().enumerate() {
+            a.set_input(i, if integer { f64::from(v.integer(vr)) } else { v.real(vr) });
         }
     }
 }

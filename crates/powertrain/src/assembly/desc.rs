@@ -16,6 +16,8 @@
 //! step_size = 0.01
 //! [ssp]                          # optional: for `fmu-build --ssp` (an SSP of block FMUs)
 //! step_size = 0.001              # s, its co-simulation step (default: the experiment's)
+//! partitions = { drive = ["engine", "clutch"] }   # blocks joined into one FMU of the SSP
+//! ecu_step_size = 0.001          # s, the step of `--ssp --ecu` (default 1 ms)
 //! [blocks.engine]
 //! type = "engine"
 //! J = 3.5                        # any parameter of the block type; the rest take defaults
@@ -205,6 +207,14 @@ pub struct SspDesc {
     /// not given.
     #[serde(default)]
     pub step_size: Option<Spanned<f64>>,
+    /// The step of the ECU loop (`fmu-build --ssp --ecu`: the vehicle FMU driven by the
+    /// Control FMU, which exchange signals only); 1 ms when not given.
+    #[serde(default)]
+    pub ecu_step_size: Option<Spanned<f64>>,
+    /// Sub-assemblies: partition name → its blocks, each partition one FMU of the SSP (cut
+    /// from the rest only through shafts).
+    #[serde(default)]
+    pub partitions: BTreeMap<String, Spanned<Vec<Spanned<String>>>>,
 }
 
 impl Default for ExperimentDesc {

@@ -29,6 +29,9 @@ pub fn markdown() -> String {
          start_time = 0.0\n\
          stop_time = 10.0                # s (default 10)\n\
          step_size = 0.02                # communication step, s\n\n\
+         [ssp]                           # for `fmu-build --ssp` only (an SSP of block FMUs)\n\
+         step_size = 0.00025             # its co-simulation step, s (default: the experiment's)\n\
+         partitions = { drive = [\"engine\", \"clutch\"] }  # blocks that share one FMU\n\n\
          [blocks.engine]                 # one table per block: its name\n\
          type = \"engine\"                 # its kind (below)\n\
          J = 3.5                         # parameters by name; the rest keep their defaults\n\
@@ -38,9 +41,11 @@ pub fn markdown() -> String {
          **Ports.** A *mass* port is a flange of a block with inertia; two mass ports joined directly \
          are one rigid body (their inertias add). An *end* is a compliance's or a torque source's \
          end: it must meet a mass port. The connections must form a tree (a loop, or a part \
-         connected to nothing of the rest, is refused).\n\n\
+         connected to nothing of the rest, is refused; parts that hold wheels are joined through \
+         the road).\n\n\
          **Signals.** Each signal of a block is one of: a number (constant); `\"input\"` (an FMU \
-         input named `block.signal`); `\"control\"` (the control block's command, or under \
+         input named `block.signal`, or `block.signal_command` where the block has an output of that \
+         name, as the gearbox's `gear`; an Integer for the gear and the range); `\"control\"` (the control block's command, or under \
          `external_control` the vehicle's command input; the default when the description has a \
          control block and the signal has a command); `{ signal = \"sine\", amplitude, frequency, \
          phase, offset }`; `{ signal = \"step\", time, before, after }`.\n\n\

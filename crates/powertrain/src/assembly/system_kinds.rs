@@ -6,8 +6,8 @@
 
 use super::build::{Assembly, Commands};
 use super::kinds::{
-    end, integer, no_outputs, real, BlockRuntime, Category, Change, Command, KindSpec, Place, PortKind, PortSpec, Role,
-    SignalDef, StringParam,
+    end, integer, real, BlockRuntime, Category, Change, Command, KindSpec, Place, PortKind, PortSpec, Role, SignalDef,
+    StringParam,
 };
 use crate::brake::{BrakeHandle, BrakeParams};
 use crate::control::{ControlParams, Controller};
@@ -120,12 +120,20 @@ pub fn torque() -> KindSpec {
             command: Command::None,
         }],
         inertias: &[],
-        outputs: no_outputs,
+        // The motion of the flange it drives: with its torque an FMU input, the block is a
+        // mechanical port of the assembly (torque in, speed and angle out), as a sub-assembly
+        // of an SSP has at each shaft it is cut through (`fmu-build --ssp`).
+        outputs: |n, _| {
+            vec![
+                real(n, "w", "rad/s", Some("rpm"), "Speed of the driven flange"),
+                real(n, "phi", "rad", Some("deg"), "Angle of the driven flange"),
+            ]
+        },
         place: |p| {
             let flange = p.end(0, "its flange must meet a mass flange")?;
             let element = p.builder.torque(p.name, Ports::one(flange, 1.0));
             p.tag(element, Category::External);
-            Ok(Box::new(ExternalTorque { element }))
+            Ok(Box::new(ExternalTorque { element, flange }))
         },
     }
 }
@@ -133,9 +141,14 @@ pub fn torque() -> KindSpec {
 #[derive(Clone, Debug)]
 struct ExternalTorque {
     element: ElementId,
+    flange: BodyId,
 }
 
 impl BlockRuntime for ExternalTorque {
+    fn outputs(&self, a: &Assembly, put: &mut dyn FnMut(f64)) {
+        put(a.network().speed(self.flange));
+        put(a.network().angle(self.flange));
+    }
     fn set_signal(&mut self, _: usize, value: f64, net: &mut Network, _: &mut Commands) {
         net.set_torque(self.element, value);
     }

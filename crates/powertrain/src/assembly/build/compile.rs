@@ -43,7 +43,14 @@ fn check_graph(desc: &Description) -> Result<(), Error> {
     }
     // Every connected block must be connected to all the others (the vehicle body and the
     // control block have no ports, and a free-rolling wheel leaves its optional hub open: they
-    // act through the road and the signals).
+    // act through the road and the signals). The parts that hold a wheel are joined through
+    // the road: each drives the vehicle body (an axle driven by a drivetrain of its own, the
+    // wheels of an SSP's sub-assembly, each driven at its hub from outside).
+    let wheels: Vec<usize> = (0..n).filter(|&i| desc.blocks[i].kind == "wheel").collect();
+    for w in wheels.windows(2) {
+        let (ra, rb) = (root(&mut parent, w[0]), root(&mut parent, w[1]));
+        parent[ra] = rb;
+    }
     let connected: Vec<usize> =
         (0..n).filter(|&i| desc.connections.iter().any(|c| index(&c.a) == Some(i) || index(&c.b) == Some(i))).collect();
     let ported = connected;

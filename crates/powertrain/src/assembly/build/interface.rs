@@ -3,7 +3,7 @@
 //! compilation shares.
 
 use super::super::desc::{BlockDesc, Description};
-use super::super::kinds::{self, KindSpec, OutputDef, ValueType};
+use super::super::kinds::{self, Command, KindSpec, OutputDef, ValueType};
 use super::super::signal::Source;
 use super::outputs::ENERGY_OUTPUTS;
 use crate::error::Error;
@@ -24,13 +24,17 @@ pub struct StringParamDef {
     pub value: String,
 }
 
-/// An own input of the assembly (a signal with source "input").
+/// An own input of the assembly (a signal with source "input"): `block.signal`, or
+/// `block.signal_command` where the block has an output `signal` (the gearbox's `gear` is the
+/// gear engaged, its input the gear selected).
 #[derive(Clone, Debug, PartialEq)]
 pub struct InputDef {
     pub name: String,
     pub unit: &'static str,
     pub description: &'static str,
     pub start: f64,
+    /// A whole number (the gear and the range: FMU Integer inputs).
+    pub integer: bool,
 }
 
 /// The interface an assembly exposes; built from the description alone.
@@ -191,13 +195,19 @@ impl Interface {
                     value: v.clone(),
                 });
             }
+            let outs = (c.spec.outputs)(n, &|p: &str| c.value(p));
             for (s, src) in c.spec.signals.iter().zip(&c.sources) {
                 if *src == Source::Input {
+                    let mut name = format!("{n}.{}", s.name);
+                    if outs.iter().any(|o| o.name == name) {
+                        name.push_str("_command");
+                    }
                     itf.inputs.push(InputDef {
-                        name: format!("{n}.{}", s.name),
+                        name,
                         unit: s.unit,
                         description: s.description,
                         start: s.default,
+                        integer: matches!(s.command, Command::Gear | Command::Range),
                     });
                 }
             }
@@ -205,7 +215,6 @@ impl Interface {
             if let Some(kind) = GearboxKind::of_kind_name(c.spec.name) {
                 itf.gears = Some(kind.gears());
             }
-            let outs = (c.spec.outputs)(n, &|p: &str| c.value(p));
             itf.outputs.extend(outs);
         }
         for (name, d) in ENERGY_OUTPUTS {

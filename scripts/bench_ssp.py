@@ -1,0 +1,209 @@
+"""The 6x6 truck as an SSP of block FMUs in libcosim: wall time per simulated second against the
+monolithic vehicle6x6.fmu in the same master, and libcosim's cost per component and step.
+
+    .venv/bin/python scripts/bench_ssp.py [--runs 3] [--stop 100] [--write BENCHMARKS.md]
+
+Needs the FMUs and the fmu-build binary of the build (`cargo run --release -p fmu-build -- all`).
+Each run is a fresh process (python-tests/libcosim_ssp_run.py: libcosim's own SSP loader); the
+figure is the median of the runs' time spent stepping (loading and extracting the archives
+excluded, reported apart). Measured:
+
+- the truck's SSP (vehicles/vehicle6x6.toml: 21 components, its [ssp] step of 0.25 ms) and the
+  same at 0.5 ms (the largest binary fraction of a millisecond below the coupling's bound of
+  0.57 ms; a 1 ms step is refused by `fmu-build --ssp`);
+- the partitioned truck (engine, clutch and gearbox | axles | body; 11 components) at 0.25 ms;
+- the monolithic vehicle6x6.fmu alone in libcosim at the same steps (an SSP of one component,
+  its built-in control);
+- 21 Inertia FMUs without connections at 0.25 ms (an SSP of 21 components): libcosim's cost of
+  a component's step, less the Inertia's own 0.2 µs (BENCHMARKS.md (b)).
+
+With --write FILE the section "SSP co-simulation in libcosim" of FILE is replaced (or appended).
+Run it on a quiet machine; the load average before and after is part of the report.
+"""
+
+from __future__ import annotations
+
+import argparse
+import json
+import os
+import pathlib
+import shutil
+import statistics
+import subprocess
+import sys
+import tempfile
+import time
+import zipfile
+
+ROOT = pathlib.Path(__file__).resolve().parent.parent
+RUNNER = ROOT / "python-tests" / "libcosim_ssp_run.py"
+SECTION = "## SSP co-simulation in libcosim"
+PARTITIONS = (
+    'partitions = { powertrain = ["engine", "clutch", "input_shaft", "gearbox"], '
+    'axles = ["transfer", "propshaft_front", "propshaft_rear", "bogie", "propshaft_middle", "propshaft_back", '
+    '"diff_front", "diff_middle", "diff_rear"], body = ["vehicle"] }\n'
+)
+
+# An SSP of `copies` instances of one FMU without connections, stepped as the truck's SSP is
+# (libcosim's fixed-step algorithm without worker threads): the master's cost of a component.
+PLAIN_SSD = """<?xml version="1.0" encoding="UTF-8"?>
+<ssd:SystemStructureDescription xmlns:ssd="http://ssp-standard.org/SSP1/SystemStructureDescription"
+    xmlns:ssc="http://ssp-standard.org/SSP1/SystemStructureCommon"
+    xmlns:osp="http://opensimulationplatform.com/SSP/OSPAnnotations" version="1.0" name="plain">
+  <ssd:System name="plain">
+    <ssd:Elements>
+{components}
+    </ssd:Elements>
+  </ssd:System>
+  <ssd:DefaultExperiment startTime="0">
+    <ssd:Annotations>
+      <ssc:Annotation type="com.opensimulationplatform">
+        <osp:Algorithm><osp:FixedStepAlgorithm baseStepSize="{h}" numWorkerThreads="0"/></osp:Algorithm>
+      </ssc:Annotation>
+    </ssd:Annotations>
+  </ssd:DefaultExperiment>
+</ssd:SystemStructureDescription>
+"""
+
+
+def plain_ssp(fmu: pathlib.Path, copies: int, h: float, work: pathlib.Path) -> pathlib.Path:
+    path = work / f"{fmu.stem}_x{copies}_{h:g}.ssp"
+    components = "\n".join(
+        f'      <ssd:Component name="c{i}" type="application/x-fmu-sharedlibrary" source="resources/{fmu.name}" '
+        f'implementation="CoSimulation"/>' for i in range(copies))
+    with zipfile.ZipFile(path, "w") as z:
+        z.writestr("SystemStructure.ssd", PLAIN_SSD.format(components=components, h=repr(h)))
+        z.write(fmu, f"resources/{fmu.name}")
+    return path
+
+
+def fmu_build(*args, env=None):
+    exe = ROOT / os.environ.get("CARGO_TARGET_DIR", "target") / "release" / "fmu-build"
+    proc = subprocess.run([str(exe), *map(str, args)], capture_output=True, text=True,
+                          env=dict(os.environ, FMU_BUILD_WINDOWS="0"))
+    if proc.returncode != 0:
+        sys.exit(f"fmu-build {' '.join(map(str, args))} failed:\n{proc.stderr}")
+
+
+def ssp_of(text: str, name: str, work: pathlib.Path) -> pathlib.Path:
+    folder = work / name
+    folder.mkdir()
+    (folder / f"{name}.toml").write_text(text)
+    shutil.copy(ROOT / "vehicles" / "315_80R22.5_pac2002.tir", folder)
+    fmu_build("--ssp", folder / f"{name}.toml", "--no-build", "--out", folder)
+    return folder / f"{name}.ssp"
+
+
+def run_ssp(ssp: pathlib.Path, h: float, stop: float, work: pathlib.Path) -> tuple[float, float]:
+    """(seconds stepping, seconds in all) of one run in a fresh process."""
+    spec = work / "spec.json"
+    steps = int(round(stop / h))
+    spec.write_text(json.dumps({"ssp": str(ssp), "steps": steps, "every": steps, "observe": []}))
+    start = time.perf_counter()
+    proc = subprocess.run([sys.executable, str(RUNNER), str(spec)], capture_output=True, text=True)
+    total = time.perf_counter() - start
+    if proc.returncode != 0:
+        sys.exit(f"{ssp.name} at {h} s failed: {proc.stderr[-2000:]}")
+    return json.loads(proc.stdout)["step_wall"], total
+
+
+def main() -> int:
+    ap = argparse.ArgumentParser(description=__doc__.split("\n")[0])
+    ap.add_argument("--runs", type=int, default=3)
+    ap.add_argument("--stop", type=float, default=100.0)
+    ap.add_argument("--write", type=pathlib.Path, action="append", default=[])
+    args = ap.parse_args()
+    fmus = ROOT / os.environ.get("CARGO_TARGET_DIR", "target") / "fmu"
+    for f in ("vehicle6x6.fmu", "Inertia.fmu"):
+        if not (fmus / f).is_file():
+            sys.exit(f"{fmus / f} not found: cargo run --release -p fmu-build -- all")
+    load_before = os.getloadavg()
+    truck = (ROOT / "vehicles" / "vehicle6x6.toml").read_text()
+    rows = []
+    with tempfile.TemporaryDirectory() as tmp:
+        work = pathlib.Path(tmp)
+        cases = [
+            ("per block", 21, ssp_of(truck, "vehicle6x6", work), 0.00025),
+            ("per block", 21, ssp_of(truck.replace("step_size = 0.00025", "step_size = 0.0005")
+                                     .replace('name = "vehicle6x6"', 'name = "vehicle6x6_05"'), "vehicle6x6_05", work), 0.0005),
+            ("partitioned", 11, ssp_of(truck.replace("[ssp]\n", "[ssp]\n" + PARTITIONS)
+                                       .replace('name = "vehicle6x6"', 'name = "vehicle6x6_partitioned"'),
+                                       "vehicle6x6_partitioned", work), 0.00025),
+        ]
+        # The partitioned truck holds its stop for 3 s only (see python-tests/test_ssp.py).
+        for what, n, ssp, h in cases:
+            stop = min(args.stop, 76.0) if what == "partitioned" else args.stop
+            walls = [run_ssp(ssp, h, stop, work) for _ in range(args.runs)]
+            step = statistics.median(w for w, _ in walls)
+            load = statistics.median(t - w for w, t in walls)
+            rows.append((f"vehicle6x6 SSP, {what}", n, h, stop, step, load))
+            print(rows[-1], flush=True)
+        for h in (0.00025, 0.0005, 0.02):
+            ssp = plain_ssp(fmus / "vehicle6x6.fmu", 1, h, work)
+            walls = [run_ssp(ssp, h, args.stop, work) for _ in range(args.runs)]
+            rows.append(("vehicle6x6.fmu (monolithic)", 1, h, args.stop, statistics.median(w for w, _ in walls),
+                         statistics.median(t - w for w, t in walls)))
+            print(rows[-1], flush=True)
+        stop_inertia = 10.0
+        ssp = plain_ssp(fmus / "Inertia.fmu", 21, 0.00025, work)
+        inertia = statistics.median(run_ssp(ssp, 0.00025, stop_inertia, work)[0] for _ in range(args.runs))
+        print(("21 x Inertia", inertia), flush=True)
+    load_after = os.getloadavg()
+
+    per_block = rows[0]
+    factor = per_block[3] / per_block[4]
+    per_component = inertia / (stop_inertia / 0.00025) / 21
+    lines = [
+        SECTION,
+        "",
+        f"Written by `.venv/bin/python scripts/bench_ssp.py --runs {args.runs}"
+        + "".join(f" --write {w}" for w in args.write) + f"` ({time.strftime('%Y-%m-%d %H:%M UTC', time.gmtime())}, "
+        f"{os.cpu_count()} cores, load average before {' '.join(f'{x:.2f}' for x in load_before)}, after "
+        f"{' '.join(f'{x:.2f}' for x in load_after)}). libcosim's own SSP loader and fixed-step algorithm "
+        "(libcosimpy), no worker threads (the SSD's `numWorkerThreads=\"0\"`), no observer reads; medians of "
+        f"{args.runs} runs, each in a fresh process; the time spent stepping, the archive's loading apart.",
+        "",
+        "| target | measured | |",
+        "|---|---|---|",
+        f"| the per-block SSP of the 6x6 ≥ 10× real time at 1 ms | 1 ms is refused (the coupling's bound is 0.57 ms); "
+        f"{factor:.1f}× at its 0.25 ms, {rows[1][3] / rows[1][4]:.1f}× at 0.5 ms | **not met** |",
+        "",
+        "| system | components | step [ms] | simulated [s] | stepping [s] | real-time factor | µs per step | load [s] |",
+        "|---|---|---|---|---|---|---|---|",
+    ]
+    for name, n, h, stop, wall, load in rows:
+        lines.append(f"| {name} | {n} | {h * 1e3:g} | {stop:g} | {wall:.2f} | {stop / wall:.1f}× | "
+                     f"{wall / (stop / h) * 1e6:.2f} | {'' if load is None else f'{load:.2f}'} |")
+    mono = next(r for r in rows if r[0].startswith("vehicle6x6.fmu") and r[2] == per_block[2])
+    lines += [
+        "",
+        f"libcosim's cost of one component's step: {per_component * 1e6:.2f} µs (21 Inertia FMUs without "
+        f"connections at 0.25 ms, {inertia:.2f} s for {stop_inertia:g} s; the Inertia's own step is 0.2 µs). "
+        f"So of the per-block SSP's {per_block[4] / (per_block[3] / per_block[2]) * 1e6:.1f} µs per step, about "
+        f"{21 * per_component * 1e6:.0f} µs are the master's stepping of 21 components before any connection is "
+        f"passed; the 86 connections and the FMUs' own steps make the rest. The monolithic FMU in the same master "
+        f"at the same step: {mono[4] / (mono[3] / mono[2]) * 1e6:.1f} µs per step (it steps its 4 ms internal step "
+        "and interpolates between). The step the per-block truck needs is set by its stiffest, lightest parts "
+        "(the 0.1 kg.m2 side gears on the 60 kN.m/rad half-shafts, 123 Hz): an exchange of torques and motions "
+        "once per step must resolve them, which the monolithic FMU's implicit solver does not need to.",
+        "",
+    ]
+    text = "\n".join(lines)
+    print()
+    print(text)
+    for target in args.write:
+        old = target.read_text() if target.exists() else ""
+        if SECTION in old:
+            head, _, rest = old.partition(SECTION)
+            nxt = rest.find("\n## ")
+            tail = rest[nxt + 1:] if nxt >= 0 else ""
+            new = head + text + ("\n" + tail if tail else "")
+        else:
+            new = old.rstrip("\n") + "\n\n" + text
+        target.write_text(new)
+        print(f"bench_ssp: wrote the section to {target}")
+    return 0
+
+
+if __name__ == "__main__":
+    sys.exit(main())
