@@ -352,6 +352,24 @@ def test_a_worker_that_dies_has_its_run_retried(vehicle, tmp_path):
     assert len(rows) == 8 and {r["status"] for r in rows} == {"ok"}
 
 
+def test_a_run_that_kills_every_worker_is_stored_lost(vehicle, tmp_path):
+    """A study of one run that kills its worker whenever it runs: after allowed-failures (1
+    here) + 1 deaths Dask gives up (KilledWorker) and the run is stored with status "lost"."""
+    one = SMALL.replace("values = [4.2, 5.1]", "values = [4.2]").replace("range = [20.0, 41.0]\npoints = 4", "values = [20.0]")
+    study = write_study(tmp_path, vehicle, stop=1.0, text=one)
+    (victim,) = [v.run_id for v in study_mod.load(study).variants]
+    marker = tmp_path / "crashed"
+    done = sweep("run", study, "--workers", "1", "--out", tmp_path / "out", "--no-progress",
+                 env={"POWERTRAIN_SWEEP_TEST_CRASH": f"{victim}:{marker}:99",
+                      "DASK_DISTRIBUTED__SCHEDULER__ALLOWED_FAILURES": "1"}, timeout=180)
+    assert done.returncode == 1, done.stdout + done.stderr
+    assert marker.read_text().count("\n") == 2
+    assert "lost 1" in done.stdout and "1 of 1 runs did not succeed" in done.stderr, done.stdout + done.stderr
+    (row,) = pq.read_table(tmp_path / "out" / "results.parquet").to_pylist()
+    assert row["status"] == "lost" and row["run_id"] == victim
+    assert row["message"].startswith("KilledWorker: Attempted to run task 'sweep-"), row["message"]
+
+
 def test_native_loop_is_built_once_into_the_cache(tmp_path):
     """Four threads asking for the library at once: one compile (under the lock), one library,
     no temporary files left; a later call finds it without compiling."""

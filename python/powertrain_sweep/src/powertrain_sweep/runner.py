@@ -3,7 +3,9 @@
 A `distributed.LocalCluster` of N single-threaded worker processes by default, or any running
 scheduler by address (`dask scheduler` / `dask worker` by hand, dask-jobqueue, Kubernetes...):
 the workers need this package and fmpy installed, nothing else (the FMU travels with the job).
-The job (FMU bytes and the run plan) is scattered to the workers once; each variant is one task,
+The job (FMU bytes and the run plan) goes to the scheduler once, as a task whose result each
+worker fetches once (not scattered: a scattered value is lost for good with the workers that
+held it, a task's result is computed again); each variant is one task,
 and at most a window of tasks is in flight at once (4 per worker thread), so that a study of a
 million variants does not flood the scheduler and an interrupted study loses only those. A
 worker that dies has its task run again elsewhere by the scheduler (Dask's allowed failures,
@@ -19,11 +21,12 @@ import os
 import sys
 import time
 import uuid
+import warnings
 
 from . import metrics as metrics_mod
 from .store import Store
 from .study import Study
-from .worker import Job, run_variant
+from .worker import Job, job_of, run_variant
 
 STATUSES = ("ok", "refused", "failed", "error", "lost")
 
@@ -138,9 +141,12 @@ def run(study: Study, store: Store, client, progress: bool = True, log=print, lo
     client.wait_for_workers(1, timeout=120)
     nthreads = sum(client.nthreads().values())
     summary.workers = len(client.nthreads())
-    job_future = client.scatter(make_job(study, loop), broadcast=True, hash=False)
     notes = set()
     token = uuid.uuid4().hex[:8]
+    # a task, not scattered data: the scheduler computes it again if the workers holding it die
+    with warnings.catch_warnings():  # an FMU of more than 10 MB: sent once, as it should be
+        warnings.filterwarnings("ignore", message="Sending large graph")
+        job_future = client.submit(job_of, make_job(study, loop), key=f"sweep-job-{token}", pure=False)
     pending = iter(todo)
     inflight = {}
     window = max(8, 4 * nthreads)
@@ -162,6 +168,8 @@ def run(study: Study, store: Store, client, progress: bool = True, log=print, lo
     try:
         for fut, result in ac:
             _, variant = inflight.pop(fut.key)
+            if fut.status == "error" and isinstance(result, tuple) and len(result) == 3:
+                result = result[1]  # as_completed gives an error as (type, exception, traceback)
             if isinstance(result, BaseException) or not isinstance(result, dict):
                 from distributed import KilledWorker
 

@@ -482,6 +482,12 @@ def _worker_name() -> str:
         return f"pid {os.getpid()}"
 
 
+def job_of(job: Job) -> Job:
+    """The Dask task that holds the job on the workers (runner.run): a task's result, unlike
+    scattered data, is computed again where the workers that held it all died."""
+    return job
+
+
 def run_variant(job: Job, run_id: str, settings) -> dict:
     """The Dask task: one run of the study's FMU with `settings`, as a result dict."""
     _test_crash_hook(run_id)
@@ -498,14 +504,22 @@ def run_variant(job: Job, run_id: str, settings) -> dict:
 
 def _test_crash_hook(run_id: str) -> None:
     """For the tests of worker loss: POWERTRAIN_SWEEP_TEST_CRASH = "RUN_ID:MARKER" makes the
-    first worker process that gets that run exit at once (and create MARKER, so that the retry
-    on another or restarted worker goes through)."""
+    first worker process that gets that run exit (and create MARKER, so that the retry on
+    another or restarted worker goes through); "RUN_ID:MARKER:N" the first N (a line of MARKER
+    each). The process exits 0.3 s into the run, as a crash in the FMU would, not at once: what
+    it finished before has reached the scheduler then."""
     spec = os.environ.get("POWERTRAIN_SWEEP_TEST_CRASH")
     if not spec:
         return
-    rid, _, marker = spec.partition(":")
-    if rid == run_id and marker and not os.path.exists(marker):
-        pathlib.Path(marker).write_text(str(os.getpid()))
+    rid, _, rest = spec.partition(":")
+    marker, _, times = rest.partition(":")
+    if rid != run_id or not marker:
+        return
+    crashed = pathlib.Path(marker).read_text().count("\n") if os.path.exists(marker) else 0
+    if crashed < (int(times) if times else 1):
+        with open(marker, "a") as f:
+            f.write(f"{os.getpid()}\n")
+        time.sleep(0.3)
         os._exit(17)
 
 
