@@ -236,6 +236,34 @@ def test_metrics_bit_identical_on_one_local_worker_with_the_python_loop(two_work
     assert max(r["gearbox.gear"] for r in ts_a) >= 1 and max(r["vehicle.speed"] for r in ts_a) > 1.0
 
 
+def test_metrics_bit_identical_whatever_the_batch(two_workers, scheduler, tmp_path):
+    """The same study as one run a task (--batch 1), three (3 tasks: 3, 3, 2 runs) and all eight
+    in one task on one worker: the same metrics and time series, bit for bit, as each other and
+    as the automatic batches of `two_workers` (eight short runs: one a task)."""
+    study_path, out2, table = two_workers
+    runs = {}
+    for batch, said in ((1, "8 tasks: 8 of 1 run"), (3, "3 tasks: 2 of 3 runs, 1 of 2"), (8, "1 task: 1 of 8 runs")):
+        out = tmp_path / f"b{batch}"
+        done = sweep("run", study_path, "--scheduler", scheduler, "--batch", batch, "--out", out, "--no-progress")
+        assert done.returncode == 0, done.stdout + done.stderr
+        assert f"sweep: batches --batch {batch}: {said}" in done.stdout, done.stdout
+        rows = {r["run_id"]: r for r in pq.read_table(out / "results.parquet").to_pylist()}
+        ts = ds.dataset(out / "timeseries", format="parquet", partitioning="hive").to_table().to_pylist()
+        runs[batch] = rows, sorted(ts, key=lambda r: (r["run_id"], r["time"]))
+    assert len({r["worker"] for r in runs[8][0].values()}) == 1
+    ts_auto = ds.dataset(out2 / "timeseries", format="parquet", partitioning="hive").to_table().to_pylist()
+    ts_auto = sorted(ts_auto, key=lambda r: (r["run_id"], r["time"]))
+    auto = {r["run_id"]: r for r in table.to_pylist()}
+    for batch, (rows, ts) in runs.items():
+        assert set(rows) == set(auto) and len(rows) == 8, batch
+        assert [r["status"] for r in rows.values()] == ["ok"] * 8
+        for rid in auto:
+            assert list(bits([rows[rid][m] for m in METRICS])) == list(bits([auto[rid][m] for m in METRICS])), batch
+        assert len(ts) == len(ts_auto) == 8 * 11
+        assert [(r["run_id"], r["gearbox.gear"]) for r in ts] == [(r["run_id"], r["gearbox.gear"]) for r in ts_auto]
+        assert list(bits([r["vehicle.speed"] for r in ts])) == list(bits([r["vehicle.speed"] for r in ts_auto]))
+
+
 def test_plot_and_info(two_workers, tmp_path):
     _, out, _ = two_workers
     done = sweep("plot", out, "--to", tmp_path / "plots", "--metric", "top_speed")
@@ -286,6 +314,34 @@ def test_resume_after_an_interrupted_study(vehicle, scheduler, tmp_path):
     # without --resume the folder is not overwritten
     refused = sweep("run", study, "--scheduler", scheduler, "--out", out, "--no-progress")
     assert refused.returncode == 2 and "--resume" in refused.stderr
+
+
+def test_resume_forms_batches_of_the_runs_not_stored(vehicle, scheduler, tmp_path):
+    """A study run in batches of 3, then grown by a third axle ratio and resumed: the 8 runs
+    stored are skipped before the batches are formed, the 4 new ones make 2 tasks (3 and 1
+    runs), and what was stored is kept."""
+    study = write_study(tmp_path, vehicle, stop=2.0)
+    out = tmp_path / "out"
+    first = sweep("run", study, "--scheduler", scheduler, "--out", out, "--no-progress", "--batch", 3)
+    assert first.returncode == 0, first.stdout + first.stderr
+    assert "sweep: batches --batch 3: 3 tasks: 2 of 3 runs, 1 of 2" in first.stdout, first.stdout
+    before = {r["run_id"]: r for r in pq.read_table(out / "results.parquet").to_pylist()}
+    assert len(before) == 8
+    study = write_study(tmp_path, vehicle, stop=2.0, text=SMALL.replace("values = [4.2, 5.1]", "values = [4.2, 5.1, 4.7]"))
+    done = sweep("run", study, "--scheduler", scheduler, "--out", out, "--resume", "--no-progress", "--batch", 3)
+    assert done.returncode == 0, done.stdout + done.stderr
+    assert "sweep: 8 runs already stored, 4 to run" in done.stdout, done.stdout
+    assert "sweep: batches --batch 3: 2 tasks: 1 of 3 runs, 1 of 1" in done.stdout, done.stdout
+    assert "sweep: 4 runs in " in done.stdout and "8 skipped (stored)" in done.stdout
+    rows = pq.read_table(out / "results.parquet").to_pylist()
+    assert len(rows) == 12 and {r["status"] for r in rows} == {"ok"}
+    assert sorted(r["index"] for r in rows) == list(range(12))
+    after = {r["run_id"]: r for r in rows}
+    for rid, r in before.items():  # not run again
+        assert after[rid]["finished"] == r["finished"] and after[rid]["top_speed"] == r["top_speed"]
+    assert {r["axle_ratio"] for r in rows if r["run_id"] not in before} == {4.7}
+    ts = ds.dataset(out / "timeseries", format="parquet", partitioning="hive").to_table()
+    assert set(ts.column("run_id").to_pylist()) == set(after)
 
 
 FAULTS = """\
@@ -340,16 +396,46 @@ def test_refused_and_failed_variants_are_stored_with_the_fmu_message(vehicle, sc
         assert list(bits([py[key]["top_speed"]])) == list(bits([r["top_speed"]])), key
 
 
-def test_a_worker_that_dies_has_its_run_retried(vehicle, tmp_path):
+@pytest.mark.parametrize("batch", [None, 4], ids=["automatic", "batch4"])
+def test_a_worker_that_dies_has_its_run_retried(vehicle, tmp_path, batch):
+    """Run 5 kills the first worker that runs it: its task (one run, or runs 4-7) runs again."""
     study = write_study(tmp_path, vehicle, stop=1.0)
     victim = study_mod.load(study).variants[5].run_id
     marker = tmp_path / "crashed"
     done = sweep("run", study, "--workers", "2", "--out", tmp_path / "out", "--no-progress",
-                 env={"POWERTRAIN_SWEEP_TEST_CRASH": f"{victim}:{marker}"})
+                 *(["--batch", batch] if batch else []), env={"POWERTRAIN_SWEEP_TEST_CRASH": f"{victim}:{marker}"})
     assert done.returncode == 0, done.stdout + done.stderr
     assert marker.exists(), "the worker did not crash"
     rows = pq.read_table(tmp_path / "out" / "results.parquet").to_pylist()
     assert len(rows) == 8 and {r["status"] for r in rows} == {"ok"}
+
+
+def test_a_batch_goes_on_after_refused_and_failed_runs(vehicle, scheduler, tmp_path):
+    """FAULTS reordered and grown to 8 runs, all in one task (--batch 8): refused, refused,
+    failed, ok, refused, refused, failed, ok, each stored with its status and message, and the
+    runs after a failure made as in tasks of one run (--batch 1), bit for bit."""
+    text = FAULTS.replace("values = [0.125, 0.3, 2.5]", "values = [0.3, 0.125, 2.5, 0.15]").replace(
+        "values = [1, 2]", "values = [2, 1]")
+    study = write_study(tmp_path, vehicle, text=text)
+    runs = {}
+    for batch, said in ((8, "1 task: 1 of 8 runs"), (1, "8 tasks: 8 of 1 run")):
+        out = tmp_path / f"b{batch}"
+        done = sweep("run", study, "--scheduler", scheduler, "--out", out, "--no-progress", "--batch", batch)
+        assert done.returncode == 1, done.stdout + done.stderr
+        assert "6 of 8 runs did not succeed" in done.stderr, done.stderr
+        assert f"sweep: batches --batch {batch}: {said}" in done.stdout, done.stdout
+        rows = pq.read_table(out / "results.parquet").to_pylist()
+        runs[batch] = {r["index"]: r for r in rows}
+    one, eight = runs[1], runs[8]
+    assert [eight[i]["status"] for i in range(8)] == ["refused", "refused", "failed", "ok"] * 2
+    assert len({r["worker"] for r in eight.values()}) == 1
+    assert eight[2]["message"].startswith("fmi2DoStep at t = ") and "fmi2ExitInitializationMode" in eight[1]["message"]
+    assert "2.5 is outside its range [0, 2]" in eight[4]["message"]
+    for i in range(8):
+        assert (eight[i]["clutch.r_i"], eight[i]["solver.method"]) == (one[i]["clutch.r_i"], one[i]["solver.method"])
+        assert (eight[i]["status"], eight[i]["message"]) == (one[i]["status"], one[i]["message"]), i
+        assert list(bits([eight[i]["top_speed"]])) == list(bits([one[i]["top_speed"]])), i
+    assert eight[3]["top_speed"] > 0 and eight[7]["top_speed"] > 0
 
 
 def test_a_run_that_kills_every_worker_is_stored_lost(vehicle, tmp_path):
@@ -368,6 +454,103 @@ def test_a_run_that_kills_every_worker_is_stored_lost(vehicle, tmp_path):
     (row,) = pq.read_table(tmp_path / "out" / "results.parquet").to_pylist()
     assert row["status"] == "lost" and row["run_id"] == victim
     assert row["message"].startswith("KilledWorker: Attempted to run task 'sweep-"), row["message"]
+
+
+class _FakeFuture:
+    def __init__(self, key, status, result):
+        self.key, self.status, self.result = key, status, result
+
+    def release(self):
+        pass
+
+
+class _FakeClient:
+    """runner.run's side of a distributed.Client, with the tasks run in this process at submit;
+    a task with the run `victim` fails as one whose workers all died (KilledWorker), every time,
+    and as as_completed(with_results=True, raise_errors=False) gives it: (type, exception,
+    traceback) with the future's status "error"."""
+
+    def __init__(self, victim):
+        self.victim = victim
+        self.tasks = []  # the runs of each batch submitted
+
+    def nthreads(self):
+        return {"tcp://fake:1": 1, "tcp://fake:2": 1}
+
+    def wait_for_workers(self, n, timeout=None):
+        pass
+
+    def scheduler_info(self):
+        return {"services": {}}
+
+    def cancel(self, futures):
+        pass
+
+    def submit(self, fn, *args, key, pure=True, retries=0):
+        from distributed import KilledWorker
+
+        args = [a.result if isinstance(a, _FakeFuture) else a for a in args]
+        if fn.__name__ == "run_batch":
+            self.tasks.append([rid for rid, _ in args[1]])
+            if self.victim in self.tasks[-1]:
+                import types
+
+                e = KilledWorker(key, types.SimpleNamespace(address="tcp://fake:2"), 3)
+                return _FakeFuture(key, "error", (KilledWorker, e, None))
+        return _FakeFuture(key, "finished", fn(*args))
+
+
+class _FakeAsCompleted:
+    def __init__(self, futures, with_results, raise_errors):
+        assert with_results and not raise_errors
+        self.queue = list(futures)
+
+    def add(self, fut):
+        self.queue.append(fut)
+
+    def __iter__(self):
+        while self.queue:
+            fut = self.queue.pop(0)
+            yield fut, fut.result
+
+
+def test_a_batch_lost_with_its_workers_runs_again_one_run_a_task(vehicle, tmp_path, monkeypatch, capsys):
+    """In-process, with a fake client: run 6's batch (runs 4-7 of --batch 4) is lost with its
+    workers (KilledWorker); its runs are submitted again one a task and only run 6 is stored as
+    lost, the others ok; the progress bar counts the 8 runs, not the 6 tasks."""
+    import distributed
+
+    from powertrain_sweep import runner
+    from powertrain_sweep.store import Store, read_rows
+
+    study = study_mod.load(write_study(tmp_path, vehicle, stop=1.0))
+    ids = [v.run_id for v in study.variants]
+    client = _FakeClient(victim=ids[6])
+    monkeypatch.setattr(distributed, "as_completed", _FakeAsCompleted)
+    store = Store(tmp_path / "out", study.describe(), resume=False)
+    summary = runner.run(study, store, client, progress=True, log=lambda *a: None, batch=4)
+    assert client.tasks == [ids[0:4], ids[4:8], [ids[4]], [ids[5]], [ids[6]], [ids[7]]]
+    assert summary.batches() == "--batch 4: 6 tasks: 2 of 4 runs, 4 of 1"
+    assert summary.counts["ok"] == 7 and summary.counts["lost"] == 1
+    rows = read_rows(tmp_path / "out")
+    assert [r["status"] for r in rows] == ["ok"] * 6 + ["lost", "ok"]
+    assert rows[6]["message"].startswith("KilledWorker: Attempted to run task 'sweep-") and "-6x1'" in rows[6]["message"]
+    assert all(r["top_speed"] > 0 for r in rows if r["status"] == "ok")
+    err = capsys.readouterr().err
+    assert "8/8" in err and "ok 7, failed 1" in err, err
+
+
+def test_automatic_batch_size():
+    from powertrain_sweep import runner
+
+    assert runner.BATCH_SECONDS == 0.5 and runner.BATCH_MAX == 100 and runner.TAIL == 4
+    assert runner.auto_batch([], 2, 200) == 1  # nothing measured yet: one run a task
+    assert runner.auto_batch([0.095] * 10, 2, 200) == 5  # the benchmark's 95 ms runs: 0.48 s a task
+    assert runner.auto_batch([0.5, 0.095, 0.09], 2, 200) == 5  # the median: not the first run of a worker
+    assert runner.auto_batch([2.0], 2, 200) == 1
+    assert runner.auto_batch([0.001], 2, 10**6) == 100 and runner.auto_batch([0.0], 2, 10**6) == 100
+    assert runner.auto_batch([0.095], 2, 24) == 3  # near the end: at most 24 / (4 x 2) runs
+    assert runner.auto_batch([0.095], 2, 3) == 1
 
 
 def test_native_loop_is_built_once_into_the_cache(tmp_path):

@@ -1,7 +1,7 @@
 """The `sweep` command.
 
     sweep run STUDY.toml [--scheduler ADDRESS] [--workers N] [--out DIR] [--resume] [--fmu PATH]
-              [--loop auto|native|python]
+              [--loop auto|native|python] [--batch N]
     sweep plot DIR [--to PLOTDIR] [--metric NAME]...
     sweep info DIR
 
@@ -33,6 +33,8 @@ def main(argv=None) -> int:
     r.add_argument("--loop", choices=("auto", "native", "python"), default="auto",
                    help="the workers' stepping loop: native (C, built on first use with the C compiler), python, "
                         "or auto (default): native where it can be built, else python")
+    r.add_argument("--batch", type=int, metavar="N",
+                   help="runs per Dask task (default: automatic, about 0.5 s of worker time a task; see README)")
     r.add_argument("--no-progress", action="store_true", help="no progress bar")
     p = sub.add_parser("plot", help="plot a study's metrics", description="Draws each metric against each varied parameter (and a map for two) as PNGs.")
     p.add_argument("dir", help="the results folder of `sweep run`")
@@ -58,6 +60,9 @@ def cmd_run(args) -> int:
 
     if args.workers is not None and args.workers < 1:
         _err("sweep run: --workers needs N >= 1")
+        return 2
+    if args.batch is not None and args.batch < 1:
+        _err("sweep run: --batch needs N >= 1")
         return 2
     if args.workers is not None and args.scheduler:
         _err("sweep run: --workers is for the LocalCluster; a --scheduler has the workers it has")
@@ -102,7 +107,8 @@ def cmd_run(args) -> int:
             print(f"sweep: on {where}")
         else:
             client = None
-        summary = runner.run(study, store, client, progress=not args.no_progress, loop=args.loop) if client else None
+        summary = runner.run(study, store, client, progress=not args.no_progress, loop=args.loop,
+                             batch=args.batch) if client else None
     except KeyboardInterrupt:
         _err("sweep run: interrupted; the runs finished are stored, continue with --resume")
         return 130
@@ -123,6 +129,7 @@ def cmd_run(args) -> int:
     print(f"sweep: {sum(c.values())} runs in {summary.wall:.1f} s ({rate:.2f} runs/s on {summary.workers} workers): "
           + ", ".join(f"{k} {v}" for k, v in c.items() if v or k == "ok")
           + (f"; {summary.skipped} skipped (stored)" if summary.skipped else ""))
+    print(f"sweep: batches {summary.batches()}")
     print(f"sweep: results in {out / 'results.parquet'}")
     if summary.interrupted:
         _err("sweep run: interrupted; the runs finished are stored, continue with --resume")

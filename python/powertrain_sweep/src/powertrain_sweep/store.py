@@ -12,9 +12,10 @@
                               Parquet dataset: pyarrow.dataset.dataset(DIR/timeseries,
                               partitioning="hive") has a run_id column)
 
-A run is on disk (journal line, time series file) as soon as it finishes; results.parquet is
-rewritten from the journal every few seconds and at the end (atomically: written beside and
-renamed), and the journal is then emptied. A crash loses only the runs in flight: the next
+A run is on disk (journal line, time series file) as soon as the task that ran it returns (the
+journal lines of a task's runs in one flushed write); results.parquet is rewritten from the
+journal every few seconds and at the end (atomically: written beside and renamed), and the
+journal is then emptied. A crash loses only the runs in flight: the next
 `--resume`, `sweep info` or `sweep plot` reads the journal too. `--resume` skips the runs whose
 run_id (a hash of the values they set) is stored with status ok, refused or failed (outcomes
 the FMU decides); runs lost with a worker or that hit an error of the sweep itself run again.
@@ -142,16 +143,25 @@ class Store:
         return {rid for rid, r in self.rows.items() if r.get("status") in FINAL_STATUSES}
 
     def add(self, row: dict, timeseries: dict | None) -> None:
-        """Stores one finished run: its time series file, then its journal line (flushed)."""
-        if timeseries is not None:
-            part = self.out / TIMESERIES / f"run_id={row['run_id']}"
-            part.mkdir(parents=True, exist_ok=True)
-            table = pa.table({k: pa.array(v) for k, v in timeseries.items()})
-            tmp = part / "part-0.parquet.tmp"
-            pq.write_table(table, tmp)
-            os.replace(tmp, part / "part-0.parquet")
-        self.rows[row["run_id"]] = row
-        self.journal.write(json.dumps(row, allow_nan=True) + "\n")
+        """Stores one finished run (add_many of one)."""
+        self.add_many([(row, timeseries)])
+
+    def add_many(self, runs) -> None:
+        """Stores the finished runs of a task, [(row, time series or None), ...]: each time
+        series file, then the runs' journal lines in one write (flushed)."""
+        for row, timeseries in runs:
+            if timeseries is not None:
+                part = self.out / TIMESERIES / f"run_id={row['run_id']}"
+                part.mkdir(parents=True, exist_ok=True)
+                table = pa.table({k: pa.array(v) for k, v in timeseries.items()})
+                tmp = part / "part-0.parquet.tmp"
+                pq.write_table(table, tmp)
+                os.replace(tmp, part / "part-0.parquet")
+        lines = []
+        for row, _ in runs:
+            self.rows[row["run_id"]] = row
+            lines.append(json.dumps(row, allow_nan=True) + "\n")
+        self.journal.write("".join(lines))
         self.journal.flush()
         self.dirty = True
         if time.monotonic() - self.last_flush > self.flush_every:

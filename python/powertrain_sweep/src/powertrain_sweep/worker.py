@@ -1,4 +1,5 @@
-"""What a Dask worker runs: one FMU instance per worker thread, reused for every run.
+"""What a Dask worker runs: one FMU instance per worker thread, reused for every run (a task is
+a batch of runs, `run_batch`, made one after the other).
 
 The first run of a job in a worker thread writes the FMU (its bytes travel with the job, so
 workers need no shared file system) into a temporary folder, extracts it, reads nothing else and
@@ -482,14 +483,8 @@ def _worker_name() -> str:
         return f"pid {os.getpid()}"
 
 
-def job_of(job: Job) -> Job:
-    """The Dask task that holds the job on the workers (runner.run): a task's result, unlike
-    scattered data, is computed again where the workers that held it all died."""
-    return job
-
-
-def run_variant(job: Job, run_id: str, settings) -> dict:
-    """The Dask task: one run of the study's FMU with `settings`, as a result dict."""
+def run_variant(job: Job, run_id: str, settings, worker: str | None = None) -> dict:
+    """One run of the study's FMU with `settings`, as a result dict (never raises)."""
     _test_crash_hook(run_id)
     try:
         inst = instance(job)
@@ -498,8 +493,23 @@ def run_variant(job: Job, run_id: str, settings) -> dict:
         result = {"status": "error", "message": f"{type(e).__name__}: {e}\n{traceback.format_exc(limit=4)}",
                   "metrics": {}, "wall_time": 0.0, "timeseries": None}
     result["run_id"] = run_id
-    result["worker"] = _worker_name()
+    result["worker"] = worker or _worker_name()
     return result
+
+
+def job_of(job: Job) -> Job:
+    """The Dask task that holds the job on the workers (runner.run): a task's result, unlike
+    scattered data, is computed again where the workers that held it all died."""
+    return job
+
+
+def run_batch(job: Job, items) -> list[dict]:
+    """The Dask task: the runs of a batch, `items` = [(run_id, settings), ...], one after the
+    other on this thread's instance (as consecutive tasks of one run each would be), as a list of
+    result dicts in the same order. A run that fails or refuses is a result like any other; the
+    batch goes on with the next run."""
+    worker = _worker_name()
+    return [run_variant(job, run_id, settings, worker) for run_id, settings in items]
 
 
 def _test_crash_hook(run_id: str) -> None:
