@@ -14,8 +14,9 @@
 
 A run is on disk (journal line, time series file) as soon as the task that ran it returns (the
 journal lines of a task's runs in one flushed write); results.parquet is rewritten from the
-journal every few seconds and at the end (atomically: written beside and renamed), and the
-journal is then emptied. A crash loses only the runs in flight: the next
+journal every few seconds (less often for a study so large that rewriting it takes more than a
+twentieth of that) and at the end (atomically: written beside and renamed), and the journal is
+then emptied. A crash loses only the runs in flight: the next
 `--resume`, `sweep info` or `sweep plot` reads the journal too. `--resume` skips the runs whose
 run_id (a hash of the values they set) is stored with status ok, refused or failed (outcomes
 the FMU decides); runs lost with a worker or that hit an error of the sweep itself run again.
@@ -135,6 +136,7 @@ class Store:
         _atomic_write(self.out / STUDY, json.dumps(description, indent=1).encode())
         self.journal = open(self.out / JOURNAL, "a", encoding="utf-8")
         self.last_flush = time.monotonic()
+        self.interval = flush_every
         self.dirty = bool(self.rows) and (self.out / JOURNAL).stat().st_size > 0
         self.closed = False
 
@@ -164,11 +166,15 @@ class Store:
         self.journal.write("".join(lines))
         self.journal.flush()
         self.dirty = True
-        if time.monotonic() - self.last_flush > self.flush_every:
+        if time.monotonic() - self.last_flush > self.interval:
             self.write_results()
 
     def write_results(self) -> None:
-        """Rewrites results.parquet from every row, then empties the journal."""
+        """Rewrites results.parquet from every row, then empties the journal. The next rewrite
+        (from add_many) comes flush_every seconds later, or 20 times the time this one took if
+        that is longer: a study of 100 000 runs takes about 1.5 s of the client's CPU to
+        rewrite, and the journal keeps the runs meanwhile."""
+        began = time.monotonic()
         rows = sorted(self.rows.values(), key=lambda r: r["index"] if r.get("index") is not None else -1)
         table = pa.Table.from_pylist([_conform(r, self.schema) for r in rows], schema=self.schema)
         tmp = self.out / (RESULTS + ".tmp")
@@ -177,6 +183,7 @@ class Store:
         self.journal.truncate(0)
         self.journal.seek(0)
         self.last_flush = time.monotonic()
+        self.interval = max(self.flush_every, 20 * (self.last_flush - began))
         self.dirty = False
 
     def close(self) -> None:
