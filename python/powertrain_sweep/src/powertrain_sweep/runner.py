@@ -34,6 +34,9 @@ whose workers died that often is run again one run a task, so that a run that ki
 is stored with status "lost" alone, not with the others of its batch (Dask counts a worker's
 death to every task it had, running or waiting, so a run that waited on such a worker often
 enough, alone in its task, is lost too, as it could be before batches).
+
+In a LocalCluster Dask's periodic checks are made less often (LOCAL_CONFIG), for the CPU time
+of the client's process too.
 """
 
 from __future__ import annotations
@@ -138,20 +141,33 @@ def _row(study: Study, variant, result: dict) -> dict:
     return row
 
 
+# Dask's periodic checks, made less often in a LocalCluster (where Dask's defaults are kept, not
+# where they were configured otherwise): the event loop's health check of the scheduler and each
+# nanny (20 ms) and each nanny's look at its worker's memory (100 ms) took 2-3 % of a core of the
+# client process, in which they run, when idle; a 2-core machine takes that from the workers.
+LOCAL_CONFIG = {  # key: (Dask's default, ours)
+    "distributed.admin.tick.interval": ("20ms", "200ms"),
+    "distributed.worker.memory.monitor-interval": ("100ms", "500ms"),
+}
+
+
 def connect(scheduler: str | None, workers: int | None):
     """(client, cluster or None): a LocalCluster of `workers` processes, or the scheduler."""
+    import dask
     from distributed import Client, LocalCluster
 
     if scheduler:
         return Client(scheduler, timeout="30s"), None
     n = workers or len(os.sched_getaffinity(0))
-    cluster = LocalCluster(
-        n_workers=n,
-        threads_per_worker=1,
-        processes=True,
-        dashboard_address=":0",  # any free port: the machine may be shared
-        silence_logs=logging.ERROR,
-    )
+    ours = {k: v for k, (default, v) in LOCAL_CONFIG.items() if dask.config.get(k, default) == default}
+    with dask.config.set(ours):
+        cluster = LocalCluster(
+            n_workers=n,
+            threads_per_worker=1,
+            processes=True,
+            dashboard_address=":0",  # any free port: the machine may be shared
+            silence_logs=logging.ERROR,
+        )
     return Client(cluster), cluster
 
 
