@@ -45,6 +45,7 @@ import os
 import pathlib
 import platform
 import statistics
+import struct
 import sys
 import tempfile
 import time
@@ -101,6 +102,12 @@ def load_study(tmp: pathlib.Path, fmu, runs, stop, seed=1):
     path = tmp / f"bench-{runs}-{stop}-{seed}.toml"
     path.write_text(STUDY.format(fmu=fmu, runs=runs, stop=stop, seed=seed))
     return study_mod.load(path)
+
+
+def same_bits(a: dict, b: dict) -> bool:
+    """The same metrics bit for bit (a NaN, e.g. a speed never reached in a short run, equal to
+    itself)."""
+    return a.keys() == b.keys() and all(struct.pack("<d", a[k]) == struct.pack("<d", b[k]) for k in a)
 
 
 def run_on(study, workers: int, out: pathlib.Path, client=None, loop="auto"):
@@ -215,7 +222,7 @@ def main() -> int:
         "n": len(pairs),
         # the Python loop (the fallback) against the same reference; the same metrics
         "python": med(1 - b["loop_cpu"] / p["cpu_time"] for _, b, p in triples),
-        "python_same": all(f["metrics"] == p["metrics"] for f, _, p in triples),
+        "python_same": all(same_bits(f["metrics"], p["metrics"]) for f, _, p in triples),
     }
     if not ov["python_same"]:
         raise SystemExit("bench_sweep: the Python loop's metrics differ from the study loop's")
