@@ -1,16 +1,20 @@
 """Benchmark of the `sweep` command (python/powertrain_sweep) on vehicle6x6.
 
     .venv/bin/python scripts/bench_sweep.py [--fmu PATH] [--runs 200] [--stop-time 100]
-        [--memory-runs 1000] [--memory-stop-time 2] [--loop auto|native|python] [--write BENCHMARKS.md]
+        [--memory-runs 1000] [--memory-stop-time 2] [--loop auto|native|python] [--batch N]
+        [--write BENCHMARKS.md]
 
 (a) Throughput: RUNS variants of vehicle6x6 (a Latin hypercube over axle ratio 3.5..5.5 and
     mass 20..41 t, seed 1; the built-in scenario over STOP-TIME s at the default 20 ms
     communication step and 4 ms internal step; the study's metrics are those of
     studies/axle_ratio_payload.toml) on a LocalCluster of 1 worker, then of 2 workers; runs/s
     from the first submission to the last result stored (cluster start-up not counted), and
-    the workers' CPU time over their wall time (below 100 %: they waited for a core). The
-    workers step in the loop --loop asks for (`sweep run --loop`; default auto: the native loop
-    of steploop.c where a C compiler is found, else the Python loop); which one ran is printed.
+    the workers' CPU time over their wall time (below 100 %: they waited for a core), and the
+    CPU time of this process (the client storing the results and the LocalCluster's scheduler
+    and nannies, which share it) per run. The workers step in the loop --loop asks for (`sweep
+    run --loop`; default auto: the native loop of steploop.c where a C compiler is found, else
+    the Python loop); which one ran is printed. The runs of a Dask task: --batch N (`sweep run
+    --batch`; default: automatic, about 0.5 s of worker time a task); the tasks are printed.
 (b) Per-run overhead, everything but fmi2DoStep: every 2nd variant run on one worker twice,
     back to back on the same instance, as the study runs it and as the bare steps (reset,
     parameters, initialization, then fmi2DoStep alone: `Job.bare`, in the same kind of loop as
@@ -110,8 +114,9 @@ def same_bits(a: dict, b: dict) -> bool:
     return a.keys() == b.keys() and all(struct.pack("<d", a[k]) == struct.pack("<d", b[k]) for k in a)
 
 
-def run_on(study, workers: int, out: pathlib.Path, client=None, loop="auto"):
-    """(summary, rows) of the study on a fresh LocalCluster of `workers` (or on `client`)."""
+def run_on(study, workers: int, out: pathlib.Path, client=None, loop="auto", batch=None):
+    """(summary, rows, CPU time of this process in the run) of the study on a fresh
+    LocalCluster of `workers` (or on `client`)."""
     from powertrain_sweep import runner
     from powertrain_sweep.store import Store, read_rows
 
@@ -122,7 +127,9 @@ def run_on(study, workers: int, out: pathlib.Path, client=None, loop="auto"):
         client, cluster = runner.connect(None, workers)
     try:
         client.wait_for_workers(workers, timeout=120)
-        summary = runner.run(study, store, client, progress=False, log=lambda *a: None, loop=loop)
+        cpu = time.process_time()
+        summary = runner.run(study, store, client, progress=False, log=lambda *a: None, loop=loop, batch=batch)
+        cpu = time.process_time() - cpu
     finally:
         if own:
             client.close()
@@ -131,7 +138,7 @@ def run_on(study, workers: int, out: pathlib.Path, client=None, loop="auto"):
     bad = [r for r in rows if r["status"] != "ok"]
     if bad:
         raise SystemExit(f"bench_sweep: {len(bad)} runs failed, e.g. {bad[0]['message']}")
-    return summary, rows
+    return summary, rows, cpu
 
 
 def main() -> int:
@@ -143,10 +150,15 @@ def main() -> int:
     ap.add_argument("--memory-stop-time", type=float, default=2.0)
     ap.add_argument("--loop", choices=("auto", "native", "python"), default="auto",
                     help="the workers' stepping loop (as `sweep run --loop`; the bare reference steps run in the same)")
+    ap.add_argument("--batch", type=int, metavar="N",
+                    help="runs per Dask task in (a) and (c) (as `sweep run --batch`; default: automatic)")
     ap.add_argument("--write", type=pathlib.Path, action="append", default=[],
                     help="replace or add the section in this file (may be repeated: BENCHMARKS.md and "
                          "bench/before-after.md, which scripts/bench appends to the tables it writes)")
     args = ap.parse_args()
+    if args.batch is not None and args.batch < 1:
+        print("bench_sweep: --batch needs N >= 1", file=sys.stderr)
+        return 2
     if not args.fmu.is_file():
         print(f"bench_sweep: {args.fmu} not found; build it with: cargo run --release -p fmu-build -- all", file=sys.stderr)
         return 2
@@ -160,7 +172,7 @@ def main() -> int:
     loops = set()
     for n in (1, 2):
         print(f"bench_sweep: {args.runs} runs of {args.stop_time:g} s on {n} worker{'s' if n > 1 else ''} ...", flush=True)
-        summary, rows = run_on(study, n, tmp / f"w{n}", loop=args.loop)
+        summary, rows, client_cpu = run_on(study, n, tmp / f"w{n}", loop=args.loop, batch=args.batch)
         loops |= {r["loop"] for r in rows}
         rows = rows[1:]  # not the first run: it extracts and instantiates the FMU (in a worker)
         walls = [r["wall_time"] for r in rows]
@@ -172,10 +184,14 @@ def main() -> int:
             "cpu_share": sum(r["cpu_time"] for r in rows) / sum(walls),
             "cpu_mean": statistics.fmean(r["cpu_time"] for r in rows),
             "workers": len({r["worker"] for r in rows}),
+            "client_cpu": client_cpu / args.runs,
+            "batches": summary.batches(),
         }
         r = results[n]
         print(f"  {r['rate']:.2f} runs/s; run in the worker {r['wall_median'] * 1e3:.1f} ms (median), "
-              f"CPU/wall {r['cpu_share'] * 100:.0f} %, CPU time per run {r['cpu_mean'] * 1e3:.1f} ms", flush=True)
+              f"CPU/wall {r['cpu_share'] * 100:.0f} %, CPU time per run {r['cpu_mean'] * 1e3:.1f} ms; "
+              f"client process (client, scheduler, nannies) {r['client_cpu'] * 1e3:.2f} ms CPU per run; "
+              f"batches {r['batches']}", flush=True)
     speedup = results[2]["rate"] / results[1]["rate"]
     print(f"  2 workers / 1 worker: {speedup:.2f}x", flush=True)
 
@@ -243,11 +259,11 @@ def main() -> int:
     try:
         client.wait_for_workers(2, timeout=120)
         warm = load_study(tmp, args.fmu, 10, args.memory_stop_time, seed=2)
-        run_on(warm, 2, tmp / "m10", client=client, loop=args.loop)
+        run_on(warm, 2, tmp / "m10", client=client, loop=args.loop, batch=args.batch)
         rss10 = client.run(worker.memory_rss)
         rest = load_study(tmp, args.fmu, args.memory_runs - 10, args.memory_stop_time, seed=3)
         t0 = time.monotonic()
-        run_on(rest, 2, tmp / "m1000", client=client, loop=args.loop)
+        run_on(rest, 2, tmp / "m1000", client=client, loop=args.loop, batch=args.batch)
         mem_elapsed = time.monotonic() - t0
         rss_end = client.run(worker.memory_rss)
     finally:
@@ -265,7 +281,8 @@ def main() -> int:
     r1, r2 = results[1], results[2]
     cmd = "`.venv/bin/python scripts/bench_sweep.py" + (f" --runs {args.runs}" if args.runs != 200 else "") + (
         f" --stop-time {args.stop_time:g}" if args.stop_time != 100 else "") + (
-        f" --loop {args.loop}" if args.loop != "auto" else "") + ("".join(f" --write {w}" for w in args.write) + "`")
+        f" --loop {args.loop}" if args.loop != "auto" else "") + (
+        f" --batch {args.batch}" if args.batch else "") + ("".join(f" --write {w}" for w in args.write) + "`")
     worst = max(growth.values()) if growth else float("nan")
     lines = [
         SECTION,
@@ -274,8 +291,10 @@ def main() -> int:
         f"load average before {load_before}, after {load_after}). {args.runs} variants of vehicle6x6 (a Latin hypercube "
         f"over axle ratio 3.5–5.5 and mass 20–41 t), each the built-in scenario over {args.stop_time:g} s at the default "
         f"20 ms communication step and 4 ms internal step, with the five metrics of `studies/axle_ratio_payload.toml`, "
-        f"on a LocalCluster of single-threaded worker processes stepping in the {LOOPS[loop]}; runs/s from the "
-        f"first submission to the last result "
+        f"on a LocalCluster of single-threaded worker processes stepping in the {LOOPS[loop]}, "
+        + (f"{args.batch} runs a Dask task (`--batch {args.batch}`)" if args.batch else
+           "the runs of a Dask task chosen by `sweep` (automatic: about 0.5 s of worker time a task)")
+        + f"; runs/s from the first submission to the last result "
         f"stored. The overhead is everything but `fmi2DoStep`: {ov['n']} of the variants were run on one worker both "
         f"as the study runs them and as the bare steps (reset, parameters, initialization, `fmi2DoStep` alone, in the "
         f"same {loop} loop), back to back on the same instance, and it is the difference of the worker thread's CPU time (which the time "
@@ -294,19 +313,23 @@ def main() -> int:
         + f" | {met(ov['cpu'] <= 0.05)} |",
         f"| worker memory after {args.memory_runs} runs within 50 MB of after 10 | {worst:+.1f} MB at most | {met(worst <= 50)} |",
         "",
-        "| workers | runs/s | run in the worker, median [ms] | CPU time per run, mean [ms] | worker CPU time / wall time | workers used |",
-        "|---|---|---|---|---|---|",
+        "| workers | runs/s | run in the worker, median [ms] | CPU time per run, mean [ms] | worker CPU time / wall time | "
+        "workers used | client process CPU per run [ms] | Dask tasks |",
+        "|---|---|---|---|---|---|---|---|",
     ]
     for n in (1, 2):
         r = results[n]
         lines.append(f"| {n} | {r['rate']:.2f} | {r['wall_median'] * 1e3:.1f} | {r['cpu_mean'] * 1e3:.1f} | "
-                     f"{r['cpu_share'] * 100:.0f} % | {r['workers']} |")
+                     f"{r['cpu_share'] * 100:.0f} % | {r['workers']} | {r['client_cpu'] * 1e3:.2f} | {r['batches']} |")
     lines += [
         "",
         f"Beyond the runs in the worker, Dask's scheduling, the result's transfer and the client storing it cost "
         f"{dask * 1e3:.2f} ms per run on one worker ({dask / per_run * 100:.1f} % of the {per_run * 1e3:.1f} ms a run "
         f"took from submission to storage: the elapsed time per run less the mean run in the worker, both from the "
-        f"throughput run). The per-run figures leave out each worker's first run "
+        f"throughput run); the client process (the client storing the results, and the LocalCluster's scheduler and "
+        f"nannies, which run in it) took {r1['client_cpu'] * 1e3:.2f} ms of CPU per run on one worker, "
+        f"{r2['client_cpu'] * 1e3:.2f} ms on two, time a 2-core machine takes from the workers. "
+        f"The per-run figures leave out each worker's first run "
         f"(extracting and instantiating the FMU). A worker CPU time below its wall time is time the worker waited "
         f"for a core: with other builds on the machine, two workers do not get two cores; the CPU time a run "
         f"costs tells whether the work itself scales ({r1['cpu_mean'] * 1e3:.1f} ms per run on one worker, "
