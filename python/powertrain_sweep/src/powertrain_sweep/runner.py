@@ -12,20 +12,21 @@ least 4: one running and one waiting on each worker), so that a study of a milli
 does not flood the scheduler and an interrupted study loses only those.
 
 The batch: every task costs the scheduler and the client CPU time of their own (the task's
-messages, the result's transfer, its bookkeeping): about 5 ms of the client process's CPU a
-task on the 2-core machine of the benchmark, where a LocalCluster's scheduler runs in the
-client's process and where that time is taken from the workers. `--batch N` (run(batch=N))
-puts N runs in a task (the last one fewer). Without it the size is automatic (auto_batch): one
-run a task for the first window, then as many runs as take BATCH_SECONDS = 0.5 s of worker
-time by the median worker time of the last 64 runs, at most BATCH_MAX = 100; so the per-task
+messages, the result's transfer, its bookkeeping): about 5 ms of the client process's CPU a task
+on the 2-core machine of the benchmark, where a LocalCluster's scheduler runs in the client's
+process and where that time is taken from the workers. `--batch N` (run(batch=N)) puts N runs in
+a task (the last one fewer). Without it the size is automatic (auto_batch): one run a task for
+the first window, then as many runs as take BATCH_SECONDS = 0.5 s of worker time by the median
+CPU time of the last 64 runs in their worker thread (not their wall time, which a loaded machine
+stretches: the size does not change with the load), at most BATCH_MAX = 100; so the per-task
 cost is 1 % or less of the work of a task (for runs of 5 ms or more) while a crash of the client
-loses at most a window of such tasks (about a second of every worker's work) and that of a
-worker at most its task. Near the end a batch is at most 1/(TAIL x worker threads) of the runs
-left, so that the last tasks are short and no worker idles while another finishes a long
-batch. A batch changes nothing in the results: its runs are made as consecutive tasks of one
-run each would be made on that worker (reset, parameters, initialization on the same
-instance), and a run that is refused or fails is stored with its status and message while the
-batch goes on with the next. The runs skipped by --resume are taken out before the batches
+loses at most a window of such tasks (about a second of every worker's work; a worker's crash,
+the work of its task, which Dask runs again). Near the end a batch is at most 1/(TAIL x worker
+threads) of the runs left, so that the last tasks are short and no worker idles while another
+finishes a long batch. A batch changes nothing in the results: its runs are made as consecutive
+tasks of one run each would be made on that worker (reset, parameters, initialization on the
+same instance), and a run that is refused or fails is stored with its status and message while
+the batch goes on with the next. The runs skipped by --resume are taken out before the batches
 are formed, and the progress bar counts runs.
 
 A worker that dies has its task run again elsewhere by the scheduler (the task's `retries`
@@ -181,14 +182,14 @@ def dashboard_link(client) -> str | None:
         return None
 
 
-def auto_batch(walls, threads: int, left: int) -> int:
+def auto_batch(times, threads: int, left: int) -> int:
     """The runs of the next task when no --batch is given: as many as take about BATCH_SECONDS
-    of worker time by the median `walls` (the worker times of recent runs; one run while there
-    are none), at most BATCH_MAX, and at most 1/(TAIL x threads) of the `left` runs to form, so
-    that the last tasks are short and the workers finish together."""
+    of worker time by the median of `times` (the worker thread's CPU time of recent runs; one
+    run while there are none), at most BATCH_MAX, and at most 1/(TAIL x threads) of the `left`
+    runs to form, so that the last tasks are short and the workers finish together."""
     k = 1
-    if walls:
-        med = statistics.median(walls)
+    if times:
+        med = statistics.median(times)
         k = BATCH_MAX if med <= 0 else max(1, min(BATCH_MAX, round(BATCH_SECONDS / med)))
     return max(1, min(k, math.ceil(left / (TAIL * threads))))
 
@@ -228,7 +229,7 @@ def run(study: Study, store: Store, client, progress: bool = True, log=print, lo
     singles = collections.deque()  # the runs of a batch lost with its workers: again one a task
     inflight = {}
     window = max(4, 2 * nthreads)  # tasks: one running and one waiting per worker thread
-    walls = collections.deque(maxlen=64)
+    times = collections.deque(maxlen=64)  # CPU time of the last runs in their worker
     seq = 0
 
     def next_batch():
@@ -236,7 +237,7 @@ def run(study: Study, store: Store, client, progress: bool = True, log=print, lo
             return [singles.popleft()]
         if not pending:
             return None
-        k = batch or auto_batch(walls, nthreads, len(pending))
+        k = batch or auto_batch(times, nthreads, len(pending))
         return [pending.popleft() for _ in range(min(k, len(pending)))]
 
     def submit(variants):
@@ -295,8 +296,8 @@ def run(study: Study, store: Store, client, progress: bool = True, log=print, lo
                     counts[row["status"]] = counts.get(row["status"], 0) + 1
                     if row["status"] != "ok":
                         failures.append((variant.index, variant.values, row["status"], row["message"]))
-                    if result.get("wall_time"):
-                        walls.append(result["wall_time"])
+                    if result.get("cpu_time") or result.get("wall_time"):
+                        times.append(result.get("cpu_time") or result["wall_time"])
                 store.add_many(rows)
                 if bar is not None:
                     bar.update(len(rows))
