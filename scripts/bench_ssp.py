@@ -35,6 +35,9 @@ import tempfile
 import time
 import zipfile
 
+sys.path.insert(0, str(pathlib.Path(__file__).resolve().parent))
+from benchdoc import report  # noqa: E402
+
 ROOT = pathlib.Path(__file__).resolve().parent.parent
 RUNNER = ROOT / "python-tests" / "libcosim_ssp_run.py"
 SECTION = "## SSP co-simulation in libcosim"
@@ -188,20 +191,7 @@ def main() -> int:
         "once per step must resolve them, which the monolithic FMU's implicit solver does not need to.",
         "",
     ]
-    text = "\n".join(lines)
-    print()
-    print(text)
-    for target in args.write:
-        old = target.read_text() if target.exists() else ""
-        if SECTION in old:
-            head, _, rest = old.partition(SECTION)
-            nxt = rest.find("\n## ")
-            tail = rest[nxt + 1:] if nxt >= 0 else ""
-            new = head + text + ("\n" + tail if tail else "")
-        else:
-            new = old.rstrip("\n") + "\n\n" + text
-        target.write_text(new)
-        print(f"bench_ssp: wrote the section to {target}")
+    report("\n".join(lines), SECTION, args.write, "bench_ssp")
     return 0
 
 

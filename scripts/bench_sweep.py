@@ -54,6 +54,9 @@ import sys
 import tempfile
 import time
 
+sys.path.insert(0, str(pathlib.Path(__file__).resolve().parent))
+from benchdoc import report  # noqa: E402
+
 REPO = pathlib.Path(__file__).resolve().parent.parent
 SECTION = "## Parameter studies on Dask"
 LOOPS = {"native": "native loop (`steploop.c`, built with the system C compiler, called once a run)",
@@ -339,20 +342,7 @@ def main() -> int:
                     f"({growth[w]:+.1f} MB)" for w in sorted(growth)) + ".",
         "",
     ]
-    text = "\n".join(lines)
-    print()
-    print(text)
-    for target in args.write:
-        old = target.read_text() if target.exists() else ""
-        if SECTION in old:
-            head, _, rest = old.partition(SECTION)
-            nxt = rest.find("\n## ")
-            tail = rest[nxt + 1:] if nxt >= 0 else ""
-            new = head + text + ("\n" + tail if tail else "")
-        else:
-            new = old.rstrip("\n") + "\n\n" + text
-        target.write_text(new)
-        print(f"bench_sweep: wrote the section to {target}")
+    report("\n".join(lines), SECTION, args.write, "bench_sweep")
     return 0
 
 
