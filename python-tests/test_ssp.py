@@ -470,7 +470,7 @@ class Audit:
 
         for comp, model in self.models.items():
             p = self.params.get(comp, {})
-            if model.startswith("vehicle6x6"):
+            if model.startswith("vehicle"):
                 self.terms.append(("books", [at(comp, f"energy.{b}") for b in ENERGY_BOOKS]))
                 if any(k.startswith("engine.") for k in p):
                     self.engine = at(comp, "energy.engine_work")
@@ -501,10 +501,10 @@ class Audit:
         return work, work - total
 
 
-def compare_with_the_monolithic_run(ssp, body, engine, stop, tmp_path):
-    """Runs the truck SSP in libcosim at its own step for `stop` s, sampled every 20 ms, against
-    the monolithic vehicle6x6.fmu at its default 20 ms communication step; prints and returns
-    the figures of issue 15 and the energy audit."""
+def compare_with_the_monolithic_run(ssp, body, engine, stop, tmp_path, monolithic="vehicle6x6"):
+    """Runs a truck SSP in libcosim at its own step for `stop` s, sampled every 20 ms, against
+    the monolithic FMU (vehicle6x6.fmu) at its default 20 ms communication step; prints and
+    returns the figures of issue 15 and the energy audit."""
     audit = Audit(ssp)
     with zipfile.ZipFile(ssp) as z:
         h = float(etree.fromstring(z.read("SystemStructure.ssd")).find(".//{*}FixedStepAlgorithm").get("baseStepSize"))
@@ -518,7 +518,7 @@ def compare_with_the_monolithic_run(ssp, body, engine, stop, tmp_path):
     out = json.loads(proc.stdout)
     values, t = np.array(out["values"]), np.array(out["time_ns"]) * 1e-9
     names = ["vehicle.speed", "engine.speed", "gearbox.gear", "control.phase"]
-    mono = fmpy.simulate_fmu(str(fmu_dir() / "vehicle6x6.fmu"), stop_time=stop, output_interval=0.02, output=names)
+    mono = fmpy.simulate_fmu(str(fmu_dir() / f"{monolithic}.fmu"), stop_time=stop, output_interval=0.02, output=names)
     n = len(t)
     np.testing.assert_allclose(t, mono["time"][1 : n + 1], rtol=0, atol=1e-9)
     ref = np.column_stack([mono[x][1 : n + 1] for x in names])
@@ -604,3 +604,19 @@ def test_truck_ssps_validate_against_the_ssp_schemas(which, truck_ssp, partition
                     assert "resources/model.toml" in fmu.namelist()
     expected = {"truck": 21, "partitioned": 11}[which]
     assert len(models) == expected, models
+
+
+@pytest.mark.parametrize("preset,stop", [("vehicle4x2", 60.0), ("vehicle4x4", 60.0), ("vehicle6x4", 100.0)])
+def test_the_other_presets_as_ssps_follow_their_monolithic_runs(preset, stop, work, tmp_path):
+    """Every shipped vehicle exports (each [ssp] steps at 0.25 ms) and its SSP runs its whole
+    scenario in libcosim as its monolithic FMU does: the same gears, each within 0.1 s, the
+    vehicle speed within 1 % of its range, the engine speed within 0.5 % RMS, the same stop and
+    energy books that close to 1 %. (The pointwise engine-speed bound of the 6x6's test is
+    printed, not asserted: the 4x4's engine speed is up to 3.5 % off away from the control's
+    events, 0.35 % RMS.)"""
+    ssp = write_ssp(REPO / "vehicles" / f"{preset}.toml", work / preset)
+    models, _ = ssp_parts(ssp)
+    engine = next(c for c, m in models.items() if m.endswith("_clutch_engine"))
+    f = compare_with_the_monolithic_run(ssp, "vehicle", engine, stop, tmp_path, monolithic=preset)
+    assert f["gears"] == f["ref_gears"] and f["shift"] <= 0.1
+    assert f["v"] < 0.01 and f["w_rms"] < 0.005 and f["stop"] <= 0.2 and f["audit"] < 0.01

@@ -609,8 +609,12 @@ fn check_step(
             entry.3.push(shaft.clone());
         }
     }
-    for ((block, _), (j, c_row, k_row, shafts)) in &bodies {
-        let limit = shaft_step_limit(*c_row, *k_row, 1.0);
+    // The body with the shortest stable step, so that the message gives the step that works.
+    let tightest = bodies
+        .iter()
+        .map(|(key, body)| (shaft_step_limit(body.1, body.2, 1.0), key, body))
+        .min_by(|a, b| a.0.total_cmp(&b.0));
+    if let Some((limit, (block, _), (j, c_row, k_row, shafts))) = tightest {
         if step >= limit {
             let b = desc.block(block).expect("a block of the description");
             return Err(desc.error_at(
