@@ -1,13 +1,14 @@
 """Benchmark of the `sweep` command (python/powertrain_sweep) on vehicle6x6.
 
-    .venv/bin/python scripts/bench_sweep.py [--fmu PATH] [--runs 200] [--stop-time 100]
+    .venv/bin/python scripts/bench_sweep.py [--fmu PATH] [--runs 200] [--rounds 3] [--stop-time 100]
         [--memory-runs 1000] [--memory-stop-time 2] [--loop auto|native|python] [--batch N]
         [--write BENCHMARKS.md]
 
 (a) Throughput: RUNS variants of vehicle6x6 (a Latin hypercube over axle ratio 3.5..5.5 and
     mass 20..41 t, seed 1; the built-in scenario over STOP-TIME s at the default 20 ms
     communication step and 4 ms internal step; the study's metrics are those of
-    studies/axle_ratio_payload.toml) on a LocalCluster of 1 worker, then of 2 workers; runs/s
+    studies/axle_ratio_payload.toml) on a LocalCluster of 1 worker, then of 2 workers, ROUNDS
+    times (the round whose ratio is the median is reported, with every round's ratio); runs/s
     from the first submission to the last result stored (cluster start-up not counted), and
     the workers' CPU time over their wall time (below 100 %: they waited for a core), and the
     CPU time of this process (the client storing the results and the LocalCluster's scheduler
@@ -148,6 +149,8 @@ def main() -> int:
     ap = argparse.ArgumentParser(description=__doc__, formatter_class=argparse.RawDescriptionHelpFormatter)
     ap.add_argument("--fmu", type=pathlib.Path, default=default_fmu())
     ap.add_argument("--runs", type=int, default=200)
+    ap.add_argument("--rounds", type=int, default=3,
+                    help="throughput rounds, each 1 then 2 workers; the round of the median ratio is reported")
     ap.add_argument("--stop-time", type=float, default=100.0)
     ap.add_argument("--memory-runs", type=int, default=1000)
     ap.add_argument("--memory-stop-time", type=float, default=2.0)
@@ -171,11 +174,15 @@ def main() -> int:
     started = datetime.datetime.now(datetime.timezone.utc)
     tmp = pathlib.Path(tempfile.mkdtemp(prefix="bench-sweep-"))
     study = load_study(tmp, args.fmu, args.runs, args.stop_time)
-    results = {}
+    rounds = []
     loops = set()
-    for n in (1, 2):
-        print(f"bench_sweep: {args.runs} runs of {args.stop_time:g} s on {n} worker{'s' if n > 1 else ''} ...", flush=True)
-        summary, rows, client_cpu = run_on(study, n, tmp / f"w{n}", loop=args.loop, batch=args.batch)
+    for k, n in ((k, n) for k in range(args.rounds) for n in (1, 2)):
+        if n == 1:
+            rounds.append({})
+        results = rounds[-1]
+        print(f"bench_sweep: round {k + 1}: {args.runs} runs of {args.stop_time:g} s on {n} worker{'s' if n > 1 else ''} ...",
+              flush=True)
+        summary, rows, client_cpu = run_on(study, n, tmp / f"r{k}w{n}", loop=args.loop, batch=args.batch)
         loops |= {r["loop"] for r in rows}
         rows = rows[1:]  # not the first run: it extracts and instantiates the FMU (in a worker)
         walls = [r["wall_time"] for r in rows]
@@ -195,8 +202,13 @@ def main() -> int:
               f"CPU/wall {r['cpu_share'] * 100:.0f} %, CPU time per run {r['cpu_mean'] * 1e3:.1f} ms; "
               f"client process (client, scheduler, nannies) {r['client_cpu'] * 1e3:.2f} ms CPU per run; "
               f"batches {r['batches']}", flush=True)
+    # The cores' speed drifts on a shared machine from one phase to the next: the rounds alternate
+    # 1 and 2 workers, and the round of the median ratio is the one reported.
+    ratios = [r[2]["rate"] / r[1]["rate"] for r in rounds]
+    results = rounds[sorted(range(len(rounds)), key=lambda i: ratios[i])[len(rounds) // 2]]
     speedup = results[2]["rate"] / results[1]["rate"]
-    print(f"  2 workers / 1 worker: {speedup:.2f}x", flush=True)
+    print(f"  2 workers / 1 worker: {speedup:.2f}x (the median of the rounds' {', '.join(f'{x:.2f}' for x in ratios)})",
+          flush=True)
 
     # (b) overhead: study runs against bare steps, paired on one worker
     print(f"bench_sweep: overhead, {len(study.variants[::2])} variants as study runs and as bare steps on 1 worker ...",
@@ -283,6 +295,7 @@ def main() -> int:
 
     r1, r2 = results[1], results[2]
     cmd = "`.venv/bin/python scripts/bench_sweep.py" + (f" --runs {args.runs}" if args.runs != 200 else "") + (
+        f" --rounds {args.rounds}" if args.rounds != 3 else "") + (
         f" --stop-time {args.stop_time:g}" if args.stop_time != 100 else "") + (
         f" --loop {args.loop}" if args.loop != "auto" else "") + (
         f" --batch {args.batch}" if args.batch else "") + ("".join(f" --write {w}" for w in args.write) + "`")
@@ -306,7 +319,8 @@ def main() -> int:
         "| target | measured | |",
         "|---|---|---|",
         f"| 2 workers ≥ 1.8× the runs/s of 1 worker | {speedup:.2f}× ({r1['rate']:.2f} → {r2['rate']:.2f} runs/s; "
-        f"the workers had {r1['cpu_share'] * 100:.0f} % / {r2['cpu_share'] * 100:.0f} % of a core each) | {met(speedup >= 1.8)} |",
+        f"the workers had {r1['cpu_share'] * 100:.0f} % / {r2['cpu_share'] * 100:.0f} % of a core each; the median of "
+        f"{len(ratios)} rounds of 1 then 2 workers: {', '.join(f'{x:.2f}×' for x in ratios)}) | {met(speedup >= 1.8)} |",
         f"| per-run overhead ≤ 5 % of a run (everything but `fmi2DoStep`) | {ov['cpu'] * 100:.2f} % of "
         f"{ov['run_cpu'] * 1e3:.1f} ms CPU ({ov['fixed'] * 100:.2f} % reset, parameters, initialization, final values "
         f"and metrics; {ov['reads'] * 100:.2f} % reading the outputs at every point; medians over the pairs, from the "
