@@ -1,21 +1,22 @@
 //! `fmu-build --ssp`: an assembly description → an SSP (System Structure and Parameterization
-//! 1.0) archive of block FMUs, which FMI tools (libcosim, OMSimulator) co-simulate:
+//! 1.0) archive of FMUs, which FMI tools (libcosim, OMSimulator) co-simulate:
 //!
 //! ```text
-//! SystemStructure.ssd        the system: one component per block, connections with units,
-//!                            the default experiment (with libcosim's fixed-step annotation)
-//! resources/<Model>.fmu      each block FMU used, once (components share it)
-//! resources/<block>.ssv      each component's parameter values (an SSV parameter set)
+//! SystemStructure.ssd        the system: one component per block or sub-assembly, connections
+//!                            with units, the default experiment (libcosim's fixed-step annotation)
+//! resources/<Model>.fmu      each FMU used, once (components share it)
+//! resources/<component>.ssv  each component's parameter values (an SSV parameter set)
 //! ```
 //!
 //! A block becomes the FMU of its type ([`BLOCK_FMUS`]): a mass block takes the torques at its
 //! flanges and gives their speeds and angles, a shaft takes the angles and speeds of its ends
 //! and gives the torque, coupled so that a fixed-step master does not pump energy into the
-//! masses (docs/design.md, "Co-simulation of block FMUs"). So every connection of the
-//! description must join a shaft end and a mass flange: two mass flanges joined directly (one
-//! rigid body in the monolithic FMU) are refused, as are the block types that have no block
-//! FMU of their own yet (the wheel, the vehicle body, the control block, the external torque).
-//! Errors name the description's file and line, like those of `--from`.
+//! masses (docs/design.md, "Co-simulation of block FMUs"). Blocks that cannot be cut apart that
+//! way (joined flange to flange, the vehicle body with its wheels, the description's
+//! partitions) are a sub-assembly FMU of their own ([`crate::partition`]); the control block is
+//! the Control FMU, wired to every command and measurement. So every connection between
+//! components joins a shaft end and a mass flange. Errors name the description's file and
+//! line, like those of `--from`.
 
 use crate::partition;
 use fmi2::meta::{Causality, VarKind};
