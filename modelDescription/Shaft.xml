@@ -1,5 +1,5 @@
 <?xml version="1.0" encoding="UTF-8"?>
-<fmiModelDescription fmiVersion="2.0" modelName="Shaft" guid="{fcf5d44f-7ff3-3758-8b3e-ee80b5a8e1be}" description="Torsional shaft T = c·(φ_i + φ_1 − φ_2) + k·(ω_1 − ω_2) (Kučera &amp; Píštěk eq. 1), coupled for co-simulation: T is held over the next communication step" author="powertrain-fmu contributors" version="0.1.0" generationTool="powertrain-fmu 0.1.0" license="MIT" generationDateAndTime="1970-01-01T00:00:00Z" variableNamingConvention="structured" numberOfEventIndicators="0">
+<fmiModelDescription fmiVersion="2.0" modelName="Shaft" guid="{0b0c3268-bf41-e696-c701-14a3bc5c5d8a}" description="Torsional shaft T = c·(φ_i + φ_1 − φ_2) + k·(ω_1 − ω_2) (Kučera &amp; Píštěk eq. 1), coupled for co-simulation: T is held over the next communication step" author="powertrain-fmu contributors" version="0.1.0" generationTool="powertrain-fmu 0.1.0" license="MIT" generationDateAndTime="1970-01-01T00:00:00Z" variableNamingConvention="structured" numberOfEventIndicators="0">
   <CoSimulation modelIdentifier="Shaft" needsExecutionTool="false" canHandleVariableCommunicationStepSize="true" canInterpolateInputs="false" maxOutputDerivativeOrder="0" canRunAsynchronuously="false" canBeInstantiatedOnlyOncePerProcess="false" canNotUseMemoryManagementFunctions="true" canGetAndSetFMUstate="true" canSerializeFMUstate="true" providesDirectionalDerivative="false"/>
   <UnitDefinitions>
     <Unit name="J">
@@ -71,6 +71,9 @@
     </ScalarVariable>
     <ScalarVariable name="E_loss" valueReference="9" description="Energy the damping k has dissipated: the work of the damping part k·Δω of each torque held over a step against the twist over that step, up to the last input point" causality="output" variability="continuous" initial="calculated">
       <Real unit="J" displayUnit="kJ"/>
+    </ScalarVariable>
+    <ScalarVariable name="k_hf" valueReference="10" description="Damping of the coupling&apos;s own modes: the torque adds k_hf·(Δω_n − Δω_(n−1)), which a steady motion does not feel and the coupling&apos;s 2.6-step mode does (0 between mass blocks; fmu-build sets it for a shaft cut next to a sub-assembly that solves shafts inside, docs/design.md)" causality="parameter" variability="fixed" initial="exact">
+      <Real unit="N.m.s/rad" min="0" max="1000000" start="0"/>
     </ScalarVariable>
   </ModelVariables>
   <ModelStructure>

@@ -580,11 +580,12 @@ def test_truck_ssp_of_block_fmus_reproduces_the_monolithic_run_and_closes_its_en
 
 
 def test_partitioned_truck_ssp_reproduces_the_monolithic_run_and_closes_its_energy_books(partitioned_ssp, tmp_path):
-    """Through the start, every shift, the braking and the stop (at 73 s) into the first 3 s of
-    the hold. Not the whole hold: there the axle partition's propshafts, solved inside its FMU
-    next to the half-shafts' cuts, swing up (an energy error of 0.1 % of the engine work by 90 s
-    and growing); fmu-build warns of such partitions (docs/design.md)."""
-    check_truck_figures(compare_with_the_monolithic_run(partitioned_ssp, "body", "powertrain", 76.0, tmp_path))
+    """The whole run, the hold after the stop included: the shafts cut next to the axle partition,
+    which solves its propshafts inside, damp the coupling's own modes (k_hf); without it they
+    swing up in the hold (docs/design.md)."""
+    with zipfile.ZipFile(partitioned_ssp) as z:
+        assert 'name="k_hf"><ssv:Real value="7.5"' in z.read("resources/halfshaft_1l.ssv").decode()
+    check_truck_figures(compare_with_the_monolithic_run(partitioned_ssp, "body", "powertrain", 100.0, tmp_path))
 
 
 @pytest.mark.parametrize("which", ["truck", "partitioned"])

@@ -133,9 +133,8 @@ def main() -> int:
                                        .replace('name = "vehicle6x6"', 'name = "vehicle6x6_partitioned"'),
                                        "vehicle6x6_partitioned", work), 0.00025),
         ]
-        # The partitioned truck holds its stop for 3 s only (see python-tests/test_ssp.py).
         for what, n, ssp, h in cases:
-            stop = min(args.stop, 76.0) if what == "partitioned" else args.stop
+            stop = args.stop
             walls = [run_ssp(ssp, h, stop, work) for _ in range(args.runs)]
             step = statistics.median(w for w, _ in walls)
             load = statistics.median(t - w for w, t in walls)

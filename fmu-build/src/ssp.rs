@@ -344,6 +344,13 @@ pub fn plan(src: &Source, models: &[Arc<ModelInfo>]) -> Result<(Plan, Vec<Arc<Mo
         if b.kind == "shaft" {
             // The torque at the start is held over a first step of the SSP's step.
             values.push(("h_start".to_string(), Value::Real { value: step, unit: Some("s".to_string()) }));
+            // A shaft cut next to a sub-assembly that solves shafts inside: the coupling's own
+            // modes damped (docs/design.md, "Sub-assemblies and partitions").
+            if next_to_inner_compliance(desc, &groups, &b.name) {
+                let c = interface.params.iter().find(|p| p.name == format!("{}.c", b.name)).map_or(0.0, |p| p.value);
+                let unit = Some("N.m.s/rad".to_string());
+                values.push(("k_hf".to_string(), Value::Real { value: CUT_DAMPING * c * step, unit }));
+            }
         }
         components.push(Component { name: b.name.clone(), model: fmu.model.to_string(), values });
     }
@@ -430,11 +437,13 @@ pub fn plan(src: &Source, models: &[Arc<ModelInfo>]) -> Result<(Plan, Vec<Arc<Mo
         if !shafts.is_empty() && !partition::cuts(desc, g).is_empty() {
             warnings.push(format!(
                 "sub-assembly '{}' holds shafts ({}) and is cut through shafts outside it: a compliance solved \
-                 inside an FMU next to a cut is outside the coupling's stability condition (the 6x6's axle \
-                 partition runs its start, shifts and stop at 0.25 ms but its propshafts and side gears swing \
-                 up in the hold that follows; docs/design.md, \"Sub-assemblies and partitions\")",
+                 inside an FMU next to a cut is outside the coupling's stability analysis; the shafts cut next to \
+                 it damp the coupling's own modes (k_hf = {}·c·h), which keeps the 6x6's partition (engine, clutch \
+                 and gearbox | axles | body) stable at 0.25 ms through its whole run: check yours at its step \
+                 (docs/design.md, \"Sub-assemblies and partitions\")",
                 g.name,
-                shafts.join(", ")
+                shafts.join(", "),
+                CUT_DAMPING
             ));
         }
     }
@@ -449,6 +458,18 @@ pub fn plan(src: &Source, models: &[Arc<ModelInfo>]) -> Result<(Plan, Vec<Arc<Mo
         warnings,
     };
     Ok((plan, assemblies))
+}
+
+/// The damping of the coupling's own modes of a shaft cut next to a sub-assembly that holds
+/// shafts, in units of c·h (the coupling's torque per unit speed difference over a step).
+pub const CUT_DAMPING: f64 = 0.5;
+
+/// Whether shaft `shaft` meets a sub-assembly that holds shafts of its own.
+fn next_to_inner_compliance(desc: &Description, groups: &[partition::Group], shaft: &str) -> bool {
+    groups.iter().filter(|g| g.assembly).any(|g| {
+        g.blocks.iter().any(|b| desc.block(b).is_some_and(|b| b.kind == "shaft"))
+            && partition::cuts(desc, g).iter().any(|c| c.shaft == shaft)
+    })
 }
 
 /// The name of the Control FMU's component.

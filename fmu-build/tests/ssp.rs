@@ -472,6 +472,22 @@ fn partitions_group_blocks_into_sub_assemblies_cut_only_through_shafts() {
     assert!(plan.warnings[0].starts_with("sub-assembly 'axles' holds shafts (propshaft_back,"), "{:?}", plan.warnings);
     assert!(plan.warnings[1].starts_with("sub-assembly 'powertrain' holds shafts (input_shaft)"));
     assert!(truck_plan("").unwrap().0.warnings.is_empty());
+    // The shafts cut next to them damp the coupling's own modes: k_hf = c·h/2.
+    let k_hf = |plan: &Plan, comp: &str| {
+        plan.components
+            .iter()
+            .find(|c| c.name == comp)
+            .unwrap()
+            .values
+            .iter()
+            .find(|(n, _)| n == "k_hf")
+            .map(|(_, v)| v.clone())
+    };
+    let damping = |x: f64| Some(Value::Real { value: x, unit: Some("N.m.s/rad".to_string()) });
+    assert_eq!(k_hf(&plan, "halfshaft_1l"), damping(0.5 * 60000.0 * 0.00025));
+    assert_eq!(k_hf(&plan, "propshaft"), damping(0.5 * 20000.0 * 0.00025));
+    let (per_block, _) = truck_plan("").unwrap();
+    assert!(per_block.components.iter().all(|c| k_hf(&per_block, &c.name).is_none()), "none between block FMUs");
 
     let line = |needle: &str, extra: &str| with_ssp(extra).lines().position(|l| l.contains(needle)).unwrap() + 1;
     for (extra, needle, expected) in [

@@ -75,18 +75,32 @@ impl Shaft {
 /// The shaft FMU's own parameter, beside [`PARAMS`]: the step its start torque is held over
 /// (see [`StepCoupling`]). Not a parameter of the shaft in a description, where the assembly
 /// solves the shaft with its masses.
-pub const COUPLING_PARAMS: &[ParamSpec] = &[ParamSpec {
-    name: "h_start",
-    unit: "s",
-    display_unit: Some("ms"),
-    default: 1e-3,
-    min: 0.0,
-    max: 1e3,
-    integer: false,
-    description: "Length of the first communication step: the torque at the start is held over it, so it is \
+pub const COUPLING_PARAMS: &[ParamSpec] = &[
+    ParamSpec {
+        name: "h_start",
+        unit: "s",
+        display_unit: Some("ms"),
+        default: 1e-3,
+        min: 0.0,
+        max: 1e3,
+        integer: false,
+        description: "Length of the first communication step: the torque at the start is held over it, so it is \
                   eq. 1 at the middle of that step with the ends turning at their start speeds (0: eq. 1 at the \
                   start instant); a first step of another length is made up for in the next torque",
-}];
+    },
+    ParamSpec {
+        name: "k_hf",
+        unit: "N.m.s/rad",
+        display_unit: None,
+        default: 0.0,
+        min: 0.0,
+        max: 1e6,
+        integer: false,
+        description: "Damping of the coupling's own modes: the torque adds k_hf·(Δω_n − Δω_(n−1)), which a steady \
+                      motion does not feel and the coupling's 2.6-step mode does (0 between mass blocks; fmu-build \
+                      sets it for a shaft cut next to a sub-assembly that solves shafts inside, docs/design.md)",
+    },
+];
 
 /// The shaft between two mass blocks of a co-simulation (the Shaft FMU): the torque it gives at
 /// a communication point is the one the masses hold over the next communication step, so it is
@@ -124,6 +138,8 @@ pub struct StepCoupling {
     /// The damping's work since the start (J): Σ damping·(θ_(n+1) − θ_n) over the steps whose
     /// ends have been inputs.
     loss: f64,
+    /// The damping of the coupling's own modes, k_hf (N·m·s/rad).
+    k_hf: f64,
 }
 
 impl StepCoupling {
@@ -132,7 +148,26 @@ impl StepCoupling {
     /// φ_i + φ_1 − φ_2 at the start).
     pub fn new(shaft: &Shaft, h_start: f64, theta: f64, dw: f64) -> StepCoupling {
         let start = shaft.c * (theta + 0.5 * h_start * dw) + shaft.k * dw;
-        StepCoupling { start, started: false, y: [0.0; 4], theta, dw, damping: [shaft.k * dw, 0.0], loss: 0.0 }
+        StepCoupling {
+            start,
+            started: false,
+            y: [0.0; 4],
+            theta,
+            dw,
+            damping: [shaft.k * dw, 0.0],
+            loss: 0.0,
+            k_hf: 0.0,
+        }
+    }
+
+    /// The coupling with its own modes damped by `k_hf` (N·m·s/rad): the torque adds
+    /// k_hf·(Δω_n − Δω_(n−1)). A steady motion (ends at rest or turning at constant speeds) does
+    /// not feel it; a mode of angular frequency ω feels about k_hf·(1 − cos ω·h), so the
+    /// coupling's 2.6-step mode (ω·h = 2.42) 100 times more than a 775 rad/s mode at h = 0.25 ms.
+    /// Its work is booked with the damping's ([`Self::damping_loss`]).
+    pub fn with_high_frequency_damping(mut self, k_hf: f64) -> StepCoupling {
+        self.k_hf = k_hf;
+        self
     }
 
     /// The energy the damping has dissipated since the start (J).
@@ -156,11 +191,14 @@ impl StepCoupling {
     pub fn step(&mut self, shaft: &Shaft, theta: f64, dw: f64, h: f64) -> Result<f64, String> {
         let mut next = *self;
         let mut made_up = 0.0;
+        // The damping of the coupling's own modes, from the change of the speed difference
+        // since the last point (none before the first step).
+        let high = if next.started && next.k_hf != 0.0 { next.k_hf * (dw - next.dw) } else { 0.0 };
         if next.started {
             // The step that ended at these inputs held the torque whose damping part is
             // damping[0]; the torque computed now is held over the step after the next one.
             next.loss += next.damping[0] * (theta - next.theta);
-            next.damping = [next.damping[1], shaft.k * dw];
+            next.damping = [next.damping[1], shaft.k * dw + high];
         } else {
             // The first step holds the start torque (its damping part from the start inputs);
             // the torque computed now is held over the second.
@@ -183,7 +221,10 @@ impl StepCoupling {
         next.y = [y, y0, y1, y2];
         next.theta = theta;
         next.dw = dw;
-        let torque = shaft.c * y + shaft.k * dw + made_up;
+        let mut torque = shaft.c * y + shaft.k * dw + made_up;
+        if high != 0.0 {
+            torque += high;
+        }
         if !torque.is_finite() {
             return Err(format!(
                 "the shaft torque after a step of {} s is not finite (twist {}, speed difference {})",

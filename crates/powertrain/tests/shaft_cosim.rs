@@ -225,3 +225,54 @@ fn the_damping_loss_closes_the_energy_books_of_a_damped_oscillator() {
     assert!((loss / 25.0 - 1.0).abs() < 1e-3, "{loss}");
     assert!(worst < 2e-3, "stored + loss off 50 J by {worst}");
 }
+
+#[test]
+fn damping_the_couplings_own_modes_leaves_steady_motion_alone_and_only_takes_energy() {
+    // k_hf = c·h/2 (what fmu-build gives a shaft cut next to a sub-assembly that holds shafts):
+    // ends turning at constant speeds get the same torque as without it. The undamped two-mass
+    // oscillator (h·ω = 0.14) loses its oscillation to it: a damping ratio of 1.4e-3, where the
+    // coupling's 2.6-step mode feels k_hf·(1 − cos 2.42) = 1.75·k_hf and the physical one about
+    // k_hf·(1 − cos ω·h); the energy at the points swings as without it (within 0.3 % of the
+    // start, the coupling's own swing) and never grows, the loss is booked as the shaft's, the
+    // momentum stays exact.
+    let shaft = Shaft::new(1e4, 0.0, 0.0).unwrap();
+    let h = 1e-3;
+    let mut plain = StepCoupling::new(&shaft, h, 0.0, 3.0);
+    let mut damped = StepCoupling::new(&shaft, h, 0.0, 3.0).with_high_frequency_damping(0.5 * shaft.c * h);
+    for n in 0..50 {
+        let theta = 3.0 * h * n as f64;
+        let (a, b) = (plain.step(&shaft, theta, 3.0, h).unwrap(), damped.step(&shaft, theta, 3.0, h).unwrap());
+        assert_eq!(a, b, "step {n}");
+    }
+    let (j, w0) = ([1.0, 1.0], 10.0);
+    let mut m = [Inertia::new(j[0], w0, 0.0, h, METHOD).unwrap(), Inertia::new(j[1], 0.0, 0.0, h, METHOD).unwrap()];
+    let mut coupling = StepCoupling::new(&shaft, h, 0.0, w0).with_high_frequency_damping(0.5 * shaft.c * h);
+    let mut torque = coupling.start_torque();
+    let (mut highest, mut books, mut stored) = (0.0f64, 0.0f64, 0.0);
+    for _ in 0..10_000 {
+        let (theta, dw) = (shaft.twist(m[0].angle(), m[1].angle()), m[0].speed() - m[1].speed());
+        let next = coupling.step(&shaft, theta, dw, h).unwrap();
+        stored = 0.5 * j[0] * m[0].speed().powi(2) + 0.5 * j[1] * m[1].speed().powi(2) + 0.5 * shaft.c * theta * theta;
+        highest = highest.max(stored / 50.0);
+        books = books.max(((stored + coupling.damping_loss()) / 50.0 - 1.0).abs());
+        for (i, mass) in m.iter_mut().enumerate() {
+            let (t_1, t_2) = if i == 0 { (0.0, torque) } else { (torque, 0.0) };
+            mass.advance(t_1, t_2, 1).unwrap();
+        }
+        torque = next;
+    }
+    // The oscillation's energy (above the 25 J of the common motion) decays as exp(−2·ζ·ω·t).
+    let omega = (shaft.c * 2.0).sqrt();
+    let zeta = -powertrain::math::ln((stored - 25.0) / 25.0) / (2.0 * omega * 10.0);
+    let momentum = j[0] * m[0].speed() + j[1] * m[1].speed();
+    println!(
+        "k_hf = c·h/2, 10 s at 1 ms: energy {:.2} J of 50 J (never above {:.5}), damping ratio {zeta:.2e}, books within {:.3} %",
+        stored,
+        highest,
+        100.0 * books
+    );
+    assert!(highest < 1.004, "gains energy: {highest}");
+    assert!(zeta > 0.0 && zeta < 2e-3, "{zeta}");
+    assert!(books < 2e-3, "{books}");
+    assert!((momentum - 10.0).abs() < 1e-11, "{momentum}");
+}

@@ -42,13 +42,15 @@ pub fn info() -> Result<ModelInfo, String> {
         ),
     );
     iface::params(&mut b, shaft::PARAMS);
-    iface::params(&mut b, shaft::COUPLING_PARAMS);
+    iface::params(&mut b, &shaft::COUPLING_PARAMS[..1]);
     for s in shaft::INPUTS {
         iface::input(&mut b, s, 0.0);
     }
     for s in shaft::OUTPUTS {
         iface::output(&mut b, s, &[]);
     }
+    // Declared after the others, so that their value references stay.
+    iface::params(&mut b, &shaft::COUPLING_PARAMS[1..]);
     b.default_experiment(0.0, 1.0, Some(1e-3));
     iface::fmu_state(&mut b);
     b.build()
@@ -57,7 +59,7 @@ pub fn info() -> Result<ModelInfo, String> {
 /// The Shaft FMU: its value references and the coupling's state.
 #[derive(Clone)]
 struct ShaftFmu {
-    vr: [u32; 10],
+    vr: [u32; 11],
     coupling: StepCoupling,
 }
 
@@ -71,9 +73,10 @@ const PHI_2: usize = 6;
 const W_2: usize = 7;
 const T: usize = 8;
 const E_LOSS: usize = 9;
+const K_HF: usize = 10;
 
 pub fn make(info: &Arc<ModelInfo>) -> Result<Box<dyn Model>, String> {
-    let vr = iface::vrs(info, ["c", "k", "phi_i", "h_start", "phi_1", "w_1", "phi_2", "w_2", "T", "E_loss"])?;
+    let vr = iface::vrs(info, ["c", "k", "phi_i", "h_start", "phi_1", "w_1", "phi_2", "w_2", "T", "E_loss", "k_hf"])?;
     let coupling = StepCoupling::new(&Shaft { c: 0.0, k: 0.0, phi_i: 0.0 }, 0.0, 0.0, 0.0);
     Ok(Box::new(ShaftFmu { vr, coupling }))
 }
@@ -94,7 +97,8 @@ impl ShaftFmu {
     fn restart(&mut self, v: &mut Values) {
         let s = self.shaft(v);
         let (theta, dw) = self.inputs(&s, v);
-        self.coupling = StepCoupling::new(&s, v.real(self.vr[H_START]), theta, dw);
+        self.coupling = StepCoupling::new(&s, v.real(self.vr[H_START]), theta, dw)
+            .with_high_frequency_damping(v.real(self.vr[K_HF]));
         v.set_real(self.vr[T], self.coupling.start_torque());
         v.set_real(self.vr[E_LOSS], 0.0);
     }
@@ -109,6 +113,7 @@ impl Model for ShaftFmu {
         let r = |i: usize| v.real(self.vr[i]);
         Shaft::new(r(C), r(K), r(PHI_I)).map_err(fmi2::Error::argument)?;
         shaft::COUPLING_PARAMS[0].check(r(H_START)).map_err(|e| iface::build_error(e.into()))?;
+        shaft::COUPLING_PARAMS[1].check(r(K_HF)).map_err(|e| iface::build_error(e.into()))?;
         self.restart(v);
         Ok(())
     }
@@ -119,7 +124,8 @@ impl Model for ShaftFmu {
         if coupling.at_start() {
             // The start torque is that of the inputs the first step starts from (a function of
             // the values, not of whether a get has read it since they were set).
-            coupling = StepCoupling::new(&s, v.real(self.vr[H_START]), theta, dw);
+            coupling = StepCoupling::new(&s, v.real(self.vr[H_START]), theta, dw)
+                .with_high_frequency_damping(v.real(self.vr[K_HF]));
         }
         let torque = coupling.step(&s, theta, dw, h).map_err(fmi2::Error::model)?;
         self.coupling = coupling;
