@@ -42,6 +42,12 @@ fn truck_plan(extra: &str) -> Result<(Plan, Vec<Arc<fmi2::ModelInfo>>), String> 
     Ok(ssp::plan(&src, &models())?)
 }
 
+/// The value the parameter set of component `comp` binds to `var`, if any.
+fn bound(plan: &Plan, comp: &str, var: &str) -> Option<Value> {
+    let c = plan.components.iter().find(|c| c.name == comp).unwrap_or_else(|| panic!("no component {comp}"));
+    c.values.iter().find(|(n, _)| n == var).map(|(_, v)| v.clone())
+}
+
 fn oscillator() -> String {
     std::fs::read_to_string(repo().join("examples/oscillator.toml")).unwrap()
 }
@@ -53,16 +59,7 @@ fn the_oscillator_is_two_inertias_and_a_shaft_with_their_parameter_sets() {
     let names: Vec<(&str, &str)> = plan.components.iter().map(|c| (c.name.as_str(), c.model.as_str())).collect();
     assert_eq!(names, [("j1", "Inertia"), ("j2", "Inertia"), ("shaft", "Shaft")]);
     assert_eq!(plan.models(), ["Inertia", "Shaft"]);
-    let value = |c: &str, v: &str| {
-        plan.components
-            .iter()
-            .find(|x| x.name == c)
-            .unwrap()
-            .values
-            .iter()
-            .find(|(n, _)| n == v)
-            .map(|(_, x)| x.clone())
-    };
+    let value = |c: &str, v: &str| bound(&plan, c, v);
     let real = |x: f64, u: &str| Some(Value::Real { value: x, unit: Some(u.to_string()) });
     assert_eq!(value("j1", "w_start"), real(10.0, "rad/s"));
     assert_eq!(value("j1", "J"), real(1.0, "kg.m2"));
@@ -473,16 +470,7 @@ fn partitions_group_blocks_into_sub_assemblies_cut_only_through_shafts() {
     assert!(plan.warnings[1].starts_with("sub-assembly 'powertrain' holds shafts (input_shaft)"));
     assert!(truck_plan("").unwrap().0.warnings.is_empty());
     // The shafts cut next to them damp the coupling's own modes: k_hf = c·h/2.
-    let k_hf = |plan: &Plan, comp: &str| {
-        plan.components
-            .iter()
-            .find(|c| c.name == comp)
-            .unwrap()
-            .values
-            .iter()
-            .find(|(n, _)| n == "k_hf")
-            .map(|(_, v)| v.clone())
-    };
+    let k_hf = |plan: &Plan, comp: &str| bound(plan, comp, "k_hf");
     let damping = |x: f64| Some(Value::Real { value: x, unit: Some("N.m.s/rad".to_string()) });
     assert_eq!(k_hf(&plan, "halfshaft_1l"), damping(0.5 * 60000.0 * 0.00025));
     assert_eq!(k_hf(&plan, "propshaft"), damping(0.5 * 20000.0 * 0.00025));
