@@ -91,8 +91,14 @@ impl Sets {
     }
 }
 
-fn is_shaft(desc: &Description, block: &str) -> bool {
+/// Whether `block` is a shaft of `desc`.
+pub fn is_shaft(desc: &Description, block: &str) -> bool {
     desc.block(block).is_some_and(|b| b.kind == "shaft")
+}
+
+/// The shafts `group` solves inside (a sub-assembly's own compliances).
+pub fn inner_shafts<'a>(desc: &Description, group: &'a Group) -> Vec<&'a str> {
+    group.blocks.iter().filter(|b| is_shaft(desc, b)).map(|b| b.as_str()).collect()
 }
 
 /// The components of `desc` but its control block, in the order of their first block in the

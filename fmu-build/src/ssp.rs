@@ -432,8 +432,7 @@ pub fn plan(src: &Source, models: &[Arc<ModelInfo>]) -> Result<(Plan, Vec<Arc<Mo
     check_step(desc, &interface, step, |shaft| group_of(shaft).is_some_and(|g| g.assembly))?;
     let mut warnings = Vec::new();
     for g in groups.iter().filter(|g| g.assembly) {
-        let shafts: Vec<&str> =
-            g.blocks.iter().filter(|b| desc.block(b).is_some_and(|b| b.kind == "shaft")).map(|b| b.as_str()).collect();
+        let shafts = partition::inner_shafts(desc, g);
         if !shafts.is_empty() && !partition::cuts(desc, g).is_empty() {
             warnings.push(format!(
                 "sub-assembly '{}' holds shafts ({}) and is cut through shafts outside it: a compliance solved \
@@ -467,8 +466,7 @@ pub const CUT_DAMPING: f64 = 0.5;
 /// Whether shaft `shaft` meets a sub-assembly that holds shafts of its own.
 fn next_to_inner_compliance(desc: &Description, groups: &[partition::Group], shaft: &str) -> bool {
     groups.iter().filter(|g| g.assembly).any(|g| {
-        g.blocks.iter().any(|b| desc.block(b).is_some_and(|b| b.kind == "shaft"))
-            && partition::cuts(desc, g).iter().any(|c| c.shaft == shaft)
+        !partition::inner_shafts(desc, g).is_empty() && partition::cuts(desc, g).iter().any(|c| c.shaft == shaft)
     })
 }
 
@@ -607,7 +605,7 @@ fn check_step(
     for c in &desc.connections {
         for (here, there) in [(&c.a, &c.b), (&c.b, &c.a)] {
             let Some((sb, _)) = here.split_once('.') else { continue };
-            if desc.block(sb).map(|x| x.kind.as_str()) != Some("shaft") || inside(sb) {
+            if !partition::is_shaft(desc, sb) || inside(sb) {
                 continue;
             }
             if let Some(body) = body_at(there) {
