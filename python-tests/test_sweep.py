@@ -553,6 +553,29 @@ def test_automatic_batch_size():
     assert runner.auto_batch([0.095], 2, 3) == 1
 
 
+
+def test_local_cluster_runs_less_periodic_work_unless_configured():
+    """The LocalCluster `sweep` starts: its workers without Dask's statistical profiler and with
+    the slower system monitor and checks of runner.LOCAL_CONFIG, and a value the user
+    configured kept."""
+    import dask
+    import distributed  # noqa: F401 (its defaults in dask.config before one is set)
+
+    from powertrain_sweep import runner
+
+    keys = list(runner.LOCAL_CONFIG)
+    with dask.config.set({"distributed.admin.tick.interval": "50ms"}):
+        client, cluster = runner.connect(None, 1)
+    try:
+        seen = next(iter(client.run(lambda: [dask.config.get(k) for k in keys]).values()))
+    finally:
+        client.close()
+        cluster.close()
+    expected = [v for _, v in runner.LOCAL_CONFIG.values()]
+    expected[keys.index("distributed.admin.tick.interval")] = "50ms"
+    assert dict(zip(keys, seen)) == dict(zip(keys, expected))
+    assert dict(zip(keys, seen))["distributed.worker.profile.enabled"] is False
+
 def test_native_loop_is_built_once_into_the_cache(tmp_path):
     """Four threads asking for the library at once: one compile (under the lock), one library,
     no temporary files left; a later call finds it without compiling."""

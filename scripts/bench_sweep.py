@@ -1,6 +1,6 @@
 """Benchmark of the `sweep` command (python/powertrain_sweep) on vehicle6x6.
 
-    .venv/bin/python scripts/bench_sweep.py [--fmu PATH] [--runs 200] [--rounds 3] [--stop-time 100]
+    .venv/bin/python scripts/bench_sweep.py [--fmu PATH] [--runs 200] [--rounds 5] [--stop-time 100]
         [--memory-runs 1000] [--memory-stop-time 2] [--loop auto|native|python] [--batch N]
         [--write BENCHMARKS.md]
 
@@ -149,7 +149,7 @@ def main() -> int:
     ap = argparse.ArgumentParser(description=__doc__, formatter_class=argparse.RawDescriptionHelpFormatter)
     ap.add_argument("--fmu", type=pathlib.Path, default=default_fmu())
     ap.add_argument("--runs", type=int, default=200)
-    ap.add_argument("--rounds", type=int, default=3,
+    ap.add_argument("--rounds", type=int, default=5,
                     help="throughput rounds, each 1 then 2 workers; the round of the median ratio is reported")
     ap.add_argument("--stop-time", type=float, default=100.0)
     ap.add_argument("--memory-runs", type=int, default=1000)
@@ -295,7 +295,7 @@ def main() -> int:
 
     r1, r2 = results[1], results[2]
     cmd = "`.venv/bin/python scripts/bench_sweep.py" + (f" --runs {args.runs}" if args.runs != 200 else "") + (
-        f" --rounds {args.rounds}" if args.rounds != 3 else "") + (
+        f" --rounds {args.rounds}" if args.rounds != 5 else "") + (
         f" --stop-time {args.stop_time:g}" if args.stop_time != 100 else "") + (
         f" --loop {args.loop}" if args.loop != "auto" else "") + (
         f" --batch {args.batch}" if args.batch else "") + ("".join(f" --write {w}" for w in args.write) + "`")

@@ -142,13 +142,18 @@ def _row(study: Study, variant, result: dict) -> dict:
     return row
 
 
-# Dask's periodic checks, made less often in a LocalCluster (where Dask's defaults are kept, not
-# where they were configured otherwise): the event loop's health check of the scheduler and each
-# nanny (20 ms) and each nanny's look at its worker's memory (100 ms) took 2-3 % of a core of the
-# client process, in which they run, when idle; a 2-core machine takes that from the workers.
+# Dask's periodic work, made less in a LocalCluster (where Dask's defaults are kept, not where
+# they were configured otherwise): the event loop's health check of the scheduler and each nanny
+# (20 ms) and each nanny's look at its worker's memory (100 ms) took 2-3 % of a core of the
+# client process, in which they run, when idle; each worker's statistical profiler (a stack
+# sample every 10 ms, for the dashboard's profile page, which shows only the native stepping
+# loop's call here) took 2.6 % of a core beside a busy task, and the system monitor (500 ms)
+# another 0.3 %. A 2-core machine takes all that from the workers.
 LOCAL_CONFIG = {  # key: (Dask's default, ours)
     "distributed.admin.tick.interval": ("20ms", "200ms"),
     "distributed.worker.memory.monitor-interval": ("100ms", "500ms"),
+    "distributed.worker.profile.enabled": (True, False),
+    "distributed.admin.system-monitor.interval": ("500ms", "2s"),
 }
 
 
