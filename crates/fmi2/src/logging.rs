@@ -90,6 +90,10 @@ pub(crate) struct Logger {
     last_error: String,
     /// A warning was logged during the current call (reset by the runtime per call).
     pub(crate) warned: bool,
+    /// `enabled(CATEGORY_ALL)` and `enabled(CATEGORY_EVENTS)`, kept because they are asked at
+    /// every call and step (see `refresh`).
+    trace_on: bool,
+    events_on: bool,
 }
 
 impl Logger {
@@ -102,7 +106,7 @@ impl Logger {
         logging_on: bool,
         info: &ModelInfo,
     ) -> Logger {
-        Logger {
+        let mut log = Logger {
             callback: functions.and_then(|f| f.logger),
             env: functions.map_or(std::ptr::null_mut(), |f| f.componentEnvironment),
             instance_name,
@@ -117,7 +121,17 @@ impl Logger {
                 .collect(),
             last_error: String::new(),
             warned: false,
-        }
+            trace_on: false,
+            events_on: false,
+        };
+        log.refresh();
+        log
+    }
+
+    /// Recomputes the kept switches after a change of `debug` or of the categories.
+    fn refresh(&mut self) {
+        self.trace_on = self.enabled(CATEGORY_ALL);
+        self.events_on = self.enabled(CATEGORY_EVENTS);
     }
 
     pub(crate) fn last_error(&self) -> &str {
@@ -162,7 +176,7 @@ impl Logger {
 
     /// A call trace under `logAll`; `message` is only evaluated when that category is enabled.
     pub(crate) fn trace(&self, message: impl FnOnce() -> String) {
-        if self.enabled(CATEGORY_ALL) {
+        if self.trace_on {
             self.emit(Status::Ok, CATEGORY_ALL, &message());
         }
     }
@@ -184,6 +198,7 @@ impl Logger {
         for (c, sel) in self.categories.iter_mut().zip(selected) {
             c.enabled = sel;
         }
+        self.refresh();
         Ok(())
     }
 }
@@ -197,12 +212,12 @@ impl Log for Logger {
     }
 
     fn info(&mut self, message: &str) {
-        if self.enabled(CATEGORY_EVENTS) {
+        if self.events_on {
             self.emit(Status::Ok, CATEGORY_EVENTS, message);
         }
     }
 
     fn events_enabled(&self) -> bool {
-        self.enabled(CATEGORY_EVENTS)
+        self.events_on
     }
 }

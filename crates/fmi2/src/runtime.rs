@@ -92,6 +92,8 @@ pub struct Instance {
     log: Logger,
     /// The strings returned by the last `fmi2GetString`, valid until the next one.
     strings: Vec<CString>,
+    /// Per value reference, what a get or set checks (see [`Access`]).
+    access: Vec<Access>,
 }
 
 impl Drop for Instance {
@@ -327,7 +329,64 @@ fn check_integer(v: &ScalarVariable, x: i32) -> Result<(), String> {
     Ok(())
 }
 
+/// What a get or set of one value reference checks, in a few bytes where the variable's
+/// description is a few hundred: its type, the states in which it may be set and its range.
+/// Computed from the same rules (`variable`, `check_settable`, `check_real`, `check_integer`),
+/// so that it accepts exactly what they accept; a value it does not accept goes through them
+/// for their message. A master sets and gets some hundred values a step across an SSP.
+#[derive(Clone, Copy, Debug)]
+struct Access {
+    /// None for a value reference that is not its variable's index (refused by `variable`).
+    ty: Option<VarType>,
+    /// Bit `state as u16` is set where the variable may be set.
+    settable: u16,
+    /// The range of Real and Integer values (±∞ where the variable has no bound).
+    min: f64,
+    max: f64,
+}
+
+impl Access {
+    fn table(info: &ModelInfo) -> Vec<Access> {
+        (0..info.variables.len())
+            .map(|i| match info.by_vr(i as u32) {
+                Some(v) => {
+                    let (min, max) = match &v.kind {
+                        VarKind::Real { min, max, .. } => (*min, *max),
+                        VarKind::Integer { min, max, .. } => (min.map(f64::from), max.map(f64::from)),
+                        _ => (None, None),
+                    };
+                    let settable =
+                        State::ALL.iter().filter(|&&s| check_settable(v, s).is_ok()).fold(0, |m, &s| m | 1 << s as u16);
+                    let ty = Some(v.kind.var_type());
+                    Access { ty, settable, min: min.unwrap_or(f64::NEG_INFINITY), max: max.unwrap_or(f64::INFINITY) }
+                }
+                None => Access { ty: None, settable: 0, min: f64::NAN, max: f64::NAN },
+            })
+            .collect()
+    }
+}
+
+/// A value's range check, as `check_real` and `check_integer` make it (a Boolean has none).
+trait InRange: Copy {
+    fn in_range(self, a: &Access) -> bool;
+}
+impl InRange for f64 {
+    fn in_range(self, a: &Access) -> bool {
+        self.is_finite() && self >= a.min && self <= a.max
+    }
+}
+impl InRange for i32 {
+    fn in_range(self, a: &Access) -> bool {
+        f64::from(self) >= a.min && f64::from(self) <= a.max
+    }
+}
+
 impl Instance {
+    /// Whether `vr` is a variable of type `ty` (else `variable` says why).
+    fn is_of_type(&self, vr: u32, ty: VarType) -> bool {
+        self.access.get(vr as usize).is_some_and(|a| a.ty == Some(ty))
+    }
+
     /// The model's interface.
     pub fn info(&self) -> &Arc<ModelInfo> {
         &self.info
@@ -364,12 +423,20 @@ impl Instance {
         values: &[T],
         ty: VarType,
         check: impl Fn(&ScalarVariable, T) -> Result<(), String>,
+        in_range: impl Fn(&Access, T) -> bool,
         write: impl Fn(&mut Values, u32, T),
     ) -> Outcome {
+        let state_bit = 1u16 << self.state as u16;
         for (r, x) in vr.iter().zip(values) {
-            let v = variable(&self.info, *r, ty)?;
-            check_settable(v, self.state)?;
-            check(v, *x)?;
+            let accepted = self.is_of_type(*r, ty) && {
+                let a = &self.access[*r as usize];
+                a.settable & state_bit != 0 && in_range(a, *x)
+            };
+            if !accepted {
+                let v = variable(&self.info, *r, ty)?;
+                check_settable(v, self.state)?;
+                check(v, *x)?;
+            }
         }
         for (r, x) in vr.iter().zip(values) {
             write(&mut self.values, *r, *x);
@@ -389,7 +456,9 @@ impl Instance {
         read: impl Fn(&Values, u32) -> T,
     ) -> Outcome {
         for r in vr {
-            variable(&self.info, *r, ty)?;
+            if !self.is_of_type(*r, ty) {
+                variable(&self.info, *r, ty)?;
+            }
         }
         self.refresh_outputs(vr);
         for (r, o) in vr.iter().zip(out.iter_mut()) {
@@ -628,6 +697,7 @@ unsafe fn create(
             resources.as_ref().map_or("none".to_string(), |p| p.display().to_string())
         )
     });
+    let access = Access::table(&info);
     Ok(Box::new(Instance {
         magic: INSTANCE_MAGIC,
         model_type,
@@ -641,6 +711,7 @@ unsafe fn create(
         dirty: false,
         log,
         strings: Vec::new(),
+        access,
     }))
 }
 
@@ -951,7 +1022,7 @@ pub unsafe fn set_real(c: fmi2Component, vr: *const fmi2ValueReference, nvr: usi
         let vr = unsafe { slice(vr, nvr, "vr") }?;
         // SAFETY: `value` is NULL or points to `nvr` values (the contract).
         let values = unsafe { slice(value, nvr, "value") }?;
-        inst.set_all(vr, values, VarType::Real, check_real, |v, r, x| v.set_real(r, x))
+        inst.set_all(vr, values, VarType::Real, check_real, |a, x| x.in_range(a), |v, r, x| v.set_real(r, x))
     })
 }
 
@@ -972,7 +1043,7 @@ pub unsafe fn set_integer(
         let vr = unsafe { slice(vr, nvr, "vr") }?;
         // SAFETY: `value` is NULL or points to `nvr` values (the contract).
         let values = unsafe { slice(value, nvr, "value") }?;
-        inst.set_all(vr, values, VarType::Integer, check_integer, |v, r, x| v.set_integer(r, x))
+        inst.set_all(vr, values, VarType::Integer, check_integer, |a, x| x.in_range(a), |v, r, x| v.set_integer(r, x))
     })
 }
 
@@ -993,7 +1064,7 @@ pub unsafe fn set_boolean(
         let vr = unsafe { slice(vr, nvr, "vr") }?;
         // SAFETY: `value` is NULL or points to `nvr` values (the contract).
         let values = unsafe { slice(value, nvr, "value") }?;
-        inst.set_all(vr, values, VarType::Boolean, |_, _| Ok(()), |v, r, x| v.set_boolean(r, x != 0))
+        inst.set_all(vr, values, VarType::Boolean, |_, _| Ok(()), |_, _| true, |v, r, x| v.set_boolean(r, x != 0))
     })
 }
 
@@ -1031,7 +1102,8 @@ pub unsafe fn set_string(
                 v.set_string(r, s)
             }
         };
-        inst.set_all(vr, values, VarType::String, check, write)
+        // Strings always take the full check (NULL and UTF-8).
+        inst.set_all(vr, values, VarType::String, check, |_, _| false, write)
     })
 }
 
@@ -1376,4 +1448,61 @@ pub unsafe fn get_string_status(c: fmi2Component, kind: fmi2StatusKind, value: *
         unsafe { out_ptr(value, "value") }?;
         Err(no_status(kind).into())
     })
+}
+
+#[cfg(test)]
+mod access_tests {
+    use super::*;
+    use crate::meta::ModelBuilder;
+
+    /// The access table accepts exactly what `variable`, `check_settable` and the range checks
+    /// accept, for every kind of variable, state and value.
+    #[test]
+    fn the_access_table_accepts_what_the_rules_accept() {
+        let mut b = ModelBuilder::new("m", "access");
+        b.real("time", "t").independent();
+        b.real("p", "fixed parameter").parameter().start(1.0).range(0.0, 2.0);
+        b.real("q", "tunable parameter").parameter().tunable().start(1.0).min(0.5);
+        b.real("u", "input").input().start(0.0).max(3.0);
+        b.real("y", "output").output();
+        b.real("x", "local").local();
+        b.integer("n", "integer input").input().start(1.0).range(-1.0, 7.0);
+        b.integer("k", "integer parameter").parameter().start(2.0);
+        b.boolean("on", "Boolean input").input().start_bool(false);
+        b.string("s", "string parameter").parameter().start_str("a");
+        let info = b.build().unwrap();
+        let table = Access::table(&info);
+        let reals = [0.0, 0.5, 0.4999, 2.0, 2.0001, 3.0, 3.1, -1e300, f64::NAN, f64::INFINITY, f64::NEG_INFINITY];
+        let integers = [-2, -1, 0, 7, 8, i32::MIN, i32::MAX];
+        for vr in 0..info.variables.len() as u32 + 2 {
+            for state in State::ALL {
+                for ty in [VarType::Real, VarType::Integer, VarType::Boolean, VarType::String] {
+                    let found = variable(&info, vr, ty);
+                    let a = table.get(vr as usize).filter(|a| a.ty == Some(ty));
+                    assert_eq!(a.is_some(), found.is_ok(), "vr {vr} as {ty:?}");
+                    let Ok(v) = found else { continue };
+                    let a = a.unwrap();
+                    assert_eq!(
+                        a.settable & (1 << state as u16) != 0,
+                        check_settable(v, state).is_ok(),
+                        "{} in {state:?}",
+                        v.name
+                    );
+                    match ty {
+                        VarType::Real => {
+                            for x in reals {
+                                assert_eq!(x.in_range(a), check_real(v, x).is_ok(), "{} = {x}", v.name);
+                            }
+                        }
+                        VarType::Integer => {
+                            for x in integers {
+                                assert_eq!(x.in_range(a), check_integer(v, x).is_ok(), "{} = {x}", v.name);
+                            }
+                        }
+                        _ => {}
+                    }
+                }
+            }
+        }
+    }
 }
