@@ -56,6 +56,15 @@ pub(super) struct StateCoupling {
     gain: f64,
 }
 
+/// Whether a Jacobian factorised for the step `kept` serves the step `h`: the same step up to
+/// rounding. A master that passes `(t + h) − t` (libcosim's integer-nanosecond clock) gives a
+/// step that differs from h in its last bits from one step to the next, and a standalone block
+/// cuts it into n equal substeps; (I − h'·J) for such an h' differs from (I − h·J) by far less
+/// than a Jacobian kept over [`JACOBIAN_REUSE`] steps does.
+fn same_step(kept: f64, h: f64) -> bool {
+    (kept - h).abs() <= 1e-9 * h
+}
+
 /// Substeps of a step within which a coupling changes mode (see [`Network::step`]).
 pub const EVENT_SUBSTEPS: usize = 4;
 
@@ -266,7 +275,7 @@ impl<B: BlockElement> Network<B> {
         // the power for the work trapezoid and, for the implicit method, the Jacobians.
         match self.method {
             Method::Implicit { order } => {
-                if self.ws.frozen.left > 0 && self.ws.frozen.h == h && self.coupling_keys_match() {
+                if self.ws.frozen.left > 0 && same_step(self.ws.frozen.h, h) && self.coupling_keys_match() {
                     // The kept Jacobian (factorised again if the state was restored).
                     if !self.ws.factored {
                         self.factor_columns(h, order)?;
