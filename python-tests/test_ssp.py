@@ -126,17 +126,17 @@ def driveline(work):
     return desc, ssp, work / "driveline" / "driveline.fmu"
 
 
-def run_libcosim(ssp, steps, observe, tmp_path):
+def run_libcosim(ssp, steps, observe, tmp_path, **options):
     spec = tmp_path / "libcosim_spec.json"
-    spec.write_text(json.dumps({"ssp": str(ssp), "steps": steps, "observe": observe}))
+    spec.write_text(json.dumps({"ssp": str(ssp), "steps": steps, "observe": observe, **options}))
     proc = subprocess.run(
         [sys.executable, str(HERE / "libcosim_ssp_run.py"), str(spec)], capture_output=True, text=True, timeout=600
     )
     return proc
 
 
-def libcosim_values(ssp, steps, observe, tmp_path):
-    proc = run_libcosim(ssp, steps, observe, tmp_path)
+def libcosim_values(ssp, steps, observe, tmp_path, **options):
+    proc = run_libcosim(ssp, steps, observe, tmp_path, **options)
     assert proc.returncode == 0, f"libcosim run of {ssp.name} failed ({proc.returncode}):\n{proc.stdout[-2000:]}\n{proc.stderr[-4000:]}"
     out = json.loads(proc.stdout)
     return np.array(out["values"]), np.array(out["time_ns"])
@@ -207,6 +207,20 @@ def test_oscillator_ssp_in_libcosim_keeps_its_energy_and_momentum(oscillator_ssp
     assert deviation < 0.01
     np.testing.assert_allclose(momentum, p0, rtol=1e-12)
     assert abs(values[:, 2]).max() > 9.0, "the energy went back and forth between the inertias"
+
+
+def test_the_runners_observers_give_the_same_values(oscillator_ssp, tmp_path):
+    """libcosim_ssp_run.py's time-series observer (which scripts/bench_ssp.py times) records
+    the values its last-value observer reads; "none" observes nothing and steps the same."""
+    last, times = libcosim_values(oscillator_ssp, 1234, OSCILLATOR_OBSERVED, tmp_path)
+    series, end = libcosim_values(oscillator_ssp, 1234, OSCILLATOR_OBSERVED, tmp_path, observer="time_series")
+    assert end.tolist() == [times[-1]] and series.shape == (1, len(OSCILLATOR_OBSERVED))
+    np.testing.assert_array_equal(series[0], last[-1])
+    assert abs(last[-1]).max() > 1.0, "the oscillator moved"
+    values, _ = libcosim_values(oscillator_ssp, 1234, [], tmp_path, observer="none")
+    assert values.size == 0
+    refused = run_libcosim(oscillator_ssp, 10, OSCILLATOR_OBSERVED, tmp_path, observer="none")
+    assert refused.returncode != 0 and "observes nothing" in refused.stderr
 
 
 def test_oscillator_ssp_in_a_jacobi_master_keeps_its_energy_and_momentum(oscillator_ssp, tmp_path):
