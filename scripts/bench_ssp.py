@@ -1,7 +1,8 @@
 """The 6x6 truck as an SSP of block FMUs in libcosim: wall time per simulated second against the
 monolithic vehicle6x6.fmu in the same master, and libcosim's cost per component and step.
 
-    .venv/bin/python scripts/bench_ssp.py [--runs 3] [--stop 100] [--write BENCHMARKS.md]
+    .venv/bin/python scripts/bench_ssp.py [--runs 3] [--stop 100]
+        [--write BENCHMARKS.md --write bench/before-after.md]
 
 Needs the FMUs and the fmu-build binary of the build (`cargo run --release -p fmu-build -- all`).
 Each run is a fresh process (python-tests/libcosim_ssp_run.py: libcosim's own SSP loader); the
@@ -19,7 +20,9 @@ excluded, reported apart). Measured:
 - 21 Inertia FMUs without connections at 0.25 ms (an SSP of 21 components): libcosim's cost of
   a component's step, less the Inertia's own 0.2 µs (BENCHMARKS.md (b)).
 
-With --write FILE the section "SSP co-simulation in libcosim" of FILE is replaced (or appended).
+With --write FILE the section "SSP co-simulation in libcosim" of FILE is replaced (or appended);
+give both BENCHMARKS.md and bench/before-after.md (the text scripts/bench appends to the tables it
+writes, so that its next run keeps the section).
 Run it on a quiet machine; the load average before and after is part of the report.
 """
 
