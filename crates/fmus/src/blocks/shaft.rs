@@ -93,12 +93,16 @@ impl ShaftFmu {
         (s.twist(r(PHI_1), r(PHI_2)), r(W_1) - r(W_2))
     }
 
+    /// The coupling at the start, from the present parameters and the inputs `theta`, `dw`.
+    fn start_coupling(&self, s: &Shaft, v: &Values, theta: f64, dw: f64) -> StepCoupling {
+        StepCoupling::new(s, v.real(self.vr[H_START]), theta, dw).with_high_frequency_damping(v.real(self.vr[K_HF]))
+    }
+
     /// Before the first step: the start torque from the present parameters and inputs.
     fn restart(&mut self, v: &mut Values) {
         let s = self.shaft(v);
         let (theta, dw) = self.inputs(&s, v);
-        self.coupling = StepCoupling::new(&s, v.real(self.vr[H_START]), theta, dw)
-            .with_high_frequency_damping(v.real(self.vr[K_HF]));
+        self.coupling = self.start_coupling(&s, v, theta, dw);
         v.set_real(self.vr[T], self.coupling.start_torque());
         v.set_real(self.vr[E_LOSS], 0.0);
     }
@@ -112,8 +116,9 @@ impl Model for ShaftFmu {
     fn exit_initialization(&mut self, v: &mut Values, _log: &mut dyn Log) -> Result<(), fmi2::Error> {
         let r = |i: usize| v.real(self.vr[i]);
         Shaft::new(r(C), r(K), r(PHI_I)).map_err(fmi2::Error::argument)?;
-        shaft::COUPLING_PARAMS[0].check(r(H_START)).map_err(|e| iface::build_error(e.into()))?;
-        shaft::COUPLING_PARAMS[1].check(r(K_HF)).map_err(|e| iface::build_error(e.into()))?;
+        for (spec, i) in shaft::COUPLING_PARAMS.iter().zip([H_START, K_HF]) {
+            spec.check(r(i)).map_err(|e| iface::build_error(e.into()))?;
+        }
         self.restart(v);
         Ok(())
     }
@@ -124,8 +129,7 @@ impl Model for ShaftFmu {
         if coupling.at_start() {
             // The start torque is that of the inputs the first step starts from (a function of
             // the values, not of whether a get has read it since they were set).
-            coupling = StepCoupling::new(&s, v.real(self.vr[H_START]), theta, dw)
-                .with_high_frequency_damping(v.real(self.vr[K_HF]));
+            coupling = self.start_coupling(&s, v, theta, dw);
         }
         let torque = coupling.step(&s, theta, dw, h).map_err(fmi2::Error::model)?;
         self.coupling = coupling;
