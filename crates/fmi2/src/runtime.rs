@@ -382,9 +382,9 @@ impl InRange for i32 {
 }
 
 impl Instance {
-    /// Whether `vr` is a variable of type `ty` (else `variable` says why).
-    fn is_of_type(&self, vr: u32, ty: VarType) -> bool {
-        self.access.get(vr as usize).is_some_and(|a| a.ty == Some(ty))
+    /// The checks of `vr` if it is a variable of type `ty` (else `variable` says why not).
+    fn access_of(&self, vr: u32, ty: VarType) -> Option<&Access> {
+        self.access.get(vr as usize).filter(|a| a.ty == Some(ty))
     }
 
     /// The model's interface.
@@ -428,10 +428,7 @@ impl Instance {
     ) -> Outcome {
         let state_bit = 1u16 << self.state as u16;
         for (r, x) in vr.iter().zip(values) {
-            let accepted = self.is_of_type(*r, ty) && {
-                let a = &self.access[*r as usize];
-                a.settable & state_bit != 0 && in_range(a, *x)
-            };
+            let accepted = self.access_of(*r, ty).is_some_and(|a| a.settable & state_bit != 0 && in_range(a, *x));
             if !accepted {
                 let v = variable(&self.info, *r, ty)?;
                 check_settable(v, self.state)?;
@@ -456,7 +453,7 @@ impl Instance {
         read: impl Fn(&Values, u32) -> T,
     ) -> Outcome {
         for r in vr {
-            if !self.is_of_type(*r, ty) {
+            if self.access_of(*r, ty).is_none() {
                 variable(&self.info, *r, ty)?;
             }
         }
