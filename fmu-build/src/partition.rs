@@ -37,6 +37,13 @@ pub struct Group {
     pub assembly: bool,
 }
 
+impl Group {
+    /// Whether the port `block.port` is a port of one of the group's blocks.
+    pub fn holds_port(&self, port: &str) -> bool {
+        port.split_once('.').is_some_and(|(block, _)| self.blocks.iter().any(|b| b == block))
+    }
+}
+
 /// A flange of a sub-assembly where a shaft outside it meets it.
 #[derive(Clone, Debug, PartialEq)]
 pub struct Cut {
@@ -89,6 +96,11 @@ impl Sets {
             self.0[ra.max(rb)] = ra.min(rb);
         }
     }
+}
+
+/// The component of `groups` that holds `block`.
+pub fn group_of<'a>(groups: &'a [Group], block: &str) -> Option<&'a Group> {
+    groups.iter().find(|g| g.blocks.iter().any(|b| b == block))
 }
 
 /// Whether `block` is a shaft of `desc`.
@@ -245,12 +257,11 @@ pub fn groups(desc: &Description, has_block_fmu: impl Fn(&str) -> bool) -> Resul
 
 /// The shafts outside `group` that meet its flanges.
 pub fn cuts(desc: &Description, group: &Group) -> Vec<Cut> {
-    let inside = |port: &str| group.blocks.iter().any(|b| port.split_once('.').is_some_and(|(x, _)| x == b));
     let mut out = Vec::new();
     for c in &desc.connections {
         for (here, there) in [(&c.a, &c.b), (&c.b, &c.a)] {
             let Some((s, end)) = here.split_once('.') else { continue };
-            if is_shaft(desc, s) && !inside(here) && inside(there) {
+            if is_shaft(desc, s) && !group.holds_port(here) && group.holds_port(there) {
                 out.push(Cut {
                     name: format!("{s}_{end}"),
                     shaft: s.to_string(),
@@ -278,11 +289,10 @@ pub fn description(desc: &Description, group: &Group, step: f64) -> Result<Strin
         "description".into(),
         format!("{}: the sub-assembly {} of its SSP ({})", desc.name, group.name, group.blocks.join(", ")).into(),
     );
-    let inside = |port: &str| group.blocks.iter().any(|b| port.split_once('.').is_some_and(|(x, _)| x == b));
     let mut connect: Vec<toml::Value> = desc
         .connections
         .iter()
-        .filter(|c| inside(&c.a) && inside(&c.b))
+        .filter(|c| group.holds_port(&c.a) && group.holds_port(&c.b))
         .map(|c| toml::Value::Array(vec![c.a.clone().into(), c.b.clone().into()]))
         .collect();
     let cuts = cuts(desc, group);

@@ -221,7 +221,6 @@ pub fn plan(src: &Source, models: &[Arc<ModelInfo>]) -> Result<(Plan, Vec<Arc<Mo
     let interface = Interface::of(desc)?;
     let step = ssp_step(desc, desc.experiment.step_size)?;
     let groups = partition::groups(desc, |kind| block_fmu(kind).is_some())?;
-    let group_of = |block: &str| groups.iter().find(|g| g.blocks.iter().any(|b| b == block));
     let control = desc.blocks.iter().find(|b| b.kind == "control");
     let mut components = Vec::new();
     let mut assemblies: Vec<Arc<ModelInfo>> = Vec::new();
@@ -367,7 +366,7 @@ pub fn plan(src: &Source, models: &[Arc<ModelInfo>]) -> Result<(Plan, Vec<Arc<Mo
             Ok((b.to_string(), p.to_string(), kind))
         };
         let (a, b) = (side(&c.a)?, side(&c.b)?);
-        let (ga, gb) = (group_of(&a.0), group_of(&b.0));
+        let (ga, gb) = (partition::group_of(&groups, &a.0), partition::group_of(&groups, &b.0));
         if ga.is_some() && ga == gb && ga.is_some_and(|g| g.assembly) {
             continue;
         }
@@ -392,7 +391,7 @@ pub fn plan(src: &Source, models: &[Arc<ModelInfo>]) -> Result<(Plan, Vec<Arc<Mo
                 &format!("shaft end {}.{} is connected a second time (first on line {taken})", end.0, end.1),
             ));
         }
-        let g = group_of(&mass.0).expect("every block but the control block is in a component");
+        let g = partition::group_of(&groups, &mass.0).expect("every block but the control block is in a component");
         let (component, speed, angle, torque, factor) = if g.assembly {
             let cut = format!("{}_{}", end.0, end.1);
             (g.name.clone(), format!("{cut}.w"), format!("{cut}.phi"), format!("{cut}.torque"), sign)
@@ -429,7 +428,7 @@ pub fn plan(src: &Source, models: &[Arc<ModelInfo>]) -> Result<(Plan, Vec<Arc<Mo
     }
 
     // Shafts inside a sub-assembly are solved there, not exchanged.
-    check_step(desc, &interface, step, |shaft| group_of(shaft).is_some_and(|g| g.assembly))?;
+    check_step(desc, &interface, step, |shaft| partition::group_of(&groups, shaft).is_some_and(|g| g.assembly))?;
     let mut warnings = Vec::new();
     for g in groups.iter().filter(|g| g.assembly) {
         let shafts = partition::inner_shafts(desc, g);
@@ -507,8 +506,7 @@ fn control_component(
     let mut links = Vec::new();
     for (kind, output, block_output, input) in measured {
         let b = block(kind)?;
-        let g =
-            groups.iter().find(|g| g.blocks.contains(&b.name)).expect("every block but the control is in a component");
+        let g = partition::group_of(groups, &b.name).expect("every block but the control is in a component");
         let from = match (g.assembly, block_output) {
             (true, _) => format!("{}.{output}", b.name),
             (false, Some(o)) => o.to_string(),
