@@ -256,12 +256,16 @@ def run(study: Study, store: Store, client, progress: bool = True, log=print, lo
         summary.sizes[len(variants)] = summary.sizes.get(len(variants), 0) + 1
         return fut
 
+    def fill(add):
+        """Submits batches until the window is full, passing each task to `add`."""
+        while len(inflight) < window:
+            b = next_batch()
+            if b is None:
+                return
+            add(submit(b))
+
     first = []
-    while len(first) < window:
-        b = next_batch()
-        if b is None:
-            break
-        first.append(submit(b))
+    fill(first.append)
     bar = None
     if progress:
         from tqdm import tqdm
@@ -307,11 +311,7 @@ def run(study: Study, store: Store, client, progress: bool = True, log=print, lo
                 if bar is not None:
                     bar.update(len(rows))
                     bar.set_postfix_str(f"ok {counts['ok']}, failed {summary.failed}", refresh=False)
-            while len(inflight) < window:
-                b = next_batch()
-                if b is None:
-                    break
-                ac.add(submit(b))
+            fill(ac.add)
     except KeyboardInterrupt:
         summary.interrupted = True
         try:
